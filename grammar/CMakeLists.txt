@@ -1,0 +1,32 @@
+find_package(antlr4-runtime REQUIRED)
+find_program(ANTLR4_TOOL antlr4 REQUIRED)
+
+# The parser is generated at build time by Debian's antlr4 tool, never committed.
+set(FEATC_ANTLR_DIR ${CMAKE_CURRENT_BINARY_DIR}/antlr)
+set(FEATC_ANTLR_SOURCES
+  ${FEATC_ANTLR_DIR}/FeatLexer.cpp
+  ${FEATC_ANTLR_DIR}/FeatParser.cpp
+  ${FEATC_ANTLR_DIR}/FeatBaseVisitor.cpp
+  ${FEATC_ANTLR_DIR}/FeatVisitor.cpp)
+add_custom_command(
+  OUTPUT ${FEATC_ANTLR_SOURCES}
+  COMMAND ${ANTLR4_TOOL} -Dlanguage=Cpp -visitor -no-listener -package featc_antlr
+          -o ${FEATC_ANTLR_DIR} -Xexact-output-dir ${CMAKE_CURRENT_SOURCE_DIR}/Feat.g4
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/Feat.g4
+  COMMENT "Generating the .feat parser with antlr4")
+
+add_library(featc_antlr_generated OBJECT ${FEATC_ANTLR_SOURCES})
+target_include_directories(featc_antlr_generated SYSTEM PUBLIC ${FEATC_ANTLR_DIR} ${ANTLR4_INCLUDE_DIR})
+set_target_properties(featc_antlr_generated PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Generated code is not ours to fix: no warnings from it.
+target_compile_options(featc_antlr_generated PRIVATE -w)
+
+add_library(featc_grammar STATIC
+  source.cpp
+  parse.cpp
+  $<TARGET_OBJECTS:featc_antlr_generated>)
+target_include_directories(featc_grammar PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(featc_grammar PRIVATE ${FEATC_WARNINGS})
+# ANTLR stays private: its types never leave grammar/*.cpp.
+target_include_directories(featc_grammar SYSTEM PRIVATE ${FEATC_ANTLR_DIR} ${ANTLR4_INCLUDE_DIR})
+target_link_libraries(featc_grammar PRIVATE antlr4_shared)

@@ -1,0 +1,16 @@
+find_package(OpenCASCADE REQUIRED)
+
+add_library(featc_kernel STATIC
+  model.cpp
+  expression.cpp
+  placement.cpp
+  solid_occt.cpp
+)
+target_include_directories(featc_kernel PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(featc_kernel PRIVATE ${FEATC_WARNINGS})
+target_link_libraries(featc_kernel PUBLIC featc_grammar)
+# OCCT stays private: its headers are included only by kernel/*.cpp.
+target_include_directories(featc_kernel SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_link_libraries(featc_kernel PRIVATE
+  TKernel TKMath TKG3d TKBRep TKGeomBase TKTopAlgo TKPrim TKBO TKBool TKShHealing
+  TKMesh TKSTEP TKSTEPBase TKSTEPAttr TKSTEP209 TKXSBase TKSTL)

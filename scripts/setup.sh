@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs every Debian package featc needs to build, test and run. Idempotent:
+# already-installed packages are left alone, and apt's lists are refreshed only
+# when a package is missing.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config git
+  libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
+  libocct-data-exchange-dev occt-misc
+  libcgal-dev libgmp-dev libmpfr-dev libboost-dev
+  libtet1.5-dev
+  libnlopt-cxx-dev
+  antlr4 libantlr4-runtime-dev default-jre-headless
+  catch2
+  libtbb-dev libeigen3-dev
+  nlohmann-json3-dev
+  python3
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if ((${#missing[@]})); then
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

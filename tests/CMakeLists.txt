@@ -1,0 +1,24 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(featc_test_main OBJECT main.cpp)
+target_link_libraries(featc_test_main PUBLIC Catch2::Catch2)
+
+# featc_add_test_suite(NAME SOURCES a.cpp b.cpp LIBS featc_kernel ...):
+# one Catch2 executable per module, each TEST_CASE a CTest test.
+function(featc_add_test_suite name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_options(${name} PRIVATE ${FEATC_WARNINGS})
+  target_link_libraries(${name} PRIVATE featc_test_main ${ARG_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    FEATC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FEATC_BINARY="$<TARGET_FILE:featc>")
+  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endfunction()
+
+add_subdirectory(grammar)
+add_subdirectory(kernel)
+add_subdirectory(views)
+add_subdirectory(cli)
