@@ -18,12 +18,14 @@ add_custom_command(
 add_library(featc_antlr_generated OBJECT ${FEATC_ANTLR_SOURCES})
 target_include_directories(featc_antlr_generated SYSTEM PUBLIC ${FEATC_ANTLR_DIR} ${ANTLR4_INCLUDE_DIR})
 set_target_properties(featc_antlr_generated PROPERTIES POSITION_INDEPENDENT_CODE ON)
-# Generated code is not ours to fix: no warnings from it.
-target_compile_options(featc_antlr_generated PRIVATE -w)
+# Generated code is not ours to fix: no warnings from it. The 4.7.2 tool writes
+# u8"..." literals into std::string, which C++20's char8_t no longer allows.
+target_compile_options(featc_antlr_generated PRIVATE -w -fno-char8_t)
 
 add_library(featc_grammar STATIC
   source.cpp
   parse.cpp
+  directives.cpp
   $<TARGET_OBJECTS:featc_antlr_generated>)
 target_include_directories(featc_grammar PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(featc_grammar PRIVATE ${FEATC_WARNINGS})

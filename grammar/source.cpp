@@ -1,6 +1,7 @@
 #include "grammar/source.hpp"
 
 #include <algorithm>
+#include <tuple>
 
 namespace featc {
 
@@ -77,6 +78,13 @@ Diagnostic& Diagnostics::warning(std::string code, SourceRange range, std::strin
 
 void Diagnostics::append(const Diagnostics& other) {
   items_.insert(items_.end(), other.items_.begin(), other.items_.end());
+}
+
+void Diagnostics::sortByLocation() {
+  std::stable_sort(items_.begin(), items_.end(), [](const Diagnostic& a, const Diagnostic& b) {
+    return std::tuple(a.range.path(), a.range.begin.line, a.range.begin.col) <
+           std::tuple(b.range.path(), b.range.begin.line, b.range.begin.col);
+  });
 }
 
 bool Diagnostics::hasErrors() const {

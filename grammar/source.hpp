@@ -60,6 +60,9 @@ class Diagnostics {
   Diagnostic& error(std::string code, SourceRange range, std::string message);
   Diagnostic& warning(std::string code, SourceRange range, std::string message);
   void append(const Diagnostics& other);
+  // Orders by file, line and column, keeping the order of equal locations,
+  // so that a user reads the problems from the top of the script down.
+  void sortByLocation();
 
   bool hasErrors() const;
   const std::vector<Diagnostic>& all() const { return items_; }

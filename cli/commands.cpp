@@ -1,0 +1,167 @@
+#include "cli/commands.hpp"
+
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+#include "cli/pipeline.hpp"
+#include "cli/report.hpp"
+#include "grammar/parse.hpp"
+
+namespace featc::cli {
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: featc check FILE\n"
+    "       featc run FILE [--view design|analysis] [--json] [--set NAME=VALUE ...]\n"
+    "                      [-o OUT.step|OUT.stl|OUT.brep]\n"
+    "       featc --help | --version\n";
+
+struct UsageError {
+  std::string message;
+};
+
+struct Options {
+  std::string command;
+  std::string file;
+  View view = View::Design;
+  bool json = false;
+  std::vector<std::string> sets;  // NAME=VALUE, as given
+  std::optional<std::string> output;
+};
+
+Options parseOptions(const std::vector<std::string>& args) {
+  Options o;
+  o.command = args.at(0);
+  bool isRun = o.command == "run";
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&](const char* flag) -> std::string {
+      if (i + 1 >= args.size()) throw UsageError{std::string(flag) + " needs a value"};
+      return args[++i];
+    };
+    if (isRun && a == "--view") {
+      std::string v = value("--view");
+      if (v != "design" && v != "analysis")
+        throw UsageError{"--view takes 'design' or 'analysis', not '" + v + "'"};
+      o.view = v == "design" ? View::Design : View::Analysis;
+    } else if (isRun && a == "--json") {
+      o.json = true;
+    } else if (isRun && a == "--set") {
+      o.sets.push_back(value("--set"));
+    } else if (isRun && a == "-o") {
+      o.output = value("-o");
+    } else if (a.size() > 1 && a[0] == '-') {
+      throw UsageError{"unknown option '" + a + "' for 'featc " + o.command + "'"};
+    } else if (o.file.empty()) {
+      o.file = a;
+    } else {
+      throw UsageError{"unexpected argument '" + a + "'"};
+    }
+  }
+  if (o.file.empty()) throw UsageError{"'featc " + o.command + "' needs a FILE"};
+  return o;
+}
+
+std::shared_ptr<const SourceFile> readSource(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UsageError{"cannot read '" + path + "': " + std::strerror(errno)};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return std::make_shared<const SourceFile>(SourceFile{path, text.str()});
+}
+
+// --set NAME=VALUE: VALUE is an expression, NAME a parameter of the script.
+std::vector<kernel::ParamOverride> parseOverrides(const std::vector<std::string>& sets,
+                                                  const grammar::Script& script,
+                                                  std::ostream& err) {
+  std::vector<kernel::ParamOverride> overrides;
+  for (const auto& set : sets) {
+    auto eq = set.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw UsageError{"--set takes NAME=VALUE, not '" + set + "'"};
+    std::string name = set.substr(0, eq);
+    bool known = false;
+    for (const auto& s : script.statements)
+      if (auto* p = std::get_if<grammar::ParamStmt>(&s)) known = known || p->name.text == name;
+    if (!known) throw UsageError{"--set: the script has no parameter '" + name + "'"};
+    auto source = std::make_shared<const SourceFile>(SourceFile{"--set " + name, set.substr(eq + 1)});
+    auto parsed = grammar::parseExpression(source);
+    if (parsed.diagnostics.hasErrors()) {
+      err << formatDiagnostics(parsed.diagnostics);
+      throw UsageError{"--set " + name + ": the value is not an expression"};
+    }
+    overrides.push_back({name, parsed.expr});
+  }
+  return overrides;
+}
+
+int check(const Options& o, std::ostream& out, std::ostream& err) {
+  auto source = readSource(o.file);
+  auto e = evaluateScript(source, {.overrides = {}, .buildGeometry = false});
+  err << formatDiagnostics(e.diagnostics);
+  if (e.diagnostics.hasErrors()) return kExitScriptError;
+  out << o.file << ": ok, " << e.model.features.size() << " features, "
+      << e.model.constraints.size() << " constraints\n";
+  return kExitOk;
+}
+
+int run(const Options& o, std::ostream& out, std::ostream& err) {
+  auto source = readSource(o.file);
+  std::optional<kernel::ExportFormat> format;
+  if (o.output) {
+    format = kernel::exportFormatFor(*o.output);
+    if (!format) throw UsageError{"-o: unknown format of '" + *o.output + "' (use .step, .stl or .brep)"};
+    if (o.view == View::Analysis)
+      throw UsageError{"-o exports the design view; the analysis geometry is not built yet"};
+  }
+  // Checked against the parsed script before anything else, so that a
+  // misspelt --set is a usage error, not a script error.
+  auto overrides = parseOverrides(o.sets, grammar::parseScript(source).script, err);
+  auto e = evaluateScript(source, {.overrides = overrides, .buildGeometry = true});
+  if (o.json)
+    out << jsonReport(e, o.view);
+  else
+    err << formatDiagnostics(e.diagnostics);
+  if (e.diagnostics.hasErrors()) return kExitScriptError;
+  if (!o.json) out << textReport(e, o.view);
+  if (o.output) {
+    if (auto problem = kernel::exportSolid(*e.design, *o.output, *format)) {
+      err << "featc: " << *problem << "\n";
+      return kExitScriptError;
+    }
+    if (!o.json) out << "wrote " << *o.output << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+int runFeatc(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  if (args.empty()) {
+    err << kUsage;
+    return kExitUsage;
+  }
+  if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    out << kUsage;
+    return kExitOk;
+  }
+  if (args[0] == "--version") {
+    out << "featc " FEATC_VERSION "\n";
+    return kExitOk;
+  }
+  try {
+    if (args[0] != "check" && args[0] != "run")
+      throw UsageError{"unknown command '" + args[0] + "'"};
+    Options o = parseOptions(args);
+    return o.command == "check" ? check(o, out, err) : run(o, out, err);
+  } catch (const UsageError& e) {
+    err << "featc: " << e.message << "\n" << kUsage;
+    return kExitUsage;
+  }
+}
+
+}  // namespace featc::cli

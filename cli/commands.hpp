@@ -1,0 +1,18 @@
+// The featc command line. Exit codes: 0 success (warnings allowed), 1 errors
+// in the script, 2 bad command-line usage.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace featc::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitScriptError = 1;
+inline constexpr int kExitUsage = 2;
+
+// args excludes the program name.
+int runFeatc(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+}  // namespace featc::cli

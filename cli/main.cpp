@@ -1,0 +1,8 @@
+#include <iostream>
+
+#include "cli/commands.hpp"
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  return featc::cli::runFeatc(args, std::cout, std::cerr);
+}

@@ -1,0 +1,38 @@
+// The data flow of DESIGN.md for one script: text -> AST -> model ->
+// placement -> abstractions -> design geometry. Each stage runs only when the
+// ones before it had no errors, so that one mistake is reported once.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "grammar/ast.hpp"
+#include "kernel/model.hpp"
+#include "kernel/placement.hpp"
+#include "kernel/solid.hpp"
+#include "views/abstraction.hpp"
+
+namespace featc::cli {
+
+struct PipelineOptions {
+  std::vector<kernel::ParamOverride> overrides;  // --set NAME=VALUE
+  bool buildGeometry = true;                     // false for `featc check`
+};
+
+struct Evaluation {
+  std::shared_ptr<const SourceFile> source;
+  grammar::Script script;
+  kernel::Model model;
+  kernel::Placement placement;
+  views::AbstractionResult abstraction;
+  std::optional<kernel::Solid> design;  // the design BRep, when built
+  Diagnostics diagnostics;              // of every stage that ran
+  bool placed = false;                  // model and placement are complete
+};
+
+Evaluation evaluateScript(std::shared_ptr<const SourceFile> source,
+                          const PipelineOptions& options);
+
+}  // namespace featc::cli

@@ -1,0 +1,103 @@
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "cli/report.hpp"
+
+namespace featc::cli {
+
+namespace {
+
+using nlohmann::ordered_json;
+
+// Numbers as a person would write them: 12 significant digits (no binary
+// noise like 0.30000000000000004), integers without a fraction, no -0.
+ordered_json number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.12g", v);
+  double rounded = std::strtod(buffer, nullptr);
+  if (rounded == 0) return 0;
+  if (std::abs(rounded) < 1e15 && rounded == std::floor(rounded))
+    return static_cast<std::int64_t>(rounded);
+  return rounded;
+}
+
+ordered_json vec(const kernel::Vec3& v) { return {number(v[0]), number(v[1]), number(v[2])}; }
+
+ordered_json dims(const kernel::Feature& f) {
+  ordered_json d = ordered_json::object();
+  for (const auto& a : f.args) d[a.name] = number(a.value);
+  return d;
+}
+
+ordered_json featureJson(const Evaluation& e, kernel::FeatureId id, View view) {
+  const kernel::Feature& f = e.model.feature(id);
+  const kernel::Frame& frame = e.placement.frame(id);
+  ordered_json j;
+  j["name"] = f.name;
+  j["kind"] = kernel::kindName(f.kind);
+  j["shape"] = kernel::shapeName(f.shape());
+  j["nature"] = f.nature() == kernel::Nature::Additive ? "add" : "subtract";
+  const auto& chosen = e.abstraction.features[id.v];
+  auto abstraction = view == View::Analysis ? chosen.kind : views::Abstraction::Solid;
+  j["abstraction"] = views::abstractionName(abstraction);
+  if (abstraction == views::Abstraction::Plate) j["drop"] = views::dimensionName(f, chosen.axis);
+  if (abstraction == views::Abstraction::Beam) j["along"] = views::dimensionName(f, chosen.axis);
+  j["dims"] = dims(f);
+  j["origin"] = vec(frame.origin);
+  ordered_json rotation = ordered_json::array();
+  for (const auto& row : frame.rotation) rotation.push_back({row[0], row[1], row[2]});
+  j["rotation"] = rotation;
+  auto box = kernel::worldBox(f, frame);
+  j["bbox"] = {vec(box.min), vec(box.max)};
+  j["adjustments"] = ordered_json::array();
+  return j;
+}
+
+ordered_json diagnosticJson(const Diagnostic& d) {
+  ordered_json j;
+  j["severity"] = severityName(d.severity);
+  j["code"] = d.code;
+  j["file"] = d.range.path();
+  j["line"] = d.range.begin.line;
+  j["col"] = d.range.begin.col;
+  j["message"] = d.message;
+  if (!d.notes.empty()) {
+    ordered_json notes = ordered_json::array();
+    for (const auto& n : d.notes)
+      notes.push_back({{"file", n.range.path()},
+                       {"line", n.range.begin.line},
+                       {"col", n.range.begin.col},
+                       {"message", n.message}});
+    j["notes"] = notes;
+  }
+  return j;
+}
+
+}  // namespace
+
+std::string jsonReport(const Evaluation& e, View view) {
+  ordered_json doc;
+  doc["file"] = e.source->path;
+  doc["view"] = view == View::Design ? "design" : "analysis";
+  doc["units"] = kernel::unitsName(e.model.units);
+  ordered_json params = ordered_json::object();
+  ordered_json features = ordered_json::array();
+  if (e.placed) {
+    for (const auto& p : e.model.params) params[p.name] = number(p.value);
+    for (std::uint32_t i = 0; i < e.model.features.size(); ++i)
+      features.push_back(featureJson(e, kernel::FeatureId{i}, view));
+  }
+  doc["params"] = params;
+  doc["features"] = features;
+  if (e.design) {
+    doc["volume"] = number(e.design->volume());
+    doc["area"] = number(e.design->area());
+  }
+  ordered_json diagnostics = ordered_json::array();
+  for (const auto& d : e.diagnostics.all()) diagnostics.push_back(diagnosticJson(d));
+  doc["diagnostics"] = diagnostics;
+  return doc.dump(2) + "\n";
+}
+
+}  // namespace featc::cli

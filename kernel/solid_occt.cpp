@@ -1,0 +1,332 @@
+// The only translation unit that builds OpenCASCADE shapes: feature
+// primitives, the declaration-order booleans of the design, and the writers.
+#include "kernel/solid.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+#include <BRepAlgoAPI_BooleanOperation.hxx>
+#include <BRepAlgoAPI_Cut.hxx>
+#include <BRepAlgoAPI_Fuse.hxx>
+#include <BRepBndLib.hxx>
+#include <BRepBuilderAPI_Copy.hxx>
+#include <BRepGProp.hxx>
+#include <BRepMesh_IncrementalMesh.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRepTools.hxx>
+#include <Bnd_Box.hxx>
+#include <GProp_GProps.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <STEPControl_Writer.hxx>
+#include <ShapeUpgrade_UnifySameDomain.hxx>
+#include <Standard_Failure.hxx>
+#include <StlAPI_Writer.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopLoc_Location.hxx>
+#include <TopoDS_Shape.hxx>
+#include <gp_Trsf.hxx>
+
+namespace featc::kernel {
+
+struct Solid::Impl {
+  TopoDS_Shape shape;  // null when there is no material
+};
+
+namespace {
+
+// STL chord tolerance as a fraction of the bounding box diagonal: fine enough
+// to look round, coarse enough to stay small for a whole assembly.
+constexpr double kStlRelativeDeflection = 1e-3;
+constexpr double kStlAngularDeflection = 0.5;  // radians
+
+Solid solidOf(TopoDS_Shape shape) {
+  return Solid(std::make_shared<const Solid::Impl>(Solid::Impl{std::move(shape)}));
+}
+
+// OCCT often throws without a message; its exception type is then the only clue.
+std::string failureText(const Standard_Failure& failure) {
+  const char* message = failure.GetMessageString();
+  if (message != nullptr && *message != '\0') return message;
+  return failure.DynamicType()->Name();
+}
+
+bool hasSolid(const TopoDS_Shape& shape) {
+  if (shape.IsNull()) return false;
+  TopExp_Explorer solids(shape, TopAbs_SOLID);
+  return solids.More();
+}
+
+// gp_Trsf::SetValues would silently orthogonalise a skewed matrix, so a frame
+// from a faulty solver is caught here (reflections are refused by OCCT itself).
+bool isOrthogonal(const Rotation& r) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      int dot = r[i][0] * r[j][0] + r[i][1] * r[j][1] + r[i][2] * r[j][2];
+      if (dot != (i == j ? 1 : 0)) return false;
+    }
+  return true;
+}
+
+gp_Trsf toTrsf(const Frame& frame) {
+  const Rotation& r = frame.rotation;
+  const Vec3& o = frame.origin;
+  gp_Trsf trsf;
+  trsf.SetValues(r[0][0], r[0][1], r[0][2], o[0],
+                 r[1][0], r[1][1], r[1][2], o[1],
+                 r[2][0], r[2][1], r[2][2], o[2]);
+  return trsf;
+}
+
+// The feature in its local frame (LANGUAGE.md section 3). Throws on OCCT failure.
+TopoDS_Shape localShape(const Feature& feature) {
+  if (feature.shape() == Shape::Box) {
+    auto [width, length, height] = feature.extent();
+    return BRepPrimAPI_MakeBox(width, length, height).Solid();
+  }
+  return BRepPrimAPI_MakeCylinder(feature.arg("radius"), feature.arg("height")).Solid();
+}
+
+std::optional<TopoDS_Shape> placedShape(const Feature& feature, const Frame& frame,
+                                        Diagnostics& diagnostics) {
+  std::string reason;
+  if (!isOrthogonal(frame.rotation)) {
+    reason = "its rotation is not one of the axis-to-axis rotations";
+  } else {
+    try {
+      return localShape(feature).Moved(TopLoc_Location(toTrsf(frame)));
+    } catch (const Standard_Failure& failure) {
+      reason = failureText(failure);
+    } catch (const std::exception& error) {
+      reason = error.what();
+    }
+  }
+  diagnostics.error("geometry", feature.nameRange,
+                    "feature '" + feature.name + "' could not be built: " + reason);
+  return std::nullopt;
+}
+
+std::optional<TopoDS_Shape> booleanResult(BRepAlgoAPI_BooleanOperation& operation,
+                                          std::string& failure) {
+  if (operation.IsDone() && !operation.HasErrors()) return operation.Shape();
+  std::ostringstream report;
+  operation.DumpErrors(report);
+  failure = report.str();
+  while (!failure.empty() && std::isspace(static_cast<unsigned char>(failure.back())))
+    failure.pop_back();
+  if (failure.empty()) failure = "OCCT gave no reason";
+  return std::nullopt;
+}
+
+// `material` with `tool` fused in (additive) or cut away (subtractive).
+std::optional<TopoDS_Shape> combined(const TopoDS_Shape& material, const TopoDS_Shape& tool,
+                                     Nature nature, std::string& failure) {
+  try {
+    if (nature == Nature::Additive) {
+      BRepAlgoAPI_Fuse fuse(material, tool);
+      return booleanResult(fuse, failure);
+    }
+    BRepAlgoAPI_Cut cut(material, tool);
+    return booleanResult(cut, failure);
+  } catch (const Standard_Failure& error) {
+    failure = failureText(error);
+  } catch (const std::exception& error) {
+    failure = error.what();
+  }
+  return std::nullopt;
+}
+
+// Booleans leave a face split wherever an argument's face met it; merging the
+// coplanar pieces gives the faces a user would name. The merge is cosmetic, so
+// if OCCT fails at it the unmerged (valid) shape is kept.
+TopoDS_Shape withSameDomainFacesMerged(const TopoDS_Shape& shape) {
+  try {
+    ShapeUpgrade_UnifySameDomain unify(shape, true, true, false);
+    unify.Build();
+    return unify.Shape();
+  } catch (const Standard_Failure&) {
+    return shape;
+  }
+}
+
+std::string lowercase(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return text;
+}
+
+// The STEP translator reports its statistics to OCCT's default messenger,
+// which prints to stdout; library code does not print, so while it runs the
+// messenger has no printers.
+class SilencedMessenger {
+ public:
+  SilencedMessenger() : saved_(Message::DefaultMessenger()->Printers()) {
+    Message::DefaultMessenger()->ChangePrinters().Clear();
+  }
+  ~SilencedMessenger() { Message::DefaultMessenger()->ChangePrinters() = saved_; }
+  SilencedMessenger(const SilencedMessenger&) = delete;
+  SilencedMessenger& operator=(const SilencedMessenger&) = delete;
+
+ private:
+  Message_SequenceOfPrinters saved_;
+};
+
+std::optional<std::string> writeStep(const TopoDS_Shape& shape, const std::string& file) {
+  SilencedMessenger silenced;
+  STEPControl_Writer writer;
+  if (writer.Transfer(shape, STEPControl_AsIs) != IFSelect_RetDone)
+    return "the STEP translator rejected the shape";
+  if (writer.Write(file.c_str()) != IFSelect_RetDone) return "the STEP writer failed";
+  return std::nullopt;
+}
+
+double stlDeflection(const TopoDS_Shape& shape) {
+  Bnd_Box box;
+  BRepBndLib::Add(shape, box);
+  return kStlRelativeDeflection * std::sqrt(box.SquareExtent());
+}
+
+std::optional<std::string> writeStl(const TopoDS_Shape& shape, const std::string& file) {
+  // Meshing attaches triangulations to the faces it meshes; a Solid is shared
+  // and immutable, so a copy is meshed.
+  TopoDS_Shape copy = BRepBuilderAPI_Copy(shape).Shape();
+  BRepMesh_IncrementalMesh mesh(copy, stlDeflection(copy), false, kStlAngularDeflection);
+  if (!mesh.IsDone()) return "the shape could not be triangulated";
+  StlAPI_Writer writer;
+  writer.ASCIIMode() = false;
+  if (!writer.Write(copy, file.c_str())) return "the STL writer failed";
+  return std::nullopt;
+}
+
+std::optional<std::string> writeBrep(const TopoDS_Shape& shape, const std::string& file) {
+  if (!BRepTools::Write(shape, file.c_str())) return "the BREP writer failed";
+  return std::nullopt;
+}
+
+std::optional<std::string> writeShape(const TopoDS_Shape& shape, const std::string& file,
+                                      ExportFormat format) {
+  try {
+    switch (format) {
+      case ExportFormat::Step: return writeStep(shape, file);
+      case ExportFormat::Stl: return writeStl(shape, file);
+      case ExportFormat::Brep: return writeBrep(shape, file);
+    }
+    return "unknown export format";
+  } catch (const Standard_Failure& failure) {
+    return failureText(failure);
+  } catch (const std::exception& error) {
+    return error.what();
+  }
+}
+
+// The OCCT writers report only that they failed; creating the file first
+// gets the system's reason (a missing directory, no permission).
+std::optional<std::string> createEmptyFile(const std::string& file) {
+  std::FILE* handle = std::fopen(file.c_str(), "wb");
+  if (handle == nullptr) return std::strerror(errno);
+  std::fclose(handle);
+  return std::nullopt;
+}
+
+}  // namespace
+
+double Solid::volume() const {
+  if (isEmpty()) return 0;
+  GProp_GProps properties;
+  BRepGProp::VolumeProperties(impl_->shape, properties);
+  return properties.Mass();
+}
+
+double Solid::area() const {
+  if (isEmpty()) return 0;
+  GProp_GProps properties;
+  BRepGProp::SurfaceProperties(impl_->shape, properties);
+  return properties.Mass();
+}
+
+bool Solid::isEmpty() const { return !hasSolid(impl_->shape); }
+
+SolidResult makeFeatureSolid(const Feature& feature, const Frame& frame) {
+  SolidResult result;
+  if (auto shape = placedShape(feature, frame, result.diagnostics)) result.solid = solidOf(*shape);
+  return result;
+}
+
+SolidResult buildDesignSolid(const Model& model, const Placement& placement) {
+  if (placement.frames.size() != model.features.size())
+    throw std::invalid_argument("buildDesignSolid: the placement has " +
+                                std::to_string(placement.frames.size()) + " frames for " +
+                                std::to_string(model.features.size()) + " features");
+  SolidResult result;
+  std::vector<TopoDS_Shape> shapes;
+  for (std::size_t i = 0; i < model.features.size(); ++i) {
+    auto shape = placedShape(model.features[i], placement.frames[i], result.diagnostics);
+    shapes.push_back(shape ? *shape : TopoDS_Shape());
+  }
+  if (result.diagnostics.hasErrors()) return result;
+
+  TopoDS_Shape material;  // null while nothing is material
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    const Feature& feature = model.features[i];
+    if (material.IsNull()) {
+      // A subtractive feature with nothing before it to cut leaves nothing.
+      if (feature.nature() == Nature::Additive) material = shapes[i];
+      continue;
+    }
+    std::string failure;
+    auto next = combined(material, shapes[i], feature.nature(), failure);
+    if (!next) {
+      const char* operation = feature.nature() == Nature::Additive ? "fusing" : "cutting";
+      result.diagnostics.error("geometry", feature.nameRange,
+                               "feature '" + feature.name + "' could not be combined with the " +
+                                   "features declared before it: " + operation +
+                                   " failed: " + failure);
+      return result;
+    }
+    // Everything cut away: the next additive feature starts afresh.
+    material = hasSolid(*next) ? *next : TopoDS_Shape();
+  }
+  if (!material.IsNull()) material = withSameDomainFacesMerged(material);
+  result.solid = solidOf(material);
+  return result;
+}
+
+std::optional<ExportFormat> exportFormatFor(const std::string& path) {
+  std::string extension = lowercase(std::filesystem::path(path).extension().string());
+  if (extension == ".step" || extension == ".stp") return ExportFormat::Step;
+  if (extension == ".stl") return ExportFormat::Stl;
+  if (extension == ".brep") return ExportFormat::Brep;
+  return std::nullopt;
+}
+
+std::optional<std::string> exportSolid(const Solid& solid, const std::string& path,
+                                       ExportFormat format) {
+  if (solid.isEmpty()) return "nothing to export: the design has no material";
+  // Written beside the target and renamed over it, so that an interrupted
+  // export never leaves a half-written file under the requested name.
+  std::string temporary = path + ".tmp-" + std::to_string(::getpid());
+  std::optional<std::string> failure = createEmptyFile(temporary);
+  if (failure) return "cannot write '" + path + "': " + *failure;
+  failure = writeShape(solid.impl().shape, temporary, format);
+  if (!failure && std::rename(temporary.c_str(), path.c_str()) != 0)
+    failure = std::strerror(errno);
+  if (failure) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    return "cannot write '" + path + "': " + *failure;
+  }
+  return std::nullopt;
+}
+
+}  // namespace featc::kernel

@@ -1,0 +1,117 @@
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli/commands.hpp"
+
+using namespace featc;
+
+namespace {
+
+struct Run {
+  int code;
+  std::string out, err;
+};
+
+Run runCli(std::vector<std::string> args) {
+  std::ostringstream out, err;
+  int code = cli::runFeatc(args, out, err);
+  return {code, out.str(), err.str()};
+}
+
+std::string example(const std::string& name) {
+  return std::string(FEATC_SOURCE_DIR) + "/examples/" + name;
+}
+
+std::string writeScript(const std::string& name, const std::string& text) {
+  auto path = std::filesystem::temp_directory_path() / ("featc_test_" + name);
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+}  // namespace
+
+TEST_CASE("bad command lines exit with 2 and say why", "[cli]") {
+  struct Case {
+    std::vector<std::string> args;
+    std::string says;
+  };
+  for (const auto& c : std::vector<Case>{
+           {{}, "usage:"},
+           {{"frobnicate"}, "unknown command 'frobnicate'"},
+           {{"run"}, "needs a FILE"},
+           {{"run", example("bed.feat"), "--view", "side"}, "--view takes"},
+           {{"run", example("bed.feat"), "--view"}, "--view needs a value"},
+           {{"run", example("bed.feat"), "--fast"}, "unknown option '--fast'"},
+           {{"check", example("bed.feat"), "--json"}, "unknown option '--json'"},
+           {{"run", example("bed.feat"), "extra.feat"}, "unexpected argument"},
+           {{"run", "/nonexistent/x.feat"}, "cannot read '/nonexistent/x.feat'"},
+           {{"run", example("bed.feat"), "--set", "nope=3"}, "no parameter 'nope'"},
+           {{"run", example("bed.feat"), "--set", "t"}, "NAME=VALUE"},
+           {{"run", example("bed.feat"), "--set", "t=3 +"}, "not an expression"},
+           {{"run", example("bed.feat"), "-o", "bed.obj"}, "unknown format"},
+       }) {
+    auto r = runCli(c.args);
+    INFO(r.err);
+    CHECK(r.code == cli::kExitUsage);
+    CHECK(r.err.find(c.says) != std::string::npos);
+  }
+}
+
+TEST_CASE("help and version exit with 0", "[cli]") {
+  CHECK(runCli({"--help"}).code == 0);
+  CHECK(runCli({"--version"}).out.rfind("featc ", 0) == 0);
+}
+
+TEST_CASE("check reports diagnostics and exits 1 on errors, 0 on warnings", "[cli]") {
+  auto ok = runCli({"check", example("bed.feat")});
+  CHECK(ok.code == 0);
+  CHECK(ok.out.find("ok, 5 features, 17 constraints") != std::string::npos);
+
+  auto warn = writeScript("warn.feat",
+                          "block a(width = 1, length = 1, height = 1);\n"
+                          "block b(width = 1, length = 1, height = 1);\n");
+  auto w = runCli({"check", warn});
+  CHECK(w.code == 0);
+  CHECK(w.err.find(":2:7: warning: 'b' has no constraints") != std::string::npos);
+
+  auto bad = writeScript("bad.feat", "block a(width = -1, length = 1, height = 1);\n");
+  auto e = runCli({"check", bad});
+  CHECK(e.code == cli::kExitScriptError);
+  CHECK(e.err.find("featc_test_bad.feat:1:9: error: 'a.width' must be positive, got -1\n"
+                   "  block a(width = -1, length = 1, height = 1);\n"
+                   "          ^~~~~\n") != std::string::npos);
+}
+
+TEST_CASE("option --set changes a parameter before anything is derived", "[cli]") {
+  auto r = runCli({"run", example("bed.feat"), "--json", "--set", "t=25", "--set", "W=2*500"});
+  REQUIRE(r.code == 0);
+  CHECK(r.out.find("\"t\": 25") != std::string::npos);
+  CHECK(r.out.find("\"W\": 1000") != std::string::npos);
+}
+
+TEST_CASE("option -o writes STEP, STL and BREP through a temporary file", "[cli]") {
+  auto dir = std::filesystem::temp_directory_path() / "featc_export_test";
+  std::filesystem::create_directories(dir);
+  for (const std::string ext : {".step", ".stl", ".brep"}) {
+    auto path = (dir / ("rib" + ext)).string();
+    std::filesystem::remove(path);
+    auto r = runCli({"run", example("rib.feat"), "-o", path});
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    CHECK(std::filesystem::file_size(path) > 100);
+  }
+  std::ifstream step(dir / "rib.step");
+  std::string first;
+  std::getline(step, first);
+  CHECK(first.rfind("ISO-10303-21", 0) == 0);
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    CHECK(entry.path().string().find(".tmp") == std::string::npos);
+}
+
+TEST_CASE("option -o into a missing directory fails with 1 and leaves nothing", "[cli]") {
+  auto r = runCli({"run", example("rib.feat"), "-o", "/nonexistent/dir/rib.step"});
+  CHECK(r.code == cli::kExitScriptError);
+  CHECK(r.err.find("cannot write '/nonexistent/dir/rib.step'") != std::string::npos);
+}

@@ -1,0 +1,84 @@
+// The design BRep against exact volumes: booleans in declaration order with
+// the last-declared feature deciding where features overlap.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "cli/pipeline.hpp"
+#include "tests/support/script.hpp"
+
+using namespace featc;
+using std::numbers::pi;
+
+namespace {
+
+cli::Evaluation evaluateText(const std::string& text) {
+  auto e = cli::evaluateScript(test::source(text), {});
+  INFO(text);
+  for (const auto& d : e.diagnostics.all()) UNSCOPED_INFO(d.message);
+  REQUIRE_FALSE(e.diagnostics.hasErrors());
+  REQUIRE(e.design);
+  return e;
+}
+
+cli::Evaluation evaluateExample(const std::string& name) {
+  std::ifstream in(std::string(FEATC_SOURCE_DIR) + "/examples/" + name);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return evaluateText(text.str());
+}
+
+const std::string kBlock = "block b(width = 40, length = 30, height = 20);\n";
+const std::string kHole =
+    "hole h(radius = 5, height = 20);\n"
+    "attach h.top to b.top aligned;\n"
+    "position h.axis to b.left = 20;\n"
+    "position h.axis to b.front = 15;\n";
+
+}  // namespace
+
+TEST_CASE("the bed's volume is the sum of its boards", "[cli][geometry]") {
+  auto e = evaluateExample("bed.feat");
+  double boards = 0;
+  for (const auto& f : e.model.features) {
+    auto x = f.extent();
+    boards += x[0] * x[1] * x[2];
+  }
+  CHECK(boards == 2 * 900 * 20 * 450 + 2 * 20 * 1960 * 200 + 860 * 1960 * 20);
+  CHECK(e.design->volume() == Approx(boards).epsilon(1e-9));
+}
+
+TEST_CASE("a hole cuts the block declared before it", "[cli][geometry]") {
+  auto e = evaluateText(kBlock + kHole);
+  CHECK(e.design->volume() == Approx(40 * 30 * 20 - pi * 25 * 20).epsilon(1e-6));
+}
+
+TEST_CASE("a cylinder declared after the hole fills it again", "[cli][geometry]") {
+  auto e = evaluateText(kBlock + kHole +
+                        "cylinder plug(radius = 5, height = 20);\n"
+                        "attach plug.top to b.top aligned;\n"
+                        "position plug.axis to b.left = 20;\n"
+                        "position plug.axis to b.front = 15;\n");
+  CHECK(e.design->volume() == Approx(40 * 30 * 20).epsilon(1e-6));
+}
+
+TEST_CASE("a hole declared first cuts nothing declared after it", "[cli][geometry]") {
+  auto e = evaluateText(
+      "hole h(radius = 5, height = 20);\n"
+      "block b(width = 40, length = 30, height = 20);\n"
+      "attach b.bottom to h.bottom aligned;\n");  // x, y free: the hole's axis is b's corner
+  CHECK(e.design->volume() == Approx(40 * 30 * 20).epsilon(1e-9));
+}
+
+TEST_CASE("the pins example: four pins, each with a through hole", "[cli][geometry]") {
+  auto e = evaluateExample("pins.feat");
+  double expected = 120 * 80 * 15 + 4 * pi * 8 * 8 * 20 - 4 * pi * 3 * 3 * 35;
+  CHECK(e.design->volume() == Approx(expected).epsilon(1e-6));
+}
+
+TEST_CASE("the bracket's slot goes through its leg", "[cli][geometry]") {
+  auto e = evaluateExample("bracket.feat");
+  CHECK(e.design->volume() == Approx(80 * 60 * 10 + 80 * 10 * 70 - 16 * 10 * 40).epsilon(1e-9));
+}

@@ -1,0 +1,107 @@
+// Golden tests: the real featc over examples/ and tests/golden/errors/, its
+// output against the *.expected files that tests/golden/bless.sh writes.
+#include <sys/wait.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+const fs::path kSource = FEATC_SOURCE_DIR;
+
+struct Output {
+  int code;
+  std::string text;
+};
+
+// Runs featc from the source directory, so that paths print as in the README.
+Output featc(const std::string& args, bool withStderr) {
+  std::string command = "cd '" + kSource.string() + "' && '" FEATC_BINARY "' " + args +
+                        (withStderr ? " 2>&1" : " 2>/dev/null");
+  FILE* pipe = popen(command.c_str(), "r");
+  REQUIRE(pipe);
+  std::string text;
+  char buffer[4096];
+  while (std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) text.append(buffer, n);
+  int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text};
+}
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path);
+  REQUIRE(in);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Equal but for numbers, which may differ by 1e-9 relative: the last digits
+// of an OCCT volume are not part of the contract.
+void requireSameJson(const json& actual, const json& expected, const std::string& where) {
+  INFO(where);
+  if (expected.is_number() && actual.is_number()) {
+    double a = actual.get<double>(), e = expected.get<double>();
+    CHECK(std::abs(a - e) <= 1e-9 * std::max(1.0, std::abs(e)));
+    return;
+  }
+  REQUIRE(actual.type() == expected.type());
+  if (expected.is_object()) {
+    std::vector<std::string> actualKeys, expectedKeys;
+    for (const auto& [k, v] : actual.items()) actualKeys.push_back(k);
+    for (const auto& [k, v] : expected.items()) expectedKeys.push_back(k);
+    REQUIRE(actualKeys == expectedKeys);
+    for (const auto& [k, v] : expected.items()) requireSameJson(actual[k], v, where + "." + k);
+  } else if (expected.is_array()) {
+    REQUIRE(actual.size() == expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i)
+      requireSameJson(actual[i], expected[i], where + "[" + std::to_string(i) + "]");
+  } else {
+    CHECK(actual == expected);
+  }
+}
+
+std::vector<fs::path> filesIn(const fs::path& dir, const std::string& extension) {
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.path().extension() == extension) files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+}  // namespace
+
+TEST_CASE("every example's --json output matches its golden file", "[cli][golden]") {
+  auto examples = filesIn(kSource / "examples", ".feat");
+  REQUIRE(examples.size() >= 5);
+  for (const auto& example : examples) {
+    for (const std::string view : {"design", "analysis"}) {
+      std::string name = example.stem().string() + "." + view + ".json";
+      auto out = featc("run examples/" + example.filename().string() + " --view " + view + " --json",
+                       false);
+      INFO(name);
+      REQUIRE(out.code == 0);
+      auto expected = json::parse(readFile(kSource / "tests/golden" / name));
+      requireSameJson(json::parse(out.text), expected, name);
+    }
+  }
+}
+
+TEST_CASE("every error case prints its golden diagnostics", "[cli][golden]") {
+  auto cases = filesIn(kSource / "tests/golden/errors", ".feat");
+  REQUIRE(cases.size() >= 5);
+  for (const auto& script : cases) {
+    auto relative = fs::relative(script, kSource).string();
+    auto out = featc("check " + relative, true);
+    INFO(relative);
+    std::string actual = out.text + "exit: " + std::to_string(out.code) + "\n";
+    CHECK(actual == readFile(fs::path(script).replace_extension(".expected")));
+  }
+}

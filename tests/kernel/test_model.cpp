@@ -1,0 +1,95 @@
+#include <catch2/catch.hpp>
+
+#include "tests/support/script.hpp"
+
+using namespace featc;
+
+namespace {
+
+struct ErrorCase {
+  std::string text, code, where;
+};
+
+void checkSingleError(const ErrorCase& c) {
+  INFO(c.text);
+  auto b = test::build(c.text);
+  const auto& e = test::only(b.diagnostics, Severity::Error);
+  CHECK(e.code == c.code);
+  CHECK(test::at(e) == c.where);
+}
+
+}  // namespace
+
+TEST_CASE("features keep their arguments in canonical order", "[kernel]") {
+  auto b = test::build(
+      "units cm;\n"
+      "block b(height = 3, width = 1, length = 2);\n"
+      "plate p(width = 4, length = 5, height = 0.5);\n"
+      "hole h(radius = 1, height = 9);\n");
+  REQUIRE_FALSE(b.diagnostics.hasErrors());
+  CHECK(b.model.units == kernel::Units::Cm);
+  const auto& block = b.model.features[0];
+  REQUIRE(block.args.size() == 3);
+  CHECK(block.args[0].name == "width");
+  CHECK(block.extent() == std::array<double, 3>{1, 2, 3});
+  CHECK(b.model.features[1].args[2].name == "thickness");
+  CHECK(b.model.features[1].arg("thickness") == 0.5);
+  CHECK(b.model.features[2].nature() == kernel::Nature::Subtractive);
+  CHECK(b.model.features[2].extent() == std::array<double, 3>{2, 2, 9});
+}
+
+TEST_CASE("feature and argument errors point at the name", "[kernel]") {
+  for (const auto& c : std::vector<ErrorCase>{
+           {"blok b(width = 1, length = 1, height = 1);\n", "unknown-kind", "1:1"},
+           {"block b(width = 1, length = 1, height = 1, radius = 2);\n", "unknown-argument",
+            "1:44"},
+           {"block b(width = 1, length = 1);\n", "missing-argument", "1:7"},
+           {"block b(width = 1, width = 2, length = 1, height = 1);\n", "duplicate-argument",
+            "1:20"},
+           {"block b(width = 1, length = 0, height = 1);\n", "non-positive-size", "1:20"},
+           {"param w = 5;\nblock b(width = 1 - w, length = 1, height = 1);\n", "non-positive-size",
+            "2:9"},
+           {"block b(width = 1, length = 1, height = 1);\nblock b(width = 1, length = 1, height "
+            "= 1);\n",
+            "duplicate-feature", "2:7"},
+           {"param a = 1;\nparam a = 2;\n", "duplicate-param", "2:7"},
+           {"units ft;\n", "unknown-units", "1:7"},
+           {"units mm;\nunits cm;\n", "duplicate-units", "2:1"},
+           {"block b(width = 1, length = 1, height = b.radius);\n", "unknown-member", "1:41"},
+       })
+    checkSingleError(c);
+}
+
+TEST_CASE("constraint errors point at the reference", "[kernel]") {
+  const std::string two =
+      "block a(width = 10, length = 10, height = 10);\n"
+      "block b(width = 1, length = 1, height = 1);\n";
+  for (const auto& c : std::vector<ErrorCase>{
+           {two + "attach b.bottom to c.top;\n", "unknown-feature", "3:20"},
+           {two + "attach b.bottom to a.up;\n", "unknown-entity", "3:22"},
+           {two + "attach b.axis to a.top;\n", "unknown-entity", "3:10"},
+           {two + "attach a.bottom to b.top;\n", "constrained-root", "3:8"},
+           {two + "attach b.bottom to b.top;\n", "self-constraint", "3:20"},
+           {two + "block c(width = 1, length = 1, height = 1) at (1, 2, 3);\n", "at-not-root",
+            "3:44"},
+           {two + "cylinder c(radius = 1, height = 1);\nattach c.axis to a.top;\n",
+            "axis-attach", "4:10"},
+           {two + "cylinder c(radius = 1, height = 1);\nposition b.left to c.axis = 0;\n",
+            "axis-reference", "4:22"},
+       })
+    checkSingleError(c);
+}
+
+TEST_CASE("the root may be placed by 'at'", "[kernel]") {
+  auto b = test::build("param z = 4;\nblock a(width = 1, length = 1, height = 1) at (1, 2, z);\n");
+  REQUIRE(b.placed);
+  CHECK(b.placement.frames[0].origin == kernel::Vec3{1, 2, 4});
+}
+
+TEST_CASE("a feature kind word names a feature where it does not start a statement",
+          "[kernel]") {
+  auto b = test::build("block plate(width = 1, length = 2, height = 3);\n");
+  REQUIRE_FALSE(b.diagnostics.hasErrors());
+  CHECK(b.model.features[0].name == "plate");
+  CHECK(b.model.features[0].kind == kernel::FeatureKind::Block);
+}
