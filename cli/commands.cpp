@@ -129,7 +129,7 @@ int run(const Options& o, std::ostream& out, std::ostream& err) {
   if (e.diagnostics.hasErrors()) return kExitScriptError;
   if (!o.json) out << textReport(e, o.view);
   if (o.output) {
-    if (auto problem = kernel::exportSolid(*e.design, *o.output, *format)) {
+    if (auto problem = kernel::exportSolid(*e.design, *o.output, *format, e.model.units)) {
       err << "featc: " << *problem << "\n";
       return kExitScriptError;
     }

@@ -265,6 +265,23 @@ class PlainErrorStrategy : public antlr4::DefaultErrorStrategy {
     consumeUntil(parser, parser->getExpectedTokens().Or(getErrorRecoverySet(parser)));
   }
 
+  // A reserved word where a name belongs was meant as a name: take it as one
+  // (reported, and the statement left out) so that the statement parses on
+  // and only its own errors are reported. Recovering the default way would
+  // start a statement at `units` in `param units = 1;`.
+  Token* recoverInline(antlr4::Parser* parser) override {
+    Token* token = parser->getCurrentToken();
+    if (!isReservedWord(token->getType()) || !getExpectedTokens(parser).contains(std::size_t{FeatLexer::ID}))
+      return DefaultErrorStrategy::recoverInline(parser);
+    if (!inErrorRecoveryMode(parser)) {
+      beginErrorCondition(parser);
+      report(parser, token, unexpected(parser, token, getExpectedTokens(parser)));
+    }
+    parser->consume();  // in error recovery mode: kept in the tree as an error node
+    reportMatch(parser);
+    return token;
+  }
+
   // A ';' ends a statement: deleting it as extraneous would pull the next
   // statement into this one and report errors there that it does not have.
   Token* singleTokenDeletion(antlr4::Parser* parser) override {

@@ -11,12 +11,6 @@ namespace {
 
 using grammar::Expr;
 
-std::string formatNumber(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", v);
-  return buffer;
-}
-
 double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
 
 std::optional<double> callFunction(const Expr& call, const std::vector<double>& a,
@@ -111,6 +105,12 @@ std::optional<double> evaluateNode(const Expr& e, const ReferenceResolver& resol
 }
 
 }  // namespace
+
+std::string formatNumber(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", value == 0 ? 0.0 : value);
+  return buffer;
+}
 
 std::optional<double> evaluateExpression(const Expr& expr, const ReferenceResolver& resolve,
                                          Diagnostics& diagnostics) {

@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <optional>
+#include <string>
 
 #include "grammar/ast.hpp"
 #include "grammar/source.hpp"
@@ -20,5 +21,8 @@ using ReferenceResolver = std::function<std::optional<double>(const grammar::Exp
 std::optional<double> evaluateExpression(const grammar::Expr& expr,
                                          const ReferenceResolver& resolve,
                                          Diagnostics& diagnostics);
+
+// A value as messages show it: "%g", without a negative zero.
+std::string formatNumber(double value);
 
 }  // namespace featc::kernel

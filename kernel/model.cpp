@@ -70,12 +70,6 @@ constexpr std::pair<std::string_view, Entity> kEntities[] = {
     {"axis", Entity::Axis},
 };
 
-std::string formatNumber(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", v);
-  return buffer;
-}
-
 std::string joinNames(const std::vector<std::string_view>& names) {
   std::string text;
   for (std::size_t i = 0; i < names.size(); ++i) text += (i ? ", " : "") + std::string(names[i]);

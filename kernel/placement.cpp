@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "kernel/expression.hpp"
+
 namespace featc::kernel {
 
 Vec3 Frame::directionToWorld(const Vec3& local) const {
@@ -146,12 +148,6 @@ bool normalConditionHolds(const Constraint& c, const Rotation& ra, const Rotatio
   if (c.entityA == Entity::Axis) return dot(na, nb) == 0;
   if (c.kind == ConstraintKind::Position) return std::abs(dot(na, nb)) == 1;
   return dot(na, nb) == (c.aligned ? 1 : -1);
-}
-
-std::string formatCoordinate(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", v == 0 ? 0.0 : v);
-  return buffer;
 }
 
 class PlacementSolver {
@@ -310,8 +306,8 @@ class PlacementSolver {
       diagnostics_.error("inconsistent-constraints", constraint.range,
                          "this constraint contradicts the one at " + formatLocation(first.range) +
                              ": they put the origin of '" + feature.name + "' at " +
-                             kAxisNames[axis] + " = " + formatCoordinate(origin) + " and " +
-                             kAxisNames[axis] + " = " + formatCoordinate(fixed))
+                             kAxisNames[axis] + " = " + formatNumber(origin) + " and " +
+                             kAxisNames[axis] + " = " + formatNumber(fixed))
           .notes.push_back({first.range, "conflicting constraint"});
       ok = false;
     }
@@ -323,7 +319,7 @@ class PlacementSolver {
                                kAxisNames[axis] + " is not constrained; it takes the " +
                                kAxisNames[axis] + " of its parent '" +
                                model_.feature(parent).name + "' (" +
-                               formatCoordinate(frame.origin[axis]) + ")");
+                               formatNumber(frame.origin[axis]) + ")");
     }
     return ok;
   }

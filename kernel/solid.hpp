@@ -43,8 +43,10 @@ enum class ExportFormat { Step, Stl, Brep };
 // The format a path asks for by its extension (.step/.stp, .stl, .brep).
 std::optional<ExportFormat> exportFormatFor(const std::string& path);
 
-// Writes through a temporary file renamed into place; an error message on failure.
+// Writes through a temporary file renamed into place; an error message on
+// failure. `units` are the model's: STEP files declare them, so that another
+// CAD tool reads a centimetre model as centimetres.
 std::optional<std::string> exportSolid(const Solid& solid, const std::string& path,
-                                       ExportFormat format);
+                                       ExportFormat format, Units units);
 
 }  // namespace featc::kernel

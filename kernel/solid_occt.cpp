@@ -27,9 +27,11 @@
 #include <BRepTools.hxx>
 #include <Bnd_Box.hxx>
 #include <GProp_GProps.hxx>
+#include <Interface_Static.hxx>
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
 #include <STEPControl_Writer.hxx>
+#include <StepData_StepModel.hxx>
 #include <ShapeUpgrade_UnifySameDomain.hxx>
 #include <Standard_Failure.hxx>
 #include <StlAPI_Writer.hxx>
@@ -182,9 +184,33 @@ class SilencedMessenger {
   Message_SequenceOfPrinters saved_;
 };
 
-std::optional<std::string> writeStep(const TopoDS_Shape& shape, const std::string& file) {
+// The names OCCT's STEP translator gives the units of LANGUAGE.md, and their
+// length in millimetres.
+struct StepUnit {
+  const char* name;
+  double millimetres;
+};
+
+StepUnit stepUnit(Units units) {
+  switch (units) {
+    case Units::Mm: return {"MM", 1};
+    case Units::Cm: return {"CM", 10};
+    case Units::M: return {"M", 1000};
+    case Units::In: return {"INCH", 25.4};
+  }
+  return {"MM", 1};
+}
+
+std::optional<std::string> writeStep(const TopoDS_Shape& shape, const std::string& file,
+                                     Units units) {
   SilencedMessenger silenced;
-  STEPControl_Writer writer;
+  STEPControl_Writer writer;  // initialises the translator's static parameters
+  // The shape's coordinates are in the model's unit and are written as they
+  // are, declared in that unit.
+  StepUnit unit = stepUnit(units);
+  Interface_Static::SetCVal("write.step.unit", unit.name);
+  writer.Model()->SetLocalLengthUnit(unit.millimetres);
+  writer.Model()->SetWriteLengthUnit(unit.millimetres);
   if (writer.Transfer(shape, STEPControl_AsIs) != IFSelect_RetDone)
     return "the STEP translator rejected the shape";
   if (writer.Write(file.c_str()) != IFSelect_RetDone) return "the STEP writer failed";
@@ -215,10 +241,10 @@ std::optional<std::string> writeBrep(const TopoDS_Shape& shape, const std::strin
 }
 
 std::optional<std::string> writeShape(const TopoDS_Shape& shape, const std::string& file,
-                                      ExportFormat format) {
+                                      ExportFormat format, Units units) {
   try {
     switch (format) {
-      case ExportFormat::Step: return writeStep(shape, file);
+      case ExportFormat::Step: return writeStep(shape, file, units);
       case ExportFormat::Stl: return writeStl(shape, file);
       case ExportFormat::Brep: return writeBrep(shape, file);
     }
@@ -311,14 +337,14 @@ std::optional<ExportFormat> exportFormatFor(const std::string& path) {
 }
 
 std::optional<std::string> exportSolid(const Solid& solid, const std::string& path,
-                                       ExportFormat format) {
+                                       ExportFormat format, Units units) {
   if (solid.isEmpty()) return "nothing to export: the design has no material";
   // Written beside the target and renamed over it, so that an interrupted
   // export never leaves a half-written file under the requested name.
   std::string temporary = path + ".tmp-" + std::to_string(::getpid());
   std::optional<std::string> failure = createEmptyFile(temporary);
   if (failure) return "cannot write '" + path + "': " + *failure;
-  failure = writeShape(solid.impl().shape, temporary, format);
+  failure = writeShape(solid.impl().shape, temporary, format, units);
   if (!failure && std::rename(temporary.c_str(), path.c_str()) != 0)
     failure = std::strerror(errno);
   if (failure) {

@@ -110,6 +110,19 @@ TEST_CASE("option -o writes STEP, STL and BREP through a temporary file", "[cli]
     CHECK(entry.path().string().find(".tmp") == std::string::npos);
 }
 
+TEST_CASE("a STEP export declares the script's units", "[cli]") {
+  auto path = (std::filesystem::temp_directory_path() / "featc_table.step").string();
+  auto r = runCli({"run", example("table.feat"), "-o", path});
+  REQUIRE(r.code == 0);
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  CHECK(text.str().find("SI_UNIT(.CENTI.,.METRE.)") != std::string::npos);
+  // ... with the coordinates as they are, not scaled to millimetres: the
+  // stretcher's far end lies at x = 115 cm.
+  CHECK(text.str().find("CARTESIAN_POINT('',(115.,7.,35.))") != std::string::npos);
+}
+
 TEST_CASE("option -o into a missing directory fails with 1 and leaves nothing", "[cli]") {
   auto r = runCli({"run", example("rib.feat"), "-o", "/nonexistent/dir/rib.step"});
   CHECK(r.code == cli::kExitScriptError);

@@ -58,7 +58,7 @@ TEST_CASE("omit and keep", "[grammar]") {
   CHECK(directives[0].feature.text == "bore");
   CHECK(directives[1].kind == AbstractionDirective::Kind::Keep);
   CHECK(directives[1].feature.text == "pin");
-  CHECK(at(directives[1].feature.range) == "1:27");
+  CHECK(at(directives[1].feature.range) == "1:28");
 }
 
 TEST_CASE("auto ratio", "[grammar]") {
@@ -104,7 +104,7 @@ TEST_CASE("use, for every feature and for some", "[grammar]") {
   CHECK(directives[1].material.text == "wood");
   REQUIRE(directives[1].features.size() == 3);
   CHECK(directives[1].features[0].text == "head");
-  CHECK(at(directives[1].features[0].range) == "1:35");
+  CHECK(at(directives[1].features[0].range) == "1:36");
   CHECK(directives[1].features[2].text == "plate");
 }
 
@@ -129,7 +129,7 @@ TEST_CASE("load pressure and load force", "[grammar]") {
   CHECK(directives[1].entity.feature.text == "rail_l");
   CHECK(show(directives[1].force[0]) == "0");
   CHECK(show(directives[1].force[2]) == "(- 500)");
-  CHECK(at(directives[1].force[2]->range) == "1:70");
+  CHECK(at(directives[1].force[2]->range) == "1:71");
 }
 
 TEST_CASE("directive words name features and materials", "[grammar]") {
@@ -146,8 +146,12 @@ TEST_CASE("directive words name features and materials", "[grammar]") {
 
 TEST_CASE("an unknown directive word is an error at the word", "[grammar]") {
   CHECK(analysisErrors("plat head;") == Messages{"1:12 unknown analysis directive 'plat'"});
-  CHECK(analysisErrors("meshsize 10;") == Messages{"1:12 unknown analysis directive 'meshsize'"});
-  CHECK(analysisErrors("steel(E = 1);") == Messages{"1:12 unexpected '('"});
+  CHECK(analysisErrors("meshsize fine;") == Messages{"1:12 unknown analysis directive 'meshsize'"});
+  CHECK(analysisErrors("fx a.top;") == Messages{"1:12 unknown analysis directive 'fx'"});
+  CHECK(analysisErrors("metal steel(E = 1);") == Messages{"1:12 unknown analysis directive 'metal'"});
+  CHECK(analysisErrors("mesh_size is 10;") == Messages{"1:12 unknown analysis directive 'mesh_size'"});
+  // A word and a value do not make a directive at all.
+  CHECK(analysisErrors("meshsize 10;") == Messages{"1:21 unexpected '10'"});
   ParseResult result = parse("analysis { plat head; }");
   CHECK(result.diagnostics.all()[0].code == "unknown-directive");
 }
@@ -194,5 +198,5 @@ TEST_CASE("a directive in a form its word does not take", "[grammar]") {
 
 TEST_CASE("a bad directive is left out, the others are kept", "[grammar]") {
   CHECK(analysisErrors("plate a; plat b; mesh size 10; omit c", 2) ==
-        Messages{"1:21 unknown analysis directive 'plat'", "1:49 expected ';' before '}'"});
+        Messages{"1:21 unknown analysis directive 'plat'", "1:50 unexpected '}'"});
 }

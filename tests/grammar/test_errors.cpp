@@ -106,10 +106,10 @@ TEST_CASE("unexpected tokens name what was expected", "[grammar]") {
   CHECK(messages(parse("block b(w = 1) at (1, 2);").diagnostics) ==
         Messages{"1:24 unexpected ')'; expected ','"});
   CHECK(messages(parse("block b(w 1);").diagnostics) ==
-        Messages{"1:11 unexpected '1'; expected '='"});
+        Messages{"1:11 expected '=' before '1'"});
   CHECK(messages(parse("analysis { plate a; ").diagnostics) ==
         Messages{"1:20 unexpected end of file; expected '}' or a name"});
-  CHECK(messages(parse("foo;").diagnostics) == Messages{"1:4 unexpected ';'"});
+  CHECK(messages(parse("foo;").diagnostics) == Messages{"1:4 unexpected ';'; expected a name"});
   CHECK(messages(parse("; param a = 1;").diagnostics) ==
         Messages{"1:1 unexpected ';'; expected a statement or end of file"});
   CHECK(messages(parse("param a = 1;\n) ) param b = 2;").diagnostics) ==

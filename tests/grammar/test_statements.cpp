@@ -238,7 +238,7 @@ analysis {
   CHECK(statementsOf<UnitsStmt>(result).size() == 1);
   CHECK(statementsOf<ParamStmt>(result).size() == 6);
   CHECK(statementsOf<FeatureStmt>(result).size() == 5);
-  CHECK(statementsOf<ConstraintStmt>(result).size() == 18);
+  CHECK(statementsOf<ConstraintStmt>(result).size() == 17);
   CHECK(directivesOf<AbstractionDirective>(result).size() == 5);
   CHECK(directivesOf<MeshDirective>(result).size() == 1);
 }

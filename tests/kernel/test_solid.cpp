@@ -149,7 +149,7 @@ TopoDS_Shape readStep(const std::string& path) {
 TopoDS_Shape exportedShape(const Solid& solid) {
   TempDir dir;
   std::string path = dir.file("design.brep");
-  REQUIRE_FALSE(exportSolid(solid, path, ExportFormat::Brep));
+  REQUIRE_FALSE(exportSolid(solid, path, ExportFormat::Brep, Units::Mm));
   return readBrep(path);
 }
 
@@ -228,7 +228,7 @@ TEST_CASE("a cylinder stands on its bottom centre along +z", "[kernel]") {
   CHECK(solid.area() == closely(2 * kPi * 2 * 5 + 2 * kPi * 4));
 
   TempDir dir;
-  REQUIRE_FALSE(exportSolid(solid, dir.file("c.stl"), ExportFormat::Stl));
+  REQUIRE_FALSE(exportSolid(solid, dir.file("c.stl"), ExportFormat::Stl, Units::Mm));
   Box3 bounds = readBinaryStl(dir.file("c.stl")).bounds;
   // The tessellation's vertices lie on the circle but need not reach its extremes.
   for (int axis = 0; axis < 2; ++axis) {
@@ -245,7 +245,7 @@ TEST_CASE("a rotated block lands where its frame puts it", "[kernel]") {
   Frame frame = at(5, 0, 0, kQuarterTurnZ);
 
   TempDir dir;
-  REQUIRE_FALSE(exportSolid(featureSolid(rotated, frame), dir.file("r.stl"), ExportFormat::Stl));
+  REQUIRE_FALSE(exportSolid(featureSolid(rotated, frame), dir.file("r.stl"), ExportFormat::Stl, Units::Mm));
   Box3 bounds = readBinaryStl(dir.file("r.stl")).bounds;
   requireBounds(bounds, Box3{{-15, 0, 0}, {5, 10, 30}});
   requireBounds(bounds, worldBox(rotated, frame));  // the solid agrees with the placement
@@ -357,7 +357,7 @@ TEST_CASE("everything cut away leaves no material", "[kernel]") {
   }
   SECTION("it cannot be exported") {
     TempDir dir;
-    auto error = exportSolid(empty, dir.file("empty.step"), ExportFormat::Step);
+    auto error = exportSolid(empty, dir.file("empty.step"), ExportFormat::Step, Units::Mm);
     REQUIRE(error);
     CHECK(*error == "nothing to export: the design has no material");
     CHECK(dir.entries().empty());
@@ -422,14 +422,14 @@ TEST_CASE("each export format writes a file that reads back", "[kernel]") {
 
   SECTION("STEP") {
     std::string path = dir.file("part.step");
-    REQUIRE_FALSE(exportSolid(solid, path, ExportFormat::Step));
+    REQUIRE_FALSE(exportSolid(solid, path, ExportFormat::Step, Units::Mm));
     CHECK(fileText(path).rfind("ISO-10303-21", 0) == 0);
     CHECK(volumeOf(readStep(path)) == closely(solid.volume()));
     CHECK(dir.entries() == std::vector<std::string>{"part.step"});
   }
   SECTION("STL") {
     std::string path = dir.file("part.stl");
-    REQUIRE_FALSE(exportSolid(solid, path, ExportFormat::Stl));
+    REQUIRE_FALSE(exportSolid(solid, path, ExportFormat::Stl, Units::Mm));
     StlMesh mesh = readBinaryStl(path);
     CHECK(mesh.triangles > 0);
     requireBounds(mesh.bounds, Box3{{0, 0, 0}, {10, 10, 10}});
@@ -437,7 +437,7 @@ TEST_CASE("each export format writes a file that reads back", "[kernel]") {
   }
   SECTION("BREP") {
     std::string path = dir.file("part.brep");
-    REQUIRE_FALSE(exportSolid(solid, path, ExportFormat::Brep));
+    REQUIRE_FALSE(exportSolid(solid, path, ExportFormat::Brep, Units::Mm));
     TopoDS_Shape shape = readBrep(path);
     CHECK(BRepCheck_Analyzer(shape).IsValid());
     CHECK(volumeOf(shape) == closely(solid.volume()));
@@ -446,7 +446,7 @@ TEST_CASE("each export format writes a file that reads back", "[kernel]") {
   SECTION("over an existing file") {
     std::string path = dir.file("part.step");
     std::ofstream(path) << "stale";
-    REQUIRE_FALSE(exportSolid(solid, path, ExportFormat::Step));
+    REQUIRE_FALSE(exportSolid(solid, path, ExportFormat::Step, Units::Mm));
     CHECK(fileText(path).rfind("ISO-10303-21", 0) == 0);
   }
 }
@@ -457,7 +457,7 @@ TEST_CASE("an export that cannot be written names the path and leaves no file", 
 
   SECTION("into a directory that does not exist") {
     std::string path = dir.file("missing/part.step");
-    auto error = exportSolid(solid, path, ExportFormat::Step);
+    auto error = exportSolid(solid, path, ExportFormat::Step, Units::Mm);
     REQUIRE(error);
     CHECK_THAT(*error, Catch::StartsWith("cannot write '" + path + "': "));
     CHECK(dir.entries().empty());
@@ -465,7 +465,7 @@ TEST_CASE("an export that cannot be written names the path and leaves no file", 
   SECTION("over a directory of that name") {
     std::string path = dir.file("taken.brep");
     fs::create_directory(path);
-    auto error = exportSolid(solid, path, ExportFormat::Brep);
+    auto error = exportSolid(solid, path, ExportFormat::Brep, Units::Mm);
     REQUIRE(error);
     CHECK_THAT(*error, Catch::StartsWith("cannot write '" + path + "': "));
     CHECK(dir.entries() == std::vector<std::string>{"taken.brep"});
