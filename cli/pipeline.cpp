@@ -27,7 +27,14 @@ Evaluation runStages(std::shared_ptr<const SourceFile> source, const PipelineOpt
 
   e.abstraction = views::chooseAbstractions(e.model);
   e.diagnostics.append(e.abstraction.diagnostics);
-  if (e.diagnostics.hasErrors() || !options.buildGeometry) return e;
+  if (e.diagnostics.hasErrors()) return e;
+
+  auto analysis = views::deriveAnalysisView(e.model, e.placement, e.abstraction);
+  e.diagnostics.append(analysis.diagnostics);
+  if (e.diagnostics.hasErrors()) return e;
+  e.analysis = std::move(analysis.view);
+  e.analysed = true;
+  if (!options.buildGeometry) return e;
 
   auto solid = kernel::buildDesignSolid(e.model, e.placement);
   e.diagnostics.append(solid.diagnostics);

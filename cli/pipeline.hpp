@@ -1,5 +1,6 @@
 // The data flow of DESIGN.md for one script: text -> AST -> model ->
-// placement -> abstractions -> design geometry. Each stage runs only when the
+// placement -> abstractions and adjustments (analysis view) -> design
+// geometry. Each stage runs only when the
 // ones before it had no errors, so that one mistake is reported once.
 #pragma once
 
@@ -13,6 +14,7 @@
 #include "kernel/placement.hpp"
 #include "kernel/solid.hpp"
 #include "views/abstraction.hpp"
+#include "views/analysis_view.hpp"
 
 namespace featc::cli {
 
@@ -27,9 +29,11 @@ struct Evaluation {
   kernel::Model model;
   kernel::Placement placement;
   views::AbstractionResult abstraction;
+  views::AnalysisView analysis;         // abstractions with their adjustments
   std::optional<kernel::Solid> design;  // the design BRep, when built
   Diagnostics diagnostics;              // of every stage that ran
   bool placed = false;                  // model and placement are complete
+  bool analysed = false;                // the analysis view is complete
 };
 
 Evaluation evaluateScript(std::shared_ptr<const SourceFile> source,

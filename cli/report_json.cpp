@@ -24,10 +24,27 @@ ordered_json number(double v) {
 
 ordered_json vec(const kernel::Vec3& v) { return {number(v[0]), number(v[1]), number(v[2])}; }
 
-ordered_json dims(const kernel::Feature& f) {
+ordered_json designDims(const kernel::Feature& f) {
   ordered_json d = ordered_json::object();
   for (const auto& a : f.args) d[a.name] = number(a.value);
   return d;
+}
+
+ordered_json analysisDimsJson(const kernel::Feature& f, const views::AnalysisFeature& a) {
+  ordered_json d = ordered_json::object();
+  for (const auto& [name, value] : views::analysisDims(f, a)) d[name] = number(value);
+  return d;
+}
+
+ordered_json boxJson(const kernel::Box3& box) { return {vec(box.min), vec(box.max)}; }
+
+ordered_json adjustmentsJson(const Evaluation& e, const views::AnalysisFeature& a) {
+  ordered_json list = ordered_json::array();
+  for (const auto& adj : a.adjustments)
+    list.push_back({{"face", kernel::entityName(adj.face)},
+                    {"delta", number(adj.delta)},
+                    {"constraint", formatLocation(e.model.constraint(adj.constraint).range)}});
+  return list;
 }
 
 ordered_json featureJson(const Evaluation& e, kernel::FeatureId id, View view) {
@@ -43,14 +60,17 @@ ordered_json featureJson(const Evaluation& e, kernel::FeatureId id, View view) {
   j["abstraction"] = views::abstractionName(abstraction);
   if (abstraction == views::Abstraction::Plate) j["drop"] = views::dimensionName(f, chosen.axis);
   if (abstraction == views::Abstraction::Beam) j["along"] = views::dimensionName(f, chosen.axis);
-  j["dims"] = dims(f);
+  bool analysed = view == View::Analysis && e.analysed;
+  j["dims"] = analysed ? analysisDimsJson(f, e.analysis.feature(id)) : designDims(f);
+  if (analysed) j["design_dims"] = designDims(f);
   j["origin"] = vec(frame.origin);
   ordered_json rotation = ordered_json::array();
   for (const auto& row : frame.rotation) rotation.push_back({row[0], row[1], row[2]});
   j["rotation"] = rotation;
-  auto box = kernel::worldBox(f, frame);
-  j["bbox"] = {vec(box.min), vec(box.max)};
-  j["adjustments"] = ordered_json::array();
+  j["bbox"] = boxJson(analysed ? kernel::worldBox(e.analysis.feature(id).local, frame)
+                               : kernel::worldBox(f, frame));
+  j["adjustments"] =
+      analysed ? adjustmentsJson(e, e.analysis.feature(id)) : ordered_json::array();
   return j;
 }
 

@@ -21,17 +21,18 @@ Vec3 Frame::toWorld(const Vec3& local) const {
   return w;
 }
 
-Box3 worldBox(const Feature& feature, const Frame& frame) {
+Box3 localBox(const Feature& feature) {
   auto e = feature.extent();
-  Vec3 lo{0, 0, 0}, hi{e[0], e[1], e[2]};
-  if (feature.shape() == Shape::Cylinder) {
-    double r = feature.arg("radius");
-    lo = {-r, -r, 0};
-    hi = {r, r, e[2]};
-  }
-  Box3 box{frame.toWorld(lo), frame.toWorld(lo)};
+  if (feature.shape() == Shape::Box) return {{0, 0, 0}, {e[0], e[1], e[2]}};
+  double r = feature.arg("radius");
+  return {{-r, -r, 0}, {r, r, e[2]}};
+}
+
+Box3 worldBox(const Box3& local, const Frame& frame) {
+  Box3 box{frame.toWorld(local.min), frame.toWorld(local.min)};
   for (int corner = 1; corner < 8; ++corner) {
-    Vec3 p{corner & 1 ? hi[0] : lo[0], corner & 2 ? hi[1] : lo[1], corner & 4 ? hi[2] : lo[2]};
+    Vec3 p{corner & 1 ? local.max[0] : local.min[0], corner & 2 ? local.max[1] : local.min[1],
+           corner & 4 ? local.max[2] : local.min[2]};
     Vec3 w = frame.toWorld(p);
     for (int i = 0; i < 3; ++i) {
       box.min[i] = std::min(box.min[i], w[i]);
@@ -39,6 +40,10 @@ Box3 worldBox(const Feature& feature, const Frame& frame) {
     }
   }
   return box;
+}
+
+Box3 worldBox(const Feature& feature, const Frame& frame) {
+  return worldBox(localBox(feature), frame);
 }
 
 namespace {

@@ -29,6 +29,13 @@ struct Box3 {
   Vec3 min{0, 0, 0}, max{0, 0, 0};
 };
 
+// A feature's extent in its local frame: [0, extent] for a box, [-r, r] x
+// [-r, r] x [0, height] for a cylinder.
+Box3 localBox(const Feature& feature);
+
+// The world axis-aligned box of the local box `local` placed by `frame`.
+Box3 worldBox(const Box3& local, const Frame& frame);
+
 // The world axis-aligned box of a feature placed by `frame`.
 Box3 worldBox(const Feature& feature, const Frame& frame);
 

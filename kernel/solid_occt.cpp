@@ -12,6 +12,7 @@
 #include <cstring>
 #include <exception>
 #include <filesystem>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -25,17 +26,26 @@
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepTools.hxx>
+#include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
 #include <GProp_GProps.hxx>
 #include <Interface_Static.hxx>
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
+#include <Poly_PolygonOnTriangulation.hxx>
+#include <Poly_Triangulation.hxx>
 #include <STEPControl_Writer.hxx>
 #include <StepData_StepModel.hxx>
 #include <ShapeUpgrade_UnifySameDomain.hxx>
 #include <Standard_Failure.hxx>
 #include <StlAPI_Writer.hxx>
+#include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
+#include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Edge.hxx>
+#include <TopoDS_Face.hxx>
 #include <TopLoc_Location.hxx>
 #include <TopoDS_Shape.hxx>
 #include <gp_Trsf.hxx>
@@ -265,7 +275,112 @@ std::optional<std::string> createEmptyFile(const std::string& file) {
   return std::nullopt;
 }
 
+// Merges the vertices that faces share along their edges: BRepMesh gives each
+// face its own nodes, at the same positions along a shared edge.
+class PointMerger {
+ public:
+  PointMerger(BoundaryTriangulation& out, double tolerance) : out_(out), tolerance_(tolerance) {}
+  std::uint32_t add(const gp_Pnt& p) {
+    std::array<long long, 3> key{std::llround(p.X() / tolerance_), std::llround(p.Y() / tolerance_),
+                                 std::llround(p.Z() / tolerance_)};
+    auto [it, inserted] = index_.try_emplace(key, static_cast<std::uint32_t>(out_.points.size()));
+    if (inserted) out_.points.push_back({p.X(), p.Y(), p.Z()});
+    return it->second;
+  }
+
+ private:
+  BoundaryTriangulation& out_;
+  double tolerance_;
+  std::map<std::array<long long, 3>, std::uint32_t> index_;
+};
+
+// The face's nodes as merged point indices (0-based), or empty without a triangulation.
+std::vector<std::uint32_t> addFace(const TopoDS_Face& face, std::uint32_t faceId,
+                                   PointMerger& merger, BoundaryTriangulation& out) {
+  TopLoc_Location location;
+  Handle(Poly_Triangulation) triangulation = BRep_Tool::Triangulation(face, location);
+  if (triangulation.IsNull()) return {};
+  const gp_Trsf& trsf = location.Transformation();
+  std::vector<std::uint32_t> nodes;
+  for (int i = 1; i <= triangulation->NbNodes(); ++i)
+    nodes.push_back(merger.add(triangulation->Node(i).Transformed(trsf)));
+  bool reversed = face.Orientation() == TopAbs_REVERSED;
+  for (int i = 1; i <= triangulation->NbTriangles(); ++i) {
+    int a, b, c;
+    triangulation->Triangle(i).Get(a, b, c);
+    if (reversed) std::swap(b, c);
+    std::array<std::uint32_t, 3> t{nodes[a - 1], nodes[b - 1], nodes[c - 1]};
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;  // collapsed by the merge
+    out.triangles.push_back(t);
+    out.triangleFace.push_back(faceId);
+  }
+  return nodes;
+}
+
+void addCurves(const TopoDS_Shape& shape, const TopTools_IndexedMapOfShape& faces,
+               const std::vector<std::vector<std::uint32_t>>& faceNodes,
+               BoundaryTriangulation& out) {
+  TopTools_IndexedDataMapOfShapeListOfShape edgeFaces;
+  TopExp::MapShapesAndAncestors(shape, TopAbs_EDGE, TopAbs_FACE, edgeFaces);
+  std::map<std::uint32_t, int> endCount;
+  for (int e = 1; e <= edgeFaces.Extent(); ++e) {
+    const TopoDS_Edge& edge = TopoDS::Edge(edgeFaces.FindKey(e));
+    const TopTools_ListOfShape& adjacent = edgeFaces.FindFromIndex(e);
+    if (BRep_Tool::Degenerated(edge) || adjacent.IsEmpty()) continue;
+    const TopoDS_Face& face = TopoDS::Face(adjacent.First());
+    if (BRep_Tool::IsClosed(edge, face)) continue;  // a seam: the surface is smooth across it
+    int faceIndex = faces.FindIndex(face);
+    if (faceIndex == 0 || faceNodes[faceIndex - 1].empty()) continue;
+    TopLoc_Location location;
+    Handle(Poly_Triangulation) triangulation = BRep_Tool::Triangulation(face, location);
+    Handle(Poly_PolygonOnTriangulation) polygon =
+        BRep_Tool::PolygonOnTriangulation(edge, triangulation, location);
+    if (polygon.IsNull()) continue;
+    BoundaryTriangulation::Curve curve;
+    curve.edge = static_cast<std::uint32_t>(e - 1);
+    const TColStd_Array1OfInteger& nodes = polygon->Nodes();
+    for (int i = nodes.Lower(); i <= nodes.Upper(); ++i)
+      curve.points.push_back(faceNodes[faceIndex - 1][nodes(i) - 1]);
+    if (curve.points.size() < 2) continue;
+    if (!curve.closed()) {
+      endCount[curve.points.front()]++;
+      endCount[curve.points.back()]++;
+    }
+    out.curves.push_back(std::move(curve));
+  }
+  for (const auto& [point, count] : endCount) out.corners.push_back(point);
+}
+
 }  // namespace
+
+BoundaryResult triangulateBoundary(const Solid& solid, double deflection,
+                                   double angularDeflection) {
+  if (solid.isEmpty()) return {std::nullopt, "the design has no material"};
+  try {
+    // Meshing attaches triangulations to the faces; a Solid is shared and
+    // immutable, so a copy is meshed.
+    TopoDS_Shape copy = BRepBuilderAPI_Copy(solid.impl().shape).Shape();
+    BRepMesh_IncrementalMesh mesh(copy, deflection, false, angularDeflection);
+    if (!mesh.IsDone()) return {std::nullopt, "the boundary could not be triangulated"};
+    Bnd_Box box;
+    BRepBndLib::Add(copy, box);
+    BoundaryTriangulation out;
+    PointMerger merger(out, 1e-9 * std::sqrt(box.SquareExtent()));
+    TopTools_IndexedMapOfShape faces;
+    TopExp::MapShapes(copy, TopAbs_FACE, faces);
+    out.faceCount = static_cast<std::uint32_t>(faces.Extent());
+    std::vector<std::vector<std::uint32_t>> faceNodes;
+    for (int f = 1; f <= faces.Extent(); ++f) {
+      faceNodes.push_back(addFace(TopoDS::Face(faces(f)), static_cast<std::uint32_t>(f - 1), merger, out));
+      if (faceNodes.back().empty())
+        return {std::nullopt, "design face " + std::to_string(f - 1) + " could not be triangulated"};
+    }
+    addCurves(copy, faces, faceNodes, out);
+    return {std::move(out), ""};
+  } catch (const Standard_Failure& failure) {
+    return {std::nullopt, "the boundary could not be triangulated: " + failureText(failure)};
+  }
+}
 
 double Solid::volume() const {
   if (isEmpty()) return 0;

@@ -1,5 +1,6 @@
 add_library(featc_views STATIC
   abstraction.cpp
+  analysis_view.cpp
 )
 target_include_directories(featc_views PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(featc_views PRIVATE ${FEATC_WARNINGS})
