@@ -17,6 +17,7 @@ set(FEATC_WARNINGS -Wall -Wextra -Wpedantic)
 add_subdirectory(grammar)
 add_subdirectory(kernel)
 add_subdirectory(views)
+add_subdirectory(mesh)
 add_subdirectory(cli)
 
 if(FEATC_FUZZ)

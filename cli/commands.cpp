@@ -74,20 +74,19 @@ std::shared_ptr<const SourceFile> readSource(const std::string& path) {
   return std::make_shared<const SourceFile>(SourceFile{path, text.str()});
 }
 
-// --set NAME=VALUE: VALUE is an expression, NAME a parameter of the script.
-std::vector<kernel::ParamOverride> parseOverrides(const std::vector<std::string>& sets,
+// --set NAME=VALUE: VALUE is an expression, NAME a parameter or FEATURE.ARG
+// of the script.
+std::vector<kernel::Override> parseOverrides(const std::vector<std::string>& sets,
                                                   const grammar::Script& script,
                                                   std::ostream& err) {
-  std::vector<kernel::ParamOverride> overrides;
+  std::vector<kernel::Override> overrides;
   for (const auto& set : sets) {
     auto eq = set.find('=');
     if (eq == std::string::npos || eq == 0)
       throw UsageError{"--set takes NAME=VALUE, not '" + set + "'"};
     std::string name = set.substr(0, eq);
-    bool known = false;
-    for (const auto& s : script.statements)
-      if (auto* p = std::get_if<grammar::ParamStmt>(&s)) known = known || p->name.text == name;
-    if (!known) throw UsageError{"--set: the script has no parameter '" + name + "'"};
+    if (!kernel::hasOverrideTarget(script, name))
+      throw UsageError{"--set: the script has no parameter or feature argument '" + name + "'"};
     auto source = std::make_shared<const SourceFile>(SourceFile{"--set " + name, set.substr(eq + 1)});
     auto parsed = grammar::parseExpression(source);
     if (parsed.diagnostics.hasErrors()) {

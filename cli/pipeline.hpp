@@ -19,7 +19,7 @@
 namespace featc::cli {
 
 struct PipelineOptions {
-  std::vector<kernel::ParamOverride> overrides;  // --set NAME=VALUE
+  std::vector<kernel::Override> overrides;  // --set NAME=VALUE
   bool buildGeometry = true;                     // false for `featc check`
 };
 
@@ -38,5 +38,12 @@ struct Evaluation {
 
 Evaluation evaluateScript(std::shared_ptr<const SourceFile> source,
                           const PipelineOptions& options);
+
+// The same from an already parsed script (without syntax errors), as the
+// REPL re-derives both views after every edit.
+Evaluation evaluateParsed(const grammar::Script& script, const PipelineOptions& options);
+
+// Builds the design BRep of an evaluation that has none yet.
+void buildDesignGeometry(Evaluation& evaluation);
 
 }  // namespace featc::cli

@@ -47,8 +47,8 @@ void reportMisshapen(const Name& word, const SourceRange& where, Diagnostics& di
 void reportUnknownModifier(const Name& word, const Name& modifier, std::string_view expected,
                            Diagnostics& diagnostics) {
   diagnostics.error("unknown-modifier", modifier.range,
-                    "unknown modifier '" + modifier.text + "' for '" + word.text +
-                        "'; expected " + std::string(expected));
+                    "unknown modifier '" + modifier.text + "' for '" + word.text + "'; expected " +
+                        std::string(expected));
 }
 
 // plate F [drop DIM]; beam F [along DIM];
@@ -110,7 +110,8 @@ std::optional<Directive> makeDirective(const ValueShape& shape, Diagnostics& dia
     return std::nullopt;
   }
   if (word == "mesh") {
-    if (modifier == "size") return MeshDirective{MeshDirective::Kind::Size, shape.value, shape.range};
+    if (modifier == "size")
+      return MeshDirective{MeshDirective::Kind::Size, shape.value, shape.range};
     if (modifier == "nodes")
       return MeshDirective{MeshDirective::Kind::Nodes, shape.value, shape.range};
     reportUnknownModifier(shape.word, shape.modifier, "'size' or 'nodes'", diagnostics);

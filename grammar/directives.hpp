@@ -40,7 +40,7 @@ struct EntityShape {
   Name word;
   EntityRef entity;
   std::optional<Name> modifier;
-  ExprPtr value;                                // MODIFIER EXPR
+  ExprPtr value;                                 // MODIFIER EXPR
   std::optional<std::array<ExprPtr, 3>> vector;  // MODIFIER (X, Y, Z)
   SourceRange range;
 };

@@ -114,9 +114,7 @@ bool isErrorToken(const Token* token) {
          token->getType() == FeatLexer::UNTERMINATED_COMMENT;
 }
 
-bool isReservedWord(std::size_t type) {
-  return type >= FeatLexer::UNITS && type <= FeatLexer::VIA;
-}
+bool isReservedWord(std::size_t type) { return type >= FeatLexer::UNITS && type <= FeatLexer::VIA; }
 
 // The length of the well-formed UTF-8 sequence at the start of `bytes`, 0 if
 // there is none.
@@ -168,18 +166,18 @@ class ExpectedTokens {
 
   // "';' or ','"; "" when the set is empty or too long to help.
   std::string describe() const {
-    bool operators = containsAll({FeatLexer::PLUS, FeatLexer::MINUS, FeatLexer::STAR,
-                                  FeatLexer::SLASH, FeatLexer::CARET});
+    bool operators = containsAll(
+        {FeatLexer::PLUS, FeatLexer::MINUS, FeatLexer::STAR, FeatLexer::SLASH, FeatLexer::CARET});
     bool statements = containsAll({FeatLexer::UNITS, FeatLexer::PARAM, FeatLexer::ATTACH,
                                    FeatLexer::POSITION, FeatLexer::ANALYSIS});
     bool expressions = containsAll({FeatLexer::NUMBER, FeatLexer::ID, FeatLexer::LPAREN});
     std::vector<std::string> names;
     for (ssize_t type : set_.toList()) {
       if (type == static_cast<ssize_t>(Token::EOF)) continue;  // named last
-      std::string name = operators && isOperator(type)            ? "an operator"
-                         : statements && startsStatement(type)    ? "a statement"
-                         : expressions && startsExpression(type)  ? "an expression"
-                                                                  : tokenName(type);
+      std::string name = operators && isOperator(type)           ? "an operator"
+                         : statements && startsStatement(type)   ? "a statement"
+                         : expressions && startsExpression(type) ? "an expression"
+                                                                 : tokenName(type);
       if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
     }
     if (set_.contains(Token::EOF)) names.emplace_back(endName_);
@@ -247,6 +245,17 @@ class PlainErrorStrategy : public antlr4::DefaultErrorStrategy {
     report(parser, token, unexpected(parser, token, getExpectedTokens(parser)));
   }
 
+  void reportMissingToken(antlr4::Parser* parser) override {
+    if (inErrorRecoveryMode(parser)) return;
+    beginErrorCondition(parser);
+    Token* token = parser->getCurrentToken();
+    std::string expected =
+        ExpectedTokens(getExpectedTokens(parser), parser->getVocabulary(), endName_).describe();
+    report(parser, token,
+           expected.empty() ? "unexpected " + quote(token)
+                            : "expected " + expected + " before " + quote(token));
+  }
+
   // At the entry of a loop (before the first statement of a script or the
   // first directive of a block) the default strategy gives up the enclosing
   // rule on a stray token, losing all that follows; skip to where the loop can
@@ -265,13 +274,39 @@ class PlainErrorStrategy : public antlr4::DefaultErrorStrategy {
     consumeUntil(parser, parser->getExpectedTokens().Or(getErrorRecoverySet(parser)));
   }
 
+  // After an error the default strategy skips to a token that may follow one
+  // of the rules being parsed: a name among them, since names start features.
+  // But names also fill statements, so it would stop inside the broken
+  // statement and report errors that are not there: `block b(w = 1 h = 2);`
+  // would give three. Skip to the statement's ';' instead (past it when the
+  // error is in the statement's own rule, which has no other use for it), or
+  // to a bracket, brace or reserved word that may follow.
+  void recover(antlr4::Parser* parser, std::exception_ptr) override {
+    auto index = static_cast<int>(parser->getInputStream()->index());
+    auto state = static_cast<ssize_t>(parser->getState());
+    // As the default strategy does: a second error at the same token and state
+    // consumes it, so that recovery always ends.
+    if (lastErrorIndex == index && lastErrorStates.contains(state)) parser->consume();
+    lastErrorIndex = static_cast<int>(parser->getInputStream()->index());
+    lastErrorStates.add(state);
+    antlr4::misc::IntervalSet stops = getErrorRecoverySet(parser);
+    stops.remove(ssize_t{FeatLexer::ID});
+    stops.add(ssize_t{FeatLexer::SEMI});
+    consumeUntil(parser, stops);
+    std::size_t rule = parser->getContext()->getRuleIndex();
+    if (parser->getTokenStream()->LA(1) == FeatLexer::SEMI &&
+        (rule == FeatParser::RuleStatement || rule == FeatParser::RuleDirective))
+      parser->consume();
+  }
+
   // A reserved word where a name belongs was meant as a name: take it as one
   // (reported, and the statement left out) so that the statement parses on
   // and only its own errors are reported. Recovering the default way would
   // start a statement at `units` in `param units = 1;`.
   Token* recoverInline(antlr4::Parser* parser) override {
     Token* token = parser->getCurrentToken();
-    if (!isReservedWord(token->getType()) || !getExpectedTokens(parser).contains(std::size_t{FeatLexer::ID}))
+    if (!isReservedWord(token->getType()) ||
+        !getExpectedTokens(parser).contains(std::size_t{FeatLexer::ID}))
       return DefaultErrorStrategy::recoverInline(parser);
     if (!inErrorRecoveryMode(parser)) {
       beginErrorCondition(parser);
@@ -287,15 +322,6 @@ class PlainErrorStrategy : public antlr4::DefaultErrorStrategy {
   Token* singleTokenDeletion(antlr4::Parser* parser) override {
     if (parser->getCurrentToken()->getType() == FeatLexer::SEMI) return nullptr;
     return DefaultErrorStrategy::singleTokenDeletion(parser);
-  }
-
-  void reportMissingToken(antlr4::Parser* parser) override {
-    if (inErrorRecoveryMode(parser)) return;
-    beginErrorCondition(parser);
-    Token* token = parser->getCurrentToken();
-    std::string expected = ExpectedTokens(getExpectedTokens(parser), parser->getVocabulary(),
-                                          endName_).describe();
-    report(parser, token, "expected " + expected + " before " + quote(token));
   }
 
  private:
@@ -364,10 +390,10 @@ void reportLexicalErrors(const std::vector<Token*>& tokens, const Locator& locat
       auto characters = std::count_if(bytes.begin(), bytes.end(), [](char c) {
         return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
       });
-      diagnostics.error("syntax", locator.range(first, end),
-                        std::string(characters > 1 ? "unexpected characters '"
-                                                   : "unexpected character '") +
-                            printable(bytes) + "'");
+      diagnostics.error(
+          "syntax", locator.range(first, end),
+          std::string(characters > 1 ? "unexpected characters '" : "unexpected character '") +
+              printable(bytes) + "'");
       i = last;
     }
   }
@@ -375,17 +401,17 @@ void reportLexicalErrors(const std::vector<Token*>& tokens, const Locator& locat
 
 // False, after one diagnostic, when the input is too deeply nested or has a
 // statement too long to parse and walk safely (see the limits above).
-bool checkNesting(const std::vector<Token*>& tokens, const Locator& locator,
-                  Diagnostics& diagnostics) {
+bool withinParserLimits(const std::vector<Token*>& tokens, const Locator& locator,
+                        Diagnostics& diagnostics) {
   std::size_t depth = 0, operators = 0;
   for (Token* token : tokens) {
     switch (token->getType()) {
       case FeatLexer::LPAREN:
       case FeatLexer::LBRACE:
         if (++depth > kMaxBracketDepth) {
-          diagnostics.error("too-deep", locator.rangeOf(token),
-                            "nesting too deep: more than " + std::to_string(kMaxBracketDepth) +
-                                " open brackets");
+          diagnostics.error(
+              "too-deep", locator.rangeOf(token),
+              "nesting too deep: more than " + std::to_string(kMaxBracketDepth) + " open brackets");
           return false;
         }
         break;
@@ -393,9 +419,7 @@ bool checkNesting(const std::vector<Token*>& tokens, const Locator& locator,
       case FeatLexer::RBRACE:
         if (depth > 0) --depth;
         break;
-      case FeatLexer::SEMI:
-        operators = 0;
-        break;
+      case FeatLexer::SEMI: operators = 0; break;
       case FeatLexer::PLUS:
       case FeatLexer::MINUS:
       case FeatLexer::STAR:
@@ -409,8 +433,7 @@ bool checkNesting(const std::vector<Token*>& tokens, const Locator& locator,
           return false;
         }
         break;
-      default:
-        break;
+      default: break;
     }
   }
   return true;
@@ -540,12 +563,13 @@ class AstBuilder {
           ValueShape{name(value->ID(0)), name(value->ID(1)), expr(value->expr()), range},
           diagnostics_);
     if (auto* args = dynamic_cast<FeatParser::ArgumentsDirectiveContext*>(context))
-      return makeDirective(ArgumentsShape{name(args->ID(0)), name(args->ID(1)),
-                                          arguments(args->arguments()), range},
-                           diagnostics_);
+      return makeDirective(
+          ArgumentsShape{name(args->ID(0)), name(args->ID(1)), arguments(args->arguments()), range},
+          diagnostics_);
     if (auto* entity = dynamic_cast<FeatParser::EntityDirectiveContext*>(context)) {
-      EntityShape shape{name(entity->ID(0)), entityRef(entity->entityRef()), std::nullopt,
-                        nullptr, std::nullopt, range};
+      EntityShape shape{name(entity->ID(0)), entityRef(entity->entityRef()),
+                        std::nullopt,        nullptr,
+                        std::nullopt,        range};
       if (entity->ID(1)) shape.modifier = name(entity->ID(1));
       if (entity->expr()) shape.value = expr(entity->expr());
       if (entity->vector()) shape.vector = vector(entity->vector());
@@ -662,13 +686,13 @@ class AntlrRun {
     tokens_.fill();
     std::vector<Token*> all = tokens_.getTokens();
     reportLexicalErrors(all, locator, diagnostics);
-    safe_ = checkNesting(all, locator, diagnostics);
+    safe_ = withinParserLimits(all, locator, diagnostics);
     parser_.removeErrorListeners();
     parser_.addErrorListener(&listener_);
     parser_.setErrorHandler(std::make_shared<PlainErrorStrategy>(std::move(endName)));
   }
 
-  // False when checkNesting refused the input: then do not parse it.
+  // False when withinParserLimits refused the input: then do not parse it.
   bool safe() const { return safe_; }
   FeatParser& parser() { return parser_; }
 

@@ -5,6 +5,13 @@ add_library(featc_kernel STATIC
   expression.cpp
   placement.cpp
   solid_occt.cpp
+  analysis_shape_occt.cpp
+  cellular.cpp
+  cellular_occt.cpp
+  cellular_query.cpp
+  difference.cpp
+  combined.cpp
+  difference_vtu.cpp
 )
 target_include_directories(featc_kernel PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(featc_kernel PRIVATE ${FEATC_WARNINGS})

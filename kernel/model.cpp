@@ -270,7 +270,7 @@ class ModelBuilder {
   ModelBuilder(const grammar::Script& script, Model& model, Diagnostics& diagnostics)
       : script_(script), model_(model), diagnostics_(diagnostics) {}
 
-  void build(const std::vector<ParamOverride>& overrides) {
+  void build(const std::vector<Override>& overrides) {
     model_.source = script_.source;
     for (const auto& statement : script_.statements)
       std::visit([this](const auto& s) { declare(s); }, statement);
@@ -374,12 +374,29 @@ class ModelBuilder {
     return args;
   }
 
-  void applyOverrides(const std::vector<ParamOverride>& overrides) {
+  void applyOverrides(const std::vector<Override>& overrides) {
     for (const auto& o : overrides) {
+      if (FeatureArg* arg = findArg(o.name)) {
+        arg->expr = o.expr;
+        continue;
+      }
       auto p = model_.findParam(o.name);
-      if (!p) throw std::invalid_argument("--set names no parameter '" + o.name + "'");
+      if (!p) throw std::invalid_argument("nothing to override named '" + o.name + "'");
       model_.params[p->v].expr = o.expr;
     }
+  }
+
+  // FEATURE.ARG, by its canonical name; null for a parameter name.
+  FeatureArg* findArg(const std::string& name) {
+    auto dot = name.find('.');
+    if (dot == std::string::npos) return nullptr;
+    auto id = model_.findFeature(name.substr(0, dot));
+    if (!id) return nullptr;
+    Feature& f = model_.features[id->v];
+    std::string arg = canonicalArgName(f.kind, name.substr(dot + 1));
+    for (auto& a : f.args)
+      if (a.name == arg && a.expr) return &a;
+    return nullptr;
   }
 
   void checkAtClauses() {
@@ -471,10 +488,26 @@ class ModelBuilder {
 
 }  // namespace
 
-ModelResult buildModel(const grammar::Script& script, const std::vector<ParamOverride>& overrides) {
+ModelResult buildModel(const grammar::Script& script, const std::vector<Override>& overrides) {
   ModelResult result;
   ModelBuilder(script, result.model, result.diagnostics).build(overrides);
   return result;
+}
+
+bool hasOverrideTarget(const grammar::Script& script, const std::string& name) {
+  auto dot = name.find('.');
+  for (const auto& statement : script.statements) {
+    if (auto* p = std::get_if<grammar::ParamStmt>(&statement))
+      if (dot == std::string::npos && p->name.text == name) return true;
+    auto* f = std::get_if<grammar::FeatureStmt>(&statement);
+    if (!f || dot == std::string::npos || f->name.text != name.substr(0, dot)) continue;
+    auto kind = kindFromName(f->kind.text);
+    if (!kind) return false;
+    std::string arg = canonicalArgName(*kind, name.substr(dot + 1));
+    for (const auto& a : f->args)
+      if (canonicalArgName(*kind, a.name.text) == arg) return true;
+  }
+  return false;
 }
 
 std::optional<double> evaluate(const Model& model, const grammar::Expr& expr,

@@ -89,11 +89,16 @@ struct Model {
   std::optional<ParamId> findParam(std::string_view name) const;
 };
 
-// A `--set NAME=EXPR` from the command line: replaces the parameter's expression.
-struct ParamOverride {
+// An edit of the design: replaces the expression of a model parameter
+// (`name` "t") or of a feature argument (`name` "head.width"), as `--set` and
+// the REPL's `set` do. The name must exist (see hasOverrideTarget).
+struct Override {
   std::string name;
   grammar::ExprPtr expr;
 };
+
+// Whether `name` is a model parameter or FEATURE.ARG of the script.
+bool hasOverrideTarget(const grammar::Script& script, const std::string& name);
 
 struct ModelResult {
   Model model;  // complete only when diagnostics has no errors
@@ -101,7 +106,7 @@ struct ModelResult {
 };
 
 ModelResult buildModel(const grammar::Script& script,
-                       const std::vector<ParamOverride>& overrides = {});
+                       const std::vector<Override>& overrides = {});
 
 // Evaluates an expression against a built model's values (used for the
 // analysis directives); errors are reported at the expression.

@@ -13,10 +13,8 @@
 #include <exception>
 #include <filesystem>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 
-#include <BRepAlgoAPI_BooleanOperation.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepBndLib.hxx>
@@ -50,11 +48,9 @@
 #include <TopoDS_Shape.hxx>
 #include <gp_Trsf.hxx>
 
-namespace featc::kernel {
+#include "kernel/occt_util.hpp"
 
-struct Solid::Impl {
-  TopoDS_Shape shape;  // null when there is no material
-};
+namespace featc::kernel {
 
 namespace {
 
@@ -63,42 +59,10 @@ namespace {
 constexpr double kStlRelativeDeflection = 1e-3;
 constexpr double kStlAngularDeflection = 0.5;  // radians
 
-Solid solidOf(TopoDS_Shape shape) {
-  return Solid(std::make_shared<const Solid::Impl>(Solid::Impl{std::move(shape)}));
-}
-
-// OCCT often throws without a message; its exception type is then the only clue.
-std::string failureText(const Standard_Failure& failure) {
-  const char* message = failure.GetMessageString();
-  if (message != nullptr && *message != '\0') return message;
-  return failure.DynamicType()->Name();
-}
-
 bool hasSolid(const TopoDS_Shape& shape) {
   if (shape.IsNull()) return false;
   TopExp_Explorer solids(shape, TopAbs_SOLID);
   return solids.More();
-}
-
-// gp_Trsf::SetValues would silently orthogonalise a skewed matrix, so a frame
-// from a faulty solver is caught here (reflections are refused by OCCT itself).
-bool isOrthogonal(const Rotation& r) {
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      int dot = r[i][0] * r[j][0] + r[i][1] * r[j][1] + r[i][2] * r[j][2];
-      if (dot != (i == j ? 1 : 0)) return false;
-    }
-  return true;
-}
-
-gp_Trsf toTrsf(const Frame& frame) {
-  const Rotation& r = frame.rotation;
-  const Vec3& o = frame.origin;
-  gp_Trsf trsf;
-  trsf.SetValues(r[0][0], r[0][1], r[0][2], o[0],
-                 r[1][0], r[1][1], r[1][2], o[1],
-                 r[2][0], r[2][1], r[2][2], o[2]);
-  return trsf;
 }
 
 // The feature in its local frame (LANGUAGE.md section 3). Throws on OCCT failure.
@@ -108,37 +72,6 @@ TopoDS_Shape localShape(const Feature& feature) {
     return BRepPrimAPI_MakeBox(width, length, height).Solid();
   }
   return BRepPrimAPI_MakeCylinder(feature.arg("radius"), feature.arg("height")).Solid();
-}
-
-std::optional<TopoDS_Shape> placedShape(const Feature& feature, const Frame& frame,
-                                        Diagnostics& diagnostics) {
-  std::string reason;
-  if (!isOrthogonal(frame.rotation)) {
-    reason = "its rotation is not one of the axis-to-axis rotations";
-  } else {
-    try {
-      return localShape(feature).Moved(TopLoc_Location(toTrsf(frame)));
-    } catch (const Standard_Failure& failure) {
-      reason = failureText(failure);
-    } catch (const std::exception& error) {
-      reason = error.what();
-    }
-  }
-  diagnostics.error("geometry", feature.nameRange,
-                    "feature '" + feature.name + "' could not be built: " + reason);
-  return std::nullopt;
-}
-
-std::optional<TopoDS_Shape> booleanResult(BRepAlgoAPI_BooleanOperation& operation,
-                                          std::string& failure) {
-  if (operation.IsDone() && !operation.HasErrors()) return operation.Shape();
-  std::ostringstream report;
-  operation.DumpErrors(report);
-  failure = report.str();
-  while (!failure.empty() && std::isspace(static_cast<unsigned char>(failure.back())))
-    failure.pop_back();
-  if (failure.empty()) failure = "OCCT gave no reason";
-  return std::nullopt;
 }
 
 // `material` with `tool` fused in (additive) or cut away (subtractive).
@@ -383,7 +316,9 @@ BoundaryResult triangulateBoundary(const Solid& solid, double deflection,
 }
 
 double Solid::volume() const {
-  if (isEmpty()) return 0;
+  // The free faces of an analysis shape enclose nothing; BRepGProp would
+  // integrate them as if they were closed.
+  if (!hasSolid(impl_->shape)) return 0;
   GProp_GProps properties;
   BRepGProp::VolumeProperties(impl_->shape, properties);
   return properties.Mass();
@@ -396,11 +331,14 @@ double Solid::area() const {
   return properties.Mass();
 }
 
-bool Solid::isEmpty() const { return !hasSolid(impl_->shape); }
+// A design solid's shape is null or has solids; an analysis shape may have
+// only faces and edges, which still count as something to export.
+bool Solid::isEmpty() const { return !hasGeometry(impl_->shape); }
 
 SolidResult makeFeatureSolid(const Feature& feature, const Frame& frame) {
   SolidResult result;
-  if (auto shape = placedShape(feature, frame, result.diagnostics)) result.solid = solidOf(*shape);
+  auto shape = placedShape(feature, frame, [&] { return localShape(feature); }, result.diagnostics);
+  if (shape) result.solid = solidOf(*shape);
   return result;
 }
 
@@ -412,7 +350,8 @@ SolidResult buildDesignSolid(const Model& model, const Placement& placement) {
   SolidResult result;
   std::vector<TopoDS_Shape> shapes;
   for (std::size_t i = 0; i < model.features.size(); ++i) {
-    auto shape = placedShape(model.features[i], placement.frames[i], result.diagnostics);
+    auto shape = placedShape(model.features[i], placement.frames[i],
+                             [&] { return localShape(model.features[i]); }, result.diagnostics);
     shapes.push_back(shape ? *shape : TopoDS_Shape());
   }
   if (result.diagnostics.hasErrors()) return result;

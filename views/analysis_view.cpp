@@ -140,11 +140,18 @@ class AdjustmentSolver {
     }
   }
 
+  // Whether the design keeps the constraint's entities in one plane: only
+  // there can abstraction open a gap or an overhang, and only there does a
+  // moved face drag the other along.
+  static bool isCoplanar(const kernel::Constraint& c) {
+    return c.kind == kernel::ConstraintKind::Attach || nearlyEqual(c.offset, 0);
+  }
+
   // The adjustment rule: a constraint between a displaced and an in-place
   // entity moves the in-place face with the displaced one.
   void applyRule(ConstraintId id) {
     const auto& c = model_.constraint(id);
-    if (!takesPart(c.a) || !takesPart(c.b)) return;
+    if (!takesPart(c.a) || !takesPart(c.b) || !isCoplanar(c)) return;
     auto [a, b] = sidesOf(c);
     bool displacedA = isDisplaced(a), displacedB = isDisplaced(b);
     if (displacedA && displacedB) {
@@ -185,9 +192,8 @@ class AdjustmentSolver {
       if (!record(side, deltaOf(side, shift), why)) continue;
       for (auto c : touching_[side.feature.v]) {
         const auto& constraint = model_.constraints[c];
-        bool coplanar = constraint.kind == kernel::ConstraintKind::Attach ||
-                        nearlyEqual(constraint.offset, 0);
-        if (!coplanar || !takesPart(constraint.a) || !takesPart(constraint.b)) continue;
+        if (!isCoplanar(constraint) || !takesPart(constraint.a) || !takesPart(constraint.b))
+          continue;
         auto [a, b] = sidesOf(constraint);
         bool fromA = a.feature == side.feature && a.entity == side.entity;
         bool fromB = b.feature == side.feature && b.entity == side.entity;

@@ -47,7 +47,7 @@ TEST_CASE("bad command lines exit with 2 and say why", "[cli]") {
            {{"check", example("bed.feat"), "--json"}, "unknown option '--json'"},
            {{"run", example("bed.feat"), "extra.feat"}, "unexpected argument"},
            {{"run", "/nonexistent/x.feat"}, "cannot read '/nonexistent/x.feat'"},
-           {{"run", example("bed.feat"), "--set", "nope=3"}, "no parameter 'nope'"},
+           {{"run", example("bed.feat"), "--set", "nope=3"}, "no parameter or feature argument 'nope'"},
            {{"run", example("bed.feat"), "--set", "t"}, "NAME=VALUE"},
            {{"run", example("bed.feat"), "--set", "t=3 +"}, "not an expression"},
            {{"run", example("bed.feat"), "-o", "bed.obj"}, "unknown format"},

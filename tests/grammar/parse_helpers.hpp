@@ -44,8 +44,8 @@ inline std::string show(const ExprPtr& expr) {
     case Expr::Kind::FeatureParam: return expr->name + "." + expr->member;
     case Expr::Kind::Unary: return std::string("(") + expr->op + " " + show(expr->args[0]) + ")";
     case Expr::Kind::Binary:
-      return std::string("(") + expr->op + " " + show(expr->args[0]) + " " +
-             show(expr->args[1]) + ")";
+      return std::string("(") + expr->op + " " + show(expr->args[0]) + " " + show(expr->args[1]) +
+             ")";
     case Expr::Kind::Call: {
       std::string text = "(" + expr->name;
       for (const ExprPtr& arg : expr->args) text += " " + show(arg);

@@ -30,8 +30,8 @@ using Messages = std::vector<std::string>;
 }  // namespace
 
 TEST_CASE("plate and beam, with and without a dimension", "[grammar]") {
-  ParseResult result = parseAnalysis(
-      "plate head; plate rail drop width; beam leg; beam post along height;");
+  ParseResult result =
+      parseAnalysis("plate head; plate rail drop width; beam leg; beam post along height;");
   auto directives = directivesOf<AbstractionDirective>(result);
   REQUIRE(directives.size() == 4);
   CHECK(directives[0].kind == AbstractionDirective::Kind::Plate);
@@ -148,8 +148,10 @@ TEST_CASE("an unknown directive word is an error at the word", "[grammar]") {
   CHECK(analysisErrors("plat head;") == Messages{"1:12 unknown analysis directive 'plat'"});
   CHECK(analysisErrors("meshsize fine;") == Messages{"1:12 unknown analysis directive 'meshsize'"});
   CHECK(analysisErrors("fx a.top;") == Messages{"1:12 unknown analysis directive 'fx'"});
-  CHECK(analysisErrors("metal steel(E = 1);") == Messages{"1:12 unknown analysis directive 'metal'"});
-  CHECK(analysisErrors("mesh_size is 10;") == Messages{"1:12 unknown analysis directive 'mesh_size'"});
+  CHECK(analysisErrors("metal steel(E = 1);") ==
+        Messages{"1:12 unknown analysis directive 'metal'"});
+  CHECK(analysisErrors("mesh_size is 10;") ==
+        Messages{"1:12 unknown analysis directive 'mesh_size'"});
   // A word and a value do not make a directive at all.
   CHECK(analysisErrors("meshsize 10;") == Messages{"1:21 unexpected '10'"});
   ParseResult result = parse("analysis { plat head; }");
@@ -174,7 +176,8 @@ TEST_CASE("an unknown modifier is an error at the modifier", "[grammar]") {
 }
 
 TEST_CASE("a directive in a form its word does not take", "[grammar]") {
-  CHECK(analysisErrors("omit bore drop width;") == Messages{"1:22 'omit' is written 'omit FEATURE;'"});
+  CHECK(analysisErrors("omit bore drop width;") ==
+        Messages{"1:22 'omit' is written 'omit FEATURE;'"});
   CHECK(analysisErrors("mesh size;") ==
         Messages{"1:12 'mesh' is written 'mesh size VALUE;' or 'mesh nodes VALUE;'"});
   CHECK(analysisErrors("plate head.top;") ==

@@ -47,6 +47,17 @@ TEST_CASE("every syntax error of a script is reported, in source order", "[gramm
   CHECK(statementsOf<ConstraintStmt>(result).empty());
 }
 
+TEST_CASE("recovery skips to the end of the broken statement", "[grammar]") {
+  ParseResult result =
+      parse("block b(w = 1 h = 2);\nblock c(w = 1);\nanalysis { meshsize 10; plate c; }");
+  CHECK(messages(result.diagnostics) ==
+        Messages{"1:15 unexpected 'h'; expected ')'", "3:21 unexpected '10'"});
+  auto features = statementsOf<FeatureStmt>(result);
+  REQUIRE(features.size() == 1);
+  CHECK(features[0].name.text == "c");
+  CHECK(directivesOf<AbstractionDirective>(result).size() == 1);
+}
+
 TEST_CASE("a missing ';'", "[grammar]") {
   CHECK(messages(parse("param a = 1\nparam b = 2;").diagnostics) ==
         Messages{"2:1 expected ';' before 'param'"});
@@ -105,8 +116,7 @@ TEST_CASE("a reserved word used as a name", "[grammar]") {
 TEST_CASE("unexpected tokens name what was expected", "[grammar]") {
   CHECK(messages(parse("block b(w = 1) at (1, 2);").diagnostics) ==
         Messages{"1:24 unexpected ')'; expected ','"});
-  CHECK(messages(parse("block b(w 1);").diagnostics) ==
-        Messages{"1:11 expected '=' before '1'"});
+  CHECK(messages(parse("block b(w 1);").diagnostics) == Messages{"1:11 expected '=' before '1'"});
   CHECK(messages(parse("analysis { plate a; ").diagnostics) ==
         Messages{"1:20 unexpected end of file; expected '}' or a name"});
   CHECK(messages(parse("foo;").diagnostics) == Messages{"1:4 unexpected ';'; expected a name"});

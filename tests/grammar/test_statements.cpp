@@ -81,7 +81,8 @@ TEST_CASE("feature kinds and directive words are names where they do not start a
 }
 
 TEST_CASE("attach statement, plain and aligned", "[grammar]") {
-  ParseResult result = parse("attach rail.front to head.back;\nattach bore.top to base.top aligned;");
+  ParseResult result =
+      parse("attach rail.front to head.back;\nattach bore.top to base.top aligned;");
   REQUIRE(result.diagnostics.all().empty());
   auto constraints = statementsOf<ConstraintStmt>(result);
   REQUIRE(constraints.size() == 2);

@@ -1,0 +1,217 @@
+// The analysis view's BRep (kernel/analysis_shape.hpp): solids, mid-surface
+// faces and mid-line edges built in their features' frames, cut by the holes
+// and slots declared after them, then made to share their junctions by one
+// General Fuse.
+#include "kernel/analysis_shape.hpp"
+
+#include <array>
+#include <exception>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <BRepAlgoAPI_BuilderAlgo.hxx>
+#include <BRepAlgoAPI_Cut.hxx>
+#include <BRepBuilderAPI_MakeEdge.hxx>
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_MakePolygon.hxx>
+#include <BRepBuilderAPI_MakeWire.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
+#include <Standard_Failure.hxx>
+#include <TopExp.hxx>
+#include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopTools_ListOfShape.hxx>
+#include <TopoDS_Shape.hxx>
+#include <gp.hxx>
+#include <gp_Ax2.hxx>
+#include <gp_Circ.hxx>
+#include <gp_Pnt.hxx>
+
+#include "kernel/occt_util.hpp"
+
+namespace featc::kernel {
+namespace {
+
+gp_Pnt point(const Vec3& p) { return gp_Pnt(p[0], p[1], p[2]); }
+
+// The local axes along which the box is flat (min == max), in order.
+std::vector<int> collapsedAxes(const Box3& box) {
+  std::vector<int> axes;
+  for (int axis = 0; axis < 3; ++axis)
+    if (box.min[axis] == box.max[axis]) axes.push_back(axis);
+  return axes;
+}
+
+TopoDS_Shape localSolid(Shape shape, const Box3& local) {
+  if (shape == Shape::Box) return BRepPrimAPI_MakeBox(point(local.min), point(local.max)).Solid();
+  gp_Ax2 axis(gp_Pnt(0, 0, local.min[2]), gp::DZ());
+  return BRepPrimAPI_MakeCylinder(axis, local.max[0], local.max[2] - local.min[2]).Solid();
+}
+
+// The box's extent in the plane where it is flat along `flat`.
+TopoDS_Shape localRectangle(const Box3& local, int flat) {
+  int u = (flat + 1) % 3, v = (flat + 2) % 3;
+  auto corner = [&](bool uMax, bool vMax) {
+    Vec3 p = local.min;
+    p[u] = uMax ? local.max[u] : local.min[u];
+    p[v] = vMax ? local.max[v] : local.min[v];
+    return point(p);
+  };
+  BRepBuilderAPI_MakePolygon outline(corner(false, false), corner(true, false),
+                                     corner(true, true), corner(false, true), true);
+  return BRepBuilderAPI_MakeFace(outline.Wire(), true).Face();
+}
+
+TopoDS_Shape localDisc(const Box3& local) {
+  gp_Circ rim(gp_Ax2(gp_Pnt(0, 0, local.min[2]), gp::DZ()), local.max[0]);
+  BRepBuilderAPI_MakeWire wire(BRepBuilderAPI_MakeEdge(rim).Edge());
+  return BRepBuilderAPI_MakeFace(wire.Wire(), true).Face();
+}
+
+// The piece in its feature's local frame. Throws std::invalid_argument for a
+// description that does not match its dimension, Standard_Failure when OCCT
+// cannot build it.
+TopoDS_Shape localPiece(const Feature& feature, const AnalysisPiece& piece) {
+  std::vector<int> flat = collapsedAxes(piece.local);
+  if (feature.nature() == Nature::Subtractive && piece.dimension != AnalysisPiece::Dimension::Solid)
+    throw std::invalid_argument("a hole or slot stays a solid in the analysis view");
+  switch (piece.dimension) {
+    case AnalysisPiece::Dimension::Solid:
+      if (!flat.empty()) throw std::invalid_argument("its analysis solid is flat");
+      return localSolid(feature.shape(), piece.local);
+    case AnalysisPiece::Dimension::Face:
+      if (flat.size() != 1)
+        throw std::invalid_argument("its analysis face is not flat along exactly one axis");
+      if (feature.shape() == Shape::Box) return localRectangle(piece.local, flat[0]);
+      if (flat[0] != 2) throw std::invalid_argument("its analysis disc is not flat along its axis");
+      return localDisc(piece.local);
+    case AnalysisPiece::Dimension::Edge:
+      if (flat.size() != 2)
+        throw std::invalid_argument("its analysis edge does not run along exactly one axis");
+      return BRepBuilderAPI_MakeEdge(point(piece.local.min), point(piece.local.max)).Edge();
+  }
+  throw std::invalid_argument("unknown analysis dimension");
+}
+
+// `piece` with `tool` cut away, or OCCT's reason in `failure`.
+std::optional<TopoDS_Shape> cutAway(const TopoDS_Shape& piece, const TopoDS_Shape& tool,
+                                    std::string& failure) {
+  try {
+    BRepAlgoAPI_Cut cut(piece, tool);
+    return booleanResult(cut, failure);
+  } catch (const Standard_Failure& error) {
+    failure = failureText(error);
+  } catch (const std::exception& error) {
+    failure = error.what();
+  }
+  return std::nullopt;
+}
+
+// One General Fuse of all the pieces: where they meet, faces are split and
+// the pieces share the junction's edges and vertices.
+std::optional<TopoDS_Shape> fusedAtJunctions(const std::vector<TopoDS_Shape>& pieces,
+                                             std::string& failure) {
+  try {
+    TopTools_ListOfShape arguments;
+    for (const TopoDS_Shape& piece : pieces) arguments.Append(piece);
+    BRepAlgoAPI_BuilderAlgo fuse;
+    fuse.SetArguments(arguments);
+    fuse.Build();
+    return booleanResult(fuse, failure);
+  } catch (const Standard_Failure& error) {
+    failure = failureText(error);
+  } catch (const std::exception& error) {
+    failure = error.what();
+  }
+  return std::nullopt;
+}
+
+std::size_t countOf(const TopoDS_Shape& shape, TopAbs_ShapeEnum type) {
+  TopTools_IndexedMapOfShape map;
+  TopExp::MapShapes(shape, type, map);
+  return static_cast<std::size_t>(map.Extent());
+}
+
+}  // namespace
+
+SolidResult buildAnalysisShape(const Model& model, const Placement& placement,
+                               const std::vector<AnalysisPiece>& pieces) {
+  for (const AnalysisPiece& piece : pieces)
+    if (piece.feature.v >= model.features.size() || piece.feature.v >= placement.frames.size())
+      throw std::invalid_argument("buildAnalysisShape: a piece names feature " +
+                                  std::to_string(piece.feature.v) + " of " +
+                                  std::to_string(model.features.size()));
+  SolidResult result;
+  std::vector<TopoDS_Shape> shapes;
+  for (const AnalysisPiece& piece : pieces) {
+    const Feature& feature = model.feature(piece.feature);
+    auto shape = placedShape(feature, placement.frame(piece.feature),
+                             [&] { return localPiece(feature, piece); }, result.diagnostics);
+    shapes.push_back(shape ? *shape : TopoDS_Shape());
+  }
+  if (result.diagnostics.hasErrors()) return result;
+
+  // Additive pieces so far, each with what later holes and slots cut away.
+  std::vector<TopoDS_Shape> kept;
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    const Feature& feature = model.feature(pieces[i].feature);
+    if (feature.nature() == Nature::Additive) {
+      kept.push_back(shapes[i]);
+      continue;
+    }
+    for (TopoDS_Shape& piece : kept) {
+      std::string failure;
+      auto rest = cutAway(piece, shapes[i], failure);
+      if (!rest) {
+        result.diagnostics.error("geometry", feature.nameRange,
+                                 "feature '" + feature.name + "' could not cut the features " +
+                                     "declared before it in the analysis view: " + failure);
+        return result;
+      }
+      piece = *rest;
+    }
+  }
+  // Pieces cut away entirely are left out: the fuse has nothing to share with them.
+  std::vector<TopoDS_Shape> remaining;
+  for (const TopoDS_Shape& piece : kept)
+    if (hasGeometry(piece)) remaining.push_back(piece);
+  if (remaining.empty()) {
+    result.solid = solidOf(TopoDS_Shape());
+    return result;
+  }
+
+  std::string failure;
+  auto fused = fusedAtJunctions(remaining, failure);
+  if (!fused) {
+    // The fuse fails for the pieces together, not for one of them: the error
+    // is reported at the root, which stands for the whole model.
+    const Feature& root = model.features.front();
+    result.diagnostics.error("geometry", root.nameRange,
+                             "the analysis view's features could not be joined at their "
+                             "junctions: " + failure);
+    return result;
+  }
+  result.solid = solidOf(*fused);
+  return result;
+}
+
+ShapeCounts countTopology(const Solid& shape) {
+  const TopoDS_Shape& s = shape.impl().shape;
+  if (s.IsNull()) return {};
+  ShapeCounts counts;
+  counts.solids = countOf(s, TopAbs_SOLID);
+  counts.faces = countOf(s, TopAbs_FACE);
+  counts.edges = countOf(s, TopAbs_EDGE);
+  counts.vertices = countOf(s, TopAbs_VERTEX);
+  // Unique ancestors: a cylinder's seam edge lies twice in the same face.
+  TopTools_IndexedDataMapOfShapeListOfShape edgeFaces;
+  TopExp::MapShapesAndUniqueAncestors(s, TopAbs_EDGE, TopAbs_FACE, edgeFaces);
+  for (int e = 1; e <= edgeFaces.Extent(); ++e)
+    if (edgeFaces.FindFromIndex(e).Extent() >= 2) ++counts.edgesSharedByFaces;
+  return counts;
+}
+
+}  // namespace featc::kernel

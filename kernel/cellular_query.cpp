@@ -1,0 +1,112 @@
+// The exact point query: each feature's inverse frame and local bounds, with a
+// uniform grid over the world boxes so a point tests only the features near it.
+#include <algorithm>
+#include <cmath>
+
+#include "kernel/cellular.hpp"
+
+namespace featc::kernel {
+
+namespace {
+
+// About this many features per bin when they are spread evenly.
+constexpr double kFeaturesPerBin = 0.5;
+constexpr int kMaxBinsPerAxis = 64;
+
+Rotation transposed(const Rotation& r) {
+  Rotation t{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) t[i][j] = r[j][i];
+  return t;
+}
+
+}  // namespace
+
+PointQuery::PointQuery(const Model& model, const Placement& placement, double tolerance)
+    : tolerance_(tolerance) {
+  std::vector<Box3> boxes;
+  for (std::size_t i = 0; i < model.features.size(); ++i) {
+    const Feature& feature = model.features[i];
+    const Frame& frame = placement.frames.at(i);
+    auto extent = feature.extent();
+    Vec3 size = feature.shape() == Shape::Box
+                    ? extent
+                    : Vec3{feature.arg("radius"), feature.arg("radius"), extent[2]};
+    extents_.push_back({transposed(frame.rotation), frame.origin, feature.shape(), size,
+                        feature.nature()});
+    boxes.push_back(worldBox(feature, frame));
+  }
+  if (boxes.empty()) return;
+
+  Box3 all = boxes[0];
+  for (const auto& box : boxes)
+    for (int a = 0; a < 3; ++a) {
+      all.min[a] = std::min(all.min[a], box.min[a] - tolerance);
+      all.max[a] = std::max(all.max[a], box.max[a] + tolerance);
+    }
+  int perAxis = static_cast<int>(std::ceil(std::cbrt(boxes.size() / kFeaturesPerBin)));
+  perAxis = std::clamp(perAxis, 1, kMaxBinsPerAxis);
+  gridMin_ = all.min;
+  for (int a = 0; a < 3; ++a) {
+    double span = all.max[a] - all.min[a];
+    bins_[a] = span > 0 ? perAxis : 1;
+    binSize_[a] = span > 0 ? span / bins_[a] : 1;
+  }
+  grid_.resize(static_cast<std::size_t>(bins_[0]) * bins_[1] * bins_[2]);
+  auto bin = [&](double v, int a) {
+    return std::clamp(static_cast<int>(std::floor((v - gridMin_[a]) / binSize_[a])), 0,
+                      bins_[a] - 1);
+  };
+  for (std::uint32_t f = 0; f < boxes.size(); ++f) {
+    std::array<int, 3> lo, hi;
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = bin(boxes[f].min[a] - tolerance, a);
+      hi[a] = bin(boxes[f].max[a] + tolerance, a);
+    }
+    for (int x = lo[0]; x <= hi[0]; ++x)
+      for (int y = lo[1]; y <= hi[1]; ++y)
+        for (int z = lo[2]; z <= hi[2]; ++z)
+          grid_[(static_cast<std::size_t>(z) * bins_[1] + y) * bins_[0] + x].push_back(f);
+  }
+}
+
+const std::vector<std::uint32_t>& PointQuery::candidates(const Vec3& p) const {
+  if (grid_.empty()) return none_;
+  std::array<int, 3> at;
+  for (int a = 0; a < 3; ++a) {
+    double cell = std::floor((p[a] - gridMin_[a]) / binSize_[a]);
+    // A point on the far side of the grid's last bin still belongs to it.
+    if (cell < 0 || cell > bins_[a]) return none_;
+    at[a] = std::min(static_cast<int>(cell), bins_[a] - 1);
+  }
+  return grid_[(static_cast<std::size_t>(at[2]) * bins_[1] + at[1]) * bins_[0] + at[0]];
+}
+
+bool PointQuery::holds(const LocalExtent& e, const Vec3& p) const {
+  Vec3 d{p[0] - e.origin[0], p[1] - e.origin[1], p[2] - e.origin[2]};
+  Vec3 local;
+  for (int i = 0; i < 3; ++i)
+    local[i] = e.toLocal[i][0] * d[0] + e.toLocal[i][1] * d[1] + e.toLocal[i][2] * d[2];
+  double t = tolerance_;
+  if (local[2] < -t || local[2] > e.size[2] + t) return false;
+  if (e.shape == Shape::Box)
+    return local[0] >= -t && local[0] <= e.size[0] + t && local[1] >= -t &&
+           local[1] <= e.size[1] + t;
+  double r = e.size[0] + t;
+  return local[0] * local[0] + local[1] * local[1] <= r * r;
+}
+
+void PointQuery::owners(const Vec3& p, std::vector<FeatureId>& out) const {
+  out.clear();
+  for (std::uint32_t f : candidates(p))
+    if (holds(extents_[f], p)) out.push_back(FeatureId{f});
+}
+
+std::optional<Nature> PointQuery::natureAt(const Vec3& p) const {
+  const auto& near = candidates(p);
+  for (auto f = near.rbegin(); f != near.rend(); ++f)
+    if (holds(extents_[*f], p)) return extents_[*f].nature;
+  return std::nullopt;
+}
+
+}  // namespace featc::kernel

@@ -1,0 +1,70 @@
+// The domain (as in CGAL Mesh_3): all the mesher knows of the geometry.
+// "Is this point inside", "closest boundary point and normal", and the
+// boundary samples tagged with the design face or model edge they sample.
+// Built from the plain boundary triangulation of a kernel::Solid; OCCT,
+// CGAL and TetGen stay in the .cpp files.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kernel/solid.hpp"
+#include "mesh/types.hpp"
+
+namespace featc::mesh {
+
+// A boundary (quadrature) sample: its position, the area (face samples) or
+// length (edge samples) it covers, and the design face id or curve index
+// (into boundary().curves) it belongs to.
+struct Sample {
+  Vec3 p{0, 0, 0};
+  double measure = 0;
+  std::uint32_t entity = 0;
+};
+
+struct BoundaryPoint {
+  Vec3 point{0, 0, 0};
+  Vec3 normal{0, 0, 1};  // outward unit normal of the boundary there
+  std::uint32_t face = 0;  // design face id
+  double distance = 0;
+};
+
+struct DomainOptions {
+  double spacing = 0;                  // target node spacing h, model units (> 0)
+  double samplesPerBoundaryNode = 10;  // samples around each boundary node (thesis 4.5)
+};
+
+class Domain {
+ public:
+  struct Impl;  // domain.cpp
+  explicit Domain(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
+
+  // Inside the control mesh (TetGen's tetrahedralisation of the boundary).
+  bool inside(const Vec3& p) const;
+  BoundaryPoint closestBoundaryPoint(const Vec3& p) const;
+  // The closest point of model edge boundary().curves[curve].
+  Vec3 closestOnCurve(std::uint32_t curve, const Vec3& p) const;
+
+  const std::vector<Sample>& faceSamples() const;
+  const std::vector<Sample>& edgeSamples() const;
+  const std::vector<Vec3>& corners() const;
+  const kernel::BoundaryTriangulation& boundary() const;
+  Box box() const;
+  double controlVolume() const;     // volume of the control mesh
+  std::size_t controlTets() const;  // its element count
+
+ private:
+  std::shared_ptr<const Impl> impl_;
+};
+
+struct DomainResult {
+  std::optional<Domain> domain;
+  std::string error;  // when domain is empty
+};
+
+DomainResult makeDomain(kernel::BoundaryTriangulation boundary, const DomainOptions& options);
+
+}  // namespace featc::mesh

@@ -1,0 +1,182 @@
+#include "mesh/improve.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "mesh/quality.hpp"
+#include "mesh/topology.hpp"
+
+namespace featc::mesh {
+
+namespace {
+
+using Neighbours = std::vector<std::array<std::int64_t, 4>>;
+
+// A flip: the tets it removes and the ones it adds.
+struct Flip {
+  std::vector<std::size_t> removed;
+  std::vector<Tet> added;
+  double quality = -1;  // worst q of `added`
+};
+
+double worst(const std::vector<Vec3>& p, const std::vector<Tet>& tets) {
+  double q = 1;
+  for (const Tet& t : tets) q = std::min(q, tetQuality(p, t));
+  return q;
+}
+
+std::uint32_t apexOpposite(const Tet& t, const Triangle& f) {
+  for (std::uint32_t v : t)
+    if (v != f[0] && v != f[1] && v != f[2]) return v;
+  return t[0];
+}
+
+// 2-3 across the face of tets[i] opposite vertex k: the face abc between
+// apexes d and e becomes three tets around the edge de.
+std::optional<Flip> flip23(const std::vector<Vec3>& p, const std::vector<Tet>& tets,
+                           const Neighbours& neighbours, const std::vector<bool>& alive,
+                           std::size_t i, int k) {
+  std::int64_t n = neighbours[i][k];
+  if (n == kNoNeighbour || !alive[static_cast<std::size_t>(n)]) return std::nullopt;
+  Triangle f = tetFace(tets[i], k);
+  std::uint32_t d = tets[i][k];
+  std::uint32_t e = apexOpposite(tets[static_cast<std::size_t>(n)], f);
+  // The face is oriented away from d, towards e: (f0, f1, d, e) and so on are positive.
+  Flip flip{{i, static_cast<std::size_t>(n)}, {}, -1};
+  for (int j = 0; j < 3; ++j) {
+    Tet t{f[j], f[(j + 1) % 3], d, e};
+    if (signedVolume(p[t[0]], p[t[1]], p[t[2]], p[t[3]]) <= 0) return std::nullopt;
+    flip.added.push_back(t);
+  }
+  flip.quality = worst(p, flip.added);
+  return flip;
+}
+
+// The tets around the edge (u, v) of tets[i], if there are exactly three and
+// none is on the mesh boundary side of the ring.
+std::optional<std::vector<std::size_t>> ringOfThree(const std::vector<Tet>& tets,
+                                                    const Neighbours& neighbours,
+                                                    const std::vector<bool>& alive,
+                                                    std::size_t i, std::uint32_t u,
+                                                    std::uint32_t v) {
+  std::vector<std::size_t> ring{i};
+  std::size_t current = i;
+  std::int64_t previous = kNoNeighbour;
+  for (int step = 0; step < 4; ++step) {
+    std::int64_t next = kNoNeighbour;
+    for (int k = 0; k < 4; ++k) {
+      std::uint32_t w = tets[current][k];
+      if (w == u || w == v) continue;
+      std::int64_t candidate = neighbours[current][k];
+      if (candidate != previous) {
+        next = candidate;
+        break;
+      }
+    }
+    if (next == kNoNeighbour || !alive[static_cast<std::size_t>(next)]) return std::nullopt;
+    if (static_cast<std::size_t>(next) == i) break;
+    previous = static_cast<std::int64_t>(current);
+    current = static_cast<std::size_t>(next);
+    ring.push_back(current);
+  }
+  if (ring.size() != 3) return std::nullopt;
+  return ring;
+}
+
+// 3-2 around the edge (u, v): its three tets become two sharing the triangle
+// of the three other vertices.
+std::optional<Flip> flip32(const std::vector<Vec3>& p, const std::vector<Tet>& tets,
+                           const Neighbours& neighbours, const std::vector<bool>& alive,
+                           std::size_t i, std::uint32_t u, std::uint32_t v) {
+  auto ring = ringOfThree(tets, neighbours, alive, i, u, v);
+  if (!ring) return std::nullopt;
+  std::vector<std::uint32_t> others;
+  for (std::size_t t : *ring)
+    for (std::uint32_t w : tets[t])
+      if (w != u && w != v && std::find(others.begin(), others.end(), w) == others.end())
+        others.push_back(w);
+  if (others.size() != 3) return std::nullopt;
+  const Vec3 &a = p[others[0]], &b = p[others[1]], &c = p[others[2]];
+  double su = signedVolume(a, b, c, p[u]);
+  double sv = signedVolume(a, b, c, p[v]);
+  if (su * sv >= 0) return std::nullopt;  // u and v must lie on opposite sides
+  if (su < 0) std::swap(others[1], others[2]);
+  Flip flip{*ring, {}, -1};
+  flip.added.push_back({others[0], others[1], others[2], u});
+  flip.added.push_back({others[0], others[2], others[1], v});
+  // The two tets must fill exactly the ring's space.
+  double before = 0, after = 0;
+  for (std::size_t t : *ring) before += signedVolume(p[tets[t][0]], p[tets[t][1]], p[tets[t][2]], p[tets[t][3]]);
+  for (const Tet& t : flip.added) after += signedVolume(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
+  if (std::abs(after - before) > 1e-9 * std::abs(before)) return std::nullopt;
+  flip.quality = worst(p, flip.added);
+  return flip;
+}
+
+std::optional<Flip> bestFlip(const std::vector<Vec3>& p, const std::vector<Tet>& tets,
+                             const Neighbours& neighbours, const std::vector<bool>& alive,
+                             std::size_t i) {
+  std::optional<Flip> best;
+  auto consider = [&](std::optional<Flip> flip) {
+    if (!flip) return;
+    for (std::size_t r : flip->removed)
+      if (!alive[r]) return;
+    std::vector<Tet> old;
+    for (std::size_t r : flip->removed) old.push_back(tets[r]);
+    if (flip->quality <= worst(p, old)) return;
+    if (!best || flip->quality > best->quality) best = std::move(flip);
+  };
+  for (int k = 0; k < 4; ++k) consider(flip23(p, tets, neighbours, alive, i, k));
+  for (int a = 0; a < 4; ++a)
+    for (int b = a + 1; b < 4; ++b) consider(flip32(p, tets, neighbours, alive, i, tets[i][a], tets[i][b]));
+  return best;
+}
+
+std::size_t countBelow(const std::vector<Vec3>& p, const std::vector<Tet>& tets, double target) {
+  std::size_t n = 0;
+  for (const Tet& t : tets)
+    if (tetQuality(p, t) < target) ++n;
+  return n;
+}
+
+}  // namespace
+
+FlipStats improveByFlips(const std::vector<Vec3>& points, std::vector<Tet>& tets,
+                         const FlipOptions& options) {
+  FlipStats stats;
+  stats.before = countBelow(points, tets, options.target);
+  for (int pass = 0; pass < options.maxPasses; ++pass) {
+    std::vector<std::pair<double, std::size_t>> bad;
+    for (std::size_t i = 0; i < tets.size(); ++i) {
+      double q = tetQuality(points, tets[i]);
+      if (q < options.target) bad.emplace_back(q, i);
+    }
+    if (bad.empty()) break;
+    std::sort(bad.begin(), bad.end());
+    std::vector<bool> alive(tets.size(), true);
+    auto neighbours = tetNeighbours(tets);
+    std::size_t flips = 0;
+    for (const auto& [q, i] : bad) {
+      if (!alive[i]) continue;
+      auto flip = bestFlip(points, tets, neighbours, alive, i);
+      if (!flip) continue;
+      for (std::size_t r : flip->removed) alive[r] = false;
+      for (const Tet& t : flip->added) {
+        tets.push_back(t);
+        alive.push_back(false);  // its neighbours are known from the next pass on
+      }
+      (flip->added.size() == 3 ? stats.flips23 : stats.flips32)++;
+      ++flips;
+    }
+    std::vector<Tet> next;
+    for (std::size_t i = 0; i < tets.size(); ++i)
+      if (i >= neighbours.size() || alive[i]) next.push_back(tets[i]);  // new, or not flipped
+    tets = std::move(next);
+    if (flips == 0) break;
+  }
+  stats.after = countBelow(points, tets, options.target);
+  return stats;
+}
+
+}  // namespace featc::mesh

@@ -1,0 +1,31 @@
+// Adjacency of a tetrahedral mesh given as plain index quadruples.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "mesh/types.hpp"
+
+namespace featc::mesh {
+
+// The face of a positively oriented tet opposite its vertex k, as local
+// indices ordered so that the face's counter-clockwise normal points out.
+inline constexpr std::array<std::array<int, 3>, 4> kTetFaces{{{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}}};
+
+inline Triangle tetFace(const Tet& t, int k) {
+  return {t[kTetFaces[k][0]], t[kTetFaces[k][1]], t[kTetFaces[k][2]]};
+}
+
+inline constexpr std::int64_t kNoNeighbour = -1;
+
+// neighbours[i][k]: the tet across the face of tets[i] opposite vertex k, or
+// kNoNeighbour on the boundary. Tets with `alive[i] == false` are ignored
+// (empty `alive`: all tets count).
+std::vector<std::array<std::int64_t, 4>> tetNeighbours(const std::vector<Tet>& tets,
+                                                       const std::vector<bool>& alive = {});
+
+// The faces that belong to one tet only, oriented outward.
+std::vector<Triangle> boundaryFaces(const std::vector<Tet>& tets);
+
+}  // namespace featc::mesh

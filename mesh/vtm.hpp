@@ -1,0 +1,83 @@
+// Variational tetrahedral meshing (thesis 4.1 and 4.3): node distribution
+// and the optimisation loop over a Delaunay triangulation of the nodes.
+// Every node carries a free/fixed flag: fixed nodes never move (model
+// corners here; copied nodes when remeshing, thesis 6.5).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "mesh/domain.hpp"
+#include "mesh/types.hpp"
+
+namespace featc::mesh {
+
+enum class NodeKind : std::uint8_t {
+  Interior,  // pulled by no boundary sample
+  Face,      // pulled by face samples only: lies on a design face
+  Edge,      // pulled by edge samples: lies on a model edge
+  Corner,    // a model corner, added explicitly (thesis 4.3)
+};
+
+struct Node {
+  Vec3 p{0, 0, 0};
+  NodeKind kind = NodeKind::Interior;
+  bool fixed = false;                  // never moved by the optimisation
+  std::uint32_t entity = UINT32_MAX;   // Face: design face id; Edge: curve index
+};
+
+bool isBoundary(NodeKind kind);
+
+struct VtmOptions {
+  std::size_t nodes = 15000;   // target node count, corners included
+  int iterations = 10;         // optimisation sweeps (thesis 4.1)
+  // Iterations (1-based) in which a node pulled by samples of several model
+  // edges is split (thesis 4.3); each is followed by iterations without.
+  std::vector<int> splitIterations{1, 3, 5};
+  double samplesPerBoundaryNode = 10;  // boundary samples per boundary node
+  std::uint32_t seed = 1;              // same seed, same mesh
+};
+
+// The node spacing h that `nodes` nodes give a uniform mesh of `volume`:
+// about 5.5 regular tets of edge h per node (model units).
+double nodeSpacing(double volume, std::size_t nodes);
+// The inverse: nodes for spacing h.
+std::size_t nodesForSpacing(double volume, double spacing);
+
+// The corners as fixed nodes, then options.nodes minus that many free nodes
+// spread over a grid in serpentine order with spill-over (uniform sizing).
+std::vector<Node> distributeNodes(const Domain& domain, const VtmOptions& options);
+
+struct IterationStats {
+  int iteration = 0;
+  std::size_t nodes = 0, boundaryNodes = 0, splits = 0;
+  double qMin = 0, qMean = 0;  // over the Delaunay tets that have an interior node
+  double seconds = 0;
+};
+using ProgressFn = std::function<void(const IterationStats&)>;
+
+struct OptimisedNodes {
+  std::vector<Node> nodes;  // boundary nodes projected onto the boundary
+  std::vector<IterationStats> iterations;
+  std::size_t splits = 0;
+};
+
+// The optimisation loop: per iteration the boundary phase (face samples pull
+// their nearest free node with weight ds/μ⁴, then edge samples with dl/μ³;
+// corners stay), node splits in the chosen iterations, then the interior
+// nodes move by equation 4.1. A last boundary phase, then the projection of
+// the boundary nodes onto the boundary (thesis 4.3). Sizing μ = 1.
+OptimisedNodes optimiseNodes(const Domain& domain, std::vector<Node> nodes,
+                             const VtmOptions& options, const ProgressFn& progress = {});
+
+// The boundary phase alone, once (with splits when `split`): exposed for the
+// node-split test. Returns the number of splits.
+std::size_t boundaryPhase(const Domain& domain, std::vector<Node>& nodes, bool split);
+
+// The Delaunay tets of the points (CGAL), positively oriented, finite only.
+// Coincident points: only the first is used.
+std::vector<Tet> delaunayTets(const std::vector<Vec3>& points);
+
+}  // namespace featc::mesh
