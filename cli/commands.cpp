@@ -6,6 +6,8 @@
 #include <optional>
 #include <sstream>
 
+#include "cli/diff_command.hpp"
+#include "cli/mesh_command.hpp"
 #include "cli/pipeline.hpp"
 #include "cli/report.hpp"
 #include "grammar/parse.hpp"
@@ -18,6 +20,9 @@ constexpr const char* kUsage =
     "usage: featc check FILE\n"
     "       featc run FILE [--view design|analysis] [--json] [--set NAME=VALUE ...]\n"
     "                      [-o OUT.step|OUT.stl|OUT.brep]\n"
+    "       featc mesh FILE [--view design|analysis] [--nodes N | --size H] [--iterations K]\n"
+    "                       [--seed S] [--graded] -o OUT.msh|OUT.vtu|OUT.mesh [--report OUT.svg] [--json]\n"
+    "       featc diff ORIGINAL.feat MODIFIED.feat [--align origin|centre] [--json] [-o DIFF.vtu]\n"
     "       featc --help | --version\n";
 
 struct UsageError {
@@ -85,7 +90,7 @@ std::vector<kernel::Override> parseOverrides(const std::vector<std::string>& set
     if (eq == std::string::npos || eq == 0)
       throw UsageError{"--set takes NAME=VALUE, not '" + set + "'"};
     std::string name = set.substr(0, eq);
-    if (!kernel::hasOverrideTarget(script, name))
+    if (!kernel::findOverrideTarget(script, name))
       throw UsageError{"--set: the script has no parameter or feature argument '" + name + "'"};
     auto source = std::make_shared<const SourceFile>(SourceFile{"--set " + name, set.substr(eq + 1)});
     auto parsed = grammar::parseExpression(source);
@@ -153,6 +158,8 @@ int runFeatc(const std::vector<std::string>& args, std::ostream& out, std::ostre
     return kExitOk;
   }
   try {
+    if (args[0] == "mesh") return runMesh({args.begin() + 1, args.end()}, out, err);
+    if (args[0] == "diff") return runDiff({args.begin() + 1, args.end()}, out, err);
     if (args[0] != "check" && args[0] != "run")
       throw UsageError{"unknown command '" + args[0] + "'"};
     Options o = parseOptions(args);

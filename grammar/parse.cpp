@@ -64,6 +64,11 @@ class Locator {
     return range(token->getStartIndex(), std::max(token->getStartIndex(), token->getStopIndex()));
   }
 
+  // Where a missing token belongs: right after `token`.
+  SourceRange justAfter(const Token* token) const {
+    return range(token->getStopIndex() + 1, token->getStopIndex() + 1);
+  }
+
   SourceRange rangeOf(ParserRuleContext* context) const {
     return span(rangeOf(context->getStart()), rangeOf(context->getStop()));
   }
@@ -215,12 +220,15 @@ class ExpectedTokens {
   std::string_view endName_;
 };
 
-// ANTLR's default error recovery, with messages in plain words instead of
+// ANTLR's default error recovery, adjusted where it would lose statements or
+// report errors that are not there (sync, recover, recoverInline,
+// singleTokenDeletion), and messages in plain words instead of
 // "mismatched input 'x' expecting ';'" and "missing ';' at 'x'".
 class PlainErrorStrategy : public antlr4::DefaultErrorStrategy {
  public:
   // `endName` names the end of the input: "end of file" or "end of input".
-  explicit PlainErrorStrategy(std::string endName) : endName_(std::move(endName)) {}
+  PlainErrorStrategy(std::string endName, const Locator& locator, Diagnostics& diagnostics)
+      : endName_(std::move(endName)), locator_(locator), diagnostics_(diagnostics) {}
 
  protected:
   void reportNoViableAlternative(antlr4::Parser* parser,
@@ -251,6 +259,14 @@ class PlainErrorStrategy : public antlr4::DefaultErrorStrategy {
     Token* token = parser->getCurrentToken();
     std::string expected =
         ExpectedTokens(getExpectedTokens(parser), parser->getVocabulary(), endName_).describe();
+    // A missing ';' belongs where the statement should have ended, like a
+    // compiler says it, not at the start of the next line.
+    Token* previous = parser->getTokenStream()->LT(-1);
+    if (!expected.empty() && previous) {
+      diagnostics_.error("syntax", locator_.justAfter(previous),
+                         "expected " + expected + " after " + quote(previous));
+      return;
+    }
     report(parser, token,
            expected.empty() ? "unexpected " + quote(token)
                             : "expected " + expected + " before " + quote(token));
@@ -348,6 +364,8 @@ class PlainErrorStrategy : public antlr4::DefaultErrorStrategy {
   }
 
   std::string endName_;
+  const Locator& locator_;
+  Diagnostics& diagnostics_;
 };
 
 // Every syntax error the parser reports becomes a diagnostic. Errors at error
@@ -689,7 +707,8 @@ class AntlrRun {
     safe_ = withinParserLimits(all, locator, diagnostics);
     parser_.removeErrorListeners();
     parser_.addErrorListener(&listener_);
-    parser_.setErrorHandler(std::make_shared<PlainErrorStrategy>(std::move(endName)));
+    parser_.setErrorHandler(
+        std::make_shared<PlainErrorStrategy>(std::move(endName), locator, diagnostics));
   }
 
   // False when withinParserLimits refused the input: then do not parse it.

@@ -182,6 +182,11 @@ SolidResult buildAnalysisShape(const Model& model, const Placement& placement,
     result.solid = solidOf(TopoDS_Shape());
     return result;
   }
+  // A single piece has nothing to share (and the fuse refuses one argument).
+  if (remaining.size() == 1) {
+    result.solid = solidOf(remaining.front());
+    return result;
+  }
 
   std::string failure;
   auto fused = fusedAtJunctions(remaining, failure);

@@ -92,24 +92,12 @@ bool sameShape(const Feature& a, const Feature& b, double scale) {
   return true;
 }
 
-bool sameSurroundings(const std::vector<Neighbour>& a, const std::vector<Neighbour>& b,
-                      double scale) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (a[i].feature->name != b[i].feature->name) return false;
-    if (!sameShape(*a[i].feature, *b[i].feature, scale)) return false;
-    if (a[i].relative.rotation != b[i].relative.rotation) return false;
-    for (int k = 0; k < 3; ++k)
-      if (!nearlyEqual(a[i].relative.origin[k], b[i].relative.origin[k], scale)) return false;
-  }
-  return true;
-}
 
-// The feature's cells of one model in its aligned frame, with each entity's
-// interpretation in that model.
+// Cells of one model in a feature's aligned frame, with each entity's
+// interpretation in that model; empty for entities that a clipping box made.
 struct Version {
   CellComplex complex;
-  PerDimension<bool> flags;
+  PerDimension<std::optional<bool>> flags;
 };
 
 Version versionOf(const CellularModel& cellular, const Model& model, const Placement& placement,
@@ -126,19 +114,19 @@ Version versionOf(const CellularModel& cellular, const Model& model, const Place
 }
 
 // Every entity of one version, classified as present in that model only (or,
-// for an unchanged feature, in both alike).
-PerDimension<Classification> classesOf(const Version& version, bool inOriginal, bool inModified) {
-  PerDimension<Classification> classes;
+// with both, as persistent-identical).
+DifferencePart partOf(const Version& version, bool inOriginal, bool inModified) {
+  DifferencePart part{version.complex, {}, inOriginal && inModified};
   for (Dimension d : kDimensions)
-    for (bool flag : version.flags[index(d)])
-      classes[index(d)].push_back({inOriginal ? std::optional(flag) : std::nullopt,
-                                   inModified ? std::optional(flag) : std::nullopt});
-  return classes;
+    for (const auto& flag : version.flags[index(d)])
+      part.classes[index(d)].push_back({inOriginal ? flag : std::nullopt,
+                                        inModified ? flag : std::nullopt});
+  return part;
 }
 
-void overlay(FeatureDifference& difference, const Version& original, const Version& modified) {
+DifferencePart overlay(const Version& original, const Version& modified) {
   FuseResult fused = generalFuse({original.complex, modified.complex});
-  difference.complex = fused.complex;
+  DifferencePart part{fused.complex, {}, false};
   for (Dimension d : kDimensions)
     for (const auto& origins : fused.origins[index(d)]) {
       Classification c;
@@ -146,8 +134,127 @@ void overlay(FeatureDifference& difference, const Version& original, const Versi
         const Version& from = origin.argument == 0 ? original : modified;
         (origin.argument == 0 ? c.original : c.modified) = from.flags[index(d)][origin.entity];
       }
-      difference.classes[index(d)].push_back(c);
+      part.classes[index(d)].push_back(c);
     }
+  return part;
+}
+
+// The cells of `version` inside and outside `box`, split where the box cuts them.
+struct Clipped {
+  Version inside, outside;
+};
+
+Version piecesOf(const Version& version, const FuseResult& fused,
+                 const std::vector<std::size_t>& cells) {
+  Extracted extracted = extractCells(fused.complex, cells, Frame{});
+  Version pieces{extracted.complex, {}};
+  for (Dimension d : kDimensions)
+    for (std::size_t source : extracted.source[index(d)]) {
+      std::optional<bool> flag;
+      for (const auto& origin : fused.origins[index(d)][source])
+        if (origin.argument == 0) flag = version.flags[index(d)][origin.entity];
+      pieces.flags[index(d)].push_back(flag);
+    }
+  return pieces;
+}
+
+Clipped clipped(const Version& version, const Box3& box) {
+  Feature block;
+  block.kind = FeatureKind::Block;
+  for (int a = 0; a < 3; ++a)
+    block.args.push_back({argumentNames(FeatureKind::Block)[a].data(), nullptr, {},
+                          box.max[a] - box.min[a]});
+  FuseResult fused = generalFuse({version.complex, featureComplex(block, Frame{kIdentity, box.min})});
+  std::vector<std::size_t> inside, outside;
+  const auto& origins = fused.origins[index(Dimension::Cell)];
+  for (std::size_t c = 0; c < origins.size(); ++c) {
+    bool inVersion = false, inBox = false;
+    for (const auto& origin : origins[c]) (origin.argument == 0 ? inVersion : inBox) = true;
+    if (inVersion) (inBox ? inside : outside).push_back(c);
+  }
+  return {piecesOf(version, fused, inside), piecesOf(version, fused, outside)};
+}
+
+bool sameNeighbour(const Neighbour& a, const Neighbour& b, double scale) {
+  if (a.feature->name != b.feature->name || !sameShape(*a.feature, *b.feature, scale)) return false;
+  if (a.relative.rotation != b.relative.rotation) return false;
+  for (int k = 0; k < 3; ++k)
+    if (!nearlyEqual(a.relative.origin[k], b.relative.origin[k], scale)) return false;
+  return true;
+}
+
+bool sameSurroundings(const std::vector<Neighbour>& a, const std::vector<Neighbour>& b,
+                      double scale) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [&](auto& x, auto& y) {
+           return sameNeighbour(x, y, scale);
+         });
+}
+
+void include(std::optional<Box3>& box, const Box3& more) {
+  if (!box) {
+    box = more;
+    return;
+  }
+  for (int a = 0; a < 3; ++a) {
+    box->min[a] = std::min(box->min[a], more.min[a]);
+    box->max[a] = std::max(box->max[a], more.max[a]);
+  }
+}
+
+// The neighbours of `from` that `to` does not have alike.
+std::vector<const Neighbour*> unmatched(const std::vector<Neighbour>& from,
+                                        const std::vector<Neighbour>& to, double scale) {
+  std::vector<const Neighbour*> result;
+  for (const auto& n : from)
+    if (std::none_of(to.begin(), to.end(), [&](const Neighbour& m) { return sameNeighbour(n, m, scale); }))
+      result.push_back(&n);
+  return result;
+}
+
+std::vector<std::string> matchedNames(const std::vector<Neighbour>& from,
+                                      const std::vector<Neighbour>& to, double scale) {
+  std::vector<std::string> names;
+  for (const auto& n : from)
+    if (std::any_of(to.begin(), to.end(), [&](const Neighbour& m) { return sameNeighbour(n, m, scale); }))
+      names.push_back(n.feature->name);
+  return names;
+}
+
+// A box in the feature's aligned frame around every neighbour that differs
+// between the two surroundings, with a margin; empty when the neighbours that
+// stayed changed their order (which may change natures anywhere).
+std::optional<Box3> changedRegion(const std::vector<Neighbour>& before,
+                                  const std::vector<Neighbour>& after, const Vec3& reference,
+                                  double scale) {
+  if (matchedNames(before, after, scale) != matchedNames(after, before, scale)) return std::nullopt;
+  std::optional<Box3> region;
+  for (const auto* list : {&before, &after})
+    for (const Neighbour* n : unmatched(*list, list == &before ? after : before, scale)) {
+      Frame aligned = n->relative;
+      for (int a = 0; a < 3; ++a) aligned.origin[a] -= reference[a];
+      include(region, worldBox(*n->feature, aligned));
+    }
+  if (!region) return std::nullopt;
+  double diagonal = 0;
+  for (int a = 0; a < 3; ++a) diagonal = std::max(diagonal, region->max[a] - region->min[a]);
+  double margin = 0.01 * diagonal + kRelativeTolerance * scale;
+  for (int a = 0; a < 3; ++a) {
+    region->min[a] -= margin;
+    region->max[a] += margin;
+  }
+  return region;
+}
+
+double volumeOf(const Box3& box) {
+  double v = 1;
+  for (int a = 0; a < 3; ++a) v *= std::max(0.0, box.max[a] - box.min[a]);
+  return v;
+}
+
+// Clipping pays when the region is a small part of the feature's box.
+bool worthClipping(const Box3& region, const Box3& feature) {
+  constexpr double kLargestShare = 0.25;
+  return volumeOf(region) < kLargestShare * volumeOf(feature);
 }
 
 struct Side {
@@ -155,6 +262,17 @@ struct Side {
   const Placement& placement;
   const CellularModel& cellular;
 };
+
+// Both versions of a feature with the same shape overlaid, only inside the
+// region where its surroundings changed when that pays.
+std::vector<DifferencePart> overlaidParts(const Version& before, const Version& after,
+                                          const std::optional<Box3>& region,
+                                          const Box3& featureBox) {
+  if (!region || !worthClipping(*region, featureBox)) return {overlay(before, after)};
+  Clipped original = clipped(before, *region);
+  Clipped modified = clipped(after, *region);
+  return {overlay(original.inside, modified.inside), partOf(modified.outside, true, true)};
+}
 
 FeatureDifference featureDifference(const std::string& name, const Side& original,
                                     const Side& modified, const DifferenceOptions& options,
@@ -170,25 +288,29 @@ FeatureDifference featureDifference(const std::string& name, const Side& origina
     bool inOriginal = difference.original.has_value();
     Version only = inOriginal ? version(original, *difference.original)
                               : version(modified, *difference.modified);
-    difference.complex = only.complex;
-    difference.classes = classesOf(only, inOriginal, !inOriginal);
+    difference.parts = {partOf(only, inOriginal, !inOriginal)};
     return difference;
   }
+  const Feature& before = original.model.feature(*difference.original);
+  const Feature& after = modified.model.feature(*difference.modified);
   double slack = kRelativeTolerance * scale;
-  difference.unchanged =
-      !options.overlayUnchanged &&
-      sameShape(original.model.feature(*difference.original),
-                modified.model.feature(*difference.modified), scale) &&
-      sameSurroundings(surroundings(original.model, original.placement, *difference.original, slack),
-                       surroundings(modified.model, modified.placement, *difference.modified, slack),
-                       scale);
-  Version after = version(modified, *difference.modified);
+  auto aroundBefore = surroundings(original.model, original.placement, *difference.original, slack);
+  auto aroundAfter = surroundings(modified.model, modified.placement, *difference.modified, slack);
+  bool sameFeature = sameShape(before, after, scale);
+  difference.unchanged = !options.overlayUnchanged && sameFeature &&
+                         sameSurroundings(aroundBefore, aroundAfter, scale);
+  Version afterVersion = version(modified, *difference.modified);
   if (difference.unchanged) {
-    difference.complex = after.complex;
-    difference.classes = classesOf(after, true, true);
+    difference.parts = {partOf(afterVersion, true, true)};
     return difference;
   }
-  overlay(difference, version(original, *difference.original), after);
+  Vec3 reference = referencePoint(after, options.alignment);
+  std::optional<Box3> region;
+  if (options.clipToChanges && sameFeature)
+    region = changedRegion(aroundBefore, aroundAfter, reference, scale);
+  Frame aligned{kIdentity, {-reference[0], -reference[1], -reference[2]}};
+  difference.parts = overlaidParts(version(original, *difference.original), afterVersion, region,
+                                   worldBox(after, aligned));
   return difference;
 }
 
@@ -258,23 +380,38 @@ std::string classificationName(Dimension d, const Classification& c) {
   return "overlay only";
 }
 
-double FeatureDifference::total(Dimension d, Change change) const {
+// Sums `measure` of the entities of `d` whose classification passes `keep`.
+template <class Keep>
+double summed(const FeatureDifference& f, Dimension d, Keep keep) {
   double sum = 0;
-  for (std::size_t i = 0; i < classes[index(d)].size(); ++i)
-    if (classes[index(d)][i].change() == change) sum += complex.measure(d, i);
+  for (const auto& part : f.parts)
+    for (std::size_t i = 0; i < part.classes[index(d)].size(); ++i)
+      if (keep(part.classes[index(d)][i])) sum += part.complex.measure(d, i);
   return sum;
+}
+
+template <class Keep>
+std::size_t counted(const FeatureDifference& f, Dimension d, Keep keep) {
+  std::size_t n = 0;
+  for (const auto& part : f.parts)
+    n += std::count_if(part.classes[index(d)].begin(), part.classes[index(d)].end(), keep);
+  return n;
+}
+
+double FeatureDifference::total(Dimension d, Change change) const {
+  return summed(*this, d, [&](const Classification& c) { return c.change() == change; });
 }
 
 double FeatureDifference::total(Dimension d, const Classification& c) const {
-  double sum = 0;
-  for (std::size_t i = 0; i < classes[index(d)].size(); ++i)
-    if (classes[index(d)][i] == c) sum += complex.measure(d, i);
-  return sum;
+  return summed(*this, d, [&](const Classification& e) { return e == c; });
 }
 
 std::size_t FeatureDifference::count(Dimension d, Change change) const {
-  return std::count_if(classes[index(d)].begin(), classes[index(d)].end(),
-                       [&](const Classification& c) { return c.change() == change; });
+  return counted(*this, d, [&](const Classification& c) { return c.change() == change; });
+}
+
+std::size_t FeatureDifference::count(Dimension d, const Classification& c) const {
+  return counted(*this, d, [&](const Classification& e) { return e == c; });
 }
 
 const FeatureDifference* DifferenceModel::find(std::string_view name) const {

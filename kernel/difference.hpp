@@ -52,21 +52,40 @@ struct DifferenceOptions {
   // order) are the same in both models is recorded persistent-identical
   // without an overlay, as the thesis suggests (5.4).
   bool overlayUnchanged = false;
+  // Overlay a feature whose own shape is the same only inside a box around
+  // the features near it that changed; outside it every entity is
+  // persistent-identical by construction. Much cheaper for a large feature
+  // that many others touch; false overlays the whole feature.
+  bool clipToChanges = true;
+};
+
+// A piece of a feature difference: a complex in the feature's aligned frame
+// (local coordinates minus the reference point) and the classification of
+// each of its entities.
+struct DifferencePart {
+  CellComplex complex;
+  PerDimension<Classification> classes;  // per entity of `complex`
+  // Every entity is persistent-identical and lies as in the modified model:
+  // the combined model needs no geometry of it.
+  bool identical = false;
 };
 
 struct FeatureDifference {
   std::string name;
   std::optional<FeatureId> original, modified;  // absent: not in that model
   bool unchanged = false;  // recorded persistent-identical without an overlay
-  // In the feature's aligned frame: local coordinates minus the reference point.
-  CellComplex complex;
-  PerDimension<Classification> classes;  // per entity of `complex`
+  // One part; or, when only some features near this one changed, the overlay
+  // inside a box around them and the identical rest outside it. The faces,
+  // edges and vertices of that box are entities of neither model and stay
+  // unclassified.
+  std::vector<DifferencePart> parts;
 
   // Summed volume, area or length of the entities of `d` with `change`, or
   // with exactly the classification `c`.
   double total(Dimension d, Change change) const;
   double total(Dimension d, const Classification& c) const;
   std::size_t count(Dimension d, Change change) const;
+  std::size_t count(Dimension d, const Classification& c) const;
 };
 
 struct DifferenceModel {

@@ -58,12 +58,6 @@ bool heightIsThickness(FeatureKind kind) {
   return kind == FeatureKind::Plate || kind == FeatureKind::Disc;
 }
 
-// The canonical argument name for `name` written on a feature of `kind`.
-std::string canonicalArgName(FeatureKind kind, std::string_view name) {
-  if (heightIsThickness(kind) && name == "height") return "thickness";
-  return std::string(name);
-}
-
 constexpr std::pair<std::string_view, Entity> kEntities[] = {
     {"left", Entity::Left},     {"right", Entity::Right},   {"front", Entity::Front},
     {"back", Entity::Back},     {"bottom", Entity::Bottom}, {"top", Entity::Top},
@@ -77,6 +71,11 @@ std::string joinNames(const std::vector<std::string_view>& names) {
 }
 
 }  // namespace
+
+std::string canonicalArgName(FeatureKind kind, std::string_view name) {
+  if (heightIsThickness(kind) && name == "height") return "thickness";
+  return std::string(name);
+}
 
 std::string_view kindName(FeatureKind kind) { return info(kind).name; }
 Shape shapeOf(FeatureKind kind) { return info(kind).shape; }
@@ -494,20 +493,20 @@ ModelResult buildModel(const grammar::Script& script, const std::vector<Override
   return result;
 }
 
-bool hasOverrideTarget(const grammar::Script& script, const std::string& name) {
+const grammar::Expr* findOverrideTarget(const grammar::Script& script, const std::string& name) {
   auto dot = name.find('.');
   for (const auto& statement : script.statements) {
     if (auto* p = std::get_if<grammar::ParamStmt>(&statement))
-      if (dot == std::string::npos && p->name.text == name) return true;
+      if (dot == std::string::npos && p->name.text == name) return p->value.get();
     auto* f = std::get_if<grammar::FeatureStmt>(&statement);
     if (!f || dot == std::string::npos || f->name.text != name.substr(0, dot)) continue;
     auto kind = kindFromName(f->kind.text);
-    if (!kind) return false;
+    if (!kind) return nullptr;
     std::string arg = canonicalArgName(*kind, name.substr(dot + 1));
     for (const auto& a : f->args)
-      if (canonicalArgName(*kind, a.name.text) == arg) return true;
+      if (canonicalArgName(*kind, a.name.text) == arg) return a.value.get();
   }
-  return false;
+  return nullptr;
 }
 
 std::optional<double> evaluate(const Model& model, const grammar::Expr& expr,

@@ -26,6 +26,9 @@ Nature natureOf(FeatureKind kind);
 std::string_view shapeName(Shape shape);
 // The argument names a kind takes, in the order of LANGUAGE.md section 3.
 const std::vector<std::string_view>& argumentNames(FeatureKind kind);
+// The name an argument is known by: a plate's or disc's `height` is its
+// `thickness`; every other name is its own.
+std::string canonicalArgName(FeatureKind kind, std::string_view name);
 
 // The entities of LANGUAGE.md section 3. Faces are named by their outward
 // normal in the feature's local frame; Axis is a cylinder's axis line.
@@ -91,14 +94,15 @@ struct Model {
 
 // An edit of the design: replaces the expression of a model parameter
 // (`name` "t") or of a feature argument (`name` "head.width"), as `--set` and
-// the REPL's `set` do. The name must exist (see hasOverrideTarget).
+// the REPL's `set` do. The name must exist (see findOverrideTarget).
 struct Override {
   std::string name;
   grammar::ExprPtr expr;
 };
 
-// Whether `name` is a model parameter or FEATURE.ARG of the script.
-bool hasOverrideTarget(const grammar::Script& script, const std::string& name);
+// The expression the script gives a model parameter or FEATURE.ARG `name`;
+// null when the script has no such target.
+const grammar::Expr* findOverrideTarget(const grammar::Script& script, const std::string& name);
 
 struct ModelResult {
   Model model;  // complete only when diagnostics has no errors

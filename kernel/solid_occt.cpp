@@ -144,6 +144,14 @@ StepUnit stepUnit(Units units) {
   return {"MM", 1};
 }
 
+// Faces outside a solid or edges outside a face: an analysis shape, whose
+// pieces share their junctions (a design solid has neither).
+bool isNonManifold(const TopoDS_Shape& shape) {
+  TopExp_Explorer freeFaces(shape, TopAbs_FACE, TopAbs_SOLID);
+  TopExp_Explorer freeEdges(shape, TopAbs_EDGE, TopAbs_FACE);
+  return freeFaces.More() || freeEdges.More();
+}
+
 std::optional<std::string> writeStep(const TopoDS_Shape& shape, const std::string& file,
                                      Units units) {
   SilencedMessenger silenced;
@@ -154,6 +162,13 @@ std::optional<std::string> writeStep(const TopoDS_Shape& shape, const std::strin
   Interface_Static::SetCVal("write.step.unit", unit.name);
   writer.Model()->SetLocalLengthUnit(unit.millimetres);
   writer.Model()->SetWriteLengthUnit(unit.millimetres);
+  // By default the translator writes each free face as a shell of its own,
+  // with its own edges, so the junctions an analysis shape shares would come
+  // back unshared. In non-manifold mode the faces share their edges (a
+  // reader needs read.step.nonmanifold to keep them shared). Design solids
+  // stay in the default manifold mode, which every reader takes as solids;
+  // the parameter is global, so it is set for every export.
+  Interface_Static::SetIVal("write.step.nonmanifold", isNonManifold(shape) ? 1 : 0);
   if (writer.Transfer(shape, STEPControl_AsIs) != IFSelect_RetDone)
     return "the STEP translator rejected the shape";
   if (writer.Write(file.c_str()) != IFSelect_RetDone) return "the STEP writer failed";

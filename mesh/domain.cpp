@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
+#include <unordered_map>
 
 #include "mesh/control_mesh.hpp"
 
@@ -25,29 +27,86 @@ using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 K::Point_3 toPoint(const Vec3& p) { return {p[0], p[1], p[2]}; }
 Vec3 toVec(const K::Point_3& p) { return {p.x(), p.y(), p.z()}; }
 
-// Longest-edge bisection until every edge is at most `maxEdge`; a sample at
-// the centroid of each piece, carrying its area.
-void sampleTriangle(const Vec3& a, const Vec3& b, const Vec3& c, double maxEdge,
-                    std::uint32_t face, std::vector<Sample>& out) {
+// Samples of one face falling in the same cell of a grid of the sample
+// spacing merge into one, at their area-weighted centroid with their summed
+// area: BRepMesh's long thin triangles would otherwise crowd the samples.
+class SampleGrid {
+ public:
+  explicit SampleGrid(double cell) : cell_(cell) {}
+
+  void add(const Vec3& p, double area, std::uint32_t face) {
+    Key key{face, cellIndex(p[0]), cellIndex(p[1]), cellIndex(p[2])};
+    Cell& c = cells_[key];
+    c.sum = c.sum + area * p;
+    c.area += area;
+  }
+
+  // In Morton order of the grid cells, so that consecutive samples are
+  // close (the nearest-node search starts from the previous answer).
+  std::vector<Sample> samples() const {
+    std::vector<std::pair<std::pair<std::uint64_t, Key>, Cell>> sorted;
+    sorted.reserve(cells_.size());
+    for (const auto& [key, c] : cells_) sorted.push_back({{morton(key), key}, c});
+    std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<Sample> out;
+    out.reserve(sorted.size());
+    for (const auto& [key, c] : sorted)
+      if (c.area > 0) out.push_back({(1.0 / c.area) * c.sum, c.area, std::get<0>(key.second)});
+    return out;
+  }
+
+ private:
+  using Key = std::tuple<std::uint32_t, long long, long long, long long>;
+  struct Cell {
+    Vec3 sum{0, 0, 0};
+    double area = 0;
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const {
+      std::uint64_t h = std::get<0>(k);
+      for (long long v : {std::get<1>(k), std::get<2>(k), std::get<3>(k)})
+        h = h * 0x9E3779B97F4A7C15ULL ^ static_cast<std::uint64_t>(v);
+      return static_cast<std::size_t>(h ^ (h >> 31));
+    }
+  };
+  long long cellIndex(double x) const { return static_cast<long long>(std::floor(x / cell_)); }
+  // The cell's position on a Z-order curve (21 bits per axis).
+  static std::uint64_t morton(const Key& k) {
+    std::uint64_t code = 0;
+    std::array<std::uint64_t, 3> c{static_cast<std::uint64_t>(std::get<1>(k) + (1LL << 20)) & 0x1FFFFF,
+                                   static_cast<std::uint64_t>(std::get<2>(k) + (1LL << 20)) & 0x1FFFFF,
+                                   static_cast<std::uint64_t>(std::get<3>(k) + (1LL << 20)) & 0x1FFFFF};
+    for (int bit = 20; bit >= 0; --bit)
+      for (int axis = 0; axis < 3; ++axis) code = (code << 1) | ((c[axis] >> bit) & 1);
+    return code;
+  }
+
+  double cell_;
+  std::unordered_map<Key, Cell, KeyHash> cells_;
+};
+
+// Longest-edge bisection until every edge is at most `maxEdge`; each piece
+// goes to the grid at its centroid with its area.
+void sampleTriangle(const Vec3& a, const Vec3& b, const Vec3& c, double maxEdge, std::uint32_t face,
+                    SampleGrid& grid) {
   double ab = distance(a, b), bc = distance(b, c), ca = distance(c, a);
   double longest = std::max({ab, bc, ca});
   if (longest <= maxEdge) {
-    double area = 0.5 * norm(cross(b - a, c - a));
-    out.push_back({(1.0 / 3.0) * (a + b + c), area, face});
+    grid.add((1.0 / 3.0) * (a + b + c), 0.5 * norm(cross(b - a, c - a)), face);
     return;
   }
   if (longest == ab) {
     Vec3 m = 0.5 * (a + b);
-    sampleTriangle(a, m, c, maxEdge, face, out);
-    sampleTriangle(m, b, c, maxEdge, face, out);
+    sampleTriangle(a, m, c, maxEdge, face, grid);
+    sampleTriangle(m, b, c, maxEdge, face, grid);
   } else if (longest == bc) {
     Vec3 m = 0.5 * (b + c);
-    sampleTriangle(a, b, m, maxEdge, face, out);
-    sampleTriangle(a, m, c, maxEdge, face, out);
+    sampleTriangle(a, b, m, maxEdge, face, grid);
+    sampleTriangle(a, m, c, maxEdge, face, grid);
   } else {
     Vec3 m = 0.5 * (c + a);
-    sampleTriangle(a, b, m, maxEdge, face, out);
-    sampleTriangle(m, b, c, maxEdge, face, out);
+    sampleTriangle(a, b, m, maxEdge, face, grid);
+    sampleTriangle(m, b, c, maxEdge, face, grid);
   }
 }
 
@@ -55,13 +114,13 @@ void sampleTriangle(const Vec3& a, const Vec3& b, const Vec3& c, double maxEdge,
 // h); its samples share that.
 std::vector<Sample> faceSamplesOf(const kernel::BoundaryTriangulation& b, const DomainOptions& o) {
   double sampleArea = std::sqrt(3.0) / 2.0 * o.spacing * o.spacing / o.samplesPerBoundaryNode;
-  double maxEdge = std::sqrt(sampleArea * 4.0 / std::sqrt(3.0));  // an equilateral piece
-  std::vector<Sample> samples;
+  double cell = std::sqrt(sampleArea);
+  SampleGrid grid(cell);
   for (std::size_t i = 0; i < b.triangles.size(); ++i) {
     const auto& t = b.triangles[i];
-    sampleTriangle(b.points[t[0]], b.points[t[1]], b.points[t[2]], maxEdge, b.triangleFace[i], samples);
+    sampleTriangle(b.points[t[0]], b.points[t[1]], b.points[t[2]], cell, b.triangleFace[i], grid);
   }
-  return samples;
+  return grid.samples();
 }
 
 std::vector<Sample> edgeSamplesOf(const kernel::BoundaryTriangulation& b, const DomainOptions& o) {

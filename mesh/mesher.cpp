@@ -16,6 +16,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+constexpr double kClosedEdgeSegments = 6;
+
 class StageTimer {
  public:
   explicit StageTimer(MeshStats& stats) : stats_(stats) {}
@@ -41,8 +43,9 @@ std::string pointText(const Vec3& p) {
   return "(" + number(p[0]) + ", " + number(p[1]) + ", " + number(p[2]) + ")";
 }
 
-// Thesis 4.3: the mesh spacing must be well below the local feature size. A
-// closed model edge (a hole, a pin) needs at least four nodes around it.
+// Thesis 4.3: the mesh spacing must be below the local feature size. A
+// closed model edge (a hole, a pin) of length L has radius about L/2π; the
+// spacing must not exceed L/6, the side of the hexagon inscribed in it.
 std::optional<std::string> tooFine(const kernel::BoundaryTriangulation& b, double spacing, double volume,
                                    std::size_t nodes, std::string& hint) {
   for (const auto& curve : b.curves) {
@@ -50,12 +53,12 @@ std::optional<std::string> tooFine(const kernel::BoundaryTriangulation& b, doubl
     double length = 0;
     for (std::size_t i = 0; i + 1 < curve.points.size(); ++i)
       length += distance(b.points[curve.points[i]], b.points[curve.points[i + 1]]);
-    if (spacing <= length / 4) continue;
-    hint = "use --nodes " + std::to_string(nodesForSpacing(volume, length / 4)) +
-           " or more, or --size " + number(length / 4) + " or less";
+    if (spacing <= length / kClosedEdgeSegments) continue;
+    hint = "use --nodes " + std::to_string(nodesForSpacing(volume, length / kClosedEdgeSegments)) +
+           " or more, or --size " + number(length / kClosedEdgeSegments) + " or less";
     return "the model is too fine for " + std::to_string(nodes) + " nodes: the closed model edge " +
            std::to_string(curve.edge) + " near " + pointText(b.points[curve.points[0]]) + " is " +
-           number(length) + " long and needs a node spacing of at most " + number(length / 4) +
+           number(length) + " long and needs a node spacing of at most " + number(length / kClosedEdgeSegments) +
            ", but the spacing is " + number(spacing);
   }
   return std::nullopt;

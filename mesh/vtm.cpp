@@ -76,8 +76,7 @@ void forNearestNodes(const Dt& dt, const std::vector<Sample>& samples, Visit vis
   }
 }
 
-void pullByFaces(const Domain& domain, std::vector<Node>& nodes) {
-  Dt dt = triangulateNodes(nodes);
+void pullByFaces(const Dt& dt, const Domain& domain, std::vector<Node>& nodes) {
   std::vector<Pull> pulls(nodes.size());
   forNearestNodes(dt, domain.faceSamples(), [&](const Sample& s, std::uint32_t i) {
     if (nodes[i].fixed) return;
@@ -95,8 +94,7 @@ void pullByFaces(const Domain& domain, std::vector<Node>& nodes) {
 }
 
 // Per node, the pull of each model edge whose samples reach it.
-std::vector<std::vector<Pull>> edgePulls(const Domain& domain, std::vector<Node>& nodes) {
-  Dt dt = triangulateNodes(nodes);
+std::vector<std::vector<Pull>> edgePulls(const Dt& dt, const Domain& domain, const std::vector<Node>& nodes) {
   std::vector<std::vector<Pull>> pulls(nodes.size());
   forNearestNodes(dt, domain.edgeSamples(), [&](const Sample& s, std::uint32_t i) {
     if (nodes[i].fixed) return;
@@ -109,8 +107,7 @@ std::vector<std::vector<Pull>> edgePulls(const Domain& domain, std::vector<Node>
   return pulls;
 }
 
-std::size_t pullByEdges(const Domain& domain, std::vector<Node>& nodes, bool split) {
-  auto pulls = edgePulls(domain, nodes);
+std::size_t pullByEdges(std::vector<std::vector<Pull>> pulls, std::vector<Node>& nodes, bool split) {
   std::size_t splits = 0;
   std::size_t count = nodes.size();
   for (std::size_t i = 0; i < count; ++i) {
@@ -253,8 +250,12 @@ std::vector<Node> distributeNodes(const Domain& domain, const VtmOptions& option
 std::size_t boundaryPhase(const Domain& domain, std::vector<Node>& nodes, bool split) {
   for (Node& n : nodes)
     if (!n.fixed) n.kind = NodeKind::Interior;
-  pullByFaces(domain, nodes);
-  return pullByEdges(domain, nodes, split);
+  // Both kinds of samples find their nearest node among the same positions;
+  // the edges act second, so a node an edge pulls ends on the edge.
+  Dt dt = triangulateNodes(nodes);
+  auto pulls = edgePulls(dt, domain, nodes);
+  pullByFaces(dt, domain, nodes);
+  return pullByEdges(std::move(pulls), nodes, split);
 }
 
 OptimisedNodes optimiseNodes(const Domain& domain, std::vector<Node> nodes, const VtmOptions& options,

@@ -1,7 +1,9 @@
 add_library(featc_views STATIC
   abstraction.cpp
   analysis_view.cpp
+  inverse_edit.cpp
 )
 target_include_directories(featc_views PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(featc_views PRIVATE ${FEATC_WARNINGS})
-target_link_libraries(featc_views PUBLIC featc_kernel)
+find_package(NLopt REQUIRED)
+target_link_libraries(featc_views PUBLIC featc_kernel PRIVATE NLopt::nlopt)

@@ -32,7 +32,7 @@ TEST_CASE("every syntax error of a script is reported, in source order", "[gramm
       "param e = 3 @;\n"
       "param f = 4;\n");
   CHECK(messages(result.diagnostics) == Messages{
-                                            "2:1 expected ';' before 'param'",
+                                            "1:12 expected ';' after '1'",
                                             "3:17 unexpected ')'; expected an expression",
                                             "4:18 unexpected ';'; expected '.'",
                                             "5:13 unexpected character '@'",
@@ -59,20 +59,21 @@ TEST_CASE("recovery skips to the end of the broken statement", "[grammar]") {
 }
 
 TEST_CASE("a missing ';'", "[grammar]") {
+  // Where the statement should have ended, not where the next one starts.
   CHECK(messages(parse("param a = 1\nparam b = 2;").diagnostics) ==
-        Messages{"2:1 expected ';' before 'param'"});
+        Messages{"1:12 expected ';' after '1'"});
   CHECK(messages(parse("units mm\nblock b();").diagnostics) ==
-        Messages{"2:1 expected ';' before 'block'"});
+        Messages{"1:9 expected ';' after 'mm'"});
   CHECK(messages(parse("param a = 1 # no semicolon\n").diagnostics) ==
-        Messages{"1:27 expected ';' before end of file"});
+        Messages{"1:12 expected ';' after '1'"});
   CHECK(messages(parse("param a = 1 2;").diagnostics) ==
         Messages{"1:13 unexpected '2'; expected ';'"});
 }
 
 TEST_CASE("an error token range covers the whole token", "[grammar]") {
-  ParseResult result = parse("param a = 1\nblock head();");
+  ParseResult result = parse("param a = 1 head;");
   REQUIRE(result.diagnostics.all().size() == 1);
-  CHECK(span(result.diagnostics.all()[0].range) == "2:1-2:5");
+  CHECK(span(result.diagnostics.all()[0].range) == "1:13-1:16");
 }
 
 TEST_CASE("unknown characters are errors at the characters", "[grammar]") {
@@ -116,7 +117,7 @@ TEST_CASE("a reserved word used as a name", "[grammar]") {
 TEST_CASE("unexpected tokens name what was expected", "[grammar]") {
   CHECK(messages(parse("block b(w = 1) at (1, 2);").diagnostics) ==
         Messages{"1:24 unexpected ')'; expected ','"});
-  CHECK(messages(parse("block b(w 1);").diagnostics) == Messages{"1:11 expected '=' before '1'"});
+  CHECK(messages(parse("block b(w 1);").diagnostics) == Messages{"1:10 expected '=' after 'w'"});
   CHECK(messages(parse("analysis { plate a; ").diagnostics) ==
         Messages{"1:20 unexpected end of file; expected '}' or a name"});
   CHECK(messages(parse("foo;").diagnostics) == Messages{"1:4 unexpected ';'; expected a name"});

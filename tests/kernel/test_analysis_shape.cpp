@@ -112,10 +112,13 @@ TopoDS_Shape exportedThroughStep(const Solid& shape) {
   std::string path = dir.file("analysis.step");
   REQUIRE_FALSE(exportSolid(shape, path, ExportFormat::Step, Units::Mm));
   STEPControl_Reader reader;  // initialises the translator's static parameters
-  // Without it the reader gives each face of a non-manifold shell its own edges.
+  // Without it the reader gives each face of a non-manifold shell its own
+  // edges. The parameter is global: the other tests' readers get it back.
+  int manifoldDefault = Interface_Static::IVal("read.step.nonmanifold");
   Interface_Static::SetIVal("read.step.nonmanifold", 1);
-  REQUIRE(reader.ReadFile(path.c_str()) == IFSelect_RetDone);
-  REQUIRE(reader.TransferRoots() > 0);
+  bool read = reader.ReadFile(path.c_str()) == IFSelect_RetDone && reader.TransferRoots() > 0;
+  Interface_Static::SetIVal("read.step.nonmanifold", manifoldDefault);
+  REQUIRE(read);
   return reader.OneShape();
 }
 
@@ -228,6 +231,26 @@ TEST_CASE("a hole cuts only a plate declared before it and reaching its mid-surf
   CHECK(countTopology(shape).faces == 1);
   CHECK(shape.area() == Approx(100.0 * 100).epsilon(1e-12));
   CHECK(distinct(exportedThroughBrep(shape), TopAbs_WIRE) == 1);
+}
+
+TEST_CASE("a beam crossed by a hole declared after it is split in two", "[kernel]") {
+  Analysis analysis;
+  // A beam whose mid-line runs along x at y = 50, z = 5, through the hole.
+  analysis.add("rail", FeatureKind::Beam, at(0, 45, 0), Dimension::Edge,
+               box({0, 5, 5}, {100, 5, 5}));
+  addHole(analysis, 0, 10);
+  ShapeCounts counts = countTopology(built(analysis));
+  CHECK(counts.edges == 2);
+  CHECK(counts.vertices == 4);
+}
+
+TEST_CASE("a disc's analysis face is a circle at its mid-surface", "[kernel]") {
+  Analysis analysis;
+  analysis.add("lid", FeatureKind::Disc, at(0, 0, 0), Dimension::Face,
+               box({-20, -20, 2}, {20, 20, 2}));
+  Solid shape = built(analysis);
+  CHECK(countTopology(shape).faces == 1);
+  CHECK(shape.area() == Approx(kPi * 20 * 20).epsilon(1e-9));
 }
 
 TEST_CASE("a beam ending on a plate shares its end vertex with the plate", "[kernel]") {

@@ -1,0 +1,5 @@
+# Benchmark programs: built with the project, run by hand (not by CTest).
+add_executable(bench_difference bench_difference.cpp)
+target_compile_options(bench_difference PRIVATE ${FEATC_WARNINGS})
+target_link_libraries(bench_difference PRIVATE featc_kernel featc_grammar)
+add_subdirectory(mesh)

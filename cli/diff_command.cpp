@@ -1,0 +1,254 @@
+#include "cli/diff_command.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "cli/pipeline.hpp"
+#include "cli/report.hpp"
+#include "kernel/difference.hpp"
+#include "kernel/expression.hpp"
+
+namespace featc::cli {
+
+namespace {
+
+using kernel::Change;
+using kernel::Classification;
+using kernel::Dimension;
+using nlohmann::ordered_json;
+
+constexpr const char* kDiffUsage =
+    "usage: featc diff ORIGINAL.feat MODIFIED.feat [--align origin|centre] [--json]\n"
+    "                  [-o DIFF.vtu]\n";
+
+constexpr std::array<Change, 4> kChanges{Change::PersistentIdentical, Change::PersistentDifferent,
+                                         Change::New, Change::Old};
+
+struct DiffUsageError {
+  std::string message;
+};
+
+struct DiffOptions {
+  std::string original, modified;
+  kernel::Alignment alignment = kernel::Alignment::Origin;
+  bool json = false;
+  std::optional<std::string> output;
+};
+
+bool endsWith(const std::string& text, const std::string& suffix) {
+  return text.size() >= suffix.size() &&
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+DiffOptions parseDiffOptions(const std::vector<std::string>& args) {
+  DiffOptions o;
+  std::vector<std::string> files;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&](const char* flag) -> std::string {
+      if (i + 1 >= args.size()) throw DiffUsageError{std::string(flag) + " needs a value"};
+      return args[++i];
+    };
+    if (a == "--json") {
+      o.json = true;
+    } else if (a == "-o") {
+      o.output = value("-o");
+      if (!endsWith(*o.output, ".vtu"))
+        throw DiffUsageError{"-o: the difference is written as .vtu, not '" + *o.output + "'"};
+    } else if (a == "--align") {
+      std::string v = value("--align");
+      if (v != "origin" && v != "centre")
+        throw DiffUsageError{"--align takes 'origin' or 'centre', not '" + v + "'"};
+      o.alignment = v == "origin" ? kernel::Alignment::Origin : kernel::Alignment::Centre;
+    } else if (a.size() > 1 && a[0] == '-') {
+      throw DiffUsageError{"unknown option '" + a + "' for 'featc diff'"};
+    } else {
+      files.push_back(a);
+    }
+  }
+  if (files.size() != 2)
+    throw DiffUsageError{"'featc diff' needs ORIGINAL and MODIFIED files, got " +
+                         std::to_string(files.size())};
+  o.original = files[0];
+  o.modified = files[1];
+  return o;
+}
+
+std::shared_ptr<const SourceFile> readScript(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw DiffUsageError{"cannot read '" + path + "': " + std::strerror(errno)};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return std::make_shared<const SourceFile>(SourceFile{path, text.str()});
+}
+
+// Numbers as `featc run --json` writes them: 12 significant digits, integers
+// without a fraction, no -0.
+ordered_json number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.12g", v);
+  double rounded = std::strtod(buffer, nullptr);
+  if (rounded == 0) return 0;
+  if (std::abs(rounded) < 1e15 && rounded == std::floor(rounded))
+    return static_cast<std::int64_t>(rounded);
+  return rounded;
+}
+
+std::string_view presence(const kernel::FeatureDifference& d) {
+  if (d.original && d.modified) return d.unchanged ? "unchanged" : "changed";
+  return d.modified ? "added" : "removed";
+}
+
+// The faces whose boundary nature differs between the models.
+struct ChangedFaces {
+  std::size_t count = 0;
+  double area = 0;
+};
+
+ChangedFaces changedFaces(const kernel::FeatureDifference& d, const Classification& c) {
+  ChangedFaces faces;
+  const auto& classes = d.classes[kernel::index(Dimension::Face)];
+  for (std::size_t f = 0; f < classes.size(); ++f)
+    if (classes[f] == c) {
+      ++faces.count;
+      faces.area += d.complex.measure(Dimension::Face, f);
+    }
+  return faces;
+}
+
+const Classification kToBoundary{false, true};
+const Classification kToNonBoundary{true, false};
+
+std::string_view alignmentName(kernel::Alignment a) {
+  return a == kernel::Alignment::Origin ? "origin" : "centre";
+}
+
+ordered_json facesJson(const ChangedFaces& faces) {
+  return {{"count", faces.count}, {"area", number(faces.area)}};
+}
+
+ordered_json featureJson(const kernel::FeatureDifference& d, double persistentAdditive) {
+  ordered_json volume = ordered_json::object();
+  for (Change c : kChanges) volume[std::string(kernel::changeName(c))] = number(d.total(Dimension::Cell, c));
+  ordered_json byClass = ordered_json::object();
+  for (std::optional<bool> o : {std::optional(true), std::optional(false), std::optional<bool>()})
+    for (std::optional<bool> m : {std::optional(true), std::optional(false), std::optional<bool>()}) {
+      Classification c{o, m};
+      if (c.change()) byClass[kernel::classificationName(Dimension::Cell, c)] = number(d.total(Dimension::Cell, c));
+    }
+  return {{"name", d.name},
+          {"status", presence(d)},
+          {"volume", volume},
+          {"volume_by_classification", byClass},
+          {"persistent_identical_additive", number(persistentAdditive)},
+          {"faces",
+           {{"modified_to_boundary", facesJson(changedFaces(d, kToBoundary))},
+            {"modified_to_non_boundary", facesJson(changedFaces(d, kToNonBoundary))}}}};
+}
+
+std::string jsonDiff(const DiffOptions& o, const Evaluation& modified,
+                     const kernel::DifferenceModel& difference,
+                     const kernel::CombinedModel& combined) {
+  ordered_json features = ordered_json::array();
+  for (std::size_t i = 0; i < difference.features.size(); ++i)
+    features.push_back(featureJson(difference.features[i], combined.persistentAdditive[i]));
+  ordered_json doc = {
+      {"original", o.original},
+      {"modified", o.modified},
+      {"units", kernel::unitsName(modified.model.units)},
+      {"alignment", alignmentName(difference.alignment)},
+      {"features", features},
+      {"combined",
+       {{"copycells", combined.copycells.size()},
+        {"newcells", combined.newcells.size()},
+        {"copy_volume", number(combined.copyVolume)},
+        {"new_volume", number(combined.newVolume)}}}};
+  return doc.dump(2) + "\n";
+}
+
+std::string textDiff(const DiffOptions& o, const Evaluation& modified,
+                     const kernel::DifferenceModel& difference,
+                     const kernel::CombinedModel& combined) {
+  using kernel::formatNumber;
+  std::ostringstream t;
+  t << "difference " << o.original << " -> " << o.modified << " (aligned on each feature's "
+    << (difference.alignment == kernel::Alignment::Origin ? "local origin" : "centre")
+    << "; volumes in " << kernel::unitsName(modified.model.units) << "^3)\n";
+  t << std::left << std::setw(16) << "feature" << std::setw(11) << "status";
+  for (Change c : kChanges) t << std::setw(22) << kernel::changeName(c);
+  t << "\n";
+  for (const auto& d : difference.features) {
+    t << std::setw(16) << d.name << std::setw(11) << presence(d);
+    for (Change c : kChanges) t << std::setw(22) << formatNumber(d.total(Dimension::Cell, c));
+    t << "\n";
+  }
+  t << "faces that changed interpretation:\n";
+  bool any = false;
+  for (const auto& d : difference.features) {
+    ChangedFaces toBoundary = changedFaces(d, kToBoundary);
+    ChangedFaces toInner = changedFaces(d, kToNonBoundary);
+    if (toBoundary.count + toInner.count == 0) continue;
+    any = true;
+    t << "  " << d.name << ": modified to boundary " << toBoundary.count << " (area "
+      << formatNumber(toBoundary.area) << "), modified to non-boundary " << toInner.count
+      << " (area " << formatNumber(toInner.area) << ")\n";
+  }
+  if (!any) t << "  none\n";
+  t << "combined modified model: " << combined.copycells.size() << " copycells (volume "
+    << formatNumber(combined.copyVolume) << "), " << combined.newcells.size()
+    << " newcells (volume " << formatNumber(combined.newVolume) << ")\n";
+  return t.str();
+}
+
+int diff(const DiffOptions& o, std::ostream& out, std::ostream& err) {
+  Evaluation original = evaluateScript(readScript(o.original), {.overrides = {}, .buildGeometry = false});
+  Evaluation modified = evaluateScript(readScript(o.modified), {.overrides = {}, .buildGeometry = false});
+  err << formatDiagnostics(original.diagnostics) << formatDiagnostics(modified.diagnostics);
+  if (original.diagnostics.hasErrors() || modified.diagnostics.hasErrors()) return kExitScriptError;
+  if (original.model.units != modified.model.units) {
+    err << "featc: the scripts are in different units (" << kernel::unitsName(original.model.units)
+        << " and " << kernel::unitsName(modified.model.units) << "); features cannot be compared\n";
+    return kExitScriptError;
+  }
+  auto computed = kernel::computeDifference(original.model, original.placement, modified.model,
+                                            modified.placement, {.alignment = o.alignment});
+  err << formatDiagnostics(computed.diagnostics);
+  if (!computed.difference) return kExitScriptError;
+  auto combined = kernel::combineModified(*computed.difference, modified.model, modified.placement);
+  err << formatDiagnostics(combined.diagnostics);
+  if (!combined.combined) return kExitScriptError;
+
+  out << (o.json ? jsonDiff(o, modified, *computed.difference, *combined.combined)
+                 : textDiff(o, modified, *computed.difference, *combined.combined));
+  if (o.output) {
+    if (auto problem = kernel::writeDifferenceVtu(*computed.difference, original.model,
+                                                  original.placement, modified.model,
+                                                  modified.placement, *o.output)) {
+      err << "featc: " << *problem << "\n";
+      return kExitScriptError;
+    }
+    if (!o.json) out << "wrote " << *o.output << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+int runDiff(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  try {
+    return diff(parseDiffOptions(args), out, err);
+  } catch (const DiffUsageError& e) {
+    err << "featc: " << e.message << "\n" << kDiffUsage;
+    return kExitUsage;
+  }
+}
+
+}  // namespace featc::cli

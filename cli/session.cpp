@@ -1,0 +1,260 @@
+#include "cli/session.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <set>
+#include <unistd.h>
+
+#include "cli/report.hpp"
+#include "grammar/parse.hpp"
+#include "kernel/expression.hpp"
+#include "views/inverse_edit.hpp"
+
+namespace featc::cli {
+
+namespace {
+
+grammar::ExprPtr parseEditExpression(const std::string& target, const std::string& text,
+                                     std::string& problem) {
+  auto source = std::make_shared<const SourceFile>(SourceFile{"set " + target, text});
+  auto parsed = grammar::parseExpression(source);
+  if (parsed.diagnostics.hasErrors()) problem = formatDiagnostics(parsed.diagnostics);
+  return parsed.expr;
+}
+
+void collectParams(const grammar::Expr& e, std::set<std::string>& names) {
+  if (e.kind == grammar::Expr::Kind::Param) names.insert(e.name);
+  for (const auto& arg : e.args) collectParams(*arg, names);
+}
+
+// Twelve significant digits: what a person would type, and well inside the
+// precision the edits are solved to.
+std::string formatEditValue(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.12g", v == 0 ? 0.0 : v);
+  return buffer;
+}
+
+std::size_t offsetOf(const SourceFile& file, SourceLoc loc) {
+  std::size_t offset = 0;
+  for (std::uint32_t line = 1; line < loc.line; ++line) offset = file.text.find('\n', offset) + 1;
+  return offset + loc.col - 1;
+}
+
+std::optional<std::string> writeThroughTemporary(const std::string& path, const std::string& text) {
+  std::string temporary = path + ".tmp-" + std::to_string(::getpid());
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    out << text;
+    if (!out.flush()) {
+      std::filesystem::remove(temporary);
+      return "cannot write '" + path + "'";
+    }
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    std::filesystem::remove(temporary);
+    return "cannot write '" + path + "'";
+  }
+  return std::nullopt;
+}
+
+std::string featureChanges(const Evaluation& before, const Evaluation& after, std::uint32_t i) {
+  const auto& was = before.model.features[i];
+  const auto& is = after.model.features[i];
+  auto wasAnalysis = views::analysisDims(was, before.analysis.features[i]);
+  auto isAnalysis = views::analysisDims(is, after.analysis.features[i]);
+  std::string text;
+  for (std::size_t a = 0; a < is.args.size(); ++a) {
+    double d0 = was.args[a].value, d1 = is.args[a].value;
+    double a0 = wasAnalysis[a].second, a1 = isAnalysis[a].second;
+    if (d0 == d1 && a0 == a1) continue;
+    text += "  " + is.name + "." + is.args[a].name + ": design " + kernel::formatNumber(d0) +
+            " -> " + kernel::formatNumber(d1) + ", analysis " + kernel::formatNumber(a0) + " -> " +
+            kernel::formatNumber(a1) + "\n";
+  }
+  return text;
+}
+
+}  // namespace
+
+Session::Session(std::shared_ptr<const SourceFile> source)
+    : source_(source), original_(evaluateScript(source, {.overrides = {}, .buildGeometry = false})) {
+  script_ = original_.script;
+  current_ = original_;
+}
+
+const Evaluation& Session::currentWithGeometry() {
+  buildDesignGeometry(current_);
+  return current_;
+}
+
+std::optional<Evaluation> Session::evaluateWith(const Edits& edits, std::string& problem) const {
+  std::vector<kernel::Override> overrides;
+  for (const auto& [target, text] : edits) {
+    auto expr = parseEditExpression(target, text, problem);
+    if (!expr) return std::nullopt;
+    overrides.push_back({target, expr});
+  }
+  auto e = evaluateParsed(script_, {.overrides = overrides, .buildGeometry = false});
+  if (e.diagnostics.hasErrors()) {
+    problem = formatDiagnostics(e.diagnostics);
+    return std::nullopt;
+  }
+  return e;
+}
+
+EditOutcome Session::commit(Edits edits, Evaluation evaluation, std::string message) {
+  undo_.push_back(edits_);
+  redo_.clear();
+  edits_ = std::move(edits);
+  current_ = std::move(evaluation);
+  return {true, std::move(message)};
+}
+
+EditOutcome Session::setDesign(const std::string& target, const std::string& expression) {
+  if (!kernel::findOverrideTarget(script_, target))
+    return {false, "no parameter or feature argument '" + target + "' in " + source_->path};
+  std::string problem;
+  if (!parseEditExpression(target, expression, problem)) return {false, problem};
+  Edits edits = edits_;
+  edits[target] = expression;
+  auto e = evaluateWith(edits, problem);
+  if (!e) return {false, "the edit was not made:\n" + problem};
+  return commit(std::move(edits), std::move(*e), target + " = " + expression);
+}
+
+// The design value an analysis edit changes: `via NAME`, the feature
+// argument itself when it is a plain number, or the only model parameter its
+// formula references.
+std::optional<std::string> Session::designTargetFor(const std::string& target,
+                                                    const std::optional<std::string>& via,
+                                                    std::string& problem) const {
+  if (via) {
+    if (!current_.model.findParam(*via)) {
+      problem = "'" + *via + "' is not a model parameter";
+      return std::nullopt;
+    }
+    return via;
+  }
+  grammar::ExprPtr edited;
+  if (auto it = edits_.find(target); it != edits_.end())
+    edited = parseEditExpression(target, it->second, problem);
+  const grammar::Expr* expr = edited ? edited.get() : kernel::findOverrideTarget(script_, target);
+  if (expr->kind == grammar::Expr::Kind::Number) return target;
+  std::set<std::string> params;
+  collectParams(*expr, params);
+  if (params.size() == 1) return *params.begin();
+  std::string candidates;
+  for (const auto& p : params) candidates += (candidates.empty() ? "" : ", ") + p;
+  problem = params.empty()
+                ? "'" + target + "' is a formula without model parameters; edit what it refers to"
+                : "'" + target + "' depends on " + candidates + ": say which with 'via NAME'";
+  return std::nullopt;
+}
+
+EditOutcome Session::setAnalysis(const std::string& target, double value,
+                                 const std::optional<std::string>& via) {
+  auto dot = target.find('.');
+  auto feature = dot == std::string::npos ? std::nullopt
+                                          : current_.model.findFeature(target.substr(0, dot));
+  if (!feature || !kernel::findOverrideTarget(script_, target))
+    return {false, "no feature argument '" + target + "' in " + source_->path};
+  std::string arg = target.substr(dot + 1);
+  std::string problem;
+  auto design = designTargetFor(target, via, problem);
+  if (!design) return {false, "the edit was not made: " + problem};
+
+  double start = design->find('.') == std::string::npos
+                     ? current_.model.params[current_.model.findParam(*design)->v].value
+                     : current_.model.feature(*feature).arg(arg);
+  views::InverseProblem inverse{
+      [&](double x) -> std::optional<double> {
+        Edits trial = edits_;
+        trial[*design] = formatEditValue(x);
+        std::string ignored;
+        auto e = evaluateWith(trial, ignored);
+        if (!e) return std::nullopt;
+        return views::analysisValue(e->model.feature(*feature), e->analysis.feature(*feature), arg);
+      },
+      start, value};
+  auto solution = views::solveInverse(inverse);
+  if (!solution.x) return {false, "the edit was not made: " + solution.failure};
+
+  Edits edits = edits_;
+  edits[*design] = formatEditValue(*solution.x);
+  auto e = evaluateWith(edits, problem);
+  if (!e) return {false, "the edit was not made:\n" + problem};
+  const char* method = solution.method == views::InverseSolution::Method::Exact ? "exact" : "nlopt";
+  return commit(std::move(edits), std::move(*e),
+                "analysis " + target + " = " + kernel::formatNumber(value) + " by " + *design +
+                    " = " + formatEditValue(*solution.x) + " (" + method + ", " +
+                    std::to_string(solution.evaluations) + " derivations)");
+}
+
+bool Session::undo() {
+  if (undo_.empty()) return false;
+  std::string problem;
+  auto e = evaluateWith(undo_.back(), problem);
+  if (!e) return false;  // every state in the history was valid when made
+  redo_.push_back(edits_);
+  edits_ = undo_.back();
+  undo_.pop_back();
+  current_ = std::move(*e);
+  return true;
+}
+
+bool Session::redo() {
+  if (redo_.empty()) return false;
+  std::string problem;
+  auto e = evaluateWith(redo_.back(), problem);
+  if (!e) return false;
+  undo_.push_back(edits_);
+  edits_ = redo_.back();
+  redo_.pop_back();
+  current_ = std::move(*e);
+  return true;
+}
+
+std::string Session::changes() const {
+  std::string text;
+  for (std::size_t p = 0; p < current_.model.params.size(); ++p) {
+    double was = original_.model.params[p].value, is = current_.model.params[p].value;
+    if (was != is)
+      text += "  param " + current_.model.params[p].name + ": " + kernel::formatNumber(was) +
+              " -> " + kernel::formatNumber(is) + "\n";
+  }
+  for (std::uint32_t f = 0; f < current_.model.features.size(); ++f)
+    text += featureChanges(original_, current_, f);
+  return text.empty() ? "no changes\n" : text;
+}
+
+std::string Session::editedText() const {
+  std::vector<std::pair<std::size_t, std::pair<std::size_t, std::string>>> replacements;
+  for (const auto& [target, text] : edits_) {
+    const grammar::Expr* expr = kernel::findOverrideTarget(script_, target);
+    std::size_t begin = offsetOf(*source_, expr->range.begin);
+    std::size_t end = offsetOf(*source_, expr->range.end) + 1;
+    replacements.push_back({begin, {end, text}});
+  }
+  std::sort(replacements.rbegin(), replacements.rend());
+  std::string result = source_->text;
+  for (const auto& [begin, rest] : replacements)
+    result.replace(begin, rest.first - begin, rest.second);
+  return result;
+}
+
+std::optional<std::string> Session::save(const std::optional<std::string>& path) {
+  std::string target = path.value_or(source_->path);
+  std::string text = editedText();
+  if (auto problem = writeThroughTemporary(target, text)) return problem;
+  if (target != source_->path) return std::nullopt;
+  // The saved script is the new start: its text holds the edits now.
+  Session reloaded(std::make_shared<const SourceFile>(SourceFile{source_->path, text}));
+  *this = std::move(reloaded);
+  return std::nullopt;
+}
+
+}  // namespace featc::cli

@@ -1,0 +1,67 @@
+// An editing session over one script (LANGUAGE.md 5.3): the only place
+// besides the command line that keeps state — the script, the edits made to
+// it, their undo and redo history, and both views derived from them.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli/pipeline.hpp"
+
+namespace featc::cli {
+
+// What an edit did, or why it changed nothing.
+struct EditOutcome {
+  bool applied = false;
+  std::string message;
+};
+
+class Session {
+ public:
+  // Evaluates the script; `loaded()` tells whether it had no errors.
+  explicit Session(std::shared_ptr<const SourceFile> source);
+
+  bool loaded() const { return current_.analysed; }
+  const Evaluation& current() const { return current_; }
+  // The current evaluation with its design BRep built (for show --json, export).
+  const Evaluation& currentWithGeometry();
+
+  // set NAME = EXPR | set FEATURE.ARG = EXPR
+  EditOutcome setDesign(const std::string& target, const std::string& expression);
+  // set analysis FEATURE.ARG = VALUE [via NAME]
+  EditOutcome setAnalysis(const std::string& target, double value,
+                          const std::optional<std::string>& via);
+
+  bool undo();
+  bool redo();
+
+  // What the edits since loading (or the last save) changed in both views.
+  std::string changes() const;
+  bool hasUnsavedEdits() const { return !edits_.empty(); }
+
+  // Writes the edited values into the script text, keeping everything else
+  // of it (comments, layout), through a temporary file renamed into place.
+  // Saving over the script itself makes the saved text the new start.
+  std::optional<std::string> save(const std::optional<std::string>& path);
+
+ private:
+  using Edits = std::map<std::string, std::string>;  // target -> expression text
+
+  std::optional<Evaluation> evaluateWith(const Edits& edits, std::string& problem) const;
+  EditOutcome commit(Edits edits, Evaluation evaluation, std::string message);
+  std::optional<std::string> designTargetFor(const std::string& target,
+                                             const std::optional<std::string>& via,
+                                             std::string& problem) const;
+  std::string editedText() const;
+
+  std::shared_ptr<const SourceFile> source_;
+  grammar::Script script_;
+  Evaluation original_, current_;
+  Edits edits_;
+  std::vector<Edits> undo_, redo_;
+};
+
+}  // namespace featc::cli

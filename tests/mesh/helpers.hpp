@@ -1,0 +1,63 @@
+// Mesh test helpers: design solids from scripts and examples, and checks a
+// mesh must pass (positive volumes, corners as nodes, model edges covered).
+#pragma once
+
+#include <algorithm>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "kernel/solid.hpp"
+#include "mesh/mesher.hpp"
+#include "tests/support/script.hpp"
+
+namespace featc::test {
+
+struct Design {
+  Built built;
+  kernel::Solid solid;
+};
+
+inline Design designOf(std::string text) {
+  Built b = build(std::move(text));
+  if (!b.placed) throw std::runtime_error("the script does not place");
+  auto solid = kernel::buildDesignSolid(b.model, b.placement);
+  if (!solid.solid) throw std::runtime_error("the design does not build");
+  return {std::move(b), *solid.solid};
+}
+
+inline std::string example(const std::string& name) {
+  std::ifstream in(std::string(FEATC_SOURCE_DIR) + "/examples/" + name + ".feat");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The thesis's `simple`: a 100×60×20 block with a 30×20×15 block on top.
+inline std::string simpleScript() {
+  return "units mm;\n"
+         "block base(width = 100, length = 60, height = 20);\n"
+         "block top(width = 30, length = 20, height = 15);\n"
+         "attach top.bottom to base.top;\n"
+         "position top.left to base.left = 20;\n"
+         "position top.front to base.front = 15;\n";
+}
+
+inline mesh::MeshResult meshOf(const Design& d, std::size_t nodes, std::uint32_t seed = 1) {
+  mesh::MeshOptions o;
+  o.vtm.nodes = nodes;
+  o.vtm.seed = seed;
+  return mesh::meshSolid(d.solid, d.built.model, d.built.placement, o);
+}
+
+inline std::set<std::pair<std::uint32_t, std::uint32_t>> meshEdges(const mesh::TetMesh& m) {
+  std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
+  for (const auto& t : m.tets)
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b) edges.insert(std::minmax(t[a], t[b]));
+  return edges;
+}
+
+}  // namespace featc::test

@@ -1,0 +1,154 @@
+// The acceptance checks of issue 4 on the examples: volume, corners, model
+// edges, positive volumes, worst element, determinism, and the errors.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <unistd.h>
+
+#include "mesh/writers.hpp"
+#include "tests/mesh/helpers.hpp"
+
+using namespace featc;
+using namespace featc::mesh;
+
+namespace {
+
+double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b, double& t) {
+  Vec3 d = b - a;
+  t = std::clamp(dot(p - a, d) / dot(d, d), 0.0, 1.0);
+  return distance(p, a + t * d);
+}
+
+// The arc-length position of p along the curve, if p lies on it.
+std::optional<double> positionOn(const kernel::BoundaryTriangulation& b, const kernel::BoundaryTriangulation::Curve& c,
+                                 const Vec3& p, double tolerance) {
+  double along = 0;
+  for (std::size_t i = 0; i + 1 < c.points.size(); ++i) {
+    const Vec3& a = b.points[c.points[i]];
+    const Vec3& e = b.points[c.points[i + 1]];
+    double t = 0;
+    if (distanceToSegment(p, a, e, t) < tolerance) return along + t * distance(a, e);
+    along += distance(a, e);
+  }
+  return std::nullopt;
+}
+
+// Every model edge is covered by mesh edges: the mesh nodes on it, in order
+// along it, are joined by edges of the mesh.
+void checkEdgesCovered(const TetMesh& m, const kernel::BoundaryTriangulation& b, double tolerance) {
+  auto edges = test::meshEdges(m);
+  for (const auto& curve : b.curves) {
+    std::vector<std::pair<double, std::uint32_t>> on;
+    for (std::uint32_t i = 0; i < m.points.size(); ++i) {
+      if (m.nodeKind[i] != NodeKind::Edge && m.nodeKind[i] != NodeKind::Corner) continue;
+      if (auto s = positionOn(b, curve, m.points[i], tolerance)) on.emplace_back(*s, i);
+    }
+    std::sort(on.begin(), on.end());
+    INFO("model edge " << curve.edge);
+    REQUIRE(on.size() >= (curve.closed() ? 3u : 2u));
+    std::size_t pairs = curve.closed() ? on.size() : on.size() - 1;
+    for (std::size_t k = 0; k < pairs; ++k) {
+      auto a = on[k].second, c = on[(k + 1) % on.size()].second;
+      CHECK(edges.count(std::minmax(a, c)) == 1);
+    }
+  }
+}
+
+void checkMesh(const test::Design& d, const MeshResult& r) {
+  INFO(r.error << " " << r.hint);
+  REQUIRE(r.mesh);
+  const TetMesh& m = *r.mesh;
+  double modelVolume = d.solid.volume();
+  CHECK(std::abs(r.quality.volume - modelVolume) / modelVolume < 0.005);
+  for (const Tet& t : m.tets) REQUIRE(signedVolume(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]) > 0);
+  CHECK(r.quality.below01 == 0);
+  CHECK(r.quality.qMin >= 0.1);
+
+  auto boundary = kernel::triangulateBoundary(d.solid, MeshOptions{}.deflection * r.stats.spacing,
+                                              MeshOptions{}.angularDeflection);
+  REQUIRE(boundary.boundary);
+  std::set<Vec3> points(m.points.begin(), m.points.end());
+  for (std::uint32_t c : boundary.boundary->corners) CHECK(points.count(boundary.boundary->points[c]) == 1);
+  checkEdgesCovered(m, *boundary.boundary, 1e-6 * r.stats.spacing);
+
+  REQUIRE(m.tetFeature.size() == m.tets.size());
+  REQUIRE(m.triangleFace.size() == m.boundaryTriangles.size());
+  for (std::uint32_t f : m.triangleFace) CHECK(f < m.faceCount);
+  std::set<std::uint32_t> faces(m.triangleFace.begin(), m.triangleFace.end());
+  CHECK(faces.size() == m.faceCount);
+}
+
+}  // namespace
+
+TEST_CASE("simple: the VTM mesh passes every check", "[mesh]") {
+  auto d = test::designOf(test::simpleScript());
+  auto r = test::meshOf(d, 3000);
+  checkMesh(d, r);
+  std::set<std::uint32_t> features(r.mesh->tetFeature.begin(), r.mesh->tetFeature.end());
+  CHECK(features == std::set<std::uint32_t>{0, 1});
+}
+
+TEST_CASE("rib: the VTM mesh passes every check", "[mesh]") {
+  auto d = test::designOf(test::example("rib"));
+  checkMesh(d, test::meshOf(d, 3000));
+}
+
+TEST_CASE("bracket: the VTM mesh passes every check", "[mesh]") {
+  auto d = test::designOf(test::example("bracket"));
+  checkMesh(d, test::meshOf(d, 3000));
+}
+
+TEST_CASE("pins (tool1): the VTM mesh passes every check", "[mesh][slow]") {
+  auto d = test::designOf(test::example("pins"));
+  checkMesh(d, test::meshOf(d, 8000));
+}
+
+TEST_CASE("the same seed gives the same mesh, another seed another", "[mesh]") {
+  auto d = test::designOf(test::simpleScript());
+  auto a = test::meshOf(d, 1500, 7);
+  auto b = test::meshOf(d, 1500, 7);
+  auto c = test::meshOf(d, 1500, 8);
+  REQUIRE(a.mesh);
+  REQUIRE(b.mesh);
+  REQUIRE(c.mesh);
+  CHECK(a.mesh->fingerprint() == b.mesh->fingerprint());
+  CHECK(a.mesh->fingerprint() != c.mesh->fingerprint());
+}
+
+TEST_CASE("a model too fine for the node count fails with a clear error and a hint", "[mesh]") {
+  auto d = test::designOf(test::example("pins"));
+  auto r = test::meshOf(d, 1000);
+  CHECK_FALSE(r.mesh);
+  CHECK_THAT(r.error, Catch::Contains("too fine for 1000 nodes"));
+  CHECK_THAT(r.hint, Catch::Contains("--nodes"));
+}
+
+TEST_CASE("the writers write MSH 4.1, VTU and Medit through a temporary file", "[mesh]") {
+  auto d = test::designOf(test::simpleScript());
+  auto r = test::meshOf(d, 1000);
+  REQUIRE(r.mesh);
+  auto dir = std::filesystem::temp_directory_path() / ("featc_mesh_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  for (const char* name : {"m.msh", "m.vtu", "m.mesh"}) {
+    std::string path = (dir / name).string();
+    REQUIRE_FALSE(writeMesh(*r.mesh, path, *meshFormatFor(path)));
+    std::ifstream in(path);
+    std::string first;
+    std::getline(in, first);
+    CHECK_FALSE(first.empty());
+  }
+  std::ifstream msh(dir / "m.msh");
+  std::string text((std::istreambuf_iterator<char>(msh)), std::istreambuf_iterator<char>());
+  CHECK_THAT(text, Catch::StartsWith("$MeshFormat\n4.1 0 8\n"));
+  CHECK_THAT(text, Catch::Contains("3 1 \"base\"") && Catch::Contains("3 2 \"top\""));
+  REQUIRE_FALSE(writeQualitySvg(r.quality, "simple", (dir / "q.svg").string()));
+  std::size_t files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    CHECK(entry.path().string().find(".tmp-") == std::string::npos);
+    ++files;
+  }
+  CHECK(files == 4);
+  CHECK(writeMesh(*r.mesh, (dir / "missing" / "m.msh").string(), MeshFormat::Msh).has_value());
+  std::filesystem::remove_all(dir);
+}

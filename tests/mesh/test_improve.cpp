@@ -1,0 +1,75 @@
+// The flips of thesis 4.5 on constructed configurations.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "mesh/improve.hpp"
+#include "mesh/quality.hpp"
+
+using namespace featc::mesh;
+
+namespace {
+
+Tet positive(const std::vector<Vec3>& p, Tet t) {
+  if (signedVolume(p[t[0]], p[t[1]], p[t[2]], p[t[3]]) < 0) std::swap(t[0], t[1]);
+  return t;
+}
+
+// An equilateral triangle of side 1 in z = 0 (points 0-2) and apexes on its
+// axis at z = -height (3) and z = +height (4).
+std::vector<Vec3> bipyramid(double height) {
+  double r = 1 / std::sqrt(3.0);
+  std::vector<Vec3> p;
+  for (int k = 0; k < 3; ++k) {
+    double angle = 2 * M_PI * k / 3;
+    p.push_back({r * std::cos(angle), r * std::sin(angle), 0});
+  }
+  p.push_back({0, 0, -height});
+  p.push_back({0, 0, height});
+  return p;
+}
+
+double volumeOf(const std::vector<Vec3>& p, const std::vector<Tet>& tets) {
+  double v = 0;
+  for (const Tet& t : tets) v += signedVolume(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
+  return v;
+}
+
+double worstOf(const std::vector<Vec3>& p, const std::vector<Tet>& tets) {
+  double q = 1;
+  for (const Tet& t : tets) q = std::min(q, tetQuality(p, t));
+  return q;
+}
+
+}  // namespace
+
+TEST_CASE("a 2-3 flip replaces two flat tets by three better ones", "[mesh]") {
+  auto p = bipyramid(0.1);
+  std::vector<Tet> tets{positive(p, {0, 1, 2, 3}), positive(p, {0, 1, 2, 4})};
+  double before = worstOf(p, tets);
+  double volume = volumeOf(p, tets);
+  auto stats = improveByFlips(p, tets, {.target = 0.3, .maxPasses = 8});
+  CHECK(stats.flips23 == 1);
+  REQUIRE(tets.size() == 3);
+  CHECK(worstOf(p, tets) > before);
+  CHECK(volumeOf(p, tets) == Approx(volume));
+}
+
+TEST_CASE("a 3-2 flip replaces three tets around a long edge by two", "[mesh]") {
+  auto p = bipyramid(0.8);
+  std::vector<Tet> tets{positive(p, {0, 1, 3, 4}), positive(p, {1, 2, 3, 4}), positive(p, {2, 0, 3, 4})};
+  double before = worstOf(p, tets);
+  double volume = volumeOf(p, tets);
+  auto stats = improveByFlips(p, tets, {.target = 0.9, .maxPasses = 8});
+  CHECK(stats.flips32 == 1);
+  REQUIRE(tets.size() == 2);
+  CHECK(worstOf(p, tets) > before);
+  CHECK(volumeOf(p, tets) == Approx(volume));
+}
+
+TEST_CASE("no flip is made when it would not raise the worst quality", "[mesh]") {
+  auto p = bipyramid(0.8);
+  std::vector<Tet> tets{positive(p, {0, 1, 2, 3}), positive(p, {0, 1, 2, 4})};
+  auto stats = improveByFlips(p, tets, {.target = 0.999, .maxPasses = 8});
+  CHECK(stats.flips23 + stats.flips32 == 0);
+  CHECK(tets.size() == 2);
+}

@@ -1,0 +1,97 @@
+// Node distribution and the node split (thesis 4.1, 4.3) on small domains.
+#include <catch2/catch.hpp>
+
+#include "mesh/domain.hpp"
+#include "mesh/vtm.hpp"
+#include "tests/mesh/helpers.hpp"
+
+using namespace featc;
+using namespace featc::mesh;
+
+namespace {
+
+Domain boxDomain(double w, double l, double h, double spacing) {
+  auto design = test::designOf("units mm;\nblock b(width = " + std::to_string(w) + ", length = " + std::to_string(l) +
+                               ", height = " + std::to_string(h) + ");\n");
+  auto boundary = kernel::triangulateBoundary(design.solid, 0.01, 0.25);
+  REQUIRE(boundary.boundary);
+  auto domain = makeDomain(*boundary.boundary, {spacing, 10});
+  REQUIRE(domain.domain);
+  return *domain.domain;
+}
+
+double distanceToLine(const Vec3& p, const Vec3& a, const Vec3& b) {
+  Vec3 d = b - a;
+  Vec3 q = a + (dot(p - a, d) / dot(d, d)) * d;
+  return distance(p, q);
+}
+
+}  // namespace
+
+TEST_CASE("the domain of a box: inside test, closest boundary point, samples and corners", "[mesh]") {
+  Domain d = boxDomain(10, 20, 30, 2);
+  CHECK(d.inside({5, 10, 15}));
+  CHECK_FALSE(d.inside({5, 10, 31}));
+  CHECK(d.controlVolume() == Approx(6000));
+  auto b = d.closestBoundaryPoint({5, 10, 29});
+  CHECK(b.distance == Approx(1));
+  CHECK(b.normal[2] == Approx(1));
+  CHECK(d.corners().size() == 8);
+  CHECK(d.boundary().curves.size() == 12);
+  double area = 0, length = 0;
+  for (const auto& s : d.faceSamples()) area += s.measure;
+  for (const auto& s : d.edgeSamples()) length += s.measure;
+  CHECK(area == Approx(2 * (10 * 20 + 20 * 30 + 10 * 30)));
+  CHECK(length == Approx(4 * (10 + 20 + 30)));
+}
+
+TEST_CASE("nodes are distributed with the corners fixed, the same for the same seed", "[mesh]") {
+  Domain d = boxDomain(10, 20, 30, 2);
+  VtmOptions o;
+  o.nodes = 500;
+  auto a = distributeNodes(d, o);
+  auto b = distributeNodes(d, o);
+  o.seed = 2;
+  auto c = distributeNodes(d, o);
+  CHECK(a.size() == Approx(500).margin(2));
+  CHECK(std::count_if(a.begin(), a.end(), [](const Node& n) { return n.fixed && n.kind == NodeKind::Corner; }) == 8);
+  for (const Node& n : a) CHECK(d.inside(n.p));
+  REQUIRE(a.size() == b.size());
+  bool same = true, differs = false;
+  for (std::size_t i = 0; i < a.size(); ++i) same = same && a[i].p == b[i].p;
+  for (std::size_t i = 0; i < std::min(a.size(), c.size()); ++i) differs = differs || a[i].p != c[i].p;
+  CHECK(same);
+  CHECK(differs);
+}
+
+TEST_CASE("a node pulled by samples of several model edges is split, one node per edge", "[mesh]") {
+  // A long thin bar: the one free node in its middle is the nearest node of
+  // the samples of all four long edges there.
+  Domain d = boxDomain(20, 2, 2, 1);
+  std::vector<Node> nodes;
+  for (const Vec3& c : d.corners()) nodes.push_back({c, NodeKind::Corner, true});
+  nodes.push_back({{10, 1, 1}});
+
+  auto hanging = nodes;
+  CHECK(boundaryPhase(d, hanging, false) == 0);
+  CHECK(hanging.size() == 9);
+  CHECK(hanging.back().kind == NodeKind::Edge);
+
+  CHECK(boundaryPhase(d, nodes, true) == 3);
+  REQUIRE(nodes.size() == 12);
+  std::set<std::uint32_t> edges;
+  for (std::size_t i = 8; i < nodes.size(); ++i) {
+    const Node& n = nodes[i];
+    CHECK(n.kind == NodeKind::Edge);
+    edges.insert(n.entity);
+    const auto& curve = d.boundary().curves[n.entity];
+    const auto& pts = d.boundary().points;
+    CHECK(distanceToLine(n.p, pts[curve.points.front()], pts[curve.points.back()]) == Approx(0).margin(1e-9));
+  }
+  CHECK(edges.size() == 4);
+}
+
+TEST_CASE("the node spacing and the node count are inverse", "[mesh]") {
+  double h = nodeSpacing(1e6, 15000);
+  CHECK(nodesForSpacing(1e6, h) == 15000);
+}
