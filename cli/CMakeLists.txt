@@ -5,6 +5,7 @@ add_library(featc_cli STATIC
   diff_command.cpp
   mesh_command.cpp
   pipeline.cpp
+  repl.cpp
   report_json.cpp
   report_text.cpp
   session.cpp
@@ -12,7 +13,7 @@ add_library(featc_cli STATIC
 target_include_directories(featc_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(featc_cli PRIVATE ${FEATC_WARNINGS})
 target_compile_definitions(featc_cli PRIVATE FEATC_VERSION="${PROJECT_VERSION}")
-target_link_libraries(featc_cli PUBLIC featc_views featc_grammar featc_mesh PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(featc_cli PUBLIC featc_views featc_grammar featc_mesh PRIVATE nlohmann_json::nlohmann_json readline)
 
 add_executable(featc main.cpp)
 target_link_libraries(featc PRIVATE featc_cli)

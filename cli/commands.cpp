@@ -1,5 +1,7 @@
 #include "cli/commands.hpp"
 
+#include <unistd.h>
+
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -9,6 +11,7 @@
 #include "cli/diff_command.hpp"
 #include "cli/mesh_command.hpp"
 #include "cli/pipeline.hpp"
+#include "cli/repl.hpp"
 #include "cli/report.hpp"
 #include "grammar/parse.hpp"
 
@@ -23,6 +26,7 @@ constexpr const char* kUsage =
     "       featc mesh FILE [--view design|analysis] [--nodes N | --size H] [--iterations K]\n"
     "                       [--seed S] [--graded] -o OUT.msh|OUT.vtu|OUT.mesh [--report OUT.svg] [--json]\n"
     "       featc diff ORIGINAL.feat MODIFIED.feat [--align origin|centre] [--json] [-o DIFF.vtu]\n"
+    "       featc repl FILE\n"
     "       featc --help | --version\n";
 
 struct UsageError {
@@ -115,17 +119,13 @@ int check(const Options& o, std::ostream& out, std::ostream& err) {
 
 int run(const Options& o, std::ostream& out, std::ostream& err) {
   auto source = readSource(o.file);
-  std::optional<kernel::ExportFormat> format;
-  if (o.output) {
-    format = kernel::exportFormatFor(*o.output);
-    if (!format) throw UsageError{"-o: unknown format of '" + *o.output + "' (use .step, .stl or .brep)"};
-    if (o.view == View::Analysis)
-      throw UsageError{"-o exports the design view; the analysis geometry is not built yet"};
-  }
+  if (o.output && !kernel::exportFormatFor(*o.output))
+    throw UsageError{"-o: unknown format of '" + *o.output + "' (use .step, .stl or .brep)"};
   // Checked against the parsed script before anything else, so that a
   // misspelt --set is a usage error, not a script error.
   auto overrides = parseOverrides(o.sets, grammar::parseScript(source).script, err);
-  auto e = evaluateScript(source, {.overrides = overrides, .buildGeometry = true});
+  auto e = evaluateScript(source, {.overrides = overrides, .buildGeometry = false});
+  if (e.analysed) viewShape(e, o.view);
   if (o.json)
     out << jsonReport(e, o.view);
   else
@@ -133,7 +133,7 @@ int run(const Options& o, std::ostream& out, std::ostream& err) {
   if (e.diagnostics.hasErrors()) return kExitScriptError;
   if (!o.json) out << textReport(e, o.view);
   if (o.output) {
-    if (auto problem = kernel::exportSolid(*e.design, *o.output, *format, e.model.units)) {
+    if (auto problem = exportView(e, o.view, *o.output)) {
       err << "featc: " << *problem << "\n";
       return kExitScriptError;
     }
@@ -160,6 +160,10 @@ int runFeatc(const std::vector<std::string>& args, std::ostream& out, std::ostre
   try {
     if (args[0] == "mesh") return runMesh({args.begin() + 1, args.end()}, out, err);
     if (args[0] == "diff") return runDiff({args.begin() + 1, args.end()}, out, err);
+    if (args[0] == "repl") {
+      if (args.size() != 2) throw UsageError{"'featc repl' takes one FILE"};
+      return runRepl(args[1], std::cin, out, err, ::isatty(STDIN_FILENO) != 0);
+    }
     if (args[0] != "check" && args[0] != "run")
       throw UsageError{"unknown command '" + args[0] + "'"};
     Options o = parseOptions(args);

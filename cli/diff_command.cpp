@@ -114,14 +114,7 @@ struct ChangedFaces {
 };
 
 ChangedFaces changedFaces(const kernel::FeatureDifference& d, const Classification& c) {
-  ChangedFaces faces;
-  const auto& classes = d.classes[kernel::index(Dimension::Face)];
-  for (std::size_t f = 0; f < classes.size(); ++f)
-    if (classes[f] == c) {
-      ++faces.count;
-      faces.area += d.complex.measure(Dimension::Face, f);
-    }
-  return faces;
+  return {d.count(Dimension::Face, c), d.total(Dimension::Face, c)};
 }
 
 const Classification kToBoundary{false, true};

@@ -66,4 +66,42 @@ void buildDesignGeometry(Evaluation& e) {
   e.design = std::move(solid.solid);
 }
 
+void buildAnalysisGeometry(Evaluation& e) {
+  if (e.analysisShape || !e.analysed) return;
+  std::vector<kernel::AnalysisPiece> pieces;
+  for (std::uint32_t i = 0; i < e.model.features.size(); ++i) {
+    const auto& a = e.analysis.features[i];
+    using Dimension = kernel::AnalysisPiece::Dimension;
+    Dimension dimension = Dimension::Solid;
+    switch (a.abstraction.kind) {
+      case views::Abstraction::Omitted: continue;
+      case views::Abstraction::Plate: dimension = Dimension::Face; break;
+      case views::Abstraction::Beam: dimension = Dimension::Edge; break;
+      case views::Abstraction::Solid: break;
+    }
+    pieces.push_back({kernel::FeatureId{i}, dimension, a.local});
+  }
+  auto shape = kernel::buildAnalysisShape(e.model, e.placement, pieces);
+  e.diagnostics.append(shape.diagnostics);
+  e.analysisShape = std::move(shape.solid);
+}
+
+const kernel::Solid* viewShape(Evaluation& e, View view) {
+  if (view == View::Design) {
+    buildDesignGeometry(e);
+    return e.design ? &*e.design : nullptr;
+  }
+  buildAnalysisGeometry(e);
+  return e.analysisShape ? &*e.analysisShape : nullptr;
+}
+
+std::optional<std::string> exportView(Evaluation& e, View view, const std::string& path) {
+  auto format = kernel::exportFormatFor(path);
+  if (!format) return "unknown format of '" + path + "' (use .step, .stl or .brep)";
+  const kernel::Solid* shape = viewShape(e, view);
+  if (!shape) return "the " + std::string(view == View::Design ? "design" : "analysis") +
+                     " geometry could not be built";
+  return kernel::exportSolid(*shape, path, *format, e.model.units);
+}
+
 }  // namespace featc::cli

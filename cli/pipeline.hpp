@@ -13,10 +13,13 @@
 #include "kernel/model.hpp"
 #include "kernel/placement.hpp"
 #include "kernel/solid.hpp"
+#include "kernel/analysis_shape.hpp"
 #include "views/abstraction.hpp"
 #include "views/analysis_view.hpp"
 
 namespace featc::cli {
+
+enum class View { Design, Analysis };
 
 struct PipelineOptions {
   std::vector<kernel::Override> overrides;  // --set NAME=VALUE
@@ -31,6 +34,7 @@ struct Evaluation {
   views::AbstractionResult abstraction;
   views::AnalysisView analysis;         // abstractions with their adjustments
   std::optional<kernel::Solid> design;  // the design BRep, when built
+  std::optional<kernel::Solid> analysisShape;  // plates, beams and solids, when built
   Diagnostics diagnostics;              // of every stage that ran
   bool placed = false;                  // model and placement are complete
   bool analysed = false;                // the analysis view is complete
@@ -45,5 +49,16 @@ Evaluation evaluateParsed(const grammar::Script& script, const PipelineOptions& 
 
 // Builds the design BRep of an evaluation that has none yet.
 void buildDesignGeometry(Evaluation& evaluation);
+// Builds the analysis view's shape (kernel/analysis_shape.hpp) of an
+// evaluation whose analysis view is complete and has none yet.
+void buildAnalysisGeometry(Evaluation& evaluation);
+
+// The BRep of a view, built if needed; null when it could not be built (the
+// reasons are in the evaluation's diagnostics).
+const kernel::Solid* viewShape(Evaluation& evaluation, View view);
+
+// Writes a view's BRep as STEP, STL or BREP (by the extension of `path`);
+// an error message on failure.
+std::optional<std::string> exportView(Evaluation& evaluation, View view, const std::string& path);
 
 }  // namespace featc::cli

@@ -8,10 +8,14 @@
 
 namespace featc::cli {
 
-enum class View { Design, Analysis };
+// How the analysis view shows a dimension (thesis 8.3): the adjusted value
+// (900), the design value with its adjustments (920 -10 -10), or the design
+// value alone (920).
+enum class Values { Adjusted, Annotated, Design };
 
 std::string jsonReport(const Evaluation& evaluation, View view);
-std::string textReport(const Evaluation& evaluation, View view);
+std::string textReport(const Evaluation& evaluation, View view,
+                       Values values = Values::Adjusted);
 
 // Diagnostics as `file:line:col: severity: message` with the source line and a caret.
 std::string formatDiagnostics(const Diagnostics& diagnostics);

@@ -110,9 +110,10 @@ std::string jsonReport(const Evaluation& e, View view) {
   }
   doc["params"] = params;
   doc["features"] = features;
-  if (e.design) {
-    doc["volume"] = number(e.design->volume());
-    doc["area"] = number(e.design->area());
+  const auto& shape = view == View::Design ? e.design : e.analysisShape;
+  if (shape) {
+    doc["volume"] = number(shape->volume());
+    doc["area"] = number(shape->area());
   }
   ordered_json diagnostics = ordered_json::array();
   for (const auto& d : e.diagnostics.all()) diagnostics.push_back(diagnosticJson(d));

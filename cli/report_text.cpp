@@ -29,19 +29,6 @@ std::string formatRotation(const kernel::Rotation& r) {
   return text;
 }
 
-std::string formatDims(const kernel::Feature& f) {
-  std::string text;
-  for (const auto& a : f.args) text += (text.empty() ? "" : " ") + a.name + "=" + formatValue(a.value);
-  return text;
-}
-
-std::string formatAbstraction(const kernel::Feature& f, const views::FeatureAbstraction& a) {
-  std::string text(views::abstractionName(a.kind));
-  if (a.kind == views::Abstraction::Plate) text += " (drop " + views::dimensionName(f, a.axis) + ")";
-  if (a.kind == views::Abstraction::Beam) text += " (along " + views::dimensionName(f, a.axis) + ")";
-  return text;
-}
-
 // Columns padded to their widest cell.
 std::string formatTable(const std::vector<std::vector<std::string>>& rows) {
   std::vector<std::size_t> width;
@@ -60,9 +47,76 @@ std::string formatTable(const std::vector<std::vector<std::string>>& rows) {
   return out.str();
 }
 
+std::string formatDims(const kernel::Feature& f) {
+  std::string text;
+  for (const auto& a : f.args) text += (text.empty() ? "" : " ") + a.name + "=" + formatValue(a.value);
+  return text;
+}
+
+// The adjustments that change the dimension along local `axis`.
+std::string formatDeltas(const views::AnalysisFeature& a, int axis) {
+  std::string text;
+  for (const auto& adj : a.adjustments) {
+    int faceAxis = adj.face == kernel::Entity::Left || adj.face == kernel::Entity::Right   ? 0
+                   : adj.face == kernel::Entity::Front || adj.face == kernel::Entity::Back ? 1
+                                                                                            : 2;
+    if (faceAxis == axis) text += std::string(adj.delta > 0 ? "+" : "") + formatValue(adj.delta);
+  }
+  return text;
+}
+
+std::string formatAnalysisDims(const kernel::Feature& f, const views::AnalysisFeature& a,
+                               Values values) {
+  if (values == Values::Design) return formatDims(f);
+  auto adjusted = views::analysisDims(f, a);
+  std::string text;
+  for (std::size_t i = 0; i < f.args.size(); ++i) {
+    const auto& arg = f.args[i];
+    int axis = arg.name == "width" || arg.name == "radius" ? 0 : arg.name == "length" ? 1 : 2;
+    std::string value = formatValue(adjusted[i].second);
+    if (values == Values::Annotated) {
+      std::string deltas = arg.name == "radius" ? "" : formatDeltas(a, axis);
+      value = deltas.empty() ? formatValue(arg.value) : formatValue(arg.value) + deltas;
+    } else if (adjusted[i].second == 0) {
+      value = "0 (" + formatValue(arg.value) + " dropped)";
+    }
+    text += (text.empty() ? "" : " ") + arg.name + "=" + value;
+  }
+  return text;
+}
+
+// The statement text of a constraint, as the user wrote it.
+std::string constraintText(const kernel::Constraint& c) {
+  std::string_view line = c.range.file->lineText(c.range.begin.line);
+  std::size_t from = c.range.begin.col - 1;
+  std::size_t to = c.range.end.line == c.range.begin.line ? c.range.end.col : line.size();
+  return std::string(line.substr(from, to - from));
+}
+
+std::string formatAdjustments(const Evaluation& e) {
+  std::vector<std::vector<std::string>> rows{{"face", "delta", "because of", "at"}};
+  for (std::uint32_t i = 0; i < e.model.features.size(); ++i)
+    for (const auto& adj : e.analysis.features[i].adjustments) {
+      const auto& c = e.model.constraint(adj.constraint);
+      rows.push_back({e.model.features[i].name + "." + std::string(kernel::entityName(adj.face)),
+                      std::string(adj.delta > 0 ? "+" : "") + formatValue(adj.delta) +
+                          (adj.delta > 0 ? " extension" : " retraction"),
+                      constraintText(c), formatLocation(c.range)});
+    }
+  if (rows.size() == 1) return "\nno adjustments\n";
+  return "\nadjustments\n" + formatTable(rows);
+}
+
+std::string formatAbstraction(const kernel::Feature& f, const views::FeatureAbstraction& a) {
+  std::string text(views::abstractionName(a.kind));
+  if (a.kind == views::Abstraction::Plate) text += " (drop " + views::dimensionName(f, a.axis) + ")";
+  if (a.kind == views::Abstraction::Beam) text += " (along " + views::dimensionName(f, a.axis) + ")";
+  return text;
+}
+
 }  // namespace
 
-std::string textReport(const Evaluation& e, View view) {
+std::string textReport(const Evaluation& e, View view, Values values) {
   std::ostringstream out;
   std::string units(kernel::unitsName(e.model.units));
   out << e.source->path << ": " << (view == View::Design ? "design" : "analysis") << " view, "
@@ -78,13 +132,17 @@ std::string textReport(const Evaluation& e, View view) {
                                  f.nature() == kernel::Nature::Additive ? "add" : "subtract",
                                  formatPoint(frame.origin), formatRotation(frame.rotation)};
     if (view == View::Analysis) row.push_back(formatAbstraction(f, e.abstraction.features[i]));
-    row.push_back(formatDims(f));
+    row.push_back(view == View::Analysis && e.analysed
+                      ? formatAnalysisDims(f, e.analysis.features[i], values)
+                      : formatDims(f));
     rows.push_back(row);
   }
   out << formatTable(rows);
-  if (e.design)
-    out << "\nvolume " << formatValue(e.design->volume()) << " " << units << "^3, area "
-        << formatValue(e.design->area()) << " " << units << "^2\n";
+  if (view == View::Analysis && e.analysed) out << formatAdjustments(e);
+  const auto& shape = view == View::Design ? e.design : e.analysisShape;
+  if (shape)
+    out << "\nvolume " << formatValue(shape->volume()) << " " << units << "^3, area "
+        << formatValue(shape->area()) << " " << units << "^2\n";
   return out.str();
 }
 

@@ -86,8 +86,8 @@ Session::Session(std::shared_ptr<const SourceFile> source)
   current_ = original_;
 }
 
-const Evaluation& Session::currentWithGeometry() {
-  buildDesignGeometry(current_);
+Evaluation& Session::withShape(View view) {
+  viewShape(current_, view);
   return current_;
 }
 

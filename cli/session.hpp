@@ -26,8 +26,8 @@ class Session {
 
   bool loaded() const { return current_.analysed; }
   const Evaluation& current() const { return current_; }
-  // The current evaluation with its design BRep built (for show --json, export).
-  const Evaluation& currentWithGeometry();
+  // The current evaluation with the BRep of `view` built (show, export).
+  Evaluation& withShape(View view);
 
   // set NAME = EXPR | set FEATURE.ARG = EXPR
   EditOutcome setDesign(const std::string& target, const std::string& expression);

@@ -194,6 +194,17 @@ std::vector<Vec3> edgePolyline(const TopoDS_Edge& edge) {
   return points;
 }
 
+// The fuse of at most one argument with cells: that argument, each entity its own origin.
+FuseResult unfused(const std::vector<CellComplex>& arguments, const std::vector<std::size_t>& solid) {
+  if (solid.empty()) return FuseResult{complexOf(compoundOf({})), {}};
+  auto argument = static_cast<std::uint32_t>(solid[0]);
+  FuseResult result{arguments[argument], {}};
+  for (Dimension d : kDimensions)
+    for (std::uint32_t i = 0; i < result.complex.count(d); ++i)
+      result.origins[index(d)].push_back({EntityOrigin{argument, i}});
+  return result;
+}
+
 }  // namespace
 
 CellComplex::CellComplex() : CellComplex(complexOf(compoundOf({}))) {}
@@ -243,9 +254,14 @@ CellComplex featureComplex(const Feature& feature, const Frame& frame) {
 }
 
 FuseResult generalFuse(const std::vector<CellComplex>& arguments) {
+  std::vector<std::size_t> solid;  // the arguments with cells
+  for (std::size_t a = 0; a < arguments.size(); ++a)
+    if (arguments[a].count(Dimension::Cell) > 0) solid.push_back(a);
+  // OCCT refuses to fuse fewer than two shapes; one is its own fuse.
+  if (solid.size() < 2) return unfused(arguments, solid);
   try {
     TopTools_ListOfShape shapes;
-    for (const auto& argument : arguments) shapes.Append(argument.impl().compound);
+    for (std::size_t a : solid) shapes.Append(arguments[a].impl().compound);
     BRepAlgoAPI_BuilderAlgo builder;
     builder.SetArguments(shapes);
     // The arguments are shared immutable complexes: OCCT must not touch them.

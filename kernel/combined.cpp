@@ -14,27 +14,35 @@ bool isPersistentAdditive(const Classification& c) {
   return c.original.value_or(false) && c.modified.value_or(false);
 }
 
-// The differences that need their geometry in the combined model: the rest
-// coincide with their cells of the modified model.
-std::vector<std::size_t> changedInModified(const DifferenceModel& difference) {
-  std::vector<std::size_t> changed;
-  for (std::size_t i = 0; i < difference.features.size(); ++i)
-    if (difference.features[i].modified && !difference.features[i].unchanged) changed.push_back(i);
-  return changed;
+// A part of a feature difference that the combined model needs the geometry
+// of: the others coincide with their cells of the modified model.
+struct PlacedPart {
+  std::size_t difference;
+  const DifferencePart* part;
+};
+
+std::vector<PlacedPart> partsToPlace(const DifferenceModel& difference) {
+  std::vector<PlacedPart> placed;
+  for (std::size_t i = 0; i < difference.features.size(); ++i) {
+    const FeatureDifference& d = difference.features[i];
+    if (!d.modified) continue;
+    for (const auto& part : d.parts)
+      if (!part.identical) placed.push_back({i, &part});
+  }
+  return placed;
 }
 
-CellComplex placedDifference(const FeatureDifference& d, const Model& modified,
-                             const Placement& placement, Alignment alignment) {
-  std::vector<std::size_t> cells(d.complex.count(Dimension::Cell));
+CellComplex placedPart(const DifferencePart& part, const Feature& feature, const Frame& frame,
+                       Alignment alignment) {
+  std::vector<std::size_t> cells(part.complex.count(Dimension::Cell));
   for (std::size_t c = 0; c < cells.size(); ++c) cells[c] = c;
-  Frame map = alignedToWorld(modified.feature(*d.modified), placement.frame(*d.modified), alignment);
-  return extractCells(d.complex, cells, map).complex;
+  return extractCells(part.complex, cells, alignedToWorld(feature, frame, alignment)).complex;
 }
 
 // One cell of the fuse: the modified model's cell it lies in (if any) gives
-// its owners and nature; each changed difference it lies in gives that
-// feature's view; unchanged owners see it persistent-identical.
-CombinedCell combinedCell(const DifferenceModel& difference, const std::vector<std::size_t>& changed,
+// its owners and nature; each placed part it lies in gives that feature's
+// view; owners without one see it persistent-identical.
+CombinedCell combinedCell(const DifferenceModel& difference, const std::vector<PlacedPart>& placed,
                           const std::map<FeatureId, std::size_t>& differenceOf,
                           const std::vector<EntityOrigin>& origins, double volume) {
   CombinedCell cell;
@@ -42,8 +50,8 @@ CombinedCell combinedCell(const DifferenceModel& difference, const std::vector<s
   std::map<std::size_t, Classification> views;
   for (const auto& origin : origins) {
     if (origin.argument == 0) continue;
-    const FeatureDifference& d = difference.features[changed[origin.argument - 1]];
-    views[changed[origin.argument - 1]] = d.classes[index(Dimension::Cell)][origin.entity];
+    const PlacedPart& p = placed[origin.argument - 1];
+    views[p.difference] = p.part->classes[index(Dimension::Cell)][origin.entity];
   }
   auto inModified = std::find_if(origins.begin(), origins.end(),
                                  [](const EntityOrigin& o) { return o.argument == 0; });
@@ -75,15 +83,17 @@ CombinedResult combineModified(const DifferenceModel& difference, const Model& m
     combined.persistentAdditive.push_back(d.total(Dimension::Cell, Classification{true, true}));
     if (d.modified) differenceOf[*d.modified] = i;
   }
-  std::vector<std::size_t> changed = changedInModified(difference);
+  std::vector<PlacedPart> placed = partsToPlace(difference);
   std::vector<CellComplex> arguments{difference.modified.complex};
-  for (std::size_t i : changed) {
+  for (const PlacedPart& p : placed) {
+    const Feature& feature = modified.feature(*difference.features[p.difference].modified);
     try {
-      arguments.push_back(placedDifference(difference.features[i], modified, modifiedPlacement,
-                                           difference.alignment));
+      arguments.push_back(placedPart(*p.part, feature,
+                                     modifiedPlacement.frame(*difference.features[p.difference].modified),
+                                     difference.alignment));
     } catch (const GeometryError& error) {
-      result.diagnostics.error("geometry", modified.feature(*difference.features[i].modified).nameRange,
-                               "the difference of feature '" + difference.features[i].name +
+      result.diagnostics.error("geometry", feature.nameRange,
+                               "the difference of feature '" + feature.name +
                                    "' could not be placed: " + error.what());
       return result;
     }
@@ -91,14 +101,14 @@ CombinedResult combineModified(const DifferenceModel& difference, const Model& m
   FuseResult fused;
   try {
     // With nothing changed the modified cellular model is the combined model.
-    fused = changed.empty() ? FuseResult{difference.modified.complex, {}} : generalFuse(arguments);
+    fused = placed.empty() ? FuseResult{difference.modified.complex, {}} : generalFuse(arguments);
   } catch (const GeometryError& error) {
     SourceRange at = modified.features.empty() ? SourceRange{} : modified.features[0].nameRange;
     result.diagnostics.error("geometry", at,
                              std::string("the combined model could not be built: ") + error.what());
     return result;
   }
-  if (changed.empty()) {
+  if (placed.empty()) {
     auto& origins = fused.origins[index(Dimension::Cell)];
     for (std::uint32_t c = 0; c < fused.complex.count(Dimension::Cell); ++c)
       origins.push_back({EntityOrigin{0, c}});
@@ -106,7 +116,7 @@ CombinedResult combineModified(const DifferenceModel& difference, const Model& m
   combined.complex = fused.complex;
   const auto& origins = fused.origins[index(Dimension::Cell)];
   for (std::size_t c = 0; c < origins.size(); ++c) {
-    combined.cells.push_back(combinedCell(difference, changed, differenceOf, origins[c],
+    combined.cells.push_back(combinedCell(difference, placed, differenceOf, origins[c],
                                           fused.complex.measure(Dimension::Cell, c)));
     const CombinedCell& cell = combined.cells.back();
     if (!cell.material) continue;

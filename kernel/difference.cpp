@@ -162,7 +162,7 @@ Clipped clipped(const Version& version, const Box3& box) {
   Feature block;
   block.kind = FeatureKind::Block;
   for (int a = 0; a < 3; ++a)
-    block.args.push_back({argumentNames(FeatureKind::Block)[a].data(), nullptr, {},
+    block.args.push_back({std::string(argumentNames(FeatureKind::Block)[a]), nullptr, {},
                           box.max[a] - box.min[a]});
   FuseResult fused = generalFuse({version.complex, featureComplex(block, Frame{kIdentity, box.min})});
   std::vector<std::size_t> inside, outside;
@@ -380,6 +380,8 @@ std::string classificationName(Dimension d, const Classification& c) {
   return "overlay only";
 }
 
+namespace {
+
 // Sums `measure` of the entities of `d` whose classification passes `keep`.
 template <class Keep>
 double summed(const FeatureDifference& f, Dimension d, Keep keep) {
@@ -397,6 +399,8 @@ std::size_t counted(const FeatureDifference& f, Dimension d, Keep keep) {
     n += std::count_if(part.classes[index(d)].begin(), part.classes[index(d)].end(), keep);
   return n;
 }
+
+}  // namespace
 
 double FeatureDifference::total(Dimension d, Change change) const {
   return summed(*this, d, [&](const Classification& c) { return c.change() == change; });

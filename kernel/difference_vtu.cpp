@@ -51,30 +51,31 @@ void addTriangles(VtuGrid& grid, const TriangleMesh& mesh, const Frame& map, Dim
              d, c, featureIndex);
 }
 
-void addFeature(VtuGrid& grid, const FeatureDifference& d, const Frame& map,
-                std::size_t featureIndex) {
-  ComplexMesh mesh = triangulate(d.complex);
-  auto classified = [&](Dimension dim, std::size_t i) -> const Classification* {
-    const Classification& c = d.classes[index(dim)][i];
+void addPart(VtuGrid& grid, const DifferencePart& part, const Frame& map,
+             std::size_t featureIndex) {
+  const CellComplex& complex = part.complex;
+  ComplexMesh mesh = triangulate(complex);
+  auto classified = [&](Dimension d, std::size_t i) -> const Classification* {
+    const Classification& c = part.classes[index(d)][i];
     return c.change() ? &c : nullptr;
   };
-  for (std::size_t cell = 0; cell < d.complex.count(Dimension::Cell); ++cell)
+  for (std::size_t cell = 0; cell < complex.count(Dimension::Cell); ++cell)
     if (auto* c = classified(Dimension::Cell, cell))
-      for (std::size_t face : d.complex.facesOfCell(cell))
+      for (std::size_t face : complex.facesOfCell(cell))
         addTriangles(grid, mesh.faces[face], map, Dimension::Cell, *c, featureIndex);
-  for (std::size_t face = 0; face < d.complex.count(Dimension::Face); ++face)
+  for (std::size_t face = 0; face < complex.count(Dimension::Face); ++face)
     if (auto* c = classified(Dimension::Face, face))
       addTriangles(grid, mesh.faces[face], map, Dimension::Face, *c, featureIndex);
-  for (std::size_t edge = 0; edge < d.complex.count(Dimension::Edge); ++edge)
+  for (std::size_t edge = 0; edge < complex.count(Dimension::Edge); ++edge)
     if (auto* c = classified(Dimension::Edge, edge)) {
       const auto& line = mesh.edges[edge];
       for (std::size_t k = 1; k < line.size(); ++k)
         grid.add(kVtkLine, {map.toWorld(line[k - 1]), map.toWorld(line[k])}, Dimension::Edge, *c,
                  featureIndex);
     }
-  for (std::size_t v = 0; v < d.complex.count(Dimension::Vertex); ++v)
+  for (std::size_t v = 0; v < complex.count(Dimension::Vertex); ++v)
     if (auto* c = classified(Dimension::Vertex, v))
-      grid.add(kVtkVertex, {map.toWorld(d.complex.vertexPoint(v))}, Dimension::Vertex, *c,
+      grid.add(kVtkVertex, {map.toWorld(complex.vertexPoint(v))}, Dimension::Vertex, *c,
                featureIndex);
 }
 
@@ -126,7 +127,7 @@ std::optional<std::string> writeDifferenceVtu(const DifferenceModel& difference,
                              : alignedToWorld(original.feature(*d.original),
                                               originalPlacement.frame(*d.original),
                                               difference.alignment);
-      addFeature(grid, d, map, i);
+      for (const auto& part : d.parts) addPart(grid, part, map, i);
     }
   } catch (const GeometryError& error) {
     return "cannot triangulate the difference: " + std::string(error.what());

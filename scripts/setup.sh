@@ -14,7 +14,7 @@ packages=(
   antlr4 libantlr4-runtime-dev default-jre-headless
   catch2
   libtbb-dev libeigen3-dev
-  nlohmann-json3-dev
+  nlohmann-json3-dev libreadline-dev
   python3
 )
 

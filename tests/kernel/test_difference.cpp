@@ -54,10 +54,22 @@ const FeatureDifference& feature(const Pair& pair, const std::string& name) {
   return *found;
 }
 
+// No entity is persistent-different, new or old (a clipping box's own faces
+// may stay unclassified).
 bool allPersistentIdentical(const FeatureDifference& d) {
   for (Dimension dim : kDimensions)
-    for (const auto& c : d.classes[index(dim)])
-      if (c.change() != Change::PersistentIdentical) return false;
+    if (d.count(dim, Change::PersistentDifferent) + d.count(dim, Change::New) +
+            d.count(dim, Change::Old) != 0)
+      return false;
+  return d.count(Dimension::Cell, Change::PersistentIdentical) > 0;
+}
+
+// Every entity of every part is classified persistent-identical.
+bool everyEntityPersistentIdentical(const FeatureDifference& d) {
+  for (const auto& part : d.parts)
+    for (Dimension dim : kDimensions)
+      for (const auto& c : part.classes[index(dim)])
+        if (c.change() != Change::PersistentIdentical) return false;
   return true;
 }
 
@@ -69,7 +81,7 @@ double area(const FeatureDifference& d, const Classification& c) {
 }
 
 std::size_t countOf(const FeatureDifference& d, Dimension dim, const Classification& c) {
-  return std::count(d.classes[index(dim)].begin(), d.classes[index(dim)].end(), c);
+  return d.count(dim, c);
 }
 
 CombinedModel combinedOf(const Pair& pair) {
@@ -148,8 +160,9 @@ TEST_CASE("Figure 5.9: a reshaped feature overlays its two versions", "[kernel]"
 
 TEST_CASE("Figure 5.10: aligning on the feature centre overlays it differently", "[kernel]") {
   auto persistentBox = [](const FeatureDifference& d) {
-    for (std::size_t c = 0; c < d.complex.count(Dimension::Cell); ++c)
-      if (d.classes[index(Dimension::Cell)][c] == kIdenticalYes) return d.complex.cellBox(c);
+    for (const auto& part : d.parts)
+      for (std::size_t c = 0; c < part.complex.count(Dimension::Cell); ++c)
+        if (part.classes[index(Dimension::Cell)][c] == kIdenticalYes) return part.complex.cellBox(c);
     FAIL("no persistent-identical cell");
     return Box3{};
   };
@@ -242,7 +255,7 @@ TEST_CASE("identical models are persistent-identical everywhere", "[kernel]") {
     for (const auto& f : overlaid.difference.features) {
       CAPTURE(f.name);
       CHECK_FALSE(f.unchanged);
-      CHECK(allPersistentIdentical(f));
+      CHECK(everyEntityPersistentIdentical(f));
       const auto& quick = feature(skipped, f.name);
       CHECK(quick.unchanged);
       for (Dimension d : kDimensions)
@@ -305,4 +318,29 @@ TEST_CASE("the difference VTU file holds every classified entity", "[kernel]") {
                                     "/nonexistent-dir/x.vtu");
   REQUIRE(missing);
   CHECK(missing->find("cannot write '/nonexistent-dir/x.vtu'") == 0);
+}
+
+TEST_CASE("overlaying only around what changed gives the full overlay's measures", "[kernel]") {
+  for (const char* name : {"fig5_7", "fig5_11", "translated"}) {
+    CAPTURE(name);
+    Pair clipped = caseDifference(name);
+    Pair full = caseDifference(name, {.clipToChanges = false});
+    const std::vector<std::optional<bool>> states{std::nullopt, false, true};
+    for (const auto& f : full.difference.features) {
+      CAPTURE(f.name);
+      CHECK(f.parts.size() == 1);
+      for (Dimension d : {Dimension::Face, Dimension::Cell})
+        for (auto a : states)
+          for (auto b : states) {
+            Classification c{a, b};
+            if (c.change())
+              CHECK(feature(clipped, f.name).total(d, c) == Approx(f.total(d, c)).epsilon(kRelative).margin(1e-9));
+          }
+    }
+    CombinedModel a = combinedOf(clipped), b = combinedOf(full);
+    CHECK(a.copyVolume == Approx(b.copyVolume).epsilon(kRelative));
+    CHECK(a.newVolume == Approx(b.newVolume).epsilon(kRelative).margin(1e-9));
+  }
+  // F2 moved over a small part of F1: F1 is overlaid only around F2's two places.
+  CHECK(feature(caseDifference("fig5_7"), "F1").parts.size() == 2);
 }

@@ -1,0 +1,233 @@
+#include "cli/repl.hpp"
+
+#include <readline/history.h>
+#include <readline/readline.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "cli/report.hpp"
+#include "cli/session.hpp"
+#include "grammar/parse.hpp"
+#include "kernel/expression.hpp"
+
+namespace featc::cli {
+
+namespace {
+
+constexpr const char* kHelp =
+    "commands:\n"
+    "  show design|analysis [--values adjusted|annotated|design] [--json]\n"
+    "  params                                   the model parameters and their values\n"
+    "  set NAME = EXPR                          edit a model parameter\n"
+    "  set FEATURE.ARG = EXPR                   edit a feature argument\n"
+    "  set analysis FEATURE.ARG = VALUE [via NAME]\n"
+    "                                           make an analysis value VALUE\n"
+    "  undo | redo                              step through the edits\n"
+    "  changes                                  what the edits changed in both views\n"
+    "  save [FILE]                              write the edits into the script (or FILE)\n"
+    "  export FILE [--view design|analysis]     write STEP, STL or BREP\n"
+    "  help | quit\n";
+
+std::string trim(std::string_view text) {
+  auto first = text.find_first_not_of(" \t\r");
+  if (first == std::string_view::npos) return {};
+  auto last = text.find_last_not_of(" \t\r");
+  return std::string(text.substr(first, last - first + 1));
+}
+
+std::vector<std::string> words(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<std::string> result;
+  for (std::string w; in >> w;) result.push_back(w);
+  return result;
+}
+
+struct CommandError {
+  std::string message;
+};
+
+// Reads lines from a terminal with readline, or from a stream as they are.
+class LineReader {
+ public:
+  LineReader(std::istream& in, bool interactive) : in_(in), interactive_(interactive) {}
+
+  bool next(std::string& line) {
+    if (!interactive_) return static_cast<bool>(std::getline(in_, line));
+    char* raw = readline("featc> ");
+    if (!raw) return false;
+    line = raw;
+    std::free(raw);
+    if (!trim(line).empty()) add_history(line.c_str());
+    return true;
+  }
+
+  // Asks a yes/no question on the terminal; "no" unless the answer starts with y.
+  bool confirm(const std::string& question) {
+    std::string answer;
+    char* raw = readline((question + " [y/N] ").c_str());
+    if (raw) answer = raw;
+    std::free(raw);
+    return !answer.empty() && (answer[0] == 'y' || answer[0] == 'Y');
+  }
+
+ private:
+  std::istream& in_;
+  bool interactive_;
+};
+
+class Repl {
+ public:
+  Repl(Session& session, std::ostream& out) : session_(session), out_(out) {}
+
+  // False when the command ends the session.
+  bool execute(const std::string& line) {
+    auto w = words(line);
+    if (w.empty() || w[0][0] == '#') return true;
+    const std::string& command = w[0];
+    if (command == "quit" || command == "exit") return false;
+    static const std::map<std::string, void (Repl::*)(const std::string&, const std::vector<std::string>&)>
+        commands{{"show", &Repl::show},       {"params", &Repl::params},   {"set", &Repl::set},
+                 {"undo", &Repl::undo},       {"redo", &Repl::redo},       {"changes", &Repl::changes},
+                 {"save", &Repl::save},       {"export", &Repl::exportTo}, {"help", &Repl::help}};
+    auto it = commands.find(command);
+    if (it == commands.end()) throw CommandError{"unknown command '" + command + "' (try 'help')"};
+    (this->*it->second)(line, w);
+    return true;
+  }
+
+ private:
+  void show(const std::string&, const std::vector<std::string>& w) {
+    if (w.size() < 2 || (w[1] != "design" && w[1] != "analysis"))
+      throw CommandError{"show design|analysis [--values adjusted|annotated|design] [--json]"};
+    View view = w[1] == "design" ? View::Design : View::Analysis;
+    Values values = Values::Adjusted;
+    bool json = false;
+    for (std::size_t i = 2; i < w.size(); ++i) {
+      if (w[i] == "--json") {
+        json = true;
+      } else if (w[i] == "--values" && i + 1 < w.size()) {
+        static const std::map<std::string, Values> names{
+            {"adjusted", Values::Adjusted}, {"annotated", Values::Annotated}, {"design", Values::Design}};
+        auto it = names.find(w[++i]);
+        if (it == names.end()) throw CommandError{"--values takes adjusted, annotated or design"};
+        values = it->second;
+      } else {
+        throw CommandError{"unknown option '" + w[i] + "' for show"};
+      }
+    }
+    const Evaluation& e = session_.withShape(view);
+    out_ << (json ? jsonReport(e, view) : textReport(e, view, values));
+  }
+
+  void params(const std::string&, const std::vector<std::string>&) {
+    for (const auto& p : session_.current().model.params)
+      out_ << p.name << " = " << kernel::formatNumber(p.value) << "\n";
+  }
+
+  void set(const std::string& line, const std::vector<std::string>& w) {
+    std::string rest = trim(line.substr(line.find("set") + 3));
+    bool analysis = w.size() > 1 && w[1] == "analysis";
+    if (analysis) rest = trim(rest.substr(std::string("analysis").size()));
+    auto eq = rest.find('=');
+    if (eq == std::string::npos || trim(rest.substr(0, eq)).empty())
+      throw CommandError{analysis ? "set analysis FEATURE.ARG = VALUE [via NAME]"
+                                  : "set NAME = EXPR, or set FEATURE.ARG = EXPR"};
+    std::string target = trim(rest.substr(0, eq));
+    std::string value = trim(rest.substr(eq + 1));
+    EditOutcome outcome = analysis ? setAnalysis(target, value) : session_.setDesign(target, value);
+    if (!outcome.applied) throw CommandError{outcome.message};
+    out_ << outcome.message << "\n";
+  }
+
+  EditOutcome setAnalysis(const std::string& target, std::string value) {
+    std::optional<std::string> via;
+    auto words = featc::cli::words(value);
+    if (words.size() >= 2 && words[words.size() - 2] == "via") {
+      via = words.back();
+      value = trim(value.substr(0, value.rfind("via")));
+    }
+    auto source = std::make_shared<const SourceFile>(SourceFile{"set analysis " + target, value});
+    auto parsed = grammar::parseExpression(source);
+    if (parsed.diagnostics.hasErrors()) throw CommandError{formatDiagnostics(parsed.diagnostics)};
+    Diagnostics diagnostics;
+    auto number = kernel::evaluate(session_.current().model, *parsed.expr, diagnostics);
+    if (!number) throw CommandError{formatDiagnostics(diagnostics)};
+    return session_.setAnalysis(target, *number, via);
+  }
+
+  void undo(const std::string&, const std::vector<std::string>&) {
+    if (!session_.undo()) throw CommandError{"nothing to undo"};
+    out_ << "undone\n";
+  }
+
+  void redo(const std::string&, const std::vector<std::string>&) {
+    if (!session_.redo()) throw CommandError{"nothing to redo"};
+    out_ << "redone\n";
+  }
+
+  void changes(const std::string&, const std::vector<std::string>&) { out_ << session_.changes(); }
+
+  void save(const std::string&, const std::vector<std::string>& w) {
+    std::optional<std::string> path;
+    if (w.size() > 1) path = w[1];
+    if (auto problem = session_.save(path)) throw CommandError{*problem};
+    out_ << "saved " << path.value_or(session_.current().source->path) << "\n";
+  }
+
+  void exportTo(const std::string&, const std::vector<std::string>& w) {
+    if (w.size() != 2 && !(w.size() == 4 && w[2] == "--view"))
+      throw CommandError{"export FILE [--view design|analysis]"};
+    View view = w.size() == 4 && w[3] == "analysis" ? View::Analysis : View::Design;
+    if (auto problem = exportView(session_.withShape(view), view, w[1]))
+      throw CommandError{*problem};
+    out_ << "wrote " << w[1] << "\n";
+  }
+
+  void help(const std::string&, const std::vector<std::string>&) { out_ << kHelp; }
+
+  Session& session_;
+  std::ostream& out_;
+};
+
+}  // namespace
+
+int runRepl(const std::string& path, std::istream& in, std::ostream& out, std::ostream& err,
+            bool interactive) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) {
+    err << "featc: cannot read '" << path << "'\n";
+    return kExitUsage;
+  }
+  std::ostringstream text;
+  text << file.rdbuf();
+  Session session(std::make_shared<const SourceFile>(SourceFile{path, text.str()}));
+  err << formatDiagnostics(session.current().diagnostics);
+  if (!session.loaded()) return kExitScriptError;
+  if (interactive) out << "featc repl on " << path << " ('help' lists the commands)\n";
+
+  Repl repl(session, out);
+  LineReader reader(in, interactive);
+  for (std::string line; reader.next(line);) {
+    try {
+      if (repl.execute(line)) continue;
+    } catch (const CommandError& e) {
+      err << "error: " << e.message << (e.message.ends_with('\n') ? "" : "\n");
+      continue;
+    } catch (const std::exception& e) {
+      err << "error: " << e.what() << "\n";
+      continue;
+    }
+    if (!interactive || !session.hasUnsavedEdits() ||
+        reader.confirm("the edits are not saved; quit anyway?"))
+      break;
+  }
+  return kExitOk;
+}
+
+}  // namespace featc::cli

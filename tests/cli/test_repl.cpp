@@ -1,0 +1,203 @@
+// The REPL driven through its input stream, as a script or a test drives
+// `featc repl FILE < commands`.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "cli/repl.hpp"
+#include "cli/session.hpp"
+
+using namespace featc;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Transcript {
+  int code;
+  std::string out, err;
+};
+
+Transcript repl(const std::string& path, const std::string& commands) {
+  std::istringstream in(commands);
+  std::ostringstream out, err;
+  int code = cli::runRepl(path, in, out, err, /*interactive=*/false);
+  return {code, out.str(), err.str()};
+}
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A scratch copy of an example, so that `save` can write over it.
+std::string copyOfExample(const std::string& name) {
+  auto path = fs::temp_directory_path() / ("featc_repl_" + name);
+  fs::copy_file(fs::path(FEATC_SOURCE_DIR) / "examples" / name, path,
+                fs::copy_options::overwrite_existing);
+  return path.string();
+}
+
+double designValue(const cli::Session& s, const std::string& feature, const std::string& arg) {
+  return s.current().model.feature(*s.current().model.findFeature(feature)).arg(arg);
+}
+
+std::shared_ptr<const SourceFile> exampleSource(const std::string& name) {
+  std::string path = std::string(FEATC_SOURCE_DIR) + "/examples/" + name;
+  return std::make_shared<const SourceFile>(SourceFile{path, readFile(path)});
+}
+
+}  // namespace
+
+TEST_CASE("a design edit re-derives both views", "[cli][repl]") {
+  auto t = repl(copyOfExample("bed.feat"), "set t = 30\nshow analysis --json\n");
+  INFO(t.err);
+  CHECK(t.err.empty());
+  // The base plate's mid-surface moves up with half the new thickness.
+  CHECK(t.out.find("\"t\": 30") != std::string::npos);
+  CHECK(t.out.find("[\n          15,\n          15,\n          165\n        ]") != std::string::npos);
+}
+
+TEST_CASE("an analysis edit solves for the parameter the value depends on", "[cli][repl]") {
+  cli::Session s(exampleSource("bed.feat"));
+  REQUIRE(s.loaded());
+  auto edit = s.setAnalysis("head.width", 900, std::nullopt);
+  INFO(edit.message);
+  REQUIRE(edit.applied);
+  CHECK(edit.message.find("by W = 920 (exact") != std::string::npos);
+  CHECK(designValue(s, "head", "width") == 920);
+  CHECK(designValue(s, "foot", "width") == 920);  // W drives both
+}
+
+TEST_CASE("a dropped dimension is edited in the analysis view", "[cli][repl]") {
+  cli::Session s(exampleSource("bed.feat"));
+  auto edit = s.setAnalysis("base.height", 25, std::nullopt);
+  REQUIRE(edit.applied);
+  CHECK(s.current().model.params[0].value == 25);  // t
+}
+
+TEST_CASE("an ambiguous or impossible analysis edit changes nothing and says why",
+          "[cli][repl]") {
+  cli::Session s(exampleSource("bed.feat"));
+  auto ambiguous = s.setAnalysis("rail_l.length", 2000, std::nullopt);
+  CHECK_FALSE(ambiguous.applied);
+  CHECK(ambiguous.message.find("depends on L, t: say which with 'via NAME'") !=
+        std::string::npos);
+  auto negative = s.setAnalysis("head.width", -100, std::nullopt);
+  CHECK_FALSE(negative.applied);
+  auto unknown = s.setAnalysis("head.depth", 3, std::nullopt);
+  CHECK_FALSE(unknown.applied);
+  auto badVia = s.setAnalysis("head.width", 900, std::string("nope"));
+  CHECK_FALSE(badVia.applied);
+  CHECK(badVia.message.find("'nope' is not a model parameter") != std::string::npos);
+  CHECK_FALSE(s.hasUnsavedEdits());
+  CHECK(s.changes() == "no changes\n");
+}
+
+TEST_CASE("via names the parameter to solve for", "[cli][repl]") {
+  cli::Session s(exampleSource("bed.feat"));
+  auto edit = s.setAnalysis("rail_l.length", 2000, std::string("L"));
+  INFO(edit.message);
+  REQUIRE(edit.applied);
+  // The rail runs between the head's and foot's mid-surfaces: L - 2t + t.
+  CHECK(s.current().model.params[3].value == Approx(2020).epsilon(1e-12));
+}
+
+TEST_CASE("an analysis edit and its inverse restore every design value", "[cli][repl]") {
+  cli::Session s(exampleSource("bed.feat"));
+  auto before = s.current().model;
+  REQUIRE(s.setAnalysis("rail_l.height", 250, std::nullopt).applied);  // via h
+  CHECK(s.current().model.params[1].value == 260);
+  REQUIRE(s.setAnalysis("rail_l.height", 190, std::nullopt).applied);
+  for (std::size_t p = 0; p < before.params.size(); ++p)
+    CHECK(s.current().model.params[p].value == before.params[p].value);
+  for (std::size_t f = 0; f < before.features.size(); ++f)
+    for (std::size_t a = 0; a < before.features[f].args.size(); ++a)
+      CHECK(s.current().model.features[f].args[a].value == before.features[f].args[a].value);
+}
+
+TEST_CASE("undo and redo step through the edits", "[cli][repl]") {
+  auto t = repl(copyOfExample("bed.feat"),
+                "set W = 1000\nset t = 25\nundo\nparams\nundo\nundo\nredo\nredo\nredo\nparams\n");
+  CHECK(t.out.find("t = 20\nh = 200\nH = 450\nL = 2000\nW = 1000\n") != std::string::npos);
+  CHECK(t.out.find("t = 25\nh = 200\nH = 450\nL = 2000\nW = 1000\n") != std::string::npos);
+  CHECK(t.err == "error: nothing to undo\nerror: nothing to redo\n");
+}
+
+TEST_CASE("an error in one command never ends the session", "[cli][repl]") {
+  auto t = repl(copyOfExample("bed.feat"),
+                "bogus\nset\nset nope = 1\nset t = 1 +\nset t = -1\nshow sideways\n"
+                "show analysis --values odd\nexport /nonexistent/dir/x.step\nset t = 22\nparams\n");
+  CHECK(t.code == 0);
+  CHECK(t.err.find("error: unknown command 'bogus' (try 'help')") != std::string::npos);
+  CHECK(t.err.find("no parameter or feature argument 'nope'") != std::string::npos);
+  CHECK(t.err.find("'head.length' must be positive, got -1") != std::string::npos);
+  CHECK(t.err.find("--values takes adjusted, annotated or design") != std::string::npos);
+  CHECK(t.err.find("cannot write '/nonexistent/dir/x.step'") != std::string::npos);
+  CHECK(t.out.find("t = 22") != std::string::npos);
+}
+
+TEST_CASE("save writes the edits into the script, keeping comments and layout",
+          "[cli][repl]") {
+  std::string path = copyOfExample("bed.feat");
+  std::string before = readFile(path);
+  auto t = repl(path,
+                "set t = 25\nset head.height = H + 50\nset analysis foot.width = 1000\nsave\n");
+  INFO(t.err);
+  REQUIRE(t.err.empty());
+  std::string after = readFile(path);
+  std::string expected = before;
+  auto replace = [&](const std::string& from, const std::string& to) {
+    auto at = expected.find(from);
+    REQUIRE(at != std::string::npos);
+    expected.replace(at, from.size(), to);
+  };
+  replace("param t  = 20;     # board thickness", "param t  = 25;     # board thickness");
+  replace("param W  = 900;    # outer width", "param W  = 1025;    # outer width");
+  replace("block head(width = W, length = t, height = H);",
+          "block head(width = W, length = t, height = H + 50);");
+  CHECK(after == expected);
+  for (const auto& entry : fs::directory_iterator(fs::temp_directory_path()))
+    CHECK(entry.path().string().find("featc_repl_bed.feat.tmp") == std::string::npos);
+  // The saved script is the new start: nothing left unsaved.
+  auto again = repl(path, "changes\n");
+  CHECK(again.out == "no changes\n");
+}
+
+TEST_CASE("save FILE writes elsewhere and leaves the script alone", "[cli][repl]") {
+  std::string path = copyOfExample("rib.feat");
+  std::string before = readFile(path);
+  std::string other = (fs::temp_directory_path() / "featc_repl_rib_copy.feat").string();
+  auto t = repl(path, "set w = 120\nsave " + other + "\n");
+  REQUIRE(t.err.empty());
+  CHECK(readFile(path) == before);
+  CHECK(readFile(other).find("param w = 120;      # block width (x)") != std::string::npos);
+}
+
+TEST_CASE("show prints the three presentations of the analysis values", "[cli][repl]") {
+  auto t = repl(copyOfExample("bed.feat"),
+                "show analysis\nshow analysis --values annotated\nshow analysis --values design\n");
+  CHECK(t.out.find("width=880 length=0 (20 dropped) height=450") != std::string::npos);
+  CHECK(t.out.find("width=900-10-10 length=20 height=450") != std::string::npos);
+  CHECK(t.out.find("width=900 length=20 height=450") != std::string::npos);
+}
+
+TEST_CASE("show --json prints the featc run --json document", "[cli][repl]") {
+  std::string path = copyOfExample("bed.feat");
+  auto t = repl(path, "show analysis --json\n");
+  std::ostringstream out, err;
+  cli::runFeatc({"run", path, "--view", "analysis", "--json"}, out, err);
+  CHECK(t.out == out.str());
+}
+
+TEST_CASE("a script with errors does not start a session", "[cli][repl]") {
+  auto path = (fs::temp_directory_path() / "featc_repl_broken.feat").string();
+  std::ofstream(path) << "block a(width = -1, length = 1, height = 1);\n";
+  auto t = repl(path, "params\n");
+  CHECK(t.code == cli::kExitScriptError);
+  CHECK(t.err.find("must be positive") != std::string::npos);
+  CHECK(repl("/nonexistent.feat", "").code == cli::kExitUsage);
+}
