@@ -25,5 +25,8 @@ if(FEATC_FUZZ)
 else()
   enable_testing()
   add_subdirectory(tests)
-  add_subdirectory(bench)
+  # Benchmarks build only when asked for (cmake --build build --target
+  # bench_views ...): CI does not need them, and the mesher's peers are slow to
+  # compile.
+  add_subdirectory(bench EXCLUDE_FROM_ALL)
 endif()

@@ -176,6 +176,7 @@ std::string jsonDocument(const MeshArgs& m, const mesh::MeshResult& r) {
                      {"peeled", r.stats.extraction.peeled}};
   j["flips"] = {{"flips23", r.stats.flips.flips23}, {"flips32", r.stats.flips.flips32},
                 {"below_before", r.stats.flips.before}, {"below_after", r.stats.flips.after}};
+  j["moves"] = r.stats.moves.moved;
   ordered_json stages = ordered_json::array();
   for (const auto& s : r.stats.stages)
     stages.push_back({{"name", s.name}, {"time_s", rounded(s.seconds)}, {"count", s.count}, {"of", s.what}});

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "mesh/quality.hpp"
@@ -176,6 +177,90 @@ FlipStats improveByFlips(const std::vector<Vec3>& points, std::vector<Tet>& tets
     if (flips == 0) break;
   }
   stats.after = countBelow(points, tets, options.target);
+  return stats;
+}
+
+namespace {
+
+// The tets around each node, as offsets into one array.
+struct Rings {
+  std::vector<std::size_t> start;
+  std::vector<std::uint32_t> tets;
+};
+
+Rings ringsOf(std::size_t nodes, const std::vector<Tet>& tets) {
+  Rings r;
+  r.start.assign(nodes + 1, 0);
+  for (const Tet& t : tets)
+    for (std::uint32_t v : t) ++r.start[v + 1];
+  for (std::size_t i = 0; i < nodes; ++i) r.start[i + 1] += r.start[i];
+  r.tets.resize(r.start[nodes]);
+  std::vector<std::size_t> fill(r.start.begin(), r.start.end() - 1);
+  for (std::size_t i = 0; i < tets.size(); ++i)
+    for (std::uint32_t v : tets[i]) r.tets[fill[v]++] = static_cast<std::uint32_t>(i);
+  return r;
+}
+
+double ringWorst(const std::vector<Vec3>& p, const std::vector<Tet>& tets, const Rings& rings, std::uint32_t v) {
+  double q = 1;
+  for (std::size_t k = rings.start[v]; k < rings.start[v + 1]; ++k) q = std::min(q, tetQuality(p, tets[rings.tets[k]]));
+  return q;
+}
+
+double shortestEdge(const std::vector<Vec3>& p, const std::vector<Tet>& tets, const Rings& rings, std::uint32_t v) {
+  double shortest = std::numeric_limits<double>::infinity();
+  for (std::size_t k = rings.start[v]; k < rings.start[v + 1]; ++k)
+    for (std::uint32_t w : tets[rings.tets[k]])
+      if (w != v) shortest = std::min(shortest, distance(p[v], p[w]));
+  return shortest;
+}
+
+// A deterministic direction on the unit sphere for (node, pass, trial).
+Vec3 direction(std::uint64_t seed) {
+  auto next = [&seed] {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(seed >> 11) / static_cast<double>(1ULL << 53);
+  };
+  double z = 2 * next() - 1, phi = 2 * M_PI * next();
+  double r = std::sqrt(std::max(0.0, 1 - z * z));
+  return {r * std::cos(phi), r * std::sin(phi), z};
+}
+
+}  // namespace
+
+MoveStats improveByMoves(std::vector<Vec3>& points, const std::vector<Tet>& tets, const std::vector<bool>& movable,
+                         const MoveOptions& options) {
+  MoveStats stats;
+  Rings rings = ringsOf(points.size(), tets);
+  for (int pass = 0; pass < options.passes; ++pass) {
+    std::vector<std::uint32_t> candidates;
+    for (const Tet& t : tets)
+      if (tetQuality(points, t) < options.target)
+        for (std::uint32_t v : t)
+          if (movable[v]) candidates.push_back(v);
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    std::size_t movedThisPass = 0;
+    for (std::uint32_t v : candidates) {
+      Vec3 original = points[v];
+      double best = ringWorst(points, tets, rings, v);
+      Vec3 bestPosition = original;
+      double step = 0.2 * shortestEdge(points, tets, rings, v);
+      for (int trial = 0; trial < options.trials; ++trial) {
+        double scale = step / (1 + trial / 8);
+        points[v] = original + scale * direction((static_cast<std::uint64_t>(v) << 20) ^ (pass << 8) ^ trial);
+        double q = ringWorst(points, tets, rings, v);
+        if (q > best) {
+          best = q;
+          bestPosition = points[v];
+        }
+      }
+      points[v] = bestPosition;
+      if (bestPosition != original) ++movedThisPass;
+    }
+    stats.moved += movedThisPass;
+    if (movedThisPass == 0) break;
+  }
   return stats;
 }
 

@@ -24,4 +24,21 @@ struct FlipStats {
 FlipStats improveByFlips(const std::vector<Vec3>& points, std::vector<Tet>& tets,
                          const FlipOptions& options = {});
 
+struct MoveOptions {
+  double target = 0.3;  // the movable nodes of tets below this volume-length ratio are moved
+  int passes = 3;
+  int trials = 24;      // candidate positions per node and pass
+};
+
+struct MoveStats {
+  std::size_t moved = 0;  // accepted node moves
+};
+
+// Moves the `movable` nodes of the worst tets (interior, free nodes: the
+// boundary stays where VTM put it) to the candidate position — small steps
+// in deterministic pseudo-random directions — that most raises the worst q
+// of the tets around the node. Never lowers any ring's worst q.
+MoveStats improveByMoves(std::vector<Vec3>& points, const std::vector<Tet>& tets,
+                         const std::vector<bool>& movable, const MoveOptions& options = {});
+
 }  // namespace featc::mesh

@@ -93,16 +93,19 @@ void dropUnusedPoints(TetMesh& mesh) {
     for (std::uint32_t v : t) index[v] = 0;
   std::vector<Vec3> points;
   std::vector<NodeKind> kinds;
+  std::vector<bool> fixed;
   for (std::size_t i = 0; i < index.size(); ++i) {
     if (index[i] == UINT32_MAX) continue;
     index[i] = static_cast<std::uint32_t>(points.size());
     points.push_back(mesh.points[i]);
     kinds.push_back(mesh.nodeKind[i]);
+    fixed.push_back(mesh.nodeFixed[i]);
   }
   for (Tet& t : mesh.tets)
     for (std::uint32_t& v : t) v = index[v];
   mesh.points = std::move(points);
   mesh.nodeKind = std::move(kinds);
+  mesh.nodeFixed = std::move(fixed);
 }
 
 void assignAttributes(const Domain& domain, const kernel::Model& model, const kernel::Placement& placement,
@@ -194,6 +197,7 @@ MeshResult meshSolid(const kernel::Solid& solid, const kernel::Model& model, con
   for (const Node& n : optimised.nodes) {
     mesh.points.push_back(n.p);
     mesh.nodeKind.push_back(n.kind);
+    mesh.nodeFixed.push_back(n.fixed);
     boundaryNode.push_back(isBoundary(n.kind));
   }
   std::vector<Tet> delaunay = delaunayTets(mesh.points);
@@ -211,8 +215,18 @@ MeshResult meshSolid(const kernel::Solid& solid, const kernel::Model& model, con
     return failure(std::move(result), *problem, more);
   timer.done("check", 0, "");
 
+  // Thesis 4.5: flips for the worst, then small moves of the free interior
+  // nodes of the bad tets, then flips again.
   stats.flips = improveByFlips(mesh.points, mesh.tets, options.flips);
-  timer.done("flips", stats.flips.flips23 + stats.flips.flips32, "flips");
+  std::vector<bool> movable;
+  for (std::size_t i = 0; i < mesh.points.size(); ++i)
+    movable.push_back(!mesh.nodeFixed[i] && mesh.nodeKind[i] == NodeKind::Interior);
+  stats.moves = improveByMoves(mesh.points, mesh.tets, movable, options.moves);
+  FlipStats again = improveByFlips(mesh.points, mesh.tets, options.flips);
+  stats.flips.flips23 += again.flips23;
+  stats.flips.flips32 += again.flips32;
+  stats.flips.after = again.after;
+  timer.done("improve", stats.flips.flips23 + stats.flips.flips32 + stats.moves.moved, "flips and moves");
 
   assignAttributes(domain, model, placement, mesh);
   result.quality = qualityOf(mesh.points, mesh.tets);

@@ -27,6 +27,7 @@ struct MeshOptions {
   double angularDeflection = 0.25;  // boundary triangulation angle tolerance, radians
   ExtractionOptions extraction;
   FlipOptions flips;
+  MoveOptions moves;
   // Boundary check (thesis 4.4): a boundary triangle of the mesh whose
   // centroid lies farther than boundaryDistance·h from the model boundary, or
   // whose normal deviates more than boundaryAngle degrees from the model's
@@ -39,6 +40,7 @@ struct MeshOptions {
 struct TetMesh {
   std::vector<Vec3> points;
   std::vector<NodeKind> nodeKind;         // per point
+  std::vector<bool> nodeFixed;            // per point: the node was fixed (never moved)
   std::vector<Tet> tets;                  // positively oriented
   std::vector<std::uint32_t> tetFeature;  // per tet: the owning feature (kernel FeatureId value)
   std::vector<Triangle> boundaryTriangles;   // outward
@@ -67,6 +69,7 @@ struct MeshStats {
   std::vector<IterationStats> iterations;
   ExtractionStats extraction;
   FlipStats flips;
+  MoveStats moves;
   double seconds = 0;  // all stages
 };
 

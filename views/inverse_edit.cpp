@@ -67,7 +67,7 @@ class InverseSolver {
 
   std::optional<double> minimise() {
     if (flat_) return std::nullopt;
-    nlopt::opt optimiser(nlopt::LN_SBPLX, 1);
+    nlopt::opt optimiser(nlopt::LN_BOBYQA, 1);
     optimiser.set_min_objective(&InverseSolver::objective, this);
     optimiser.set_xtol_rel(1e-14);
     optimiser.set_maxeval(400);
@@ -77,7 +77,8 @@ class InverseSolver {
     try {
       optimiser.optimize(x, best);
     } catch (const std::exception&) {
-      return std::nullopt;  // nlopt's roundoff-limited and similar: judged below
+      // nlopt stops with roundoff_limited and the like when it cannot improve
+      // further: x holds its best point, judged below like any other.
     }
     auto g = residual(x[0]);
     if (g && closeEnough(*g)) return x[0];

@@ -36,7 +36,7 @@ struct InverseSolution {
 
 // Exact where the analysis value is linear in x around the start (the usual
 // case: adjustments are offsets or multiples of half a thickness), otherwise
-// nlopt's subplex on the squared residual.
+// nlopt's BOBYQA on the squared residual.
 InverseSolution solveInverse(const InverseProblem& problem);
 
 }  // namespace featc::views

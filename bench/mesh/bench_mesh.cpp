@@ -120,15 +120,20 @@ int main(int argc, char** argv) {
       auto boundary = kernel::triangulateBoundary(*e.design, options.deflection * h, options.angularDeflection);
       if (!boundary.boundary) continue;
       const auto& b = *boundary.boundary;
+      // TetGen gets VTM's boundary triangles, a surface mesh at spacing h
+      // (CGAL Mesh_3 remeshes the surface itself, from the fine BRepMesh one).
+      kernel::BoundaryTriangulation surface;
+      for (const auto& p : vtm.mesh->points) surface.points.push_back(p);
+      surface.triangles = vtm.mesh->boundaryTriangles;
       double maxVolume = h * h * h / (6 * std::sqrt(2.0)) * tetgenScale;
-      auto calibration = bench::tetgenMesh(b, "pq1.2a" + std::to_string(maxVolume) + "O0Q");
+      auto calibration = bench::tetgenMesh(surface, "pq1.2a" + std::to_string(maxVolume) + "O0Q");
       if (tetgenScale == 1 && calibration.error.empty()) {
         tetgenScale = static_cast<double>(calibration.points.size()) / static_cast<double>(target);
         maxVolume *= tetgenScale;
       }
       for (const auto& [name, extra] : std::map<std::string, std::string>{{"TetGen -pq1.2 -O0", "O0"},
                                                                             {"TetGen -pq1.2 -O9/7", "O9/7"}}) {
-        auto t = bench::tetgenMesh(b, "pq1.2a" + std::to_string(maxVolume) + extra + "Q");
+        auto t = bench::tetgenMesh(surface, "pq1.2a" + std::to_string(maxVolume) + extra + "Q");
         if (t.error.empty()) row(model, target, name, t.points, t.tets, t.seconds, volume);
       }
       if (!cgal) continue;

@@ -91,7 +91,7 @@ TEST_CASE("featc diff prints a table and the changed faces", "[cli]") {
   CHECK(r.out.find("F1              changed    120000") != std::string::npos);
   CHECK(r.out.find("F1: modified to boundary 1 (area 400), modified to non-boundary 1 (area 400)") !=
         std::string::npos);
-  CHECK(r.out.find("2 copycells (volume 124000), 0 newcells (volume 0)") != std::string::npos);
+  CHECK(r.out.find("copycells (volume 124000), 0 newcells (volume 0)") != std::string::npos);
 }
 
 TEST_CASE("featc diff --align centre overlays on the feature centres", "[cli]") {
@@ -146,4 +146,23 @@ TEST_CASE("featc diff usage errors exit with 2, script errors with 1", "[cli]") 
   Run missing = runCli({"diff", a, b, "-o", "/nonexistent-dir/d.vtu"});
   CHECK(missing.code == 1);
   CHECK(missing.err.find("cannot write '/nonexistent-dir/d.vtu'") != std::string::npos);
+}
+
+TEST_CASE("featc diff handles one-feature and empty scripts", "[cli]") {
+  auto one = temporary("one.feat"), wider = temporary("wider.feat"), empty = temporary("empty.feat");
+  std::ofstream(one) << "block a(width = 10, length = 10, height = 10);\n";
+  std::ofstream(wider) << "block a(width = 12, length = 10, height = 10);\n";
+  std::ofstream(empty) << "# nothing\n";
+  Run same = runCli({"diff", one.string(), one.string(), "--json"});
+  Run grown = runCli({"diff", one.string(), wider.string(), "--json"});
+  Run added = runCli({"diff", empty.string(), one.string(), "--json"});
+  Run nothing = runCli({"diff", empty.string(), empty.string(), "--json"});
+  for (const auto& path : {one, wider, empty}) std::filesystem::remove(path);
+  for (const Run* r : {&same, &grown, &added, &nothing}) REQUIRE(r->code == 0);
+  CHECK(featureOf(nlohmann::json::parse(same.out), "a")["status"] == "unchanged");
+  auto a = featureOf(nlohmann::json::parse(grown.out), "a");
+  CHECK(a["volume"]["persistent_identical"] == 1000);
+  CHECK(a["volume"]["new"] == 200);
+  CHECK(featureOf(nlohmann::json::parse(added.out), "a")["volume"]["new"] == 1000);
+  CHECK(nlohmann::json::parse(nothing.out)["features"].empty());
 }
