@@ -32,6 +32,16 @@ constexpr const char* kDiffUsage =
 constexpr std::array<Change, 4> kChanges{Change::PersistentIdentical, Change::PersistentDifferent,
                                          Change::New, Change::Old};
 
+// The rows of Tables 5.1 and 5.2, in the thesis's order.
+const std::array<Classification, 8> kTableRows{{{true, true},
+                                                {false, false},
+                                                {false, true},
+                                                {true, false},
+                                                {std::nullopt, true},
+                                                {std::nullopt, false},
+                                                {true, std::nullopt},
+                                                {false, std::nullopt}}};
+
 struct DiffUsageError {
   std::string message;
 };
@@ -132,11 +142,8 @@ ordered_json featureJson(const kernel::FeatureDifference& d, double persistentAd
   ordered_json volume = ordered_json::object();
   for (Change c : kChanges) volume[std::string(kernel::changeName(c))] = number(d.total(Dimension::Cell, c));
   ordered_json byClass = ordered_json::object();
-  for (std::optional<bool> o : {std::optional(true), std::optional(false), std::optional<bool>()})
-    for (std::optional<bool> m : {std::optional(true), std::optional(false), std::optional<bool>()}) {
-      Classification c{o, m};
-      if (c.change()) byClass[kernel::classificationName(Dimension::Cell, c)] = number(d.total(Dimension::Cell, c));
-    }
+  for (const Classification& c : kTableRows)
+    byClass[kernel::classificationName(Dimension::Cell, c)] = number(d.total(Dimension::Cell, c));
   return {{"name", d.name},
           {"status", presence(d)},
           {"volume", volume},

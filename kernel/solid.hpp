@@ -49,6 +49,15 @@ std::optional<ExportFormat> exportFormatFor(const std::string& path);
 // Writes through a temporary file renamed into place; an error message on
 // failure. `units` are the model's: STEP files declare them, so that another
 // CAD tool reads a centimetre model as centimetres.
+struct ImportResult {
+  std::optional<Solid> solid;
+  std::string error;  // when there is no solid: why, naming the path
+};
+
+// Reads a STEP (.step/.stp, non-manifold topology kept) or BREP file, e.g.
+// to check what another tool will see of an export.
+ImportResult importSolid(const std::string& path);
+
 std::optional<std::string> exportSolid(const Solid& solid, const std::string& path,
                                        ExportFormat format, Units units);
 

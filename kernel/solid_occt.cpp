@@ -24,6 +24,7 @@
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepTools.hxx>
+#include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
 #include <GProp_GProps.hxx>
@@ -32,6 +33,7 @@
 #include <Message_Messenger.hxx>
 #include <Poly_PolygonOnTriangulation.hxx>
 #include <Poly_Triangulation.hxx>
+#include <STEPControl_Reader.hxx>
 #include <STEPControl_Writer.hxx>
 #include <StepData_StepModel.hxx>
 #include <ShapeUpgrade_UnifySameDomain.hxx>
@@ -422,6 +424,41 @@ std::optional<std::string> exportSolid(const Solid& solid, const std::string& pa
     return "cannot write '" + path + "': " + *failure;
   }
   return std::nullopt;
+}
+
+namespace {
+
+std::optional<TopoDS_Shape> readStep(const std::string& path) {
+  SilencedMessenger silenced;
+  STEPControl_Reader reader;  // initialises the translator's static parameters
+  // Without it the reader gives every face of a non-manifold shell its own
+  // edges, losing the junctions the analysis view shares.
+  Interface_Static::SetIVal("read.step.nonmanifold", 1);
+  if (reader.ReadFile(path.c_str()) != IFSelect_RetDone || reader.TransferRoots() == 0)
+    return std::nullopt;
+  return reader.OneShape();
+}
+
+std::optional<TopoDS_Shape> readBrep(const std::string& path) {
+  TopoDS_Shape shape;
+  BRep_Builder builder;
+  if (!BRepTools::Read(shape, path.c_str(), builder)) return std::nullopt;
+  return shape;
+}
+
+}  // namespace
+
+ImportResult importSolid(const std::string& path) {
+  auto format = exportFormatFor(path);
+  if (!format || *format == ExportFormat::Stl)
+    return {std::nullopt, "cannot read '" + path + "': only STEP and BREP files are read"};
+  try {
+    auto shape = *format == ExportFormat::Step ? readStep(path) : readBrep(path);
+    if (!shape) return {std::nullopt, "cannot read '" + path + "'"};
+    return {solidOf(*shape), {}};
+  } catch (const Standard_Failure& failure) {
+    return {std::nullopt, "cannot read '" + path + "': " + failureText(failure)};
+  }
 }
 
 }  // namespace featc::kernel

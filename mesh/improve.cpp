@@ -229,7 +229,7 @@ Vec3 direction(std::uint64_t seed) {
 }  // namespace
 
 MoveStats improveByMoves(std::vector<Vec3>& points, const std::vector<Tet>& tets, const std::vector<bool>& movable,
-                         const MoveOptions& options) {
+                         const Placement& place, const MoveOptions& options) {
   MoveStats stats;
   Rings rings = ringsOf(points.size(), tets);
   for (int pass = 0; pass < options.passes; ++pass) {
@@ -248,7 +248,13 @@ MoveStats improveByMoves(std::vector<Vec3>& points, const std::vector<Tet>& tets
       double step = 0.2 * shortestEdge(points, tets, rings, v);
       for (int trial = 0; trial < options.trials; ++trial) {
         double scale = step / (1 + trial / 8);
-        points[v] = original + scale * direction((static_cast<std::uint64_t>(v) << 20) ^ (pass << 8) ^ trial);
+        Vec3 candidate = original + scale * direction((static_cast<std::uint64_t>(v) << 20) ^ (pass << 8) ^ trial);
+        if (place) {
+          auto placed = place(v, candidate);
+          if (!placed) continue;
+          candidate = *placed;
+        }
+        points[v] = candidate;
         double q = ringWorst(points, tets, rings, v);
         if (q > best) {
           best = q;

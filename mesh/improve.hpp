@@ -5,6 +5,9 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <optional>
 #include <vector>
 
 #include "mesh/types.hpp"
@@ -34,11 +37,17 @@ struct MoveStats {
   std::size_t moved = 0;  // accepted node moves
 };
 
-// Moves the `movable` nodes of the worst tets (interior, free nodes: the
-// boundary stays where VTM put it) to the candidate position — small steps
-// in deterministic pseudo-random directions — that most raises the worst q
-// of the tets around the node. Never lowers any ring's worst q.
+// Where a node may go when asked to go to `candidate`: the candidate itself
+// for an interior node, its projection onto the node's face or model edge for
+// a boundary node, nothing when the projection leaves that face.
+using Placement = std::function<std::optional<Vec3>(std::uint32_t node, const Vec3& candidate)>;
+
+// Moves the `movable` nodes of the worst tets to the candidate position —
+// small steps in deterministic pseudo-random directions, placed by `place`
+// (empty: anywhere) — that most raises the worst q of the tets around the
+// node. Never lowers any ring's worst q, never inverts a tet.
 MoveStats improveByMoves(std::vector<Vec3>& points, const std::vector<Tet>& tets,
-                         const std::vector<bool>& movable, const MoveOptions& options = {});
+                         const std::vector<bool>& movable, const Placement& place,
+                         const MoveOptions& options = {});
 
 }  // namespace featc::mesh

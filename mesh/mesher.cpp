@@ -94,18 +94,21 @@ void dropUnusedPoints(TetMesh& mesh) {
   std::vector<Vec3> points;
   std::vector<NodeKind> kinds;
   std::vector<bool> fixed;
+  std::vector<std::uint32_t> entities;
   for (std::size_t i = 0; i < index.size(); ++i) {
     if (index[i] == UINT32_MAX) continue;
     index[i] = static_cast<std::uint32_t>(points.size());
     points.push_back(mesh.points[i]);
     kinds.push_back(mesh.nodeKind[i]);
     fixed.push_back(mesh.nodeFixed[i]);
+    entities.push_back(mesh.nodeEntity[i]);
   }
   for (Tet& t : mesh.tets)
     for (std::uint32_t& v : t) v = index[v];
   mesh.points = std::move(points);
   mesh.nodeKind = std::move(kinds);
   mesh.nodeFixed = std::move(fixed);
+  mesh.nodeEntity = std::move(entities);
 }
 
 void assignAttributes(const Domain& domain, const kernel::Model& model, const kernel::Placement& placement,
@@ -120,6 +123,23 @@ void assignAttributes(const Domain& domain, const kernel::Model& model, const ke
   for (const Triangle& f : mesh.boundaryTriangles)
     mesh.triangleFace.push_back(domain.closestBoundaryPoint(centroidOf(mesh.points, f)).face);
   mesh.faceCount = domain.boundary().faceCount;
+}
+
+// Boundary nodes move on their face (staying on it) or along their model edge.
+Placement onItsEntity(const Domain& domain, const TetMesh& mesh) {
+  return [&domain, &mesh](std::uint32_t v, const Vec3& candidate) -> std::optional<Vec3> {
+    switch (mesh.nodeKind[v]) {
+      case NodeKind::Interior: return candidate;
+      case NodeKind::Edge: return domain.closestOnCurve(mesh.nodeEntity[v], candidate);
+      case NodeKind::Face: {
+        BoundaryPoint b = domain.closestBoundaryPoint(candidate);
+        if (b.face != mesh.nodeEntity[v]) return std::nullopt;
+        return b.point;
+      }
+      case NodeKind::Corner: return std::nullopt;
+    }
+    return std::nullopt;
+  };
 }
 
 MeshResult failure(MeshResult result, std::string error, std::string hint) {
@@ -198,6 +218,7 @@ MeshResult meshSolid(const kernel::Solid& solid, const kernel::Model& model, con
     mesh.points.push_back(n.p);
     mesh.nodeKind.push_back(n.kind);
     mesh.nodeFixed.push_back(n.fixed);
+    mesh.nodeEntity.push_back(n.entity);
     boundaryNode.push_back(isBoundary(n.kind));
   }
   std::vector<Tet> delaunay = delaunayTets(mesh.points);
@@ -220,8 +241,8 @@ MeshResult meshSolid(const kernel::Solid& solid, const kernel::Model& model, con
   stats.flips = improveByFlips(mesh.points, mesh.tets, options.flips);
   std::vector<bool> movable;
   for (std::size_t i = 0; i < mesh.points.size(); ++i)
-    movable.push_back(!mesh.nodeFixed[i] && mesh.nodeKind[i] == NodeKind::Interior);
-  stats.moves = improveByMoves(mesh.points, mesh.tets, movable, options.moves);
+    movable.push_back(!mesh.nodeFixed[i] && mesh.nodeKind[i] != NodeKind::Corner);
+  stats.moves = improveByMoves(mesh.points, mesh.tets, movable, onItsEntity(domain, mesh), options.moves);
   FlipStats again = improveByFlips(mesh.points, mesh.tets, options.flips);
   stats.flips.flips23 += again.flips23;
   stats.flips.flips32 += again.flips32;

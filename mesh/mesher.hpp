@@ -41,6 +41,7 @@ struct TetMesh {
   std::vector<Vec3> points;
   std::vector<NodeKind> nodeKind;         // per point
   std::vector<bool> nodeFixed;            // per point: the node was fixed (never moved)
+  std::vector<std::uint32_t> nodeEntity;  // per point: design face (Face) or curve index (Edge)
   std::vector<Tet> tets;                  // positively oriented
   std::vector<std::uint32_t> tetFeature;  // per tet: the owning feature (kernel FeatureId value)
   std::vector<Triangle> boundaryTriangles;   // outward

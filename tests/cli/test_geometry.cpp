@@ -2,6 +2,7 @@
 // the last-declared feature deciding where features overlap.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -81,4 +82,43 @@ TEST_CASE("the pins example: four pins, each with a through hole", "[cli][geomet
 TEST_CASE("the bracket's slot goes through its leg", "[cli][geometry]") {
   auto e = evaluateExample("bracket.feat");
   CHECK(e.design->volume() == Approx(80 * 60 * 10 + 80 * 10 * 70 - 16 * 10 * 40).epsilon(1e-9));
+}
+
+TEST_CASE("the bed's analysis view exports as one shape whose plates share their junctions",
+          "[cli][geometry]") {
+  auto e = evaluateExample("bed.feat");
+  auto path = (std::filesystem::temp_directory_path() / "featc_bed_analysis.step").string();
+  REQUIRE_FALSE(cli::exportView(e, cli::View::Analysis, path));
+  auto read = kernel::importSolid(path);
+  INFO(read.error);
+  REQUIRE(read.solid);
+  auto counts = kernel::countTopology(*read.solid);
+  CHECK(counts.solids == 0);
+  // The base's edges split the head and the foot at z = 160: 7 faces. The
+  // junctions: head/base and foot/base (each edge bounding three faces),
+  // four rail ends on the head's and foot's side edges, two rail/base lines.
+  CHECK(counts.faces == 7);
+  CHECK(counts.edgesSharedByFaces == 8);
+  CHECK(read.solid->area() == Approx(2 * 880 * 450 + 2 * 1980 * 190 + 880 * 1980).epsilon(1e-9));
+}
+
+TEST_CASE("a hole through a plate becomes a cut-out of its mid-surface", "[cli][geometry]") {
+  const std::string plate =
+      "plate p(width = 100, length = 80, thickness = 6);\n"
+      "hole h(radius = 10, height = 6);\n"
+      "attach h.top to p.top aligned;\n"
+      "position h.axis to p.left = 50; position h.axis to p.front = 40;\n";
+  auto cut = evaluateText(plate);
+  cli::buildAnalysisGeometry(cut);
+  REQUIRE(cut.analysisShape);
+  CHECK(cut.analysisShape->area() == Approx(100 * 80 - pi * 100).epsilon(1e-9));
+  // A blind hole from the top that stops short of the mid-surface leaves it whole.
+  auto blind = evaluateText(
+      "plate p(width = 100, length = 80, thickness = 6);\n"
+      "hole h(radius = 10, height = 2);\n"
+      "attach h.top to p.top aligned;\n"
+      "position h.axis to p.left = 50; position h.axis to p.front = 40;\n");
+  cli::buildAnalysisGeometry(blind);
+  REQUIRE(blind.analysisShape);
+  CHECK(blind.analysisShape->area() == Approx(100 * 80).epsilon(1e-9));
 }
