@@ -98,9 +98,10 @@ void writeGrid(std::ostream& out, const VtuGrid& grid) {
   for (const Vec3& p : grid.points) coordinates.insert(coordinates.end(), p.begin(), p.end());
   writeArray(out, "Float64", "points", coordinates, 3);
   out << "</Points>\n<Cells>\n";
-  writeArray(out, "UInt32", "connectivity", grid.connectivity);
-  writeArray(out, "UInt32", "offsets", grid.offsets);
-  writeArray(out, "Int32", "types", grid.types);
+  writeArray(out, "Int64", "connectivity", grid.connectivity);
+  writeArray(out, "Int64", "offsets", grid.offsets);
+  // Held as int so that the ASCII writer prints numbers, not characters.
+  writeArray(out, "UInt8", "types", grid.types);
   out << "</Cells>\n<CellData Scalars=\"classification\">\n";
   writeArray(out, "Int32", "classification", grid.classification);
   writeArray(out, "Int32", "change", grid.change);
