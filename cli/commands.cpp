@@ -76,11 +76,10 @@ Options parseOptions(const std::vector<std::string>& args) {
 }
 
 std::shared_ptr<const SourceFile> readSource(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UsageError{"cannot read '" + path + "': " + std::strerror(errno)};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return std::make_shared<const SourceFile>(SourceFile{path, text.str()});
+  std::string error;
+  auto source = readScriptFile(path, error);
+  if (!source) throw UsageError{error};
+  return *source;
 }
 
 // --set NAME=VALUE: VALUE is an expression, NAME a parameter or FEATURE.ARG

@@ -1,5 +1,11 @@
 #include "cli/pipeline.hpp"
 
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 #include "grammar/parse.hpp"
 
 namespace featc::cli {
@@ -37,6 +43,23 @@ void finish(Evaluation& e, const PipelineOptions& options) {
 }
 
 }  // namespace
+
+std::optional<std::shared_ptr<const SourceFile>> readScriptFile(const std::string& path,
+                                                                std::string& error) {
+  std::error_code code;
+  if (std::filesystem::is_directory(path, code)) {
+    error = "cannot read '" + path + "': it is a directory";
+    return std::nullopt;
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  if (in) text << in.rdbuf();
+  if (!in) {
+    error = "cannot read '" + path + "': " + std::strerror(errno);
+    return std::nullopt;
+  }
+  return std::make_shared<const SourceFile>(SourceFile{path, text.str()});
+}
 
 Evaluation evaluateScript(std::shared_ptr<const SourceFile> source,
                           const PipelineOptions& options) {

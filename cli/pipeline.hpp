@@ -40,6 +40,11 @@ struct Evaluation {
   bool analysed = false;                // the analysis view is complete
 };
 
+// A script file's text; nullopt with `error` set when it cannot be read (a
+// missing file, a directory, no permission).
+std::optional<std::shared_ptr<const SourceFile>> readScriptFile(const std::string& path,
+                                                                std::string& error);
+
 Evaluation evaluateScript(std::shared_ptr<const SourceFile> source,
                           const PipelineOptions& options);
 

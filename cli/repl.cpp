@@ -199,14 +199,13 @@ class Repl {
 
 int runRepl(const std::string& path, std::istream& in, std::ostream& out, std::ostream& err,
             bool interactive) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) {
-    err << "featc: cannot read '" << path << "'\n";
+  std::string error;
+  auto source = readScriptFile(path, error);
+  if (!source) {
+    err << "featc: " << error << "\n";
     return kExitUsage;
   }
-  std::ostringstream text;
-  text << file.rdbuf();
-  Session session(std::make_shared<const SourceFile>(SourceFile{path, text.str()}));
+  Session session(*source);
   err << formatDiagnostics(session.current().diagnostics);
   if (!session.loaded()) return kExitScriptError;
   if (interactive) out << "featc repl on " << path << " ('help' lists the commands)\n";

@@ -35,21 +35,33 @@ std::string_view severityName(Severity severity) {
 
 namespace {
 
+constexpr std::size_t kExcerptWidth = 160;  // longer lines are shown around the range
+
 // The source line and a caret line under `range`; tabs are copied so the
-// caret lines up however the terminal expands them.
+// caret lines up however the terminal expands them, other control bytes are
+// shown as '?' so that a binary file cannot garble the terminal, and a long
+// line is cut to the part around the range.
 std::string sourceExcerpt(const SourceRange& range) {
   if (!range.file || range.begin.line == 0) return {};
   std::string_view line = range.file->lineText(range.begin.line);
-  std::string caret;
-  std::uint32_t first = std::max<std::uint32_t>(range.begin.col, 1);
-  for (std::uint32_t c = 1; c < first; ++c)
-    caret += (c - 1 < line.size() && line[c - 1] == '\t') ? '\t' : ' ';
-  caret += '^';
-  if (range.end.line == range.begin.line && range.end.col > first) {
-    std::uint32_t last = std::min<std::uint32_t>(range.end.col, line.size());
-    if (last > first) caret.append(last - first, '~');
+  std::size_t first = std::max<std::uint32_t>(range.begin.col, 1) - 1;  // 0-based
+  std::size_t last = range.end.line == range.begin.line && range.end.col > range.begin.col
+                         ? std::min<std::size_t>(range.end.col, line.size()) - 1
+                         : first;
+  std::size_t from = first > kExcerptWidth / 2 ? first - kExcerptWidth / 2 : 0;
+  std::string shown, caret;
+  if (from > 0) {
+    shown = "...";
+    caret = "   ";
   }
-  return "  " + std::string(line) + "\n  " + caret + "\n";
+  for (std::size_t c = from; c < line.size() && c < from + kExcerptWidth; ++c) {
+    unsigned char byte = static_cast<unsigned char>(line[c]);
+    shown += byte == '\t' || (byte >= 0x20 && byte != 0x7F) ? line[c] : '?';
+    if (c < first) caret += byte == '\t' ? '\t' : ' ';
+  }
+  caret += '^';
+  if (last > first) caret.append(std::min(last, from + kExcerptWidth) - first, '~');
+  return "  " + shown + "\n  " + caret + "\n";
 }
 
 std::string formatOne(Severity severity, const SourceRange& range, const std::string& message) {

@@ -9,11 +9,12 @@ namespace featc::kernel {
 
 namespace {
 
-std::vector<std::vector<FeatureId>> cellOwners(const FuseResult& fused) {
+std::vector<std::vector<FeatureId>> cellOwners(const FuseResult& fused,
+                                               const std::vector<FeatureId>& features) {
   std::vector<std::vector<FeatureId>> owners;
   for (const auto& origins : fused.origins[index(Dimension::Cell)]) {
     std::vector<FeatureId> cell;
-    for (const auto& origin : origins) cell.push_back(FeatureId{origin.argument});
+    for (const auto& origin : origins) cell.push_back(features[origin.argument]);
     std::sort(cell.begin(), cell.end());
     cell.erase(std::unique(cell.begin(), cell.end()), cell.end());
     owners.push_back(std::move(cell));
@@ -56,12 +57,19 @@ std::vector<std::size_t> CellularModel::cellsOf(FeatureId feature) const {
 }
 
 CellularResult buildCellularModel(const Model& model, const Placement& placement) {
+  std::vector<FeatureId> all;
+  for (std::uint32_t i = 0; i < model.features.size(); ++i) all.push_back(FeatureId{i});
+  return buildCellularModel(model, placement, all);
+}
+
+CellularResult buildCellularModel(const Model& model, const Placement& placement,
+                                  const std::vector<FeatureId>& features) {
   CellularResult result;
   std::vector<CellComplex> extents;
-  for (std::size_t i = 0; i < model.features.size(); ++i) {
-    const Feature& feature = model.features[i];
+  for (FeatureId id : features) {
+    const Feature& feature = model.feature(id);
     try {
-      extents.push_back(featureComplex(feature, placement.frames.at(i)));
+      extents.push_back(featureComplex(feature, placement.frame(id)));
     } catch (const GeometryError& error) {
       result.diagnostics.error("geometry", feature.nameRange,
                                "feature '" + feature.name + "' could not be built: " + error.what());
@@ -72,14 +80,14 @@ CellularResult buildCellularModel(const Model& model, const Placement& placement
     FuseResult fused = generalFuse(extents);
     CellularModel cellular;
     cellular.complex = fused.complex;
-    cellular.owners = cellOwners(fused);
+    cellular.owners = cellOwners(fused, features);
     for (const auto& owners : cellular.owners)
       cellular.nature.push_back(owners.empty() ? Nature::Subtractive
                                                : model.feature(owners.back()).nature());
     fillBoundary(cellular);
     result.model = std::move(cellular);
   } catch (const GeometryError& error) {
-    SourceRange at = model.features.empty() ? SourceRange{} : model.features[0].nameRange;
+    SourceRange at = features.empty() ? SourceRange{} : model.feature(features[0]).nameRange;
     result.diagnostics.error("geometry", at,
                              std::string("the cellular model could not be built: ") + error.what());
   }

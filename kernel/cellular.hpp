@@ -124,6 +124,10 @@ struct CellularResult {
 };
 
 CellularResult buildCellularModel(const Model& model, const Placement& placement);
+// The cellular model of `features` only (ascending ids): exact wherever no
+// other feature reaches.
+CellularResult buildCellularModel(const Model& model, const Placement& placement,
+                                  const std::vector<FeatureId>& features);
 
 // The owners and nature at a point, evaluated exactly from the features' local
 // boxes and cylinders (no OCCT): what remeshing asks once per mesh node.

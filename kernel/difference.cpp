@@ -257,21 +257,48 @@ bool worthClipping(const Box3& region, const Box3& feature) {
   return volumeOf(region) < kLargestShare * volumeOf(feature);
 }
 
+// One model; `cellular` is its whole cellular model, or null to build one
+// near each feature as it is needed.
 struct Side {
   const Model& model;
   const Placement& placement;
-  const CellularModel& cellular;
+  const CellularModel* cellular;
 };
 
-// Both versions of a feature with the same shape overlaid, only inside the
-// region where its surroundings changed when that pays.
-std::vector<DifferencePart> overlaidParts(const Version& before, const Version& after,
-                                          const std::optional<Box3>& region,
-                                          const Box3& featureBox) {
-  if (!region || !worthClipping(*region, featureBox)) return {overlay(before, after)};
-  Clipped original = clipped(before, *region);
-  Clipped modified = clipped(after, *region);
-  return {overlay(original.inside, modified.inside), partOf(modified.outside, true, true)};
+Box3 mappedBox(const Box3& box, const Frame& map) {
+  Box3 result{map.toWorld(box.min), map.toWorld(box.min)};
+  for (int corner = 1; corner < 8; ++corner) {
+    Vec3 p{corner & 1 ? box.max[0] : box.min[0], corner & 2 ? box.max[1] : box.min[1],
+           corner & 4 ? box.max[2] : box.min[2]};
+    Vec3 w = map.toWorld(p);
+    for (int a = 0; a < 3; ++a) {
+      result.min[a] = std::min(result.min[a], w[a]);
+      result.max[a] = std::max(result.max[a], w[a]);
+    }
+  }
+  return result;
+}
+
+// The feature's cells in its aligned frame, exact inside `box` (aligned
+// frame): from the whole cellular model, or from one of only the features
+// whose boxes meet `box`, which is all that decides the cells there.
+Version versionIn(const Side& side, FeatureId id, const Box3& box, Alignment alignment,
+                  double slack) {
+  if (side.cellular) return versionOf(*side.cellular, side.model, side.placement, id, alignment);
+  Box3 world = mappedBox(box, alignedToWorld(side.model.feature(id), side.placement.frame(id), alignment));
+  std::vector<FeatureId> near;
+  for (std::uint32_t g = 0; g < side.model.features.size(); ++g)
+    if (g == id.v || boxesMeet(world, worldBox(side.model.features[g], side.placement.frames[g]), slack))
+      near.push_back(FeatureId{g});
+  CellularResult local = buildCellularModel(side.model, side.placement, near);
+  if (!local.model) throw GeometryError(local.diagnostics.all().front().message);
+  return versionOf(*local.model, side.model, side.placement, id, alignment);
+}
+
+// The feature's own box in its aligned frame.
+Box3 alignedBox(const Feature& feature, Alignment alignment) {
+  Vec3 reference = referencePoint(feature, alignment);
+  return worldBox(feature, Frame{kIdentity, {-reference[0], -reference[1], -reference[2]}});
 }
 
 FeatureDifference featureDifference(const std::string& name, const Side& original,
@@ -281,36 +308,45 @@ FeatureDifference featureDifference(const std::string& name, const Side& origina
   difference.name = name;
   difference.original = original.model.findFeature(name);
   difference.modified = modified.model.findFeature(name);
-  auto version = [&](const Side& side, FeatureId id) {
-    return versionOf(side.cellular, side.model, side.placement, id, options.alignment);
+  double slack = kRelativeTolerance * scale;
+  auto version = [&](const Side& side, FeatureId id, const Box3& box) {
+    return versionIn(side, id, box, options.alignment, slack);
+  };
+  auto whole = [&](const Side& side, FeatureId id) {
+    return version(side, id, alignedBox(side.model.feature(id), options.alignment));
   };
   if (!difference.original || !difference.modified) {
     bool inOriginal = difference.original.has_value();
-    Version only = inOriginal ? version(original, *difference.original)
-                              : version(modified, *difference.modified);
+    Version only = inOriginal ? whole(original, *difference.original)
+                              : whole(modified, *difference.modified);
     difference.parts = {partOf(only, inOriginal, !inOriginal)};
     return difference;
   }
   const Feature& before = original.model.feature(*difference.original);
   const Feature& after = modified.model.feature(*difference.modified);
-  double slack = kRelativeTolerance * scale;
   auto aroundBefore = surroundings(original.model, original.placement, *difference.original, slack);
   auto aroundAfter = surroundings(modified.model, modified.placement, *difference.modified, slack);
   bool sameFeature = sameShape(before, after, scale);
   difference.unchanged = !options.overlayUnchanged && sameFeature &&
                          sameSurroundings(aroundBefore, aroundAfter, scale);
-  Version afterVersion = version(modified, *difference.modified);
   if (difference.unchanged) {
-    difference.parts = {partOf(afterVersion, true, true)};
+    difference.parts = {partOf(whole(modified, *difference.modified), true, true)};
     return difference;
   }
-  Vec3 reference = referencePoint(after, options.alignment);
+  Box3 featureBox = alignedBox(after, options.alignment);
   std::optional<Box3> region;
   if (options.clipToChanges && sameFeature)
-    region = changedRegion(aroundBefore, aroundAfter, reference, scale);
-  Frame aligned{kIdentity, {-reference[0], -reference[1], -reference[2]}};
-  difference.parts = overlaidParts(version(original, *difference.original), afterVersion, region,
-                                   worldBox(after, aligned));
+    region = changedRegion(aroundBefore, aroundAfter, referencePoint(after, options.alignment), scale);
+  if (region && !worthClipping(*region, featureBox)) region.reset();
+  if (!region) {
+    difference.parts = {overlay(whole(original, *difference.original),
+                                whole(modified, *difference.modified))};
+    return difference;
+  }
+  Clipped inOriginal = clipped(version(original, *difference.original, *region), *region);
+  Clipped inModified = clipped(whole(modified, *difference.modified), *region);
+  difference.parts = {overlay(inOriginal.inside, inModified.inside),
+                      partOf(inModified.outside, true, true)};
   return difference;
 }
 
@@ -433,18 +469,15 @@ DifferenceResult computeDifference(const Model& original, const Placement& origi
                                    const Model& modified, const Placement& modifiedPlacement,
                                    const DifferenceOptions& options) {
   DifferenceResult result;
-  CellularResult before = buildCellularModel(original, originalPlacement);
   CellularResult after = buildCellularModel(modified, modifiedPlacement);
-  result.diagnostics.append(before.diagnostics);
   result.diagnostics.append(after.diagnostics);
   if (result.diagnostics.hasErrors()) return result;
 
   DifferenceModel difference;
   difference.alignment = options.alignment;
-  difference.original = std::move(*before.model);
   difference.modified = std::move(*after.model);
-  Side originalSide{original, originalPlacement, difference.original};
-  Side modifiedSide{modified, modifiedPlacement, difference.modified};
+  Side originalSide{original, originalPlacement, nullptr};
+  Side modifiedSide{modified, modifiedPlacement, &difference.modified};
   double scale = std::max(modelScale(original, originalPlacement),
                           modelScale(modified, modifiedPlacement));
   for (const auto& name : featureNames(original, modified)) {

@@ -90,7 +90,10 @@ struct FeatureDifference {
 
 struct DifferenceModel {
   Alignment alignment = Alignment::Origin;
-  CellularModel original, modified;
+  // The modified model's cellular model, which the combined model refines.
+  // The original's is built only near the features that changed (see
+  // docs/difference.md); buildCellularModel gives it whole.
+  CellularModel modified;
   // The modified model's features in declaration order, then those only the
   // original has.
   std::vector<FeatureDifference> features;

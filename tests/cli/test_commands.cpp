@@ -47,6 +47,8 @@ TEST_CASE("bad command lines exit with 2 and say why", "[cli]") {
            {{"check", example("bed.feat"), "--json"}, "unknown option '--json'"},
            {{"run", example("bed.feat"), "extra.feat"}, "unexpected argument"},
            {{"run", "/nonexistent/x.feat"}, "cannot read '/nonexistent/x.feat'"},
+           {{"check", std::string(FEATC_SOURCE_DIR) + "/examples"}, "it is a directory"},
+           {{"repl", example("bed.feat"), "extra"}, "'featc repl' takes one FILE"},
            {{"run", example("bed.feat"), "--set", "nope=3"}, "no parameter or feature argument 'nope'"},
            {{"run", example("bed.feat"), "--set", "t"}, "NAME=VALUE"},
            {{"run", example("bed.feat"), "--set", "t=3 +"}, "not an expression"},
