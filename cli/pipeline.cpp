@@ -34,6 +34,11 @@ void deriveViews(Evaluation& e, const PipelineOptions& options) {
   e.diagnostics.append(analysis.diagnostics);
   if (e.diagnostics.hasErrors()) return;
   e.analysis = std::move(analysis.view);
+
+  auto features = views::resolveAnalysisFeatures(e.model, e.analysis);
+  e.diagnostics.append(features.diagnostics);
+  if (e.diagnostics.hasErrors()) return;
+  e.analysisFeatures = std::move(features.features);
   e.analysed = true;
 }
 

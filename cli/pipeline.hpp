@@ -15,6 +15,7 @@
 #include "kernel/solid.hpp"
 #include "kernel/analysis_shape.hpp"
 #include "views/abstraction.hpp"
+#include "views/analysis_features.hpp"
 #include "views/analysis_view.hpp"
 
 namespace featc::cli {
@@ -33,6 +34,7 @@ struct Evaluation {
   kernel::Placement placement;
   views::AbstractionResult abstraction;
   views::AnalysisView analysis;         // abstractions with their adjustments
+  views::AnalysisFeatures analysisFeatures;  // materials, supports, loads
   std::optional<kernel::Solid> design;  // the design BRep, when built
   std::optional<kernel::Solid> analysisShape;  // plates, beams and solids, when built
   Diagnostics diagnostics;              // of every stage that ran

@@ -94,6 +94,42 @@ ordered_json diagnosticJson(const Diagnostic& d) {
   return j;
 }
 
+ordered_json entityJson(const Evaluation& e, const views::ResolvedEntity& at) {
+  return {{"feature", e.model.feature(at.feature).name},
+          {"entity", kernel::entityName(at.entity)},
+          {"role", views::entityRoleName(at.role)}};
+}
+
+// Materials, supports and loads as the analysis view resolved them.
+void addAnalysisFeatures(const Evaluation& e, ordered_json& doc) {
+  const auto& af = e.analysisFeatures;
+  ordered_json materials = ordered_json::array();
+  for (const auto& m : af.materials) {
+    ordered_json j{{"name", m.name}, {"E", number(m.youngsModulus)}, {"nu", number(m.poissonsRatio)}};
+    if (m.density) j["density"] = number(*m.density);
+    ordered_json users = ordered_json::array();
+    for (std::size_t f = 0; f < af.materialOf.size(); ++f)
+      if (af.materialOf[f] && &af.materials[*af.materialOf[f]] == &m)
+        users.push_back(e.model.features[f].name);
+    j["features"] = users;
+    materials.push_back(j);
+  }
+  doc["materials"] = materials;
+  ordered_json supports = ordered_json::array();
+  for (const auto& s : af.supports) supports.push_back(entityJson(e, s.at));
+  doc["supports"] = supports;
+  ordered_json loads = ordered_json::array();
+  for (const auto& l : af.loads) {
+    ordered_json j = entityJson(e, l.at);
+    if (l.kind == views::Load::Kind::Pressure)
+      j["pressure"] = number(l.pressure);
+    else
+      j["force"] = vec(l.force);
+    loads.push_back(j);
+  }
+  doc["loads"] = loads;
+}
+
 }  // namespace
 
 std::string jsonReport(const Evaluation& e, View view) {
@@ -110,6 +146,7 @@ std::string jsonReport(const Evaluation& e, View view) {
   }
   doc["params"] = params;
   doc["features"] = features;
+  if (view == View::Analysis && e.analysed) addAnalysisFeatures(e, doc);
   const auto& shape = view == View::Design ? e.design : e.analysisShape;
   if (shape) {
     doc["volume"] = number(shape->volume());

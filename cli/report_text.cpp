@@ -57,10 +57,7 @@ std::string formatDims(const kernel::Feature& f) {
 std::string formatDeltas(const views::AnalysisFeature& a, int axis) {
   std::string text;
   for (const auto& adj : a.adjustments) {
-    int faceAxis = adj.face == kernel::Entity::Left || adj.face == kernel::Entity::Right   ? 0
-                   : adj.face == kernel::Entity::Front || adj.face == kernel::Entity::Back ? 1
-                                                                                            : 2;
-    if (faceAxis == axis) text += std::string(adj.delta > 0 ? "+" : "") + formatValue(adj.delta);
+    if (kernel::localAxisOf(adj.face) == axis) text += std::string(adj.delta > 0 ? "+" : "") + formatValue(adj.delta);
   }
   return text;
 }

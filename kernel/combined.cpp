@@ -100,18 +100,13 @@ CombinedResult combineModified(const DifferenceModel& difference, const Model& m
   }
   FuseResult fused;
   try {
-    // With nothing changed the modified cellular model is the combined model.
-    fused = placed.empty() ? FuseResult{difference.modified.complex, {}} : generalFuse(arguments);
+    // With nothing placed this is the modified cellular model itself.
+    fused = generalFuse(arguments);
   } catch (const GeometryError& error) {
     SourceRange at = modified.features.empty() ? SourceRange{} : modified.features[0].nameRange;
     result.diagnostics.error("geometry", at,
                              std::string("the combined model could not be built: ") + error.what());
     return result;
-  }
-  if (placed.empty()) {
-    auto& origins = fused.origins[index(Dimension::Cell)];
-    for (std::uint32_t c = 0; c < fused.complex.count(Dimension::Cell); ++c)
-      origins.push_back({EntityOrigin{0, c}});
   }
   combined.complex = fused.complex;
   const auto& origins = fused.origins[index(Dimension::Cell)];

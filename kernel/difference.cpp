@@ -92,7 +92,6 @@ bool sameShape(const Feature& a, const Feature& b, double scale) {
   return true;
 }
 
-
 // Cells of one model in a feature's aligned frame, with each entity's
 // interpretation in that model; empty for entities that a clipping box made.
 struct Version {

@@ -109,6 +109,16 @@ bool shapeHasEntity(Shape shape, Entity entity) {
   return entity == Entity::Bottom || entity == Entity::Top || entity == Entity::Axis;
 }
 
+int localAxisOf(Entity entity) {
+  switch (entity) {
+    case Entity::Left:
+    case Entity::Right: return 0;
+    case Entity::Front:
+    case Entity::Back: return 1;
+    default: return 2;
+  }
+}
+
 double Feature::arg(std::string_view name) const {
   std::string canonical = canonicalArgName(kind, name);
   for (const auto& a : args)

@@ -36,6 +36,9 @@ enum class Entity { Left, Right, Front, Back, Bottom, Top, Axis };
 std::string_view entityName(Entity entity);
 std::optional<Entity> entityFromName(std::string_view name);
 bool shapeHasEntity(Shape shape, Entity entity);
+// The local axis a face is normal to (x for left and right, ...), and the
+// axis itself for Axis: z.
+int localAxisOf(Entity entity);
 
 struct Param {
   std::string name;

@@ -1,5 +1,6 @@
 add_library(featc_views STATIC
   abstraction.cpp
+  analysis_features.cpp
   analysis_view.cpp
   inverse_edit.cpp
 )

@@ -16,15 +16,7 @@ using kernel::Entity;
 using kernel::FeatureId;
 
 // Faces lie on a local axis, at its low (left, front, bottom) or high end.
-int faceAxis(Entity e) {
-  switch (e) {
-    case Entity::Left:
-    case Entity::Right: return 0;
-    case Entity::Front:
-    case Entity::Back: return 1;
-    default: return 2;
-  }
-}
+int faceAxis(Entity e) { return kernel::localAxisOf(e); }
 bool isHighSide(Entity e) { return e == Entity::Right || e == Entity::Back || e == Entity::Top; }
 
 // Local axes the abstraction collapses: a plate's dropped one, a beam's two

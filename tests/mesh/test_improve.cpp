@@ -73,3 +73,23 @@ TEST_CASE("no flip is made when it would not raise the worst quality", "[mesh]")
   CHECK(stats.flips23 + stats.flips32 == 0);
   CHECK(tets.size() == 2);
 }
+
+TEST_CASE("moving a free node raises the worst quality of its ring, a fixed one stays", "[mesh]") {
+  // A node pushed towards one face of the tetrahedron around it makes a flat
+  // tet; moving it back towards the centre helps.
+  std::vector<Vec3> p{{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}, {0.3, 0.3, 0.28}};
+  std::vector<Tet> tets;
+  for (int k = 0; k < 4; ++k) {
+    Tet t{0, 1, 2, 3};
+    t[k] = 4;
+    tets.push_back(positive(p, t));
+  }
+  double before = worstOf(p, tets);
+  auto fixed = p;
+  CHECK(improveByMoves(fixed, tets, {false, false, false, false, false}, {}, {.target = 0.9}).moved == 0);
+  CHECK(fixed == p);
+  auto stats = improveByMoves(p, tets, {false, false, false, false, true}, {}, {.target = 0.9, .passes = 8});
+  CHECK(stats.moved > 0);
+  CHECK(worstOf(p, tets) > before);
+  for (const Tet& t : tets) CHECK(tetQuality(p, t) > 0);
+}
