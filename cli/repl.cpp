@@ -212,7 +212,9 @@ int runRepl(const std::string& path, std::istream& in, std::ostream& out, std::o
 
   Repl repl(session, out);
   LineReader reader(in, interactive);
-  for (std::string line; reader.next(line);) {
+  for (std::string line; reader.next(line); out.flush()) {
+    // Flushed after every command: a program driving the session through a
+    // pipe gets each answer before it sends the next command.
     try {
       if (repl.execute(line)) continue;
     } catch (const CommandError& e) {

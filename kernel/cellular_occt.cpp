@@ -219,6 +219,8 @@ double CellComplex::measure(Dimension d, std::size_t i) const {
 
 Vec3 CellComplex::vertexPoint(std::size_t vertex) const {
   const auto& vertices = impl_->entities[index(Dimension::Vertex)];
+  if (vertex >= static_cast<std::size_t>(vertices.Extent()))
+    throw std::out_of_range("vertexPoint: no vertex " + std::to_string(vertex));
   return toVec(BRep_Tool::Pnt(TopoDS::Vertex(vertices(static_cast<int>(vertex) + 1))));
 }
 

@@ -164,7 +164,6 @@ InteriorStep moveInterior(const Domain& domain, std::vector<Node>& nodes) {
     }
     if (!(volume > 0)) continue;
     Vec3 centre = toVec(CGAL::circumcenter(a, b, cc, d));
-    if (!domain.inside(centre)) centre = toVec(CGAL::centroid(a, b, cc, d));
     for (int k = 0; k < 4; ++k) {
       std::uint32_t i = c->vertex(k)->info();
       sum[i] = sum[i] + volume * centre;

@@ -105,3 +105,29 @@ TEST_CASE("every error case prints its golden diagnostics", "[cli][golden]") {
     CHECK(actual == readFile(fs::path(script).replace_extension(".expected")));
   }
 }
+
+TEST_CASE("featc repl reads its commands from standard input", "[cli][golden]") {
+  auto out = featc("repl examples/bed.feat < tests/golden/repl/bed_session.txt", true);
+  CHECK(out.code == 0);
+  CHECK(out.text ==
+        "analysis head.width = 900 by W = 920 (exact, 4 derivations)\n"
+        "t = 25\n"
+        "  param t: 20 -> 25\n"
+        "  param W: 900 -> 920\n"
+        "  head.width: design 900 -> 920, analysis 880 -> 895\n"
+        "  head.length: design 20 -> 25, analysis 0 -> 0\n"
+        "  rail_l.width: design 20 -> 25, analysis 0 -> 0\n"
+        "  rail_l.length: design 1960 -> 1950, analysis 1980 -> 1975\n"
+        "  rail_l.height: design 200 -> 200, analysis 190 -> 187.5\n"
+        "  rail_r.width: design 20 -> 25, analysis 0 -> 0\n"
+        "  rail_r.length: design 1960 -> 1950, analysis 1980 -> 1975\n"
+        "  rail_r.height: design 200 -> 200, analysis 190 -> 187.5\n"
+        "  foot.width: design 900 -> 920, analysis 880 -> 895\n"
+        "  foot.length: design 20 -> 25, analysis 0 -> 0\n"
+        "  base.width: design 860 -> 870, analysis 880 -> 895\n"
+        "  base.length: design 1960 -> 1950, analysis 1980 -> 1975\n"
+        "  base.height: design 20 -> 25, analysis 0 -> 0\n"
+        "undone\n"
+        "t = 20\nh = 200\nH = 450\nL = 2000\nW = 920\nz0 = 150\n"
+        "error: the edit was not made: 'nope' is not a model parameter\n");
+}

@@ -1,10 +1,14 @@
 // The cellular model (thesis 5.2) and the exact point query.
 #include <catch2/catch.hpp>
 #include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <numbers>
 #include <random>
 
 #include "kernel/cellular.hpp"
+#include "kernel/solid.hpp"
 #include "tests/support/script.hpp"
 
 using namespace featc;
@@ -147,4 +151,26 @@ TEST_CASE("the point query agrees with the cellular model's volumes", "[kernel]"
       }
   double volume = 16000.0 * material / (n * n * 10);
   CHECK(volume == Approx(16000 - 160 * kPi).epsilon(2e-3));
+}
+
+TEST_CASE("the cellular model's material is the design's volume", "[kernel]") {
+  // Every example, rotated features included, against the declaration-order booleans.
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(FEATC_SOURCE_DIR) + "/examples")) {
+    if (entry.path().extension() != ".feat") continue;
+    CAPTURE(entry.path().filename().string());
+    std::ifstream in(entry.path());
+    std::ostringstream text;
+    text << in.rdbuf();
+    auto b = test::build(text.str());
+    auto c = cellularOf(b);
+    double material = 0;
+    for (std::size_t i = 0; i < c.owners.size(); ++i) {
+      CHECK_FALSE(c.owners[i].empty());
+      if (c.nature[i] == Nature::Additive) material += c.complex.measure(Dimension::Cell, i);
+    }
+    auto design = buildDesignSolid(b.model, b.placement);
+    REQUIRE(design.solid);
+    CHECK(material == Approx(design.solid->volume()).epsilon(1e-9));
+  }
 }
