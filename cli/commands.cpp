@@ -29,10 +29,6 @@ constexpr const char* kUsage =
     "       featc repl FILE\n"
     "       featc --help | --version\n";
 
-struct UsageError {
-  std::string message;
-};
-
 struct Options {
   std::string command;
   std::string file;

@@ -12,6 +12,11 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitScriptError = 1;
 inline constexpr int kExitUsage = 2;
 
+// A bad command line: printed with the command's usage, exit code 2.
+struct UsageError {
+  std::string message;
+};
+
 // args excludes the program name.
 int runFeatc(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/json_number.hpp"
 #include "cli/pipeline.hpp"
 #include "cli/report.hpp"
 #include "kernel/difference.hpp"
@@ -42,10 +43,6 @@ const std::array<Classification, 8> kTableRows{{{true, true},
                                                 {true, std::nullopt},
                                                 {false, std::nullopt}}};
 
-struct DiffUsageError {
-  std::string message;
-};
-
 struct DiffOptions {
   std::string original, modified;
   kernel::Alignment alignment = kernel::Alignment::Origin;
@@ -64,7 +61,7 @@ DiffOptions parseDiffOptions(const std::vector<std::string>& args) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](const char* flag) -> std::string {
-      if (i + 1 >= args.size()) throw DiffUsageError{std::string(flag) + " needs a value"};
+      if (i + 1 >= args.size()) throw UsageError{std::string(flag) + " needs a value"};
       return args[++i];
     };
     if (a == "--json") {
@@ -72,20 +69,20 @@ DiffOptions parseDiffOptions(const std::vector<std::string>& args) {
     } else if (a == "-o") {
       o.output = value("-o");
       if (!endsWith(*o.output, ".vtu"))
-        throw DiffUsageError{"-o: the difference is written as .vtu, not '" + *o.output + "'"};
+        throw UsageError{"-o: the difference is written as .vtu, not '" + *o.output + "'"};
     } else if (a == "--align") {
       std::string v = value("--align");
       if (v != "origin" && v != "centre")
-        throw DiffUsageError{"--align takes 'origin' or 'centre', not '" + v + "'"};
+        throw UsageError{"--align takes 'origin' or 'centre', not '" + v + "'"};
       o.alignment = v == "origin" ? kernel::Alignment::Origin : kernel::Alignment::Centre;
     } else if (a.size() > 1 && a[0] == '-') {
-      throw DiffUsageError{"unknown option '" + a + "' for 'featc diff'"};
+      throw UsageError{"unknown option '" + a + "' for 'featc diff'"};
     } else {
       files.push_back(a);
     }
   }
   if (files.size() != 2)
-    throw DiffUsageError{"'featc diff' needs ORIGINAL and MODIFIED files, got " +
+    throw UsageError{"'featc diff' needs ORIGINAL and MODIFIED files, got " +
                          std::to_string(files.size())};
   o.original = files[0];
   o.modified = files[1];
@@ -93,24 +90,12 @@ DiffOptions parseDiffOptions(const std::vector<std::string>& args) {
 }
 
 std::shared_ptr<const SourceFile> readScript(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw DiffUsageError{"cannot read '" + path + "': " + std::strerror(errno)};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return std::make_shared<const SourceFile>(SourceFile{path, text.str()});
+  std::string error;
+  auto source = readScriptFile(path, error);
+  if (!source) throw UsageError{error};
+  return *source;
 }
 
-// Numbers as `featc run --json` writes them: 12 significant digits, integers
-// without a fraction, no -0.
-ordered_json number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.12g", v);
-  double rounded = std::strtod(buffer, nullptr);
-  if (rounded == 0) return 0;
-  if (std::abs(rounded) < 1e15 && rounded == std::floor(rounded))
-    return static_cast<std::int64_t>(rounded);
-  return rounded;
-}
 
 std::string_view presence(const kernel::FeatureDifference& d) {
   if (d.original && d.modified) return d.unchanged ? "unchanged" : "changed";
@@ -135,20 +120,20 @@ std::string_view alignmentName(kernel::Alignment a) {
 }
 
 ordered_json facesJson(const ChangedFaces& faces) {
-  return {{"count", faces.count}, {"area", number(faces.area)}};
+  return {{"count", faces.count}, {"area", jsonNumber(faces.area)}};
 }
 
 ordered_json featureJson(const kernel::FeatureDifference& d, double persistentAdditive) {
   ordered_json volume = ordered_json::object();
-  for (Change c : kChanges) volume[std::string(kernel::changeName(c))] = number(d.total(Dimension::Cell, c));
+  for (Change c : kChanges) volume[std::string(kernel::changeName(c))] = jsonNumber(d.total(Dimension::Cell, c));
   ordered_json byClass = ordered_json::object();
   for (const Classification& c : kTableRows)
-    byClass[kernel::classificationName(Dimension::Cell, c)] = number(d.total(Dimension::Cell, c));
+    byClass[kernel::classificationName(Dimension::Cell, c)] = jsonNumber(d.total(Dimension::Cell, c));
   return {{"name", d.name},
           {"status", presence(d)},
           {"volume", volume},
           {"volume_by_classification", byClass},
-          {"persistent_identical_additive", number(persistentAdditive)},
+          {"persistent_identical_additive", jsonNumber(persistentAdditive)},
           {"faces",
            {{"modified_to_boundary", facesJson(changedFaces(d, kToBoundary))},
             {"modified_to_non_boundary", facesJson(changedFaces(d, kToNonBoundary))}}}};
@@ -169,8 +154,8 @@ std::string jsonDiff(const DiffOptions& o, const Evaluation& modified,
       {"combined",
        {{"copycells", combined.copycells.size()},
         {"newcells", combined.newcells.size()},
-        {"copy_volume", number(combined.copyVolume)},
-        {"new_volume", number(combined.newVolume)}}}};
+        {"copy_volume", jsonNumber(combined.copyVolume)},
+        {"new_volume", jsonNumber(combined.newVolume)}}}};
   return doc.dump(2) + "\n";
 }
 
@@ -245,7 +230,7 @@ int diff(const DiffOptions& o, std::ostream& out, std::ostream& err) {
 int runDiff(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   try {
     return diff(parseDiffOptions(args), out, err);
-  } catch (const DiffUsageError& e) {
+  } catch (const UsageError& e) {
     err << "featc: " << e.message << "\n" << kDiffUsage;
     return kExitUsage;
   }

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "cli/json_number.hpp"
 #include "cli/report.hpp"
 
 namespace featc::cli {
@@ -10,29 +11,18 @@ namespace {
 
 using nlohmann::ordered_json;
 
-// Numbers as a person would write them: 12 significant digits (no binary
-// noise like 0.30000000000000004), integers without a fraction, no -0.
-ordered_json number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.12g", v);
-  double rounded = std::strtod(buffer, nullptr);
-  if (rounded == 0) return 0;
-  if (std::abs(rounded) < 1e15 && rounded == std::floor(rounded))
-    return static_cast<std::int64_t>(rounded);
-  return rounded;
-}
 
-ordered_json vec(const kernel::Vec3& v) { return {number(v[0]), number(v[1]), number(v[2])}; }
+ordered_json vec(const kernel::Vec3& v) { return {jsonNumber(v[0]), jsonNumber(v[1]), jsonNumber(v[2])}; }
 
 ordered_json designDims(const kernel::Feature& f) {
   ordered_json d = ordered_json::object();
-  for (const auto& a : f.args) d[a.name] = number(a.value);
+  for (const auto& a : f.args) d[a.name] = jsonNumber(a.value);
   return d;
 }
 
 ordered_json analysisDimsJson(const kernel::Feature& f, const views::AnalysisFeature& a) {
   ordered_json d = ordered_json::object();
-  for (const auto& [name, value] : views::analysisDims(f, a)) d[name] = number(value);
+  for (const auto& [name, value] : views::analysisDims(f, a)) d[name] = jsonNumber(value);
   return d;
 }
 
@@ -42,7 +32,7 @@ ordered_json adjustmentsJson(const Evaluation& e, const views::AnalysisFeature& 
   ordered_json list = ordered_json::array();
   for (const auto& adj : a.adjustments)
     list.push_back({{"face", kernel::entityName(adj.face)},
-                    {"delta", number(adj.delta)},
+                    {"delta", jsonNumber(adj.delta)},
                     {"constraint", formatLocation(e.model.constraint(adj.constraint).range)}});
   return list;
 }
@@ -105,8 +95,8 @@ void addAnalysisFeatures(const Evaluation& e, ordered_json& doc) {
   const auto& af = e.analysisFeatures;
   ordered_json materials = ordered_json::array();
   for (const auto& m : af.materials) {
-    ordered_json j{{"name", m.name}, {"E", number(m.youngsModulus)}, {"nu", number(m.poissonsRatio)}};
-    if (m.density) j["density"] = number(*m.density);
+    ordered_json j{{"name", m.name}, {"E", jsonNumber(m.youngsModulus)}, {"nu", jsonNumber(m.poissonsRatio)}};
+    if (m.density) j["density"] = jsonNumber(*m.density);
     ordered_json users = ordered_json::array();
     for (std::size_t f = 0; f < af.materialOf.size(); ++f)
       if (af.materialOf[f] && &af.materials[*af.materialOf[f]] == &m)
@@ -122,7 +112,7 @@ void addAnalysisFeatures(const Evaluation& e, ordered_json& doc) {
   for (const auto& l : af.loads) {
     ordered_json j = entityJson(e, l.at);
     if (l.kind == views::Load::Kind::Pressure)
-      j["pressure"] = number(l.pressure);
+      j["pressure"] = jsonNumber(l.pressure);
     else
       j["force"] = vec(l.force);
     loads.push_back(j);
@@ -140,7 +130,7 @@ std::string jsonReport(const Evaluation& e, View view) {
   ordered_json params = ordered_json::object();
   ordered_json features = ordered_json::array();
   if (e.placed) {
-    for (const auto& p : e.model.params) params[p.name] = number(p.value);
+    for (const auto& p : e.model.params) params[p.name] = jsonNumber(p.value);
     for (std::uint32_t i = 0; i < e.model.features.size(); ++i)
       features.push_back(featureJson(e, kernel::FeatureId{i}, view));
   }
@@ -149,8 +139,8 @@ std::string jsonReport(const Evaluation& e, View view) {
   if (view == View::Analysis && e.analysed) addAnalysisFeatures(e, doc);
   const auto& shape = view == View::Design ? e.design : e.analysisShape;
   if (shape) {
-    doc["volume"] = number(shape->volume());
-    doc["area"] = number(shape->area());
+    doc["volume"] = jsonNumber(shape->volume());
+    doc["area"] = jsonNumber(shape->area());
   }
   ordered_json diagnostics = ordered_json::array();
   for (const auto& d : e.diagnostics.all()) diagnostics.push_back(diagnosticJson(d));

@@ -37,7 +37,9 @@ struct CellComplex::Impl {
   TopoDS_Compound compound;
   // Per dimension (vertex, edge, face, solid) the entities in index order.
   std::array<TopTools_IndexedMapOfShape, 4> entities;
-  PerDimension<double> measures;
+  // Cell volumes, which every difference sums; face areas and edge lengths
+  // are measured when asked for (most are never needed).
+  std::vector<double> volumes;
   std::vector<Box3> boxes;  // per cell
   std::vector<std::vector<std::size_t>> cellsOfFace, facesOfCell, facesOfEdge, facesOfVertex;
 };
@@ -124,16 +126,15 @@ void fillAdjacency(CellComplex::Impl& impl) {
   for (int i = 1; i <= cells.Extent(); ++i) impl.boxes.push_back(boxOf(cells(i)));
 }
 
-// A complex whose entities are those of `compound`, measured afresh.
+// A complex whose entities are those of `compound`, its cells measured afresh.
 CellComplex complexOf(const TopoDS_Compound& compound) {
   auto impl = std::make_shared<CellComplex::Impl>();
   impl->compound = compound;
-  for (Dimension d : kDimensions) {
+  for (Dimension d : kDimensions)
     TopExp::MapShapes(compound, kShapeTypes[index(d)], impl->entities[index(d)]);
-    const auto& entities = impl->entities[index(d)];
-    for (int i = 1; i <= entities.Extent(); ++i)
-      impl->measures[index(d)].push_back(measureOf(entities(i), d));
-  }
+  const auto& cells = impl->entities[index(Dimension::Cell)];
+  for (int i = 1; i <= cells.Extent(); ++i)
+    impl->volumes.push_back(measureOf(cells(i), Dimension::Cell));
   fillAdjacency(*impl);
   return CellComplex(std::move(impl));
 }
@@ -214,7 +215,13 @@ std::size_t CellComplex::count(Dimension d) const {
 }
 
 double CellComplex::measure(Dimension d, std::size_t i) const {
-  return impl_->measures[index(d)].at(i);
+  if (i >= count(d)) throw std::out_of_range("measure: no such entity");
+  if (d == Dimension::Cell) return impl_->volumes[i];
+  try {
+    return measureOf(impl_->entities[index(d)](static_cast<int>(i) + 1), d);
+  } catch (const Standard_Failure& failure) {
+    throw GeometryError(failureText(failure));
+  }
 }
 
 Vec3 CellComplex::vertexPoint(std::size_t vertex) const {
@@ -311,12 +318,12 @@ Extracted extractCells(const CellComplex& complex, const std::vector<std::size_t
       TopTools_IndexedMapOfShape subset;
       TopExp::MapShapes(unmoved, kShapeTypes[index(d)], subset);
       for (int i = 1; i <= subset.Extent(); ++i) {
-        // Rigid motions keep measures; the moved entity is found in the moved
-        // compound under the same composed location.
+        // The moved entity is found in the moved compound under the same
+        // composed location; rigid motions keep volumes.
         impl->entities[index(d)].Add(subset(i).Moved(location));
         int source = input.entities[index(d)].FindIndex(subset(i)) - 1;
         result.source[index(d)].push_back(static_cast<std::size_t>(source));
-        impl->measures[index(d)].push_back(input.measures[index(d)][source]);
+        if (d == Dimension::Cell) impl->volumes.push_back(input.volumes[source]);
       }
     }
     fillAdjacency(*impl);

@@ -201,10 +201,24 @@ Rings ringsOf(std::size_t nodes, const std::vector<Tet>& tets) {
   return r;
 }
 
-double ringWorst(const std::vector<Vec3>& p, const std::vector<Tet>& tets, const Rings& rings, std::uint32_t v) {
-  double q = 1;
-  for (std::size_t k = rings.start[v]; k < rings.start[v + 1]; ++k) q = std::min(q, tetQuality(p, tets[rings.tets[k]]));
-  return q;
+struct RingQuality {
+  double worst = 1, mean = 0;
+  // Better: a higher worst q, and when keepMean also no lower mean.
+  bool betterThan(const RingQuality& o, bool keepMean) const {
+    return worst > o.worst && (!keepMean || mean >= o.mean);
+  }
+};
+
+RingQuality ringQuality(const std::vector<Vec3>& p, const std::vector<Tet>& tets, const Rings& rings, std::uint32_t v) {
+  RingQuality r;
+  double sum = 0;
+  for (std::size_t k = rings.start[v]; k < rings.start[v + 1]; ++k) {
+    double q = tetQuality(p, tets[rings.tets[k]]);
+    r.worst = std::min(r.worst, q);
+    sum += q;
+  }
+  r.mean = sum / static_cast<double>(std::max<std::size_t>(1, rings.start[v + 1] - rings.start[v]));
+  return r;
 }
 
 double shortestEdge(const std::vector<Vec3>& p, const std::vector<Tet>& tets, const Rings& rings, std::uint32_t v) {
@@ -226,16 +240,15 @@ Vec3 direction(std::uint64_t seed) {
   return {r * std::cos(phi), r * std::sin(phi), z};
 }
 
-}  // namespace
-
-MoveStats improveByMoves(std::vector<Vec3>& points, const std::vector<Tet>& tets, const std::vector<bool>& movable,
-                         const Placement& place, const MoveOptions& options) {
-  MoveStats stats;
-  Rings rings = ringsOf(points.size(), tets);
+// Passes over the movable nodes of the tets below `target`.
+std::size_t movePasses(std::vector<Vec3>& points, const std::vector<Tet>& tets, const Rings& rings,
+                       const std::vector<bool>& movable, const Placement& place, const MoveOptions& options,
+                       double target, bool keepMean) {
+  std::size_t moved = 0;
   for (int pass = 0; pass < options.passes; ++pass) {
     std::vector<std::uint32_t> candidates;
     for (const Tet& t : tets)
-      if (tetQuality(points, t) < options.target)
+      if (tetQuality(points, t) < target)
         for (std::uint32_t v : t)
           if (movable[v]) candidates.push_back(v);
     std::sort(candidates.begin(), candidates.end());
@@ -243,7 +256,7 @@ MoveStats improveByMoves(std::vector<Vec3>& points, const std::vector<Tet>& tets
     std::size_t movedThisPass = 0;
     for (std::uint32_t v : candidates) {
       Vec3 original = points[v];
-      double best = ringWorst(points, tets, rings, v);
+      RingQuality best = ringQuality(points, tets, rings, v);
       Vec3 bestPosition = original;
       double step = 0.2 * shortestEdge(points, tets, rings, v);
       for (int trial = 0; trial < options.trials; ++trial) {
@@ -255,8 +268,8 @@ MoveStats improveByMoves(std::vector<Vec3>& points, const std::vector<Tet>& tets
           candidate = *placed;
         }
         points[v] = candidate;
-        double q = ringWorst(points, tets, rings, v);
-        if (q > best) {
+        RingQuality q = ringQuality(points, tets, rings, v);
+        if (q.betterThan(best, keepMean)) {
           best = q;
           bestPosition = points[v];
         }
@@ -264,9 +277,20 @@ MoveStats improveByMoves(std::vector<Vec3>& points, const std::vector<Tet>& tets
       points[v] = bestPosition;
       if (bestPosition != original) ++movedThisPass;
     }
-    stats.moved += movedThisPass;
+    moved += movedThisPass;
     if (movedThisPass == 0) break;
   }
+  return moved;
+}
+
+}  // namespace
+
+MoveStats improveByMoves(std::vector<Vec3>& points, const std::vector<Tet>& tets, const std::vector<bool>& movable,
+                         const Placement& place, const MoveOptions& options) {
+  Rings rings = ringsOf(points.size(), tets);
+  MoveStats stats;
+  stats.moved = movePasses(points, tets, rings, movable, place, options, options.target, false);
+  stats.moved += movePasses(points, tets, rings, movable, place, options, options.meanTarget, true);
   return stats;
 }
 

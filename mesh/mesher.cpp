@@ -17,6 +17,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr double kClosedEdgeSegments = 6;
+constexpr std::size_t kMaxNodes = 100000000;
 
 class StageTimer {
  public:
@@ -177,9 +178,12 @@ MeshResult meshSolid(const kernel::Solid& solid, const kernel::Model& model, con
   StageTimer timer(stats);
   if (solid.isEmpty()) return failure(std::move(result), "the design has no material to mesh", "");
   stats.modelVolume = solid.volume();
-  std::size_t nodes = options.size ? nodesForSpacing(stats.modelVolume, *options.size) : options.vtm.nodes;
   if (options.size && !(*options.size > 0)) return failure(std::move(result), "the mesh size must be positive", "");
+  std::size_t nodes = options.size ? nodesForSpacing(stats.modelVolume, *options.size) : options.vtm.nodes;
   stats.requestedNodes = nodes;
+  if (nodes > kMaxNodes)
+    return failure(std::move(result), "the mesh asks for " + std::to_string(nodes) + " nodes, more than " +
+                                          std::to_string(kMaxNodes), "use a larger --size or fewer --nodes");
   stats.spacing = options.size ? *options.size : nodeSpacing(stats.modelVolume, nodes);
 
   auto boundary = kernel::triangulateBoundary(solid, options.deflection * stats.spacing, options.angularDeflection);
