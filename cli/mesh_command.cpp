@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/json_number.hpp"
 #include "cli/pipeline.hpp"
 #include "cli/report.hpp"
 #include "mesh/mesher.hpp"
@@ -25,10 +26,6 @@ namespace {
 constexpr const char* kMeshUsage =
     "usage: featc mesh FILE [--view design|analysis] [--nodes N | --size H] [--iterations K]\n"
     "                  [--seed S] [--graded] -o OUT.msh|OUT.vtu|OUT.mesh [--report OUT.svg] [--json]\n";
-
-struct MeshUsageError {
-  std::string message;
-};
 
 struct MeshArgs {
   std::string file;
@@ -47,7 +44,7 @@ long long integerArg(const std::string& flag, const std::string& text, long long
   errno = 0;
   long long v = std::strtoll(text.c_str(), &end, 10);
   if (text.empty() || *end != '\0' || errno != 0 || v < lo || v > hi)
-    throw MeshUsageError{flag + " takes an integer from " + std::to_string(lo) + " to " + std::to_string(hi) +
+    throw UsageError{flag + " takes an integer from " + std::to_string(lo) + " to " + std::to_string(hi) +
                          ", not '" + text + "'"};
   return v;
 }
@@ -56,7 +53,7 @@ double positiveArg(const std::string& flag, const std::string& text) {
   char* end = nullptr;
   double v = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0' || !(v > 0) || !std::isfinite(v))
-    throw MeshUsageError{flag + " takes a positive number, not '" + text + "'"};
+    throw UsageError{flag + " takes a positive number, not '" + text + "'"};
   return v;
 }
 
@@ -65,12 +62,12 @@ MeshArgs parseMeshArgs(const std::vector<std::string>& args) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw MeshUsageError{a + " needs a value"};
+      if (i + 1 >= args.size()) throw UsageError{a + " needs a value"};
       return args[++i];
     };
     if (a == "--view") {
       std::string v = value();
-      if (v != "design" && v != "analysis") throw MeshUsageError{"--view takes 'design' or 'analysis', not '" + v + "'"};
+      if (v != "design" && v != "analysis") throw UsageError{"--view takes 'design' or 'analysis', not '" + v + "'"};
       m.view = v == "design" ? View::Design : View::Analysis;
     } else if (a == "--nodes") {
       m.nodes = static_cast<std::size_t>(integerArg(a, value(), 8, 100000000));
@@ -81,7 +78,7 @@ MeshArgs parseMeshArgs(const std::vector<std::string>& args) {
     } else if (a == "--seed") {
       m.seed = static_cast<std::uint32_t>(integerArg(a, value(), 0, 4294967295LL));
     } else if (a == "--graded") {
-      throw MeshUsageError{"--graded: graded sizing is not implemented yet (docs/mesh.md)"};
+      throw UsageError{"--graded: graded sizing is not implemented yet (docs/mesh.md)"};
     } else if (a == "-o") {
       m.output = value();
     } else if (a == "--report") {
@@ -89,27 +86,26 @@ MeshArgs parseMeshArgs(const std::vector<std::string>& args) {
     } else if (a == "--json") {
       m.json = true;
     } else if (a.size() > 1 && a[0] == '-') {
-      throw MeshUsageError{"unknown option '" + a + "' for 'featc mesh'"};
+      throw UsageError{"unknown option '" + a + "' for 'featc mesh'"};
     } else if (m.file.empty()) {
       m.file = a;
     } else {
-      throw MeshUsageError{"unexpected argument '" + a + "'"};
+      throw UsageError{"unexpected argument '" + a + "'"};
     }
   }
-  if (m.file.empty()) throw MeshUsageError{"'featc mesh' needs a FILE"};
-  if (m.output.empty()) throw MeshUsageError{"'featc mesh' needs -o OUT.msh, OUT.vtu or OUT.mesh"};
+  if (m.file.empty()) throw UsageError{"'featc mesh' needs a FILE"};
+  if (m.output.empty()) throw UsageError{"'featc mesh' needs -o OUT.msh, OUT.vtu or OUT.mesh"};
   if (!mesh::meshFormatFor(m.output))
-    throw MeshUsageError{"-o: unknown format of '" + m.output + "' (use .msh, .vtu or .mesh)"};
-  if (m.nodes && m.size) throw MeshUsageError{"--nodes and --size exclude each other"};
+    throw UsageError{"-o: unknown format of '" + m.output + "' (use .msh, .vtu or .mesh)"};
+  if (m.nodes && m.size) throw UsageError{"--nodes and --size exclude each other"};
   return m;
 }
 
 std::shared_ptr<const SourceFile> readMeshSource(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw MeshUsageError{"cannot read '" + path + "': " + std::strerror(errno)};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return std::make_shared<const SourceFile>(SourceFile{path, text.str()});
+  std::string error;
+  auto source = readScriptFile(path, error);
+  if (!source) throw UsageError{error};
+  return *source;
 }
 
 // The analysis view is meshed as the design while every feature stays a
@@ -118,7 +114,7 @@ void refuseAbstractions(const Evaluation& e) {
   for (std::size_t i = 0; i < e.abstraction.features.size(); ++i) {
     auto kind = e.abstraction.features[i].kind;
     if (kind == views::Abstraction::Solid) continue;
-    throw MeshUsageError{"the analysis view of '" + e.source->path + "' has feature '" + e.model.features[i].name +
+    throw UsageError{"the analysis view of '" + e.source->path + "' has feature '" + e.model.features[i].name +
                          "' as a " + std::string(views::abstractionName(kind)) +
                          "; meshing plates, beams and omitted features is not supported yet "
                          "(use --view design)"};
@@ -142,15 +138,6 @@ mesh::MeshOptions meshOptions(const MeshArgs& m, const Evaluation& e) {
   return o;
 }
 
-nlohmann::ordered_json rounded(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.12g", v);
-  double r = std::strtod(buffer, nullptr);
-  if (r == 0) return 0;
-  if (std::abs(r) < 1e15 && r == std::floor(r)) return static_cast<std::int64_t>(r);
-  return r;
-}
-
 std::string jsonDocument(const MeshArgs& m, const mesh::MeshResult& r) {
   using nlohmann::ordered_json;
   const mesh::TetMesh& tm = *r.mesh;
@@ -160,13 +147,13 @@ std::string jsonDocument(const MeshArgs& m, const mesh::MeshResult& r) {
   j["output"] = m.output;
   j["nodes"] = tm.points.size();
   j["elements"] = {{"tetra", tm.tets.size()}, {"triangle", tm.boundaryTriangles.size()}};
-  j["volume"] = rounded(q.volume);
-  j["model_volume"] = rounded(r.stats.modelVolume);
-  j["time_s"] = rounded(r.stats.seconds);
-  j["spacing"] = rounded(r.stats.spacing);
-  j["quality"] = {{"q_min", rounded(q.qMin)},           {"q_p1", rounded(q.qP1)},
-                  {"q_mean", rounded(q.qMean)},         {"dihedral_min", rounded(q.dihedralMin)},
-                  {"dihedral_max", rounded(q.dihedralMax)}, {"below_0_1", q.below01},
+  j["volume"] = jsonNumber(q.volume);
+  j["model_volume"] = jsonNumber(r.stats.modelVolume);
+  j["time_s"] = jsonNumber(r.stats.seconds);
+  j["spacing"] = jsonNumber(r.stats.spacing);
+  j["quality"] = {{"q_min", jsonNumber(q.qMin)},           {"q_p1", jsonNumber(q.qP1)},
+                  {"q_mean", jsonNumber(q.qMean)},         {"dihedral_min", jsonNumber(q.dihedralMin)},
+                  {"dihedral_max", jsonNumber(q.dihedralMax)}, {"below_0_1", q.below01},
                   {"q_histogram", q.qHistogram},         {"dihedral_histogram", q.dihedralHistogram}};
   j["samples"] = {{"face", r.stats.faceSamples}, {"edge", r.stats.edgeSamples}, {"corners", r.stats.corners}};
   j["splits"] = r.stats.splits;
@@ -179,13 +166,13 @@ std::string jsonDocument(const MeshArgs& m, const mesh::MeshResult& r) {
   j["moves"] = r.stats.moves.moved;
   ordered_json stages = ordered_json::array();
   for (const auto& s : r.stats.stages)
-    stages.push_back({{"name", s.name}, {"time_s", rounded(s.seconds)}, {"count", s.count}, {"of", s.what}});
+    stages.push_back({{"name", s.name}, {"time_s", jsonNumber(s.seconds)}, {"count", s.count}, {"of", s.what}});
   j["stages"] = stages;
   ordered_json iterations = ordered_json::array();
   for (const auto& it : r.stats.iterations)
     iterations.push_back({{"iteration", it.iteration}, {"nodes", it.nodes}, {"boundary_nodes", it.boundaryNodes},
-                          {"splits", it.splits}, {"q_min", rounded(it.qMin)}, {"q_mean", rounded(it.qMean)},
-                          {"time_s", rounded(it.seconds)}});
+                          {"splits", it.splits}, {"q_min", jsonNumber(it.qMin)}, {"q_mean", jsonNumber(it.qMean)},
+                          {"time_s", jsonNumber(it.seconds)}});
   j["iterations"] = iterations;
   return j.dump(2) + "\n";
 }
@@ -251,7 +238,7 @@ int meshCommand(const MeshArgs& m, std::ostream& out, std::ostream& err) {
 int runMesh(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   try {
     return meshCommand(parseMeshArgs(args), out, err);
-  } catch (const MeshUsageError& e) {
+  } catch (const UsageError& e) {
     err << "featc: " << e.message << "\n" << kMeshUsage;
     return kExitUsage;
   }
