@@ -96,20 +96,6 @@ TopoDS_Shape localPiece(const Feature& feature, const AnalysisPiece& piece) {
   throw std::invalid_argument("unknown analysis dimension");
 }
 
-// `piece` with `tool` cut away, or OCCT's reason in `failure`.
-std::optional<TopoDS_Shape> cutAway(const TopoDS_Shape& piece, const TopoDS_Shape& tool,
-                                    std::string& failure) {
-  try {
-    BRepAlgoAPI_Cut cut(piece, tool);
-    return booleanResult(cut, failure);
-  } catch (const Standard_Failure& error) {
-    failure = failureText(error);
-  } catch (const std::exception& error) {
-    failure = error.what();
-  }
-  return std::nullopt;
-}
-
 // One General Fuse of all the pieces: where they meet, faces are split and
 // the pieces share the junction's edges and vertices.
 std::optional<TopoDS_Shape> fusedAtJunctions(const std::vector<TopoDS_Shape>& pieces,
@@ -164,7 +150,7 @@ SolidResult buildAnalysisShape(const Model& model, const Placement& placement,
     }
     for (TopoDS_Shape& piece : kept) {
       std::string failure;
-      auto rest = cutAway(piece, shapes[i], failure);
+      auto rest = booleanOf(piece, shapes[i], /*fuse=*/false, failure);
       if (!rest) {
         result.diagnostics.error("geometry", feature.nameRange,
                                  "feature '" + feature.name + "' could not cut the features " +

@@ -2,6 +2,7 @@
 // their sub-shapes numbered, the General Fuse with its history, extraction of
 // sub-complexes and triangulation for the writers.
 #include "kernel/cellular.hpp"
+#include "kernel/occt_util.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -48,22 +49,6 @@ namespace {
 
 constexpr std::array<TopAbs_ShapeEnum, 4> kShapeTypes{TopAbs_VERTEX, TopAbs_EDGE, TopAbs_FACE,
                                                       TopAbs_SOLID};
-
-std::string failureText(const Standard_Failure& failure) {
-  const char* message = failure.GetMessageString();
-  if (message != nullptr && *message != '\0') return message;
-  return failure.DynamicType()->Name();
-}
-
-gp_Trsf toTrsf(const Frame& frame) {
-  const Rotation& r = frame.rotation;
-  const Vec3& o = frame.origin;
-  gp_Trsf trsf;
-  trsf.SetValues(r[0][0], r[0][1], r[0][2], o[0],
-                 r[1][0], r[1][1], r[1][2], o[1],
-                 r[2][0], r[2][1], r[2][2], o[2]);
-  return trsf;
-}
 
 double measureOf(const TopoDS_Shape& shape, Dimension d) {
   GProp_GProps properties;

@@ -264,27 +264,13 @@ struct Side {
   const CellularModel* cellular;
 };
 
-Box3 mappedBox(const Box3& box, const Frame& map) {
-  Box3 result{map.toWorld(box.min), map.toWorld(box.min)};
-  for (int corner = 1; corner < 8; ++corner) {
-    Vec3 p{corner & 1 ? box.max[0] : box.min[0], corner & 2 ? box.max[1] : box.min[1],
-           corner & 4 ? box.max[2] : box.min[2]};
-    Vec3 w = map.toWorld(p);
-    for (int a = 0; a < 3; ++a) {
-      result.min[a] = std::min(result.min[a], w[a]);
-      result.max[a] = std::max(result.max[a], w[a]);
-    }
-  }
-  return result;
-}
-
 // The feature's cells in its aligned frame, exact inside `box` (aligned
 // frame): from the whole cellular model, or from one of only the features
 // whose boxes meet `box`, which is all that decides the cells there.
 Version versionIn(const Side& side, FeatureId id, const Box3& box, Alignment alignment,
                   double slack) {
   if (side.cellular) return versionOf(*side.cellular, side.model, side.placement, id, alignment);
-  Box3 world = mappedBox(box, alignedToWorld(side.model.feature(id), side.placement.frame(id), alignment));
+  Box3 world = worldBox(box, alignedToWorld(side.model.feature(id), side.placement.frame(id), alignment));
   std::vector<FeatureId> near;
   for (std::uint32_t g = 0; g < side.model.features.size(); ++g)
     if (g == id.v || boxesMeet(world, worldBox(side.model.features[g], side.placement.frames[g]), slack))

@@ -11,6 +11,8 @@
 #include <string>
 
 #include <BRepAlgoAPI_BuilderAlgo.hxx>
+#include <BRepAlgoAPI_Cut.hxx>
+#include <BRepAlgoAPI_Fuse.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopLoc_Location.hxx>
@@ -102,6 +104,26 @@ inline std::optional<TopoDS_Shape> booleanResult(BRepAlgoAPI_BuilderAlgo& operat
   while (!failure.empty() && std::isspace(static_cast<unsigned char>(failure.back())))
     failure.pop_back();
   if (failure.empty()) failure = "OCCT gave no reason";
+  return std::nullopt;
+}
+
+// `material` with `tool` fused in (`fuse`) or cut away, or OCCT's reason in
+// `failure`.
+inline std::optional<TopoDS_Shape> booleanOf(const TopoDS_Shape& material,
+                                             const TopoDS_Shape& tool, bool fuse,
+                                             std::string& failure) {
+  try {
+    if (fuse) {
+      BRepAlgoAPI_Fuse operation(material, tool);
+      return booleanResult(operation, failure);
+    }
+    BRepAlgoAPI_Cut operation(material, tool);
+    return booleanResult(operation, failure);
+  } catch (const Standard_Failure& error) {
+    failure = failureText(error);
+  } catch (const std::exception& error) {
+    failure = error.what();
+  }
   return std::nullopt;
 }
 

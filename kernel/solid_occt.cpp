@@ -76,24 +76,6 @@ TopoDS_Shape localShape(const Feature& feature) {
   return BRepPrimAPI_MakeCylinder(feature.arg("radius"), feature.arg("height")).Solid();
 }
 
-// `material` with `tool` fused in (additive) or cut away (subtractive).
-std::optional<TopoDS_Shape> combined(const TopoDS_Shape& material, const TopoDS_Shape& tool,
-                                     Nature nature, std::string& failure) {
-  try {
-    if (nature == Nature::Additive) {
-      BRepAlgoAPI_Fuse fuse(material, tool);
-      return booleanResult(fuse, failure);
-    }
-    BRepAlgoAPI_Cut cut(material, tool);
-    return booleanResult(cut, failure);
-  } catch (const Standard_Failure& error) {
-    failure = failureText(error);
-  } catch (const std::exception& error) {
-    failure = error.what();
-  }
-  return std::nullopt;
-}
-
 // Booleans leave a face split wherever an argument's face met it; merging the
 // coplanar pieces gives the faces a user would name. The merge is cosmetic, so
 // if OCCT fails at it the unmerged (valid) shape is kept.
@@ -382,7 +364,7 @@ SolidResult buildDesignSolid(const Model& model, const Placement& placement) {
       continue;
     }
     std::string failure;
-    auto next = combined(material, shapes[i], feature.nature(), failure);
+    auto next = booleanOf(material, shapes[i], feature.nature() == Nature::Additive, failure);
     if (!next) {
       const char* operation = feature.nature() == Nature::Additive ? "fusing" : "cutting";
       result.diagnostics.error("geometry", feature.nameRange,

@@ -4,21 +4,14 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "tests/support/cli.hpp"
 
 using namespace featc;
 
 namespace {
 
-struct Run {
-  int code;
-  std::string out, err;
-};
-
-Run runCli(std::vector<std::string> args) {
-  std::ostringstream out, err;
-  int code = cli::runFeatc(args, out, err);
-  return {code, out.str(), err.str()};
-}
+using test::Run;
+using test::runCli;
 
 std::string example(const std::string& name) {
   return std::string(FEATC_SOURCE_DIR) + "/examples/" + name;

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "tests/support/cli.hpp"
 
 using namespace featc;
 
@@ -17,16 +18,8 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-struct Run {
-  int code;
-  std::string out, err;
-};
-
-Run runCli(std::vector<std::string> args) {
-  std::ostringstream out, err;
-  int code = cli::runFeatc(args, out, err);
-  return {code, out.str(), err.str()};
-}
+using test::Run;
+using test::runCli;
 
 std::string diffCase(const std::string& name) {
   return std::string(FEATC_SOURCE_DIR) + "/tests/diff_cases/" + name;
