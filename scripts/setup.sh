@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian package featc needs to build, test and run. Idempotent:
 # already-installed packages are left alone, and apt's lists are refreshed only
-# when a package is missing.
+# when a package is missing. `--tools` adds what the fuzz target (clang with
+# libFuzzer) and the benchmarks (hyperfine) use; CI needs neither.
 set -euo pipefail
 
 packages=(
@@ -17,6 +18,9 @@ packages=(
   nlohmann-json3-dev libreadline-dev
   python3
 )
+if [ "${1:-}" = "--tools" ]; then
+  packages+=(clang libclang-rt-14-dev hyperfine)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
