@@ -201,3 +201,26 @@ TEST_CASE("a script with errors does not start a session", "[cli][repl]") {
   CHECK(t.err.find("must be positive") != std::string::npos);
   CHECK(repl("/nonexistent.feat", "").code == cli::kExitUsage);
 }
+
+TEST_CASE("an edit that creates conflicting adjustments changes nothing", "[cli][repl]") {
+  // Two plates of one thickness stand on a block: both move its top by the
+  // same half thickness. Different thicknesses would pull it two ways.
+  auto source = std::make_shared<const SourceFile>(SourceFile{
+      "plates.feat",
+      "param tb = 10;\nparam tc = 10;\n"
+      "block a(width = 100, length = 40, height = 20);\n"
+      "block b(width = 30, length = 40, height = tb);\n"
+      "attach b.bottom to a.top; position b.left to a.left = 0; position b.front to a.front = 0;\n"
+      "block c(width = 30, length = 40, height = tc);\n"
+      "attach c.bottom to a.top; position c.right to a.right = 0; position c.front to a.front = 0;\n"
+      "analysis { plate b; plate c; }\n"});
+  cli::Session s(source);
+  REQUIRE(s.loaded());
+  auto edit = s.setDesign("tc", "20");
+  CHECK_FALSE(edit.applied);
+  CHECK(edit.message.find("conflicting adjustments of 'a.top'") != std::string::npos);
+  CHECK(s.current().model.params[1].value == 10);
+  CHECK_FALSE(s.hasUnsavedEdits());
+  CHECK(s.setDesign("tb", "20").applied == false);
+  REQUIRE(s.setAnalysis("b.height", 12, std::nullopt).applied == false);  // tb alone: conflict too
+}
