@@ -122,8 +122,11 @@ class AbstractionChooser {
   }
 
   void apply(const grammar::AutoRatioDirective& d) {
-    auto ratio = positiveSetting(result_.settings.autoRatio, d.ratio, d.range, "auto ratio");
-    if (ratio) result_.settings.autoRatio = ratio;
+    if (result_.settings.autoRatio) {
+      error("duplicate-directive", d.range, "'auto ratio' is already set");
+      return;
+    }
+    result_.settings.autoRatio = positiveSetting(d.ratio, "auto ratio");
   }
 
   void apply(const grammar::MeshDirective& d) {
@@ -133,8 +136,7 @@ class AbstractionChooser {
       error("duplicate-directive", d.range, "the mesh density is already set");
       return;
     }
-    auto value = positiveSetting(slot, d.value, d.range, size ? "mesh size" : "mesh nodes");
-    if (value) slot = value;
+    slot = positiveSetting(d.value, size ? "mesh size" : "mesh nodes");
   }
 
   // Materials, supports and loads only parse until the analysis-view issue.
@@ -143,13 +145,9 @@ class AbstractionChooser {
   void apply(const grammar::FixDirective&) {}
   void apply(const grammar::LoadDirective&) {}
 
-  std::optional<double> positiveSetting(const std::optional<double>& existing,
-                                        const grammar::ExprPtr& expr, const SourceRange& range,
-                                        const std::string& what) {
-    if (existing) {
-      error("duplicate-directive", range, "'" + what + "' is already set");
-      return std::nullopt;
-    }
+  // The value of a setting's expression; nullopt, with the error, unless it
+  // is a positive number.
+  std::optional<double> positiveSetting(const grammar::ExprPtr& expr, const std::string& what) {
     auto value = kernel::evaluate(model_, *expr, result_.diagnostics);
     if (value && *value <= 0) {
       error("non-positive-setting", expr->range, "'" + what + "' must be positive");
