@@ -37,6 +37,7 @@ struct MeshArgs {
   std::string output;
   std::optional<std::string> report;
   bool json = false;
+  bool graded = false;  // --graded: sizing by the local feature size (thesis 4.1)
 };
 
 long long integerArg(const std::string& flag, const std::string& text, long long lo, long long hi) {
@@ -78,7 +79,7 @@ MeshArgs parseMeshArgs(const std::vector<std::string>& args) {
     } else if (a == "--seed") {
       m.seed = static_cast<std::uint32_t>(integerArg(a, value(), 0, 4294967295LL));
     } else if (a == "--graded") {
-      throw UsageError{"--graded: graded sizing is not implemented yet (docs/mesh.md)"};
+      m.graded = true;
     } else if (a == "-o") {
       m.output = value();
     } else if (a == "--report") {
@@ -125,6 +126,7 @@ mesh::MeshOptions meshOptions(const MeshArgs& m, const Evaluation& e) {
   mesh::MeshOptions o;
   o.vtm.iterations = m.iterations;
   o.vtm.seed = m.seed;
+  o.vtm.graded = m.graded;
   const auto& settings = e.abstraction.settings;
   if (m.nodes) {
     o.vtm.nodes = *m.nodes;

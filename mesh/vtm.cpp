@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <random>
 
 #include "mesh/quality.hpp"
@@ -57,6 +58,48 @@ Dt triangulateNodes(std::vector<Node>& nodes) {
   return triangulate(positions(nodes));
 }
 
+// Per-sample pull weights of graded meshing: ds/μ⁴ (faces), dl/μ³ (edges).
+// Null: μ = 1, the weight is the sample's measure.
+struct Weights {
+  std::vector<double> face, edge;
+};
+
+double weightOf(const std::vector<double>* w, const std::vector<Sample>& samples, const Sample& s) {
+  return w ? (*w)[static_cast<std::size_t>(&s - samples.data())] : s.measure;
+}
+
+// A uniform grid of buckets over a box (cells clamped at its sides).
+struct Buckets {
+  Vec3 origin{0, 0, 0};
+  double cell = 1;
+  std::array<std::size_t, 3> n{1, 1, 1};
+  std::array<std::size_t, 3> at(const Vec3& p) const {
+    std::array<std::size_t, 3> c{};
+    for (int j = 0; j < 3; ++j) {
+      double k = std::floor((p[j] - origin[j]) / cell);
+      c[j] = static_cast<std::size_t>(std::clamp(k, 0.0, static_cast<double>(n[j] - 1)));
+    }
+    return c;
+  }
+  std::size_t index(const std::array<std::size_t, 3>& c) const { return (c[2] * n[1] + c[1]) * n[0] + c[0]; }
+  // Visits the buckets of the 3×3×3 block around p's cell.
+  template <class Visit>
+  void around(const Vec3& p, Visit visit) const {
+    auto c = at(p);
+    for (std::size_t z = c[2] ? c[2] - 1 : 0; z <= std::min(c[2] + 1, n[2] - 1); ++z)
+      for (std::size_t y = c[1] ? c[1] - 1 : 0; y <= std::min(c[1] + 1, n[1] - 1); ++y)
+        for (std::size_t x = c[0] ? c[0] - 1 : 0; x <= std::min(c[0] + 1, n[0] - 1); ++x) visit(index({x, y, z}));
+  }
+};
+
+Buckets bucketsOver(const Box& box, double cell) {
+  Buckets b;
+  b.origin = box.min;
+  b.cell = cell;
+  for (int j = 0; j < 3; ++j) b.n[j] = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(box.size()[j] / cell)));
+  return b;
+}
+
 struct Pull {
   Vec3 sum{0, 0, 0};
   double weight = 0;
@@ -76,14 +119,16 @@ void forNearestNodes(const Dt& dt, const std::vector<Sample>& samples, Visit vis
   }
 }
 
-void pullByFaces(const Dt& dt, const Domain& domain, std::vector<Node>& nodes) {
+void pullByFaces(const Dt& dt, const Domain& domain, std::vector<Node>& nodes, const Weights* weights) {
   std::vector<Pull> pulls(nodes.size());
-  forNearestNodes(dt, domain.faceSamples(), [&](const Sample& s, std::uint32_t i) {
+  const auto& samples = domain.faceSamples();
+  forNearestNodes(dt, samples, [&](const Sample& s, std::uint32_t i) {
     if (nodes[i].fixed) return;
     Pull& pull = pulls[i];
-    if (pull.weight == 0 || s.measure > pull.weight) pull.entity = s.entity;
-    pull.sum = pull.sum + s.measure * s.p;  // ds / μ⁴ with μ = 1
-    pull.weight += s.measure;
+    double w = weightOf(weights ? &weights->face : nullptr, samples, s);  // ds / μ⁴
+    if (pull.weight == 0 || w > pull.weight) pull.entity = s.entity;
+    pull.sum = pull.sum + w * s.p;
+    pull.weight += w;
   });
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     if (pulls[i].weight == 0) continue;
@@ -94,15 +139,18 @@ void pullByFaces(const Dt& dt, const Domain& domain, std::vector<Node>& nodes) {
 }
 
 // Per node, the pull of each model edge whose samples reach it.
-std::vector<std::vector<Pull>> edgePulls(const Dt& dt, const Domain& domain, const std::vector<Node>& nodes) {
+std::vector<std::vector<Pull>> edgePulls(const Dt& dt, const Domain& domain, const std::vector<Node>& nodes,
+                                         const Weights* weights) {
   std::vector<std::vector<Pull>> pulls(nodes.size());
-  forNearestNodes(dt, domain.edgeSamples(), [&](const Sample& s, std::uint32_t i) {
+  const auto& samples = domain.edgeSamples();
+  forNearestNodes(dt, samples, [&](const Sample& s, std::uint32_t i) {
     if (nodes[i].fixed) return;
     auto& groups = pulls[i];
     auto group = std::find_if(groups.begin(), groups.end(), [&](const Pull& p) { return p.entity == s.entity; });
     if (group == groups.end()) group = groups.insert(groups.end(), Pull{{0, 0, 0}, 0, s.entity});
-    group->sum = group->sum + s.measure * s.p;  // dl / μ³ with μ = 1
-    group->weight += s.measure;
+    double w = weightOf(weights ? &weights->edge : nullptr, samples, s);  // dl / μ³
+    group->sum = group->sum + w * s.p;
+    group->weight += w;
   });
   return pulls;
 }
@@ -191,7 +239,101 @@ std::size_t countBoundary(const std::vector<Node>& nodes) {
       std::count_if(nodes.begin(), nodes.end(), [](const Node& n) { return isBoundary(n.kind); }));
 }
 
+std::size_t boundaryPhase(const Domain& domain, std::vector<Node>& nodes, bool split, const Weights* weights) {
+  for (Node& n : nodes)
+    if (!n.fixed) n.kind = NodeKind::Interior;
+  // Both kinds of samples find their nearest node among the same positions;
+  // the edges act second, so a node an edge pulls ends on the edge.
+  Dt dt = triangulateNodes(nodes);
+  auto pulls = edgePulls(dt, domain, nodes, weights);
+  pullByFaces(dt, domain, nodes, weights);
+  return pullByEdges(std::move(pulls), nodes, split);
+}
+
+Weights gradedWeights(const Domain& domain, const Sizing& sizing) {
+  Weights w;
+  for (const Sample& s : domain.faceSamples()) {
+    double mu = sizing(s.p) / sizing.hMax();
+    w.face.push_back(s.measure / (mu * mu * mu * mu));
+  }
+  for (const Sample& s : domain.edgeSamples()) {
+    double mu = sizing(s.p) / sizing.hMax();
+    w.edge.push_back(s.measure / (mu * mu * mu));
+  }
+  return w;
+}
+
+double spacingOf(const Domain& domain, const VtmOptions& options) {
+  return nodeSpacing(domain.controlVolume(), options.nodes);
+}
+
 }  // namespace
+
+Sizing::Sizing(const Domain& domain, double spacing) : hMin_(spacing / 3), hMax_(1.5 * spacing) {
+  const kernel::BoundaryTriangulation& b = domain.boundary();
+  // Design faces that touch (share a boundary point) count as adjacent.
+  std::size_t faces = b.faceCount;
+  for (std::uint32_t f : b.triangleFace) faces = std::max<std::size_t>(faces, f + 1);
+  std::vector<std::vector<std::uint32_t>> pointFaces(b.points.size());
+  for (std::size_t t = 0; t < b.triangles.size(); ++t)
+    for (std::uint32_t v : b.triangles[t]) {
+      auto& list = pointFaces[v];
+      if (std::find(list.begin(), list.end(), b.triangleFace[t]) == list.end()) list.push_back(b.triangleFace[t]);
+    }
+  std::vector<char> adjacent(faces * faces, 0);
+  for (std::size_t f = 0; f < faces; ++f) adjacent[f * faces + f] = 1;
+  for (const auto& list : pointFaces)
+    for (std::uint32_t f : list)
+      for (std::uint32_t g : list) adjacent[f * faces + g] = 1;
+
+  // lfs at each face sample: half the distance to the nearest sample of a
+  // non-adjacent face or across (about the distance to the medial axis),
+  // searched within 2·hMax (buckets of 2·hMax).
+  const auto& samples = domain.faceSamples();
+  Box box = domain.box();
+  Buckets near = bucketsOver(box, 2 * hMax_);
+  std::vector<std::vector<std::uint32_t>> members(near.n[0] * near.n[1] * near.n[2]);
+  for (std::uint32_t i = 0; i < samples.size(); ++i) members[near.index(near.at(samples[i].p))].push_back(i);
+  Buckets field = bucketsOver(box, (hMax_ - hMin_) / kGradient);
+  origin_ = field.origin;
+  cell_ = field.cell;
+  n_ = field.n;
+  buckets_.assign(n_[0] * n_[1] * n_[2], {});
+  std::vector<Vec3> normals;
+  normals.reserve(samples.size());
+  for (const Sample& s : samples) normals.push_back(domain.closestBoundaryPoint(s.p).normal);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const Sample& s = samples[i];
+    double lfs = hMax_;
+    near.around(s.p, [&](std::size_t bucket) {
+      for (std::uint32_t j : members[bucket]) {
+        const Sample& t = samples[j];
+        double d = 0.5 * distance(s.p, t.p);  // to the medial axis, about half way across
+        if (!(d < lfs)) continue;
+        bool apart = !(s.entity < faces && t.entity < faces && adjacent[s.entity * faces + t.entity]);
+        // Or across the solid or a hole: the other sample lies along the
+        // normal and faces the other way (a curved face's opposite side).
+        bool across = dot(normals[i], normals[j]) < -0.5 && std::abs(dot(t.p - s.p, normals[i])) > 1.4 * d;
+        if (apart || across) lfs = d;
+      }
+    });
+    lfs = std::max(lfs, hMin_);
+    if (lfs < hMax_) buckets_[field.index(field.at(s.p))].push_back({s.p, lfs});
+  }
+}
+
+double Sizing::operator()(const Vec3& x) const {
+  Buckets field;
+  field.origin = origin_;
+  field.cell = cell_;
+  field.n = n_;
+  double mu = hMax_;
+  // A sample farther than one cell gives at least hMin + K·cell = hMax.
+  field.around(x, [&](std::size_t bucket) {
+    for (const Entry& e : buckets_[bucket]) mu = std::min(mu, e.lfs + kGradient * distance(x, e.p));
+  });
+  return mu;
+}
 
 bool isBoundary(NodeKind kind) { return kind != NodeKind::Interior; }
 
@@ -210,6 +352,7 @@ std::vector<Node> distributeNodes(const Domain& domain, const VtmOptions& option
   std::size_t free = options.nodes - nodes.size();
   Box box = domain.box();
   double cell = std::cbrt(domain.controlVolume() / static_cast<double>(free));
+  if (options.graded) cell /= 2;  // resolve the grading: about 8 cells per node
   std::array<std::size_t, 3> n{};
   for (int j = 0; j < 3; ++j) n[j] = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(box.size()[j] / cell)));
   Vec3 size{box.size()[0] / n[0], box.size()[1] / n[1], box.size()[2] / n[2]};
@@ -229,9 +372,21 @@ std::vector<Node> distributeNodes(const Domain& domain, const VtmOptions& option
   std::mt19937 random(options.seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   double perCell = static_cast<double>(free) / static_cast<double>(cells.size());
+  std::vector<double> share;  // graded: nodes per cell ∝ 1/μ³ at its centre
+  if (options.graded) {
+    Sizing sizing(domain, spacingOf(domain, options));
+    double total = 0;
+    for (const Vec3& corner : cells) {
+      double mu = sizing(corner + 0.5 * size) / sizing.hMax();
+      share.push_back(1.0 / (mu * mu * mu));
+      total += share.back();
+    }
+    for (double& s : share) s *= static_cast<double>(free) / total;
+  }
   double owed = 0;  // spill-over into the next cell
-  for (const Vec3& corner : cells) {
-    owed += perCell;
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    const Vec3& corner = cells[k];
+    owed += options.graded ? share[k] : perCell;
     for (; owed >= 1; owed -= 1) {
       Vec3 p = corner + 0.5 * size;
       for (int attempt = 0; attempt < 8; ++attempt) {
@@ -248,26 +403,22 @@ std::vector<Node> distributeNodes(const Domain& domain, const VtmOptions& option
 }
 
 std::size_t boundaryPhase(const Domain& domain, std::vector<Node>& nodes, bool split) {
-  for (Node& n : nodes)
-    if (!n.fixed) n.kind = NodeKind::Interior;
-  // Both kinds of samples find their nearest node among the same positions;
-  // the edges act second, so a node an edge pulls ends on the edge.
-  Dt dt = triangulateNodes(nodes);
-  auto pulls = edgePulls(dt, domain, nodes);
-  pullByFaces(dt, domain, nodes);
-  return pullByEdges(std::move(pulls), nodes, split);
+  return boundaryPhase(domain, nodes, split, nullptr);
 }
 
 OptimisedNodes optimiseNodes(const Domain& domain, std::vector<Node> nodes, const VtmOptions& options,
                              const ProgressFn& progress) {
   OptimisedNodes result;
+  std::optional<Weights> graded;
+  if (options.graded) graded = gradedWeights(domain, Sizing(domain, spacingOf(domain, options)));
+  const Weights* weights = graded ? &*graded : nullptr;
   for (int iteration = 1; iteration <= options.iterations; ++iteration) {
     auto start = std::chrono::steady_clock::now();
     bool split = std::find(options.splitIterations.begin(), options.splitIterations.end(), iteration) !=
                  options.splitIterations.end();
     IterationStats stats;
     stats.iteration = iteration;
-    stats.splits = boundaryPhase(domain, nodes, split);
+    stats.splits = boundaryPhase(domain, nodes, split, weights);
     InteriorStep step = moveInterior(domain, nodes);
     stats.nodes = nodes.size();
     stats.boundaryNodes = countBoundary(nodes);
@@ -278,7 +429,7 @@ OptimisedNodes optimiseNodes(const Domain& domain, std::vector<Node> nodes, cons
     result.iterations.push_back(stats);
     if (progress) progress(stats);
   }
-  boundaryPhase(domain, nodes, false);
+  boundaryPhase(domain, nodes, false, weights);
   projectBoundaryNodes(domain, nodes);
   triangulateNodes(nodes);  // drops nodes the projection made coincide
   result.nodes = std::move(nodes);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -38,6 +39,37 @@ struct VtmOptions {
   std::vector<int> splitIterations{1, 3, 5};
   double samplesPerBoundaryNode = 10;  // boundary samples per boundary node
   std::uint32_t seed = 1;              // same seed, same mesh
+  // Graded sizing (thesis 4.1): the node density follows a sizing field μ
+  // graded by an approximation of the local feature size (see Sizing). When
+  // false μ = 1 everywhere (uniform sizing, the default).
+  bool graded = false;
+};
+
+// The sizing field of graded meshing (thesis 4.1, after Alliez et al. 2005):
+// at each face sample s, lfs(s) = half the distance (about the distance to
+// the medial axis) to the nearest face sample of a design face that neither
+// is nor touches s's face (a thin wall, a slot), or of any sample that lies
+// along s's normal and faces the other way (across a hole or a curved wall),
+// clamped to [hMin, hMax] = [h/3, 1.5h]; then
+//   μ(x) = min(hMax, min_s (lfs(s) + K·|x − s|)),  K = 0.35,
+// a K-Lipschitz extension. Model units; only ratios of μ matter to VTM.
+class Sizing {
+ public:
+  Sizing(const Domain& domain, double spacing);
+  double operator()(const Vec3& x) const;
+  double hMin() const { return hMin_; }
+  double hMax() const { return hMax_; }
+
+ private:
+  double hMin_ = 0, hMax_ = 0, cell_ = 0;
+  static constexpr double kGradient = 0.35;
+  struct Entry {
+    Vec3 p;
+    double lfs;
+  };
+  std::vector<std::vector<Entry>> buckets_;  // a grid of cell_ over the box
+  std::array<std::size_t, 3> n_{};
+  Vec3 origin_{0, 0, 0};
 };
 
 // The node spacing h that `nodes` nodes give a uniform mesh of `volume`:
@@ -47,7 +79,9 @@ double nodeSpacing(double volume, std::size_t nodes);
 std::size_t nodesForSpacing(double volume, double spacing);
 
 // The corners as fixed nodes, then options.nodes minus that many free nodes
-// spread over a grid in serpentine order with spill-over (uniform sizing).
+// spread over a grid in serpentine order with spill-over (uniform sizing;
+// with options.graded a grid of 8 times as many cells, each given nodes in
+// proportion to 1/μ³ at its centre).
 std::vector<Node> distributeNodes(const Domain& domain, const VtmOptions& options);
 
 struct IterationStats {
@@ -68,7 +102,9 @@ struct OptimisedNodes {
 // their nearest free node with weight ds/μ⁴, then edge samples with dl/μ³;
 // corners stay), node splits in the chosen iterations, then the interior
 // nodes move by equation 4.1. A last boundary phase, then the projection of
-// the boundary nodes onto the boundary (thesis 4.3). Sizing μ = 1.
+// the boundary nodes onto the boundary (thesis 4.3). Sizing μ = 1, or the
+// Sizing field with options.graded (the interior update stays eq. 4.1 with
+// μ = 1 there).
 OptimisedNodes optimiseNodes(const Domain& domain, std::vector<Node> nodes,
                              const VtmOptions& options, const ProgressFn& progress = {});
 

@@ -45,10 +45,11 @@ inline std::string simpleScript() {
          "position top.front to base.front = 15;\n";
 }
 
-inline mesh::MeshResult meshOf(const Design& d, std::size_t nodes, std::uint32_t seed = 1) {
+inline mesh::MeshResult meshOf(const Design& d, std::size_t nodes, std::uint32_t seed = 1, bool graded = false) {
   mesh::MeshOptions o;
   o.vtm.nodes = nodes;
   o.vtm.seed = seed;
+  o.vtm.graded = graded;
   return mesh::meshSolid(d.solid, d.built.model, d.built.placement, o);
 }
 

@@ -65,3 +65,15 @@ TEST_CASE("featc mesh of a model too fine for the nodes exits with 1 and a hint"
   CHECK(r.code == 1);
   CHECK_THAT(r.err, Catch::Contains("too fine") && Catch::Contains("hint: use --nodes"));
 }
+
+TEST_CASE("featc mesh --graded exits with 0 and writes the mesh", "[mesh][cli]") {
+  std::string out = temporary("_graded.msh");
+  Run r = mesh({example("rib"), "--graded", "--nodes", "3000", "-o", out, "--json"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  auto j = nlohmann::json::parse(r.out);
+  CHECK(j["nodes"].get<int>() > 2700);
+  CHECK(std::abs(j["volume"].get<double>() - j["model_volume"].get<double>()) < 0.005 * j["model_volume"].get<double>());
+  CHECK(std::filesystem::exists(out));
+  std::filesystem::remove(out);
+}

@@ -104,6 +104,102 @@ TEST_CASE("pins (tool1): the VTM mesh passes every check", "[mesh][slow]") {
   checkMesh(d, test::meshOf(d, 8000));
 }
 
+namespace {
+
+// Mean length of the mesh edges with both ends in the z range [lo, hi].
+double meanEdgeLength(const TetMesh& m, double lo, double hi) {
+  double sum = 0;
+  std::size_t count = 0;
+  for (const auto& [a, b] : test::meshEdges(m)) {
+    auto in = [&](std::uint32_t i) { return m.points[i][2] >= lo && m.points[i][2] <= hi; };
+    if (!in(a) || !in(b)) continue;
+    sum += distance(m.points[a], m.points[b]);
+    ++count;
+  }
+  REQUIRE(count > 50);
+  return sum / static_cast<double>(count);
+}
+
+double lowestZ(const TetMesh& m) {
+  double z = m.points.front()[2];
+  for (const Vec3& p : m.points) z = std::min(z, p[2]);
+  return z;
+}
+
+}  // namespace
+
+TEST_CASE("rib --graded: the graded mesh passes every check and is finer in the thin rib", "[mesh]") {
+  // The rib is 6 thick on a 20 high body: lfs 6 in the rib, clamped to 2h
+  // (h ≈ 4.1 at 3000 nodes) in the body.
+  auto d = test::designOf(test::example("rib"));
+  auto graded = test::meshOf(d, 3000, 1, true);
+  checkMesh(d, graded);
+  auto uniform = test::meshOf(d, 3000, 1, false);
+  REQUIRE(uniform.mesh);
+  const TetMesh& g = *graded.mesh;
+  const TetMesh& u = *uniform.mesh;
+  double z0 = lowestZ(g);
+  // The rib: z in [z0 + 22, z0 + 45]; the far field: the lower half of the body.
+  double gRib = meanEdgeLength(g, z0 + 22, z0 + 45), gFar = meanEdgeLength(g, z0, z0 + 10);
+  double uRib = meanEdgeLength(u, z0 + 22, z0 + 45), uFar = meanEdgeLength(u, z0, z0 + 10);
+  INFO("graded rib " << gRib << " far " << gFar << "; uniform rib " << uRib << " far " << uFar);
+  CHECK(gRib < 0.9 * gFar);
+  CHECK(gRib / gFar < 0.9 * (uRib / uFar));
+  CHECK(gRib < uRib);
+  CHECK(g.points.size() > 2700);
+  CHECK(g.points.size() < 3300);
+}
+
+TEST_CASE("pins (tool1) --graded: the graded mesh passes every check and is finer at the small holes",
+          "[mesh][slow]") {
+  // Holes of radius 3 (lfs 6, across the hole) through pins of radius 8 on a
+  // 120×80 plate, the axes 20 from the plate's sides; h ≈ 3 at 8000 nodes.
+  auto d = test::designOf(test::example("pins"));
+  auto graded = test::meshOf(d, 8000, 1, true);
+  checkMesh(d, graded);
+  auto uniform = test::meshOf(d, 8000, 1, false);
+  REQUIRE(uniform.mesh);
+  auto ratio = [](const TetMesh& m) {
+    Vec3 lo = m.points.front();
+    for (const Vec3& p : m.points)
+      for (int j = 0; j < 3; ++j) lo[j] = std::min(lo[j], p[j]);
+    auto axisDistance = [&](const Vec3& p) {
+      double best = 1e300;
+      for (double x : {20.0, 100.0})
+        for (double y : {20.0, 60.0}) best = std::min(best, std::hypot(p[0] - lo[0] - x, p[1] - lo[1] - y));
+      return best;
+    };
+    double nearSum = 0, farSum = 0;
+    std::size_t nearCount = 0, farCount = 0;
+    for (const auto& [a, b] : test::meshEdges(m)) {
+      double da = axisDistance(m.points[a]), db = axisDistance(m.points[b]);
+      double l = distance(m.points[a], m.points[b]);
+      if (da < 4.5 && db < 4.5) nearSum += l, ++nearCount;
+      if (da > 25 && db > 25) farSum += l, ++farCount;
+    }
+    REQUIRE(nearCount > 50);
+    REQUIRE(farCount > 50);
+    return std::pair{nearSum / nearCount, farSum / farCount};
+  };
+  auto [gNear, gFar] = ratio(*graded.mesh);
+  auto [uNear, uFar] = ratio(*uniform.mesh);
+  INFO("graded holes " << gNear << " far " << gFar << "; uniform holes " << uNear << " far " << uFar);
+  CHECK(gNear < 0.9 * gFar);
+  CHECK(gNear / gFar < 0.9 * (uNear / uFar));
+}
+
+TEST_CASE("graded sizing is deterministic and leaves the uniform default alone", "[mesh]") {
+  auto d = test::designOf(test::simpleScript());
+  auto a = test::meshOf(d, 1500, 7, true);
+  auto b = test::meshOf(d, 1500, 7, true);
+  auto u = test::meshOf(d, 1500, 7, false);
+  REQUIRE(a.mesh);
+  REQUIRE(b.mesh);
+  REQUIRE(u.mesh);
+  CHECK(a.mesh->fingerprint() == b.mesh->fingerprint());
+  CHECK(a.mesh->fingerprint() != u.mesh->fingerprint());
+}
+
 TEST_CASE("the same seed gives the same mesh, another seed another", "[mesh]") {
   auto d = test::designOf(test::simpleScript());
   auto a = test::meshOf(d, 1500, 7);
