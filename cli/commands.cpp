@@ -71,13 +71,6 @@ Options parseOptions(const std::vector<std::string>& args) {
   return o;
 }
 
-std::shared_ptr<const SourceFile> readSource(const std::string& path) {
-  std::string error;
-  auto source = readScriptFile(path, error);
-  if (!source) throw UsageError{error};
-  return *source;
-}
-
 // --set NAME=VALUE: VALUE is an expression, NAME a parameter or FEATURE.ARG
 // of the script.
 std::vector<kernel::Override> parseOverrides(const std::vector<std::string>& sets,
@@ -103,7 +96,7 @@ std::vector<kernel::Override> parseOverrides(const std::vector<std::string>& set
 }
 
 int check(const Options& o, std::ostream& out, std::ostream& err) {
-  auto source = readSource(o.file);
+  auto source = readScriptArgument(o.file);
   auto e = evaluateScript(source, {.overrides = {}, .buildGeometry = false});
   err << formatDiagnostics(e.diagnostics);
   if (e.diagnostics.hasErrors()) return kExitScriptError;
@@ -113,7 +106,7 @@ int check(const Options& o, std::ostream& out, std::ostream& err) {
 }
 
 int run(const Options& o, std::ostream& out, std::ostream& err) {
-  auto source = readSource(o.file);
+  auto source = readScriptArgument(o.file);
   if (o.output && !kernel::exportFormatFor(*o.output))
     throw UsageError{"-o: unknown format of '" + *o.output + "' (use .step, .stl or .brep)"};
   // Checked against the parsed script before anything else, so that a
@@ -138,6 +131,13 @@ int run(const Options& o, std::ostream& out, std::ostream& err) {
 }
 
 }  // namespace
+
+std::shared_ptr<const SourceFile> readScriptArgument(const std::string& path) {
+  std::string error;
+  auto source = readScriptFile(path, error);
+  if (!source) throw UsageError{error};
+  return *source;
+}
 
 int runFeatc(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   if (args.empty()) {

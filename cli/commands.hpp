@@ -3,8 +3,11 @@
 #pragma once
 
 #include <iosfwd>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "grammar/source.hpp"
 
 namespace featc::cli {
 
@@ -16,6 +19,9 @@ inline constexpr int kExitUsage = 2;
 struct UsageError {
   std::string message;
 };
+
+// A script named on the command line; UsageError when it cannot be read.
+std::shared_ptr<const SourceFile> readScriptArgument(const std::string& path);
 
 // args excludes the program name.
 int runFeatc(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);

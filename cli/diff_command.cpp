@@ -89,14 +89,6 @@ DiffOptions parseDiffOptions(const std::vector<std::string>& args) {
   return o;
 }
 
-std::shared_ptr<const SourceFile> readScript(const std::string& path) {
-  std::string error;
-  auto source = readScriptFile(path, error);
-  if (!source) throw UsageError{error};
-  return *source;
-}
-
-
 std::string_view presence(const kernel::FeatureDifference& d) {
   if (d.original && d.modified) return d.unchanged ? "unchanged" : "changed";
   return d.modified ? "added" : "removed";
@@ -194,8 +186,8 @@ std::string textDiff(const DiffOptions& o, const Evaluation& modified,
 }
 
 int diff(const DiffOptions& o, std::ostream& out, std::ostream& err) {
-  Evaluation original = evaluateScript(readScript(o.original), {.overrides = {}, .buildGeometry = false});
-  Evaluation modified = evaluateScript(readScript(o.modified), {.overrides = {}, .buildGeometry = false});
+  Evaluation original = evaluateScript(readScriptArgument(o.original), {.overrides = {}, .buildGeometry = false});
+  Evaluation modified = evaluateScript(readScriptArgument(o.modified), {.overrides = {}, .buildGeometry = false});
   err << formatDiagnostics(original.diagnostics) << formatDiagnostics(modified.diagnostics);
   if (original.diagnostics.hasErrors() || modified.diagnostics.hasErrors()) return kExitScriptError;
   if (original.model.units != modified.model.units) {

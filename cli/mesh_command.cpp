@@ -102,13 +102,6 @@ MeshArgs parseMeshArgs(const std::vector<std::string>& args) {
   return m;
 }
 
-std::shared_ptr<const SourceFile> readMeshSource(const std::string& path) {
-  std::string error;
-  auto source = readScriptFile(path, error);
-  if (!source) throw UsageError{error};
-  return *source;
-}
-
 // The analysis view is meshed as the design while every feature stays a
 // solid; plates and beams wait for their own mesher.
 void refuseAbstractions(const Evaluation& e) {
@@ -203,7 +196,7 @@ void progressLine(const mesh::IterationStats& s) {
 }
 
 int meshCommand(const MeshArgs& m, std::ostream& out, std::ostream& err) {
-  auto e = evaluateScript(readMeshSource(m.file), {.overrides = {}, .buildGeometry = true});
+  auto e = evaluateScript(readScriptArgument(m.file), {.overrides = {}, .buildGeometry = true});
   err << formatDiagnostics(e.diagnostics);
   if (e.diagnostics.hasErrors()) return kExitScriptError;
   if (m.view == View::Analysis) refuseAbstractions(e);

@@ -12,14 +12,6 @@ namespace {
 
 constexpr double kRelativeTolerance = 1e-9;
 
-Rotation multiplied(const Rotation& a, const Rotation& b) {
-  Rotation r{};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      for (int k = 0; k < 3; ++k) r[i][j] += a[i][k] * b[k][j];
-  return r;
-}
-
 Rotation transposed(const Rotation& r) {
   Rotation t{};
   for (int i = 0; i < 3; ++i)
@@ -36,7 +28,7 @@ Frame inverse(const Frame& frame) {
 
 // first after second: x -> first(second(x)).
 Frame composed(const Frame& first, const Frame& second) {
-  return Frame{multiplied(first.rotation, second.rotation), first.toWorld(second.origin)};
+  return Frame{multiply(first.rotation, second.rotation), first.toWorld(second.origin)};
 }
 
 Vec3 referencePoint(const Feature& feature, Alignment alignment) {

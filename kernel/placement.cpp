@@ -21,6 +21,14 @@ Vec3 Frame::toWorld(const Vec3& local) const {
   return w;
 }
 
+Rotation multiply(const Rotation& a, const Rotation& b) {
+  Rotation r{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k) r[i][j] += a[i][k] * b[k][j];
+  return r;
+}
+
 Box3 localBox(const Feature& feature) {
   auto e = feature.extent();
   if (feature.shape() == Shape::Box) return {{0, 0, 0}, {e[0], e[1], e[2]}};
@@ -52,13 +60,6 @@ using IVec3 = std::array<int, 3>;
 
 constexpr char kAxisNames[] = {'x', 'y', 'z'};
 
-Rotation multiply(const Rotation& a, const Rotation& b) {
-  Rotation r{};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      for (int k = 0; k < 3; ++k) r[i][j] += a[i][k] * b[k][j];
-  return r;
-}
 
 IVec3 rotate(const Rotation& r, const IVec3& v) {
   IVec3 w{0, 0, 0};

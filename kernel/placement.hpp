@@ -16,6 +16,9 @@ using Rotation = std::array<std::array<int, 3>, 3>;
 
 inline constexpr Rotation kIdentity{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
 
+// The rotation `a` applied after `b`: the matrix product a * b.
+Rotation multiply(const Rotation& a, const Rotation& b);
+
 // world = rotation * local + origin
 struct Frame {
   Rotation rotation = kIdentity;

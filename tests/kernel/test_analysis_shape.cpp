@@ -26,6 +26,7 @@
 #include <TopoDS_Shape.hxx>
 
 #include "kernel/analysis_shape.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace featc;
@@ -83,18 +84,9 @@ Solid built(const Analysis& analysis) {
   return *result.solid;
 }
 
-// A fresh directory under the system's temporary directory, removed afterwards.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static int counter = 0;
-    path = fs::temp_directory_path() / ("featc_test_analysis_shape_" + std::to_string(::getpid()) +
-                                        "_" + std::to_string(counter++));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string file(const std::string& name) const { return (path / name).string(); }
+// Each test's scratch directory.
+struct TempDir : test::TempDir {
+  TempDir() : test::TempDir("featc_test_analysis_shape") {}
 };
 
 TopoDS_Shape exportedThroughBrep(const Solid& shape) {

@@ -26,6 +26,7 @@
 #include <TopoDS_Shape.hxx>
 
 #include "kernel/solid.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace featc;
@@ -105,24 +106,9 @@ Solid featureSolid(const Feature& f, const Frame& frame) {
   return *result.solid;
 }
 
-// A fresh directory under the system's temporary directory, removed afterwards.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static int counter = 0;
-    path = fs::temp_directory_path() /
-           ("featc_test_solid_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(path))
-      names.push_back(entry.path().filename().string());
-    return names;
-  }
+// Each test's scratch directory.
+struct TempDir : test::TempDir {
+  TempDir() : test::TempDir("featc_test_solid") {}
 };
 
 std::string fileText(const std::string& path) {
