@@ -60,7 +60,6 @@ using IVec3 = std::array<int, 3>;
 
 constexpr char kAxisNames[] = {'x', 'y', 'z'};
 
-
 IVec3 rotate(const Rotation& r, const IVec3& v) {
   IVec3 w{0, 0, 0};
   for (int i = 0; i < 3; ++i)
