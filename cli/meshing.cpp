@@ -121,6 +121,7 @@ std::string remeshSummary(const mesh::RemeshStats& s) {
     out << "meshed from scratch: the node density changed, " << s.fresh << " new nodes";
   } else {
     out << "remeshed: " << s.reused << " nodes reused, " << s.moved << " moved, " << s.fresh << " new";
+    if (s.spliced) out << ", " << s.keptTets << " elements kept";
   }
   out << " in " << s.seconds << " s\n";
   return out.str();

@@ -12,6 +12,7 @@ add_library(featc_mesh STATIC
   mixed_mesher.cpp
   quality.cpp
   remesh.cpp
+  splice.cpp
   topology.cpp
   vtm.cpp
   writers.cpp

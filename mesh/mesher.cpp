@@ -12,6 +12,7 @@
 
 #include "mesh/domain.hpp"
 #include "mesh/features.hpp"
+#include "mesh/splice.hpp"
 #include "mesh/topology.hpp"
 
 namespace featc::mesh {
@@ -197,12 +198,15 @@ void dropUnusedPoints(TetMesh& mesh) {
   }
   for (Tet& t : mesh.tets)
     for (std::uint32_t& v : t) v = index[v];
+  for (Triangle& f : mesh.boundaryTriangles)
+    for (std::uint32_t& v : f) v = index[v];
   mesh.points = std::move(points);
   mesh.nodeKind = std::move(kinds);
   mesh.nodeFixed = std::move(fixed);
   mesh.nodeEntity = std::move(entities);
 }
 
+// Per tet its feature, per boundary triangle (mesh.boundaryTriangles) its design face.
 void assignAttributes(const Domain& domain, const kernel::Model& model, const kernel::Placement& placement,
                       TetMesh& mesh) {
   FeatureLocator locator(model, placement);
@@ -211,7 +215,6 @@ void assignAttributes(const Domain& domain, const kernel::Model& model, const ke
     mesh.tetFeature.push_back(locator.featureAt(c));
   }
   for (const auto& f : model.features) mesh.featureNames.push_back(f.name);
-  mesh.boundaryTriangles = boundaryFaces(mesh.tets);
   for (const Triangle& f : mesh.boundaryTriangles)
     mesh.triangleFace.push_back(domain.closestBoundaryPoint(centroidOf(mesh.points, f)).face);
   mesh.faceCount = domain.boundary().faceCount;
@@ -307,21 +310,70 @@ std::optional<Domain> domainStage(const kernel::Solid& solid, const kernel::Mode
   return made.domain;
 }
 
-bool finishStages(const Domain& domain, const OptimisedNodes& optimised, const kernel::Model& model,
-                  const kernel::Placement& placement, const MeshOptions& options, MeshResult& result,
-                  StageTimer& timer) {
-  MeshStats& stats = result.stats;
+namespace {
+
+TetMesh meshOfNodes(const std::vector<Node>& nodes) {
   TetMesh mesh;
-  std::vector<bool> boundaryNode;
-  for (const Node& n : optimised.nodes) {
+  for (const Node& n : nodes) {
     mesh.points.push_back(n.p);
     mesh.nodeKind.push_back(n.kind);
     mesh.nodeFixed.push_back(n.fixed);
     mesh.nodeEntity.push_back(n.entity);
-    boundaryNode.push_back(isBoundary(n.kind));
   }
+  return mesh;
+}
+
+std::vector<bool> boundaryNodes(const TetMesh& mesh) {
+  std::vector<bool> boundary;
+  for (NodeKind k : mesh.nodeKind) boundary.push_back(isBoundary(k));
+  return boundary;
+}
+
+std::string moreNodesHint(const MeshStats& stats) {
+  return "try more nodes (--nodes " + std::to_string(2 * stats.requestedNodes) + ")";
+}
+
+// Thesis 4.5 on `tets`, the whole mesh or a region of it: flips for the
+// worst, then small moves of the free interior nodes of the bad tets, then
+// flips again. Only nodes in `inner` (whose every tet is in `tets`) move.
+// Fixed nodes (the copied ones when remeshing) move only in a tet below
+// the first move target: the flips made in the mesh they were copied from
+// are not in their Delaunay connectivity. Corners never move.
+void improve(const Domain& domain, TetMesh& mesh, std::vector<Tet>& tets, const std::vector<bool>& inner,
+             const MeshOptions& options, MeshStats& stats) {
+  stats.flips = improveByFlips(mesh.points, tets, options.flips);
+  std::vector<bool> movable(mesh.points.size(), false);
+  for (const Tet& t : tets) {
+    const auto& p = mesh.points;
+    bool bad = volumeLengthRatio(p[t[0]], p[t[1]], p[t[2]], p[t[3]]) < options.moves.target;
+    for (std::uint32_t v : t) movable[v] = movable[v] || bad;
+  }
+  for (std::size_t i = 0; i < mesh.points.size(); ++i)
+    movable[i] = inner[i] && (movable[i] || !mesh.nodeFixed[i]) && mesh.nodeKind[i] != NodeKind::Corner;
+  stats.moves = improveByMoves(mesh.points, tets, movable, onItsEntity(domain, mesh), options.moves);
+  FlipStats again = improveByFlips(mesh.points, tets, options.flips);
+  stats.flips.flips23 += again.flips23;
+  stats.flips.flips32 += again.flips32;
+  stats.flips.after = again.after;
+}
+
+void finishMesh(const Domain& domain, const kernel::Model& model, const kernel::Placement& placement,
+                TetMesh mesh, MeshResult& result, StageTimer& timer) {
+  assignAttributes(domain, model, placement, mesh);
+  result.quality = qualityOf(mesh.points, mesh.tets);
+  timer.done("attributes", mesh.boundaryTriangles.size(), "boundary triangles");
+  result.mesh = std::move(mesh);
+}
+
+}  // namespace
+
+bool finishStages(const Domain& domain, const OptimisedNodes& optimised, const kernel::Model& model,
+                  const kernel::Placement& placement, const MeshOptions& options, MeshResult& result,
+                  StageTimer& timer) {
+  MeshStats& stats = result.stats;
+  TetMesh mesh = meshOfNodes(optimised.nodes);
   std::vector<Tet> delaunay = delaunayTets(mesh.points);
-  Extraction extraction = extractMesh(mesh.points, boundaryNode, delaunay,
+  Extraction extraction = extractMesh(mesh.points, boundaryNodes(mesh), delaunay,
                                       [&domain](const Vec3& p) { return domain.inside(p); }, options.extraction);
   stats.extraction = extraction.stats;
   for (std::size_t i = 0; i < delaunay.size(); ++i)
@@ -329,37 +381,63 @@ bool finishStages(const Domain& domain, const OptimisedNodes& optimised, const k
   dropUnusedPoints(mesh);
   timer.done("extract", mesh.tets.size(), "tets");
 
-  std::string more = "try more nodes (--nodes " + std::to_string(2 * stats.requestedNodes) + ")";
-  if (mesh.tets.empty()) return fail(result, "no element was left inside the model", more);
+  if (mesh.tets.empty()) return fail(result, "no element was left inside the model", moreNodesHint(stats));
   if (auto problem = checkBoundary(domain, mesh.points, boundaryFaces(mesh.tets), stats.spacing, options))
-    return fail(result, *problem, more);
+    return fail(result, *problem, moreNodesHint(stats));
   timer.done("check", 0, "");
 
-  // Thesis 4.5: flips for the worst, then small moves of the free interior
-  // nodes of the bad tets, then flips again.
-  // Fixed nodes (the copied ones when remeshing) move only in a tet below
-  // the first move target: the flips made in the mesh they were copied from
-  // are not in their Delaunay connectivity. Corners never move.
-  stats.flips = improveByFlips(mesh.points, mesh.tets, options.flips);
-  std::vector<bool> movable(mesh.points.size(), false);
-  for (const Tet& t : mesh.tets) {
-    const auto& p = mesh.points;
-    bool bad = volumeLengthRatio(p[t[0]], p[t[1]], p[t[2]], p[t[3]]) < options.moves.target;
-    for (std::uint32_t v : t) movable[v] = movable[v] || bad;
-  }
-  for (std::size_t i = 0; i < mesh.points.size(); ++i)
-    movable[i] = (movable[i] || !mesh.nodeFixed[i]) && mesh.nodeKind[i] != NodeKind::Corner;
-  stats.moves = improveByMoves(mesh.points, mesh.tets, movable, onItsEntity(domain, mesh), options.moves);
-  FlipStats again = improveByFlips(mesh.points, mesh.tets, options.flips);
-  stats.flips.flips23 += again.flips23;
-  stats.flips.flips32 += again.flips32;
-  stats.flips.after = again.after;
+  improve(domain, mesh, mesh.tets, std::vector<bool>(mesh.points.size(), true), options, stats);
+  mesh.boundaryTriangles = boundaryFaces(mesh.tets);
   timer.done("improve", stats.flips.flips23 + stats.flips.flips32 + stats.moves.moved, "flips and moves");
+  finishMesh(domain, model, placement, std::move(mesh), result, timer);
+  return true;
+}
 
-  assignAttributes(domain, model, placement, mesh);
-  result.quality = qualityOf(mesh.points, mesh.tets);
-  timer.done("attributes", mesh.boundaryTriangles.size(), "boundary triangles");
-  result.mesh = std::move(mesh);
+bool finishSplicedStages(const Domain& domain, const OptimisedNodes& optimised, const ReusedConnectivity& reused,
+                         const kernel::Model& model, const kernel::Placement& placement, const MeshOptions& options,
+                         RemeshResult& result, StageTimer& timer) {
+  MeshStats& stats = result.stats;
+  TetMesh mesh = meshOfNodes(optimised.nodes);
+  std::vector<bool> boundaryNode = boundaryNodes(mesh);
+  auto spliced = spliceConnectivity({mesh.points, boundaryNode, reused.previous.tets, reused.mapped,
+                                     reused.previous.points.size(), reused.previousOf,
+                                     reused.previous.boundaryTriangles, reused.zone, reused.core,
+                                     [&domain](const Vec3& p) { return domain.inside(p); }, options.extraction});
+  if (!spliced) {
+    timer.done("splice", 0, "the zone was too small: the whole mesh is extracted");
+    return finishStages(domain, optimised, model, placement, options, result, timer);
+  }
+  stats.extraction = spliced->extraction;
+  result.remesh.spliced = true;
+  result.remesh.keptTets = spliced->keptCount;
+  mesh.tets = std::move(spliced->tets);
+  mesh.boundaryTriangles = std::move(spliced->boundary);
+  dropUnusedPoints(mesh);
+  timer.done("splice", spliced->replaced, "previous tets replaced");
+
+  std::vector<Triangle> changed;
+  for (std::size_t i = 0; i < mesh.boundaryTriangles.size(); ++i)
+    if (spliced->zoneBoundary[i]) changed.push_back(mesh.boundaryTriangles[i]);
+  if (auto problem = checkBoundary(domain, mesh.points, changed, stats.spacing, options))
+    return fail(result, *problem, moreNodesHint(stats));
+  timer.done("check", changed.size(), "boundary triangles near the change");
+
+  // The region improved: the new tets and the kept ones that share a node
+  // with them, so that every node of a new tet has all its tets in it.
+  std::vector<bool> inner(mesh.points.size(), false);
+  for (std::size_t i = spliced->keptCount; i < mesh.tets.size(); ++i)
+    for (std::uint32_t v : mesh.tets[i]) inner[v] = true;
+  std::vector<Tet> region, rest;
+  for (std::size_t i = 0; i < mesh.tets.size(); ++i) {
+    const Tet& t = mesh.tets[i];
+    bool near = i >= spliced->keptCount || inner[t[0]] || inner[t[1]] || inner[t[2]] || inner[t[3]];
+    (near ? region : rest).push_back(t);
+  }
+  improve(domain, mesh, region, inner, options, stats);
+  mesh.tets = std::move(rest);
+  mesh.tets.insert(mesh.tets.end(), region.begin(), region.end());
+  timer.done("improve", stats.flips.flips23 + stats.flips.flips32 + stats.moves.moved, "flips and moves");
+  finishMesh(domain, model, placement, std::move(mesh), result, timer);
   return true;
 }
 

@@ -12,9 +12,11 @@
 #include <cmath>
 #include <numeric>
 #include <random>
+#include <unordered_map>
 
 #include "kernel/cellular.hpp"
 #include "mesh/feature_map.hpp"
+#include "mesh/splice.hpp"
 #include "mesh/stages.hpp"
 
 namespace featc::mesh {
@@ -40,6 +42,11 @@ constexpr double kNeighbourhood = 1.25;
 // one-rings and their samples' nearest nodes are those of the whole mesh.
 constexpr std::size_t kSampleLayers = 3;
 constexpr std::size_t kHaloLayers = 1;
+// The Delaunay triangulation of the finished remesh is built over the nodes
+// within kZoneLayers of a new or moved node; new tets may reach
+// kCoreLayers, where it agrees with the triangulation of all nodes.
+constexpr std::size_t kZoneLayers = 6;
+constexpr std::size_t kCoreLayers = 4;
 
 // Both models' point queries: where a feature's difference is
 // persistent-identical.
@@ -81,6 +88,7 @@ bool filledBefore(const Correspondence& c, const std::vector<FeatureMap>& maps, 
 struct CopiedNode {
   Node node;
   std::size_t origin = 0;
+  std::uint32_t source = 0;  // the previous node copied
 };
 
 // Thesis 6.4: the original nodes of each feature, largest persistent-
@@ -106,7 +114,7 @@ std::vector<CopiedNode> copyNodes(const TetMesh& previous, const Domain& domain,
       Vec3 p = m.forward(previous.points[i]);
       if (!c.persistent(m, previous.points[i], p) || filledBefore(c, maps, rankOf, r, p, owners)) continue;
       if (!c.additiveAfter(p) && domain.closestBoundaryPoint(p).distance > tolerance) continue;
-      copied.push_back({{p, previous.nodeKind[i], true, previous.nodeEntity[i]}, m.origin});
+      copied.push_back({{p, previous.nodeKind[i], true, previous.nodeEntity[i]}, m.origin, static_cast<std::uint32_t>(i)});
     }
   }
   return copied;
@@ -330,14 +338,14 @@ void placeCorners(const Domain& domain, double spacing, std::vector<Node>& copie
     if (!supplied[k]) added.push_back({domain.corners()[k], NodeKind::Corner, true, UINT32_MAX});
 }
 
-// Layer of each node counted from the free nodes in steps of neighbours
-// (0: free), up to `layers`; SIZE_MAX beyond.
-std::vector<std::size_t> layersFromFree(const std::vector<Node>& nodes, const NodeGrid& grid, double spacing,
-                                        std::size_t layers) {
+// Layer of each node counted from the `start` nodes in steps of neighbours
+// (0: start), up to `layers`; SIZE_MAX beyond.
+std::vector<std::size_t> layersFrom(const std::vector<Node>& nodes, const std::vector<bool>& start,
+                                    const NodeGrid& grid, double spacing, std::size_t layers) {
   std::vector<std::size_t> layer(nodes.size(), SIZE_MAX);
   std::vector<std::uint32_t> front;
   for (std::uint32_t i = 0; i < nodes.size(); ++i)
-    if (!nodes[i].fixed) {
+    if (start[i]) {
       layer[i] = 0;
       front.push_back(i);
     }
@@ -365,6 +373,55 @@ std::vector<bool> pullingSamples(const std::vector<Sample>& samples, const NodeG
     else if (pulling.back()) ++stats.borderSamples;
   }
   return pulling;
+}
+
+struct PositionHash {
+  std::size_t operator()(const Vec3& p) const {
+    std::size_t h = 0;
+    for (double x : p) h = h * 0x9E3779B97F4A7C15ULL ^ std::hash<double>{}(x);
+    return h;
+  }
+};
+
+// Thesis 6.8: the optimised nodes that are copies never moved, and the
+// previous tets whose four nodes are such copies through one feature map,
+// in the optimised nodes' indices; the zone around the other nodes.
+ReusedConnectivity reusedConnectivity(const TetMesh& previous, const std::vector<CopiedNode>& copies,
+                                      const std::vector<Node>& nodes, double spacing) {
+  ReusedConnectivity r{previous, {}, std::vector<std::uint32_t>(nodes.size(), kNotReused), {}, {}};
+  std::unordered_map<Vec3, std::uint32_t, PositionHash> fixedAt;
+  for (std::uint32_t i = 0; i < nodes.size(); ++i)
+    if (nodes[i].fixed) fixedAt.emplace(nodes[i].p, i);
+  // Per previous node its unmoved copies: (origin, node).
+  std::vector<std::vector<std::pair<std::size_t, std::uint32_t>>> copiesOf(previous.points.size());
+  for (const CopiedNode& c : copies) {
+    auto found = fixedAt.find(c.node.p);
+    if (found == fixedAt.end() || r.previousOf[found->second] != kNotReused) continue;
+    r.previousOf[found->second] = c.source;
+    copiesOf[c.source].push_back({c.origin, found->second});
+  }
+  r.mapped.assign(previous.tets.size(), Tet{kNotReused, kNotReused, kNotReused, kNotReused});
+  for (std::size_t o = 0; o < previous.tets.size(); ++o) {
+    const Tet& t = previous.tets[o];
+    for (auto [origin, first] : copiesOf[t[0]]) {
+      Tet m{first, kNotReused, kNotReused, kNotReused};
+      for (int j = 1; j < 4; ++j)
+        for (auto [o2, node] : copiesOf[t[j]])
+          if (o2 == origin) m[j] = node;
+      if (m[1] != kNotReused && m[2] != kNotReused && m[3] != kNotReused) {
+        r.mapped[o] = m;
+        break;
+      }
+    }
+  }
+  std::vector<bool> changed;
+  for (std::uint32_t v : r.previousOf) changed.push_back(v == kNotReused);
+  auto layer = layersFrom(nodes, changed, NodeGrid(nodes, spacing), spacing, kZoneLayers);
+  for (std::size_t l : layer) {
+    r.zone.push_back(l <= kZoneLayers);
+    r.core.push_back(l <= kCoreLayers);
+  }
+  return r;
 }
 
 double meshVolume(const TetMesh& mesh) {
@@ -444,6 +501,7 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   }
   std::vector<Node> added;
   placeCorners(*domain, previousSpacing, all, added);
+  for (std::size_t k = 0; k < copies.size(); ++k) copies[k].node = all[k];
   double volumePerNode = meshVolume(previous) / static_cast<double>(previous.points.size());
   std::vector<Node> fresh = fillNewCells(*domain, correspondence, maps, model.features.size(), volumePerNode,
                                          options.vtm.seed);
@@ -456,7 +514,9 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
                                     [](const Node& n) { return !n.fixed; });
   moved += freeCopiedNodes(*domain, previousSpacing, all, origin, added.size(), grid);
   std::size_t expansions = kExpansions.size();
-  auto layer = layersFromFree(all, grid, previousSpacing, expansions + kHaloLayers);
+  std::vector<bool> isFree;
+  for (const Node& n : all) isFree.push_back(!n.fixed);
+  auto layer = layersFrom(all, isFree, grid, previousSpacing, expansions + kHaloLayers);
   LocalOptimisation local;
   local.faceSamples = pullingSamples(domain->faceSamples(), grid, layer, result.remesh);
   local.edgeSamples = pullingSamples(domain->edgeSamples(), grid, layer, result.remesh);
@@ -496,7 +556,9 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
       std::count_if(optimised.nodes.begin(), optimised.nodes.end(), [](const Node& n) { return n.fixed; }));
   result.remesh.reused = fixedCount - std::min(fixedCount, added.size());
   result.remesh.moved = moved;
-  if (finishStages(*domain, optimised, model, placement, options, result, timer)) {
+  ReusedConnectivity reused = reusedConnectivity(previous, copies, optimised.nodes, previousSpacing);
+  timer.done("reuse", reused.previous.tets.size(), "previous tets");
+  if (finishSplicedStages(*domain, optimised, reused, model, placement, options, result, timer)) {
     // Extraction may leave a node out of every element: take it from the
     // new ones first, then from the moved ones.
     std::size_t count = result.mesh->points.size();

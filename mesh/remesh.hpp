@@ -31,6 +31,11 @@ struct RemeshStats {
   // Nothing changed: the previous mesh itself, every node reused.
   bool unchanged = false;
   std::size_t activeSamples = 0, borderSamples = 0;  // boundary samples that pulled
+  // Thesis 6.8: previous tets kept with their connectivity, and whether the
+  // new tets stayed in the zone around the changes (else the whole mesh was
+  // extracted and improved again).
+  std::size_t keptTets = 0;
+  bool spliced = false;
   double seconds = 0;  // the whole remesh, as MeshStats::seconds
 };
 

@@ -6,12 +6,14 @@
 #include <chrono>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "kernel/model.hpp"
 #include "kernel/placement.hpp"
 #include "kernel/solid.hpp"
 #include "mesh/domain.hpp"
 #include "mesh/mesher.hpp"
+#include "mesh/remesh.hpp"
 #include "mesh/vtm.hpp"
 
 namespace featc::mesh {
@@ -51,5 +53,24 @@ std::optional<Domain> domainStage(const kernel::Solid& solid, const kernel::Mode
 bool finishStages(const Domain& domain, const OptimisedNodes& optimised, const kernel::Model& model,
                   const kernel::Placement& placement, const MeshOptions& options, MeshResult& result,
                   StageTimer& timer);
+
+// What a remesh reused of the previous mesh (thesis 6.8), for
+// finishSplicedStages: see SpliceInput (mesh/splice.hpp). Indices of the
+// optimised nodes.
+struct ReusedConnectivity {
+  const TetMesh& previous;
+  std::vector<Tet> mapped;                // per previous tet
+  std::vector<std::uint32_t> previousOf;  // per node
+  std::vector<bool> zone, core;           // per node
+};
+
+// finishStages for a remesh: the previous tets are kept where their nodes
+// were reused and the Delaunay tets near the new and moved nodes agree with
+// them; only the new tets are extracted, and only the boundary triangles
+// near them checked and the tets around them improved. When the new tets
+// reach the edge of the zone, finishStages on the whole mesh.
+bool finishSplicedStages(const Domain& domain, const OptimisedNodes& optimised, const ReusedConnectivity& reused,
+                         const kernel::Model& model, const kernel::Placement& placement, const MeshOptions& options,
+                         RemeshResult& result, StageTimer& timer);
 
 }  // namespace featc::mesh

@@ -7,9 +7,11 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <map>
 #include <optional>
 #include <set>
 
+#include "mesh/topology.hpp"
 #include "tests/mesh/helpers.hpp"
 
 namespace featc::test {
@@ -57,6 +59,48 @@ inline void checkEdgesCovered(const TetMesh& m, const kernel::BoundaryTriangulat
   }
 }
 
+inline double areaOf(const std::vector<Vec3>& p, const Triangle& f) {
+  return 0.5 * norm(cross(p[f[1]] - p[f[0]], p[f[2]] - p[f[0]]));
+}
+
+// The tets form one conforming mesh: every face belongs to one tet (then it
+// is one of the mesh's boundary triangles, with the same orientation) or to
+// two on opposite sides, and the boundary's area is the model's, so that
+// no crack inside the model is counted as boundary.
+inline void checkConforming(const TetMesh& m, const kernel::BoundaryTriangulation& b) {
+  std::map<Triangle, std::vector<Triangle>> faces;  // sorted face -> its oriented copies
+  for (const Tet& t : m.tets)
+    for (int k = 0; k < 4; ++k) {
+      Triangle f = tetFace(t, k), key = f;
+      std::sort(key.begin(), key.end());
+      faces[key].push_back(f);
+    }
+  auto rotations = [](const Triangle& f) {
+    std::set<Triangle> r;
+    for (int i = 0; i < 3; ++i) r.insert({f[i], f[(i + 1) % 3], f[(i + 2) % 3]});
+    return r;
+  };
+  std::set<Triangle> open;
+  std::size_t shared = 0;
+  for (const auto& [key, copies] : faces) {
+    REQUIRE(copies.size() <= 2);
+    if (copies.size() == 1) {
+      open.insert(*rotations(copies[0]).begin());
+    } else {
+      CHECK(rotations(copies[0]).count({copies[1][0], copies[1][2], copies[1][1]}) == 1);
+      ++shared;
+    }
+  }
+  std::set<Triangle> tagged;
+  for (const Triangle& f : m.boundaryTriangles) tagged.insert(*rotations(f).begin());
+  CHECK(tagged.size() == m.boundaryTriangles.size());
+  CHECK(tagged == open);
+  double area = 0, modelArea = 0;
+  for (const Triangle& f : m.boundaryTriangles) area += areaOf(m.points, f);
+  for (const auto& t : b.triangles) modelArea += areaOf(b.points, {t[0], t[1], t[2]});
+  CHECK(std::abs(area - modelArea) / modelArea < 0.01);
+}
+
 inline void checkMesh(const test::Design& d, const MeshResult& r) {
   INFO(r.error << " " << r.hint);
   REQUIRE(r.mesh);
@@ -73,6 +117,7 @@ inline void checkMesh(const test::Design& d, const MeshResult& r) {
   std::set<Vec3> points(m.points.begin(), m.points.end());
   for (std::uint32_t c : boundary.boundary->corners) CHECK(points.count(boundary.boundary->points[c]) == 1);
   checkEdgesCovered(m, *boundary.boundary, 1e-6 * r.stats.spacing);
+  checkConforming(m, *boundary.boundary);
 
   REQUIRE(m.tetFeature.size() == m.tets.size());
   REQUIRE(m.triangleFace.size() == m.boundaryTriangles.size());

@@ -89,6 +89,9 @@ TEST_CASE("a translated feature's nodes are reused in its new place, and the mes
   CHECK(r.remesh.reused + r.remesh.moved + r.remesh.fresh == r.mesh->points.size());
   CHECK(r.remesh.activeSamples > 0);
   CHECK(r.remesh.activeSamples + r.remesh.borderSamples < r.stats.faceSamples + r.stats.edgeSamples);
+  // Thesis 6.8: the previous mesh's elements stay where their nodes did.
+  CHECK(r.remesh.spliced);
+  CHECK(r.remesh.keptTets > r.mesh->tets.size() / 2);
 }
 
 TEST_CASE("an enlarged pin (tool1-ab) remeshes and passes every check", "[mesh][remesh][slow]") {
@@ -101,6 +104,7 @@ TEST_CASE("an enlarged pin (tool1-ab) remeshes and passes every check", "[mesh][
   auto r = remeshOf(a, *full.mesh, b, options);
   test::checkMesh(b, r);
   CHECK(r.remesh.reused > r.remesh.moved);
+  CHECK(r.remesh.spliced);
 }
 
 TEST_CASE("another node density meshes from scratch", "[mesh][remesh]") {

@@ -1,0 +1,391 @@
+// The splice grows two sets until the mesh they leave is conforming:
+//  R, the Delaunay tets of the zone that are used, seeded with those that
+//    have a new or moved node;
+//  X, the previous (mappable) tets they replace.
+// The mesh is the previous mappable tets not in X and the tets of R. It is
+// conforming when every face of an R tet has across it another R tet, a
+// kept previous tet, or nothing inside the model (extraction rule 3), and
+// every face of a kept tet whose previous neighbour is not kept has an R tet
+// across it or nothing inside the model. Each rule below adds what a face
+// that fails that needs; both sets only grow, so the closure ends.
+#include "mesh/splice.hpp"
+
+#include <algorithm>
+
+#include "mesh/quality.hpp"
+#include "mesh/topology.hpp"
+#include "mesh/vtm.hpp"
+
+namespace featc::mesh {
+
+namespace {
+
+constexpr std::int64_t kNone = -1;
+
+// The tets around each node, as offsets into one array.
+struct Incidence {
+  std::vector<std::size_t> start;
+  std::vector<std::uint32_t> tets;
+
+  Incidence(std::size_t nodes, const std::vector<Tet>& all) : start(nodes + 1, 0) {
+    for (const Tet& t : all)
+      for (std::uint32_t v : t) ++start[v + 1];
+    for (std::size_t i = 0; i < nodes; ++i) start[i + 1] += start[i];
+    tets.resize(start[nodes]);
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < all.size(); ++i)
+      for (std::uint32_t v : all[i]) tets[fill[v]++] = static_cast<std::uint32_t>(i);
+  }
+  template <class Visit>
+  void around(std::uint32_t v, Visit visit) const {
+    for (std::size_t k = start[v]; k < start[v + 1]; ++k) visit(tets[k]);
+  }
+};
+
+bool hasNode(const Tet& t, std::uint32_t v) { return t[0] == v || t[1] == v || t[2] == v || t[3] == v; }
+
+bool hasFace(const Tet& t, const Triangle& f) { return hasNode(t, f[0]) && hasNode(t, f[1]) && hasNode(t, f[2]); }
+
+bool sameCycle(const Triangle& a, const Triangle& b) {
+  for (int r = 0; r < 3; ++r)
+    if (a[0] == b[r] && a[1] == b[(r + 1) % 3] && a[2] == b[(r + 2) % 3]) return true;
+  return false;
+}
+
+// t, which has the vertices of `outward`, lies on the side `outward`'s
+// normal points to: its own outward face there is `outward` reversed.
+bool onOuterSide(const Tet& t, const Triangle& outward) {
+  for (int k = 0; k < 4; ++k)
+    if (t[k] != outward[0] && t[k] != outward[1] && t[k] != outward[2])
+      return sameCycle(tetFace(t, k), {outward[0], outward[2], outward[1]});
+  return false;
+}
+
+bool sameNodes(Tet a, Tet b) {
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  return a == b;
+}
+
+class Splicer {
+ public:
+  explicit Splicer(const SpliceInput& in)
+      : in_(in), previousAt_(in.previousNodes, in.previous), delaunay_(zoneDelaunay()),
+        delaunayAt_(in.points.size(), delaunay_), neighbours_(tetNeighbours(delaunay_)),
+        exterior_(delaunay_.size(), false), inR_(delaunay_.size(), false), inX_(in.previous.size(), false) {
+    for (std::size_t d = 0; d < delaunay_.size(); ++d) exterior_[d] = outsideByRule3(delaunay_[d]);
+  }
+
+  std::optional<Splice> run() {
+    seed();
+    for (bool grew = true; grew && !aborted_;) {
+      std::size_t before = count(inR_) + count(inX_);
+      drain();
+      // A kept tet an R tet leant on may have gone to X since: check every
+      // R tet again until nothing more is needed.
+      for (std::size_t d = 0; d < delaunay_.size(); ++d)
+        if (inR_[d]) work_.push_back({Work::R, d});
+      drain();
+      grew = count(inR_) + count(inX_) != before;
+    }
+    if (aborted_) return std::nullopt;
+    Splice s;
+    s.extraction = peel();
+    collect(s);
+    return s;
+  }
+
+ private:
+  struct Work {
+    enum Kind { R, X, K } kind;
+    std::size_t index;
+  };
+
+  std::vector<Tet> zoneDelaunay() const {
+    std::vector<std::uint32_t> global;
+    std::vector<Vec3> at;
+    for (std::uint32_t i = 0; i < in_.points.size(); ++i)
+      if (in_.zone[i]) {
+        global.push_back(i);
+        at.push_back(in_.points[i]);
+      }
+    std::vector<Tet> tets = delaunayTets(at);
+    for (Tet& t : tets)
+      for (std::uint32_t& v : t) v = global[v];
+    return tets;
+  }
+
+  bool allBoundary(const Tet& t) const {
+    return in_.boundaryNode[t[0]] && in_.boundaryNode[t[1]] && in_.boundaryNode[t[2]] && in_.boundaryNode[t[3]];
+  }
+  bool outsideByRule3(const Tet& t) const {
+    const auto& p = in_.points;
+    return allBoundary(t) && !in_.inside(0.25 * (p[t[0]] + p[t[1]] + p[t[2]] + p[t[3]]));
+  }
+  bool peelCandidate(const Tet& t) const {
+    return allBoundary(t) && tetQuality(in_.points, t) < in_.extraction.cleanupQuality;
+  }
+  bool mappable(std::size_t o) const { return in_.mapped[o][0] != kNotReused; }
+  bool kept(std::size_t o) const { return mappable(o) && !inX_[o]; }
+  bool reused(std::uint32_t v) const { return in_.previousOf[v] != kNotReused; }
+  bool inCore(const Tet& t) const { return in_.core[t[0]] && in_.core[t[1]] && in_.core[t[2]] && in_.core[t[3]]; }
+  static std::size_t count(const std::vector<bool>& set) { return static_cast<std::size_t>(std::count(set.begin(), set.end(), true)); }
+
+  // Previous mappable tets with face f (indices of `points`).
+  template <class Visit>
+  void previousWithFace(const Triangle& f, Visit visit) const {
+    if (!reused(f[0]) || !reused(f[1]) || !reused(f[2])) return;
+    previousAt_.around(in_.previousOf[f[0]], [&](std::uint32_t o) {
+      if (mappable(o) && hasFace(in_.mapped[o], f)) visit(o);
+    });
+  }
+  // The previous tet across the face of previous tet o opposite vertex k.
+  std::int64_t previousAcross(std::size_t o, int k) const {
+    Triangle g = tetFace(in_.previous[o], k);
+    std::int64_t across = kNone;
+    previousAt_.around(g[0], [&](std::uint32_t n) {
+      if (n != o && hasFace(in_.previous[n], g)) across = n;
+    });
+    return across;
+  }
+  // The Delaunay tet with face f on f's outer side (or inner side).
+  std::int64_t delaunayWithFace(const Triangle& f, bool outer) const {
+    if (!in_.zone[f[0]] || !in_.zone[f[1]] || !in_.zone[f[2]]) return kNone;
+    std::int64_t found = kNone;
+    delaunayAt_.around(f[0], [&](std::uint32_t d) {
+      if (hasFace(delaunay_[d], f) && onOuterSide(delaunay_[d], f) == outer) found = d;
+    });
+    return found;
+  }
+  bool keptOuter(const Triangle& f) const {
+    bool found = false;
+    previousWithFace(f, [&](std::uint32_t o) { found = found || (kept(o) && onOuterSide(in_.mapped[o], f)); });
+    return found;
+  }
+  bool rOuter(const Triangle& f) const {
+    std::int64_t d = delaunayWithFace(f, true);
+    return d != kNone && inR_[static_cast<std::size_t>(d)];
+  }
+
+  void addR(std::size_t d) {
+    if (inR_[d] || exterior_[d]) return;
+    if (!inCore(delaunay_[d])) {
+      // A flat tet of boundary nodes reaching out of the core lies along a
+      // planar face of the model, where the zone has no nodes to split it:
+      // extraction would peel it. Any other tet there needs a larger zone.
+      aborted_ = aborted_ || !peelCandidate(delaunay_[d]);
+      return;
+    }
+    inR_[d] = true;
+    work_.push_back({Work::R, d});
+    // The same tet in the previous mesh: it is replaced by itself.
+    const Tet& t = delaunay_[d];
+    if (reused(t[0]) && reused(t[1]) && reused(t[2]) && reused(t[3]))
+      previousAt_.around(in_.previousOf[t[0]], [&](std::uint32_t o) {
+        if (mappable(o) && sameNodes(in_.mapped[o], t)) addX(o);
+      });
+  }
+
+  void addX(std::size_t o) {
+    if (inX_[o] || !mappable(o)) return;
+    if (!inCore(in_.mapped[o])) {
+      aborted_ = true;
+      return;
+    }
+    inX_[o] = true;
+    work_.push_back({Work::X, o});
+    const Tet& t = in_.mapped[o];
+    delaunayAt_.around(t[0], [&](std::uint32_t d) {
+      if (sameNodes(delaunay_[d], t)) addR(d);
+    });
+  }
+
+  void seed() {
+    for (std::size_t d = 0; d < delaunay_.size(); ++d) {
+      const Tet& t = delaunay_[d];
+      // A tet reaching beyond the core spans where the zone has no nodes:
+      // it is not one of the triangulation of all nodes.
+      if ((!reused(t[0]) || !reused(t[1]) || !reused(t[2]) || !reused(t[3])) && inCore(t)) addR(d);
+    }
+    // Kept tets beside a previous tet that cannot be kept.
+    for (std::size_t o = 0; o < in_.previous.size(); ++o) {
+      if (mappable(o)) continue;
+      for (int k = 0; k < 4; ++k) {
+        std::int64_t n = previousAcross(o, k);
+        if (n != kNone && mappable(static_cast<std::size_t>(n))) work_.push_back({Work::K, static_cast<std::size_t>(n)});
+      }
+    }
+  }
+
+  void drain() {
+    while (!work_.empty() && !aborted_) {
+      Work w = work_.back();
+      work_.pop_back();
+      if (w.kind == Work::R) checkR(w.index);
+      else if (w.kind == Work::X) checkX(w.index);
+      else checkKept(w.index);
+    }
+  }
+
+  // Every face of an R tet: a previous tet on the same side overlaps it and
+  // goes; across it an R tet or a kept tet, else the Delaunay tet there
+  // unless it is outside the model.
+  void checkR(std::size_t d) {
+    for (int k = 0; k < 4 && !aborted_; ++k) {
+      Triangle f = tetFace(delaunay_[d], k);
+      bool keptAcross = false;
+      std::vector<std::uint32_t> overlapping;
+      previousWithFace(f, [&](std::uint32_t o) {
+        if (inX_[o]) return;
+        if (onOuterSide(in_.mapped[o], f)) keptAcross = true;
+        else overlapping.push_back(o);
+      });
+      for (std::uint32_t o : overlapping) addX(o);
+      std::int64_t n = neighbours_[d][k];
+      if (n != kNone && inR_[static_cast<std::size_t>(n)]) continue;
+      if (keptAcross) continue;
+      // Peeling candidates stop the growth among themselves: flat tets on a
+      // planar face of the model chain along it, and extraction peels them.
+      if (n != kNone && !(peelCandidate(delaunay_[d]) && peelCandidate(delaunay_[static_cast<std::size_t>(n)])))
+        addR(static_cast<std::size_t>(n));
+    }
+  }
+
+  void checkX(std::size_t o) {
+    for (int k = 0; k < 4; ++k) {
+      std::int64_t n = previousAcross(o, k);
+      if (n != kNone && kept(static_cast<std::size_t>(n))) work_.push_back({Work::K, static_cast<std::size_t>(n)});
+    }
+  }
+
+  // A kept tet's face towards a previous tet that is not kept: an R tet
+  // across it, or nothing inside the model; where the Delaunay tets do not
+  // have that face the kept tet goes too.
+  void checkKept(std::size_t o) {
+    if (!kept(o)) return;
+    for (int k = 0; k < 4 && !aborted_; ++k) {
+      std::int64_t n = previousAcross(o, k);
+      if (n == kNone || kept(static_cast<std::size_t>(n))) continue;
+      Triangle f = tetFace(in_.mapped[o], k);
+      if (!in_.zone[f[0]] || !in_.zone[f[1]] || !in_.zone[f[2]]) {
+          aborted_ = true;
+        return;
+      }
+      std::int64_t across = delaunayWithFace(f, true);
+      if (across != kNone) {
+        addR(static_cast<std::size_t>(across));  // nothing when it is outside the model
+      } else if (delaunayWithFace(f, false) == kNone) {
+        addX(o);
+        return;
+      }
+    }
+  }
+
+  int openFaces(std::size_t d) const {
+    int open = 0;
+    for (int k = 0; k < 4; ++k) {
+      std::int64_t n = neighbours_[d][k];
+      if ((n == kNone || !inR_[static_cast<std::size_t>(n)]) && !keptOuter(tetFace(delaunay_[d], k))) ++open;
+    }
+    return open;
+  }
+
+  // Extraction rules 4 and 5 among the R tets (rules 1-3 are the seeds,
+  // the growth and `exterior_`).
+  ExtractionStats peel() {
+    ExtractionStats stats;
+    std::vector<std::size_t> candidates;
+    for (std::size_t d = 0; d < delaunay_.size(); ++d) {
+      if (!allBoundary(delaunay_[d])) continue;
+      if (exterior_[d]) ++stats.centroidOutside;
+      if (!inR_[d]) continue;
+      ++stats.allBoundary;
+      if (peelCandidate(delaunay_[d])) candidates.push_back(d);
+    }
+    stats.candidates = candidates.size();
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (std::size_t d : candidates) {
+        if (!inR_[d]) continue;
+        int open = openFaces(d);
+        if (open == 0) continue;
+        if (open >= 2 || tetQuality(in_.points, delaunay_[d]) < in_.extraction.flatQuality) {
+          inR_[d] = false;
+          ++stats.peeled;
+          changed = true;
+        }
+      }
+    }
+    return stats;
+  }
+
+  void addBoundary(Splice& s, const Triangle& f, bool inZone) const {
+    s.boundary.push_back(f);
+    s.zoneBoundary.push_back(inZone);
+  }
+
+  void collect(Splice& s) const {
+    for (std::size_t o = 0; o < in_.previous.size(); ++o)
+      if (kept(o)) {
+        s.tets.push_back(in_.mapped[o]);
+        s.keptFrom.push_back(o);
+      } else if (inX_[o]) {
+        ++s.replaced;
+      }
+    s.keptCount = s.tets.size();
+    for (std::size_t d = 0; d < delaunay_.size(); ++d)
+      if (inR_[d]) s.tets.push_back(delaunay_[d]);
+
+    // Previous boundary triangles of kept tets, unless an R tet now lies across.
+    for (const Triangle& b : in_.previousBoundary) {
+      std::int64_t owner = kNone;
+      previousAt_.around(b[0], [&](std::uint32_t o) {
+        if (hasFace(in_.previous[o], b)) owner = o;
+      });
+      if (owner == kNone || !kept(static_cast<std::size_t>(owner))) continue;
+      const Tet &from = in_.previous[owner], &to = in_.mapped[owner];
+      Triangle f{};
+      for (int j = 0; j < 3; ++j) f[j] = to[static_cast<std::size_t>(std::find(from.begin(), from.end(), b[j]) - from.begin())];
+      if (rOuter(f)) continue;
+      addBoundary(s, f, in_.zone[f[0]] || in_.zone[f[1]] || in_.zone[f[2]]);
+    }
+    // Open faces of R tets.
+    for (std::size_t d = 0; d < delaunay_.size(); ++d) {
+      if (!inR_[d]) continue;
+      for (int k = 0; k < 4; ++k) {
+        std::int64_t n = neighbours_[d][k];
+        Triangle f = tetFace(delaunay_[d], k);
+        if ((n == kNone || !inR_[static_cast<std::size_t>(n)]) && !keptOuter(f)) addBoundary(s, f, true);
+      }
+    }
+    // Faces of kept tets towards a previous tet that is gone, with no R tet across.
+    for (std::size_t o = 0; o < in_.previous.size(); ++o) {
+      if (kept(o)) continue;
+      for (int k = 0; k < 4; ++k) {
+        std::int64_t n = previousAcross(o, k);
+        if (n == kNone || !kept(static_cast<std::size_t>(n))) continue;
+        // n's face towards o: opposite n's vertex that o does not have.
+        const Tet& from = in_.previous[static_cast<std::size_t>(n)];
+        int j = 0;
+        while (j < 4 && hasNode(in_.previous[o], from[j])) ++j;
+        Triangle f = tetFace(in_.mapped[static_cast<std::size_t>(n)], j);
+        if (!rOuter(f)) addBoundary(s, f, true);
+      }
+    }
+  }
+
+  const SpliceInput& in_;
+  Incidence previousAt_;
+  std::vector<Tet> delaunay_;
+  Incidence delaunayAt_;
+  std::vector<std::array<std::int64_t, 4>> neighbours_;
+  std::vector<bool> exterior_, inR_, inX_;
+  std::vector<Work> work_;
+  bool aborted_ = false;
+};
+
+}  // namespace
+
+std::optional<Splice> spliceConnectivity(const SpliceInput& in) { return Splicer(in).run(); }
+
+}  // namespace featc::mesh
