@@ -399,10 +399,19 @@ bool finishSplicedStages(const Domain& domain, const OptimisedNodes& optimised, 
   MeshStats& stats = result.stats;
   TetMesh mesh = meshOfNodes(optimised.nodes);
   std::vector<bool> boundaryNode = boundaryNodes(mesh);
-  auto spliced = spliceConnectivity({mesh.points, boundaryNode, reused.previous.tets, reused.mapped,
-                                     reused.previous.points.size(), reused.previousOf,
-                                     reused.previous.boundaryTriangles, reused.zone, reused.core,
-                                     [&domain](const Vec3& p) { return domain.inside(p); }, options.extraction});
+  std::optional<Splice> spliced;
+  for (const SpliceZone& z : kSpliceZones) {
+    std::vector<bool> zone, core;
+    for (std::size_t l : reused.layer) {
+      zone.push_back(l <= z.zone);
+      core.push_back(l <= z.core);
+    }
+    spliced = spliceConnectivity({mesh.points, boundaryNode, reused.previous.tets, reused.mapped,
+                                  reused.previous.points.size(), reused.previousOf,
+                                  reused.previous.boundaryTriangles, zone, core,
+                                  [&domain](const Vec3& p) { return domain.inside(p); }, options.extraction});
+    if (spliced) break;
+  }
   if (!spliced) {
     timer.done("splice", 0, "the zone was too small: the whole mesh is extracted");
     return finishStages(domain, optimised, model, placement, options, result, timer);
@@ -418,8 +427,11 @@ bool finishSplicedStages(const Domain& domain, const OptimisedNodes& optimised, 
   std::vector<Triangle> changed;
   for (std::size_t i = 0; i < mesh.boundaryTriangles.size(); ++i)
     if (spliced->zoneBoundary[i]) changed.push_back(mesh.boundaryTriangles[i]);
-  if (auto problem = checkBoundary(domain, mesh.points, changed, stats.spacing, options))
-    return fail(result, *problem, moreNodesHint(stats));
+  if (checkBoundary(domain, mesh.points, changed, stats.spacing, options)) {
+    // The whole mesh's extraction and check decide, and name the failure.
+    timer.done("check", changed.size(), "boundary triangles near the change: one failed");
+    return finishStages(domain, optimised, model, placement, options, result, timer);
+  }
   timer.done("check", changed.size(), "boundary triangles near the change");
 
   // The region improved: the new tets and the kept ones that share a node

@@ -42,11 +42,6 @@ constexpr double kNeighbourhood = 1.25;
 // one-rings and their samples' nearest nodes are those of the whole mesh.
 constexpr std::size_t kSampleLayers = 3;
 constexpr std::size_t kHaloLayers = 1;
-// The Delaunay triangulation of the finished remesh is built over the nodes
-// within kZoneLayers of a new or moved node; new tets may reach
-// kCoreLayers, where it agrees with the triangulation of all nodes.
-constexpr std::size_t kZoneLayers = 6;
-constexpr std::size_t kCoreLayers = 4;
 
 // Both models' point queries: where a feature's difference is
 // persistent-identical.
@@ -385,10 +380,10 @@ struct PositionHash {
 
 // Thesis 6.8: the optimised nodes that are copies never moved, and the
 // previous tets whose four nodes are such copies through one feature map,
-// in the optimised nodes' indices; the zone around the other nodes.
+// in the optimised nodes' indices; the layers around the other nodes.
 ReusedConnectivity reusedConnectivity(const TetMesh& previous, const std::vector<CopiedNode>& copies,
                                       const std::vector<Node>& nodes, double spacing) {
-  ReusedConnectivity r{previous, {}, std::vector<std::uint32_t>(nodes.size(), kNotReused), {}, {}};
+  ReusedConnectivity r{previous, {}, std::vector<std::uint32_t>(nodes.size(), kNotReused), {}};
   std::unordered_map<Vec3, std::uint32_t, PositionHash> fixedAt;
   for (std::uint32_t i = 0; i < nodes.size(); ++i)
     if (nodes[i].fixed) fixedAt.emplace(nodes[i].p, i);
@@ -416,11 +411,7 @@ ReusedConnectivity reusedConnectivity(const TetMesh& previous, const std::vector
   }
   std::vector<bool> changed;
   for (std::uint32_t v : r.previousOf) changed.push_back(v == kNotReused);
-  auto layer = layersFrom(nodes, changed, NodeGrid(nodes, spacing), spacing, kZoneLayers);
-  for (std::size_t l : layer) {
-    r.zone.push_back(l <= kZoneLayers);
-    r.core.push_back(l <= kCoreLayers);
-  }
+  r.layer = layersFrom(nodes, changed, NodeGrid(nodes, spacing), spacing, kSpliceZones.back().zone);
   return r;
 }
 

@@ -118,6 +118,9 @@ class Splicer {
   bool allBoundary(const Tet& t) const {
     return in_.boundaryNode[t[0]] && in_.boundaryNode[t[1]] && in_.boundaryNode[t[2]] && in_.boundaryNode[t[3]];
   }
+  bool boundaryFace(const Triangle& f) const {
+    return in_.boundaryNode[f[0]] && in_.boundaryNode[f[1]] && in_.boundaryNode[f[2]];
+  }
   bool outsideByRule3(const Tet& t) const {
     const auto& p = in_.points;
     return allBoundary(t) && !in_.inside(0.25 * (p[t[0]] + p[t[1]] + p[t[2]] + p[t[3]]));
@@ -167,13 +170,16 @@ class Splicer {
     return d != kNone && inR_[static_cast<std::size_t>(d)];
   }
 
-  void addR(std::size_t d) {
+  // `outward`: d is reached across a face of three boundary nodes.
+  void addR(std::size_t d, bool outward = false) {
     if (inR_[d] || exterior_[d]) return;
     if (!inCore(delaunay_[d])) {
-      // A flat tet of boundary nodes reaching out of the core lies along a
-      // planar face of the model, where the zone has no nodes to split it:
-      // extraction would peel it. Any other tet there needs a larger zone.
-      aborted_ = aborted_ || !peelCandidate(delaunay_[d]);
+      // A tet reaching out of the core across a face of boundary nodes, or
+      // a flat one of boundary nodes, spans the outside of the model or a
+      // planar face of it, where the zone has no nodes: the face is on the
+      // boundary (the boundary check tells). Any other tet there needs a
+      // larger zone.
+      aborted_ = aborted_ || !(outward || peelCandidate(delaunay_[d]));
       return;
     }
     inR_[d] = true;
@@ -247,7 +253,7 @@ class Splicer {
       // Peeling candidates stop the growth among themselves: flat tets on a
       // planar face of the model chain along it, and extraction peels them.
       if (n != kNone && !(peelCandidate(delaunay_[d]) && peelCandidate(delaunay_[static_cast<std::size_t>(n)])))
-        addR(static_cast<std::size_t>(n));
+        addR(static_cast<std::size_t>(n), boundaryFace(f));
     }
   }
 
@@ -273,7 +279,7 @@ class Splicer {
       }
       std::int64_t across = delaunayWithFace(f, true);
       if (across != kNone) {
-        addR(static_cast<std::size_t>(across));  // nothing when it is outside the model
+        addR(static_cast<std::size_t>(across), boundaryFace(f));  // nothing when it is outside the model
       } else if (delaunayWithFace(f, false) == kNone) {
         addX(o);
         return;

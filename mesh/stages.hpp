@@ -3,6 +3,7 @@
 // (extraction, boundary check, improvement, attributes, quality).
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <optional>
 #include <string>
@@ -61,8 +62,17 @@ struct ReusedConnectivity {
   const TetMesh& previous;
   std::vector<Tet> mapped;                // per previous tet
   std::vector<std::uint32_t> previousOf;  // per node
-  std::vector<bool> zone, core;           // per node
+  // Per node: its layer counted from the nodes not reused (0) in steps of
+  // about a mesh edge, up to the largest zone tried; SIZE_MAX beyond.
+  std::vector<std::size_t> layer;
 };
+
+// The zones finishSplicedStages tries, in layers: the Delaunay
+// triangulation over the nodes within `zone`, new tets within `core`.
+struct SpliceZone {
+  std::size_t zone, core;
+};
+inline constexpr std::array<SpliceZone, 2> kSpliceZones{{{3, 2}, {6, 4}}};
 
 // finishStages for a remesh: the previous tets are kept where their nodes
 // were reused and the Delaunay tets near the new and moved nodes agree with

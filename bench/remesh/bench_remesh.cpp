@@ -3,7 +3,8 @@
 // iteration count, the original is meshed, the modified model is remeshed
 // from it at the same density, and then meshed from scratch aiming at the
 // remesh's node count (as the thesis does). Prints a markdown table: times, remesh/full, nodes
-// reused / moved / new, and both meshes' quality. Times are wall seconds and
+// reused / moved / new, the previous elements kept (thesis 6.8; "-" when the
+// whole mesh had to be extracted again), and both meshes' quality. Times are wall seconds and
 // processor seconds (std::clock): the machine is shared, and the processor
 // time is the steadier measure of the work.
 //
@@ -89,8 +90,9 @@ int main(int argc, char** argv) {
     }
   }
   std::printf("| case | target | it. | full nodes | full s (cpu) | remesh nodes | remesh s (cpu) | %% wall (cpu) "
-              "| reused | moved | new | full q min / p1 / mean | full dih min / max | remesh q min / p1 / mean "
-              "| remesh dih min / max |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "| reused | moved | new | kept elements | full q min / p1 / mean | full dih min / max "
+              "| remesh q min / p1 / mean | remesh dih min / max |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::fflush(stdout);
   for (std::size_t target : targets)
     for (const std::string& name : names) {
@@ -125,11 +127,14 @@ int main(int argc, char** argv) {
           std::printf("| %s | %zu | %d | full mesh failed: %s |\n", name.c_str(), target, k, full.error.c_str());
           continue;
         }
-        std::printf("| %s | %zu | %d | %zu | %.2f (%.2f) | %zu | %.2f (%.2f) | %.1f (%.1f) | %zu | %zu | %zu | %s | %s |\n",
+        std::string kept = remeshed.remesh.spliced ? std::to_string(remeshed.remesh.keptTets) + " of " +
+                                                         std::to_string(remeshed.mesh->tets.size())
+                                                   : "-";
+        std::printf("| %s | %zu | %d | %zu | %.2f (%.2f) | %zu | %.2f (%.2f) | %.1f (%.1f) | %zu | %zu | %zu | %s | %s | %s |\n",
                     name.c_str(), target, k, full.mesh->points.size(), full.stats.seconds, fullCpu,
                     remeshed.mesh->points.size(), remeshed.stats.seconds, remeshCpu,
                     100 * remeshed.stats.seconds / full.stats.seconds, 100 * remeshCpu / fullCpu,
-                    remeshed.remesh.reused, remeshed.remesh.moved, remeshed.remesh.fresh,
+                    remeshed.remesh.reused, remeshed.remesh.moved, remeshed.remesh.fresh, kept.c_str(),
                     quality(full.quality).c_str(), quality(remeshed.quality).c_str());
         std::fprintf(stderr, "%s %zu %d remesh stages:", name.c_str(), target, k);
         for (const auto& s : remeshed.stats.stages) std::fprintf(stderr, " %s %.2f", s.name.c_str(), s.seconds);
