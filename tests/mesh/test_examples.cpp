@@ -144,28 +144,30 @@ TEST_CASE("the same seed gives the same mesh, another seed another", "[mesh]") {
   CHECK(a.mesh->fingerprint() != c.mesh->fingerprint());
 }
 
-TEST_CASE("table: a beam as wide as the rods it ends in is refused before meshing", "[mesh]") {
-  // The stretcher (4 wide) touches the legs (diameter 4) tangentially: its
-  // top and bottom faces narrow to cusps no node count can mesh.
-  auto d = test::designOf(test::example("table"));
-  auto r = test::meshOf(d, 15000);
+TEST_CASE("a beam as wide as the rod it ends in is refused before meshing", "[mesh]") {
+  // The arm (4 × 4) ends at the post's axis, flush with the post (diameter
+  // 4): its sides touch the post tangentially, and its top and bottom faces
+  // narrow to cusps no node count can mesh.
+  auto d = test::designOf("units cm;\n"
+                          "block base(width = 20, length = 10, height = 2);\n"
+                          "rod post(radius = 2, height = 10);\n"
+                          "attach post.bottom to base.top;\n"
+                          "position post.axis to base.left = 5;\nposition post.axis to base.front = 5;\n"
+                          "beam arm(width = 4, length = 4, height = 10);\n"
+                          "position arm.bottom to base.left = 5;\nposition arm.front to base.front = 3;\n"
+                          "position arm.left to base.top = -8;\n");
+  auto r = test::meshOf(d, 3000);
   CHECK_FALSE(r.mesh);
   CHECK_THAT(r.error, Catch::Contains("cannot be meshed") && Catch::Contains("cusp") &&
-                          Catch::Contains("(feature stretcher)"));
+                          Catch::Contains("(feature arm)") && Catch::Contains("at the corner (5, 3, 10)"));
   CHECK_THAT(r.hint, Catch::Contains("change the geometry"));
   CHECK(r.stats.iterations.empty());  // before the optimisation
 }
 
-TEST_CASE("table with a narrower stretcher: thin legs ask for the node count that passes every check",
-          "[mesh][slow]") {
-  std::string script = test::example("table");
-  for (auto [from, to] : {std::pair<std::string, std::string>{"width = 4, length = 4", "width = 3, length = 3"},
-                          {"top.front = e - 2", "top.front = e - 1.5"}}) {
-    auto at = script.find(from);
-    REQUIRE(at != std::string::npos);
-    script.replace(at, from.size(), to);
-  }
-  auto d = test::designOf(script);
+TEST_CASE("table: thin legs ask for the node count that passes every check", "[mesh][slow]") {
+  // The legs' closed edges (2π·2 long) need h ≤ L/12; the stretcher, narrower
+  // than the legs, meets them at an angle.
+  auto d = test::designOf(test::example("table"));
   auto coarse = test::meshOf(d, 15000);
   CHECK_FALSE(coarse.mesh);
   CHECK_THAT(coarse.error, Catch::Contains("too fine for 15000 nodes") && Catch::Contains("rod-like design face") &&
