@@ -114,8 +114,8 @@ TEST_CASE("a STEP export declares the script's units", "[cli]") {
   text << in.rdbuf();
   CHECK(text.str().find("SI_UNIT(.CENTI.,.METRE.)") != std::string::npos);
   // ... with the coordinates as they are, not scaled to millimetres: the
-  // stretcher's far end lies at x = 115 cm.
-  CHECK(text.str().find("CARTESIAN_POINT('',(115.,7.,35.))") != std::string::npos);
+  // top's far upper corner lies at (120, 80, 78) cm.
+  CHECK(text.str().find("CARTESIAN_POINT('',(120.,80.,78.))") != std::string::npos);
 }
 
 TEST_CASE("option -o into a missing directory fails with 1 and leaves nothing", "[cli]") {
