@@ -171,11 +171,13 @@ int mixedMeshCommand(const MeshArgs& m, Evaluation& e, std::ostream& out, std::o
 }
 
 // What a cached mesh must have been made with to be remeshed from: the
-// view and the kind of sizing (the node density itself may change, which
-// remeshSolid handles).
+// view, the kind of sizing, the seed and the iterations (another seed or
+// iteration count asks for another mesh; the node density itself may
+// change, which remeshSolid handles).
 std::string cacheSettings(const MeshArgs& m) {
   return std::string("view=") + (m.view == View::Design ? "design" : "analysis") +
-         " graded=" + (m.request.graded ? "1" : "0");
+         " graded=" + (m.request.graded ? "1" : "0") + " seed=" + std::to_string(m.request.seed) +
+         " iterations=" + std::to_string(m.request.iterations);
 }
 
 // Where a remesh starts, and what to call it in reports.

@@ -104,6 +104,14 @@ TEST_CASE("meshing an edited script again remeshes from the cache beside the out
     json other = meshJson({script, "--nodes", "2000", "--graded", "-o", out});
     CHECK_FALSE(other.contains("remesh"));
   }
+  SECTION("another seed or iteration count meshes from scratch") {
+    std::string before = readFile(out);
+    json seeded = meshJson({script, "--nodes", "2000", "--seed", "7", "-o", out});
+    CHECK_FALSE(seeded.contains("remesh"));
+    CHECK(readFile(out) != before);
+    json longer = meshJson({script, "--nodes", "2000", "--seed", "7", "--iterations", "12", "-o", out});
+    CHECK_FALSE(longer.contains("remesh"));
+  }
 }
 
 TEST_CASE("featc mesh --from OLD.feat remeshes from OLD's mesh", "[remesh][cli]") {
