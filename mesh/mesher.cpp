@@ -22,6 +22,8 @@ namespace {
 constexpr double kHoleSegments = 6;   // nodes per turn of a hole
 constexpr double kRodSegments = 12;   // nodes per turn of a rod
 constexpr std::size_t kMaxNodes = 100000000;
+// Of h: how far in front of a spliced boundary triangle the material is looked for.
+constexpr double kCrackProbe = 0.2;
 
 std::string number(double value) {
   std::ostringstream out;
@@ -177,6 +179,19 @@ std::optional<std::string> checkBoundary(const Domain& domain, const std::vector
                 : ": a boundary triangle there is turned away from it");
   }
   return std::nullopt;
+}
+
+// A boundary triangle with the model's material in front of it: a crack
+// between tets that do not meet, which the distance and normal of
+// checkBoundary let pass where it lies along a face of the model.
+bool materialInFront(const Domain& domain, const std::vector<Vec3>& points, const std::vector<Triangle>& faces,
+                     double spacing) {
+  for (const Triangle& f : faces) {
+    Vec3 n = cross(points[f[1]] - points[f[0]], points[f[2]] - points[f[0]]);
+    if (!(norm(n) > 0)) return true;
+    if (domain.inside(centroidOf(points, f) + (kCrackProbe * spacing / norm(n)) * n)) return true;
+  }
+  return false;
 }
 
 // Keeps the points the tets use, renumbered in order.
@@ -427,7 +442,8 @@ bool finishSplicedStages(const Domain& domain, const OptimisedNodes& optimised, 
   std::vector<Triangle> changed;
   for (std::size_t i = 0; i < mesh.boundaryTriangles.size(); ++i)
     if (spliced->zoneBoundary[i]) changed.push_back(mesh.boundaryTriangles[i]);
-  if (checkBoundary(domain, mesh.points, changed, stats.spacing, options)) {
+  if (checkBoundary(domain, mesh.points, changed, stats.spacing, options) ||
+      materialInFront(domain, mesh.points, changed, stats.spacing)) {
     // The whole mesh's extraction and check decide, and name the failure.
     timer.done("check", changed.size(), "boundary triangles near the change: one failed");
     return finishStages(domain, optimised, model, placement, options, result, timer);
