@@ -380,7 +380,7 @@ struct PositionHash {
 
 // Thesis 6.8: the optimised nodes that are copies never moved, and the
 // previous tets whose four nodes are such copies through one feature map,
-// in the optimised nodes' indices; the layers around the other nodes.
+// in the optimised nodes' indices; the layers around where they changed.
 ReusedConnectivity reusedConnectivity(const TetMesh& previous, const std::vector<CopiedNode>& copies,
                                       const std::vector<Node>& nodes, double spacing) {
   ReusedConnectivity r{previous, {}, std::vector<std::uint32_t>(nodes.size(), kNotReused), {}};
@@ -409,8 +409,15 @@ ReusedConnectivity reusedConnectivity(const TetMesh& previous, const std::vector
       }
     }
   }
+  // Changed: the nodes not reused, and the copies of the nodes of previous
+  // tets that cannot be kept (a node of theirs moved, went, or was copied
+  // through another map): the connectivity changes around both.
   std::vector<bool> changed;
   for (std::uint32_t v : r.previousOf) changed.push_back(v == kNotReused);
+  for (std::size_t o = 0; o < previous.tets.size(); ++o)
+    if (r.mapped[o][0] == kNotReused)
+      for (std::uint32_t v : previous.tets[o])
+        for (auto [origin, node] : copiesOf[v]) changed[node] = true;
   r.layer = layersFrom(nodes, changed, NodeGrid(nodes, spacing), spacing, kSpliceZones.back().zone);
   return r;
 }

@@ -62,7 +62,8 @@ struct ReusedConnectivity {
   const TetMesh& previous;
   std::vector<Tet> mapped;                // per previous tet
   std::vector<std::uint32_t> previousOf;  // per node
-  // Per node: its layer counted from the nodes not reused (0) in steps of
+  // Per node: its layer counted from the changed nodes (0: not reused, or
+  // a node of a previous tet that cannot be kept) in steps of
   // about a mesh edge, up to the largest zone tried; SIZE_MAX beyond.
   std::vector<std::size_t> layer;
 };
