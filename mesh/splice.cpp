@@ -71,7 +71,7 @@ class Splicer {
  public:
   explicit Splicer(const SpliceInput& in)
       : in_(in), previousAt_(in.previousNodes, in.previous), delaunay_(zoneDelaunay()),
-        delaunayAt_(in.points.size(), delaunay_), neighbours_(tetNeighbours(delaunay_)),
+        delaunayAt_(in.points.size(), delaunay_),
         exterior_(delaunay_.size(), false), inR_(delaunay_.size(), false), inX_(in.previous.size(), false) {
     for (std::size_t d = 0; d < delaunay_.size(); ++d) exterior_[d] = outsideByRule3(delaunay_[d]);
   }
@@ -160,6 +160,16 @@ class Splicer {
     });
     return found;
   }
+  // The Delaunay tet across the face of tet d opposite vertex k (the
+  // incidence finds it: only the tets near the change ask).
+  std::int64_t delaunayAcross(std::size_t d, int k) const {
+    Triangle f = tetFace(delaunay_[d], k);
+    std::int64_t across = kNone;
+    delaunayAt_.around(f[0], [&](std::uint32_t n) {
+      if (n != d && hasFace(delaunay_[n], f)) across = n;
+    });
+    return across;
+  }
   bool keptOuter(const Triangle& f) const {
     bool found = false;
     previousWithFace(f, [&](std::uint32_t o) { found = found || (kept(o) && onOuterSide(in_.mapped[o], f)); });
@@ -247,7 +257,7 @@ class Splicer {
         else overlapping.push_back(o);
       });
       for (std::uint32_t o : overlapping) addX(o);
-      std::int64_t n = neighbours_[d][k];
+      std::int64_t n = delaunayAcross(d, k);
       if (n != kNone && inR_[static_cast<std::size_t>(n)]) continue;
       if (keptAcross) continue;
       // Peeling candidates stop the growth among themselves: flat tets on a
@@ -290,7 +300,7 @@ class Splicer {
   int openFaces(std::size_t d) const {
     int open = 0;
     for (int k = 0; k < 4; ++k) {
-      std::int64_t n = neighbours_[d][k];
+      std::int64_t n = delaunayAcross(d, k);
       if ((n == kNone || !inR_[static_cast<std::size_t>(n)]) && !keptOuter(tetFace(delaunay_[d], k))) ++open;
     }
     return open;
@@ -359,7 +369,7 @@ class Splicer {
     for (std::size_t d = 0; d < delaunay_.size(); ++d) {
       if (!inR_[d]) continue;
       for (int k = 0; k < 4; ++k) {
-        std::int64_t n = neighbours_[d][k];
+        std::int64_t n = delaunayAcross(d, k);
         Triangle f = tetFace(delaunay_[d], k);
         if ((n == kNone || !inR_[static_cast<std::size_t>(n)]) && !keptOuter(f)) addBoundary(s, f, true);
       }
@@ -384,7 +394,6 @@ class Splicer {
   Incidence previousAt_;
   std::vector<Tet> delaunay_;
   Incidence delaunayAt_;
-  std::vector<std::array<std::int64_t, 4>> neighbours_;
   std::vector<bool> exterior_, inR_, inX_;
   std::vector<Work> work_;
   bool aborted_ = false;
