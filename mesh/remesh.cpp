@@ -255,6 +255,16 @@ bool insideStep(const std::vector<Node>& nodes, const std::vector<std::vector<st
   return false;
 }
 
+// Per face and edge sample its nearest node (the nodes do not move until
+// the optimisation).
+struct NearestNodes {
+  std::vector<std::uint32_t> face, edge;
+  NearestNodes(const Domain& domain, const NodeGrid& grid) {
+    for (const Sample& s : domain.faceSamples()) face.push_back(grid.nearest(s.p));
+    for (const Sample& s : domain.edgeSamples()) edge.push_back(grid.nearest(s.p));
+  }
+};
+
 // Thesis 6.5: the copied nodes that need attention, freed.
 //  - next to a copied node of another origin (a face between copies), when
 //    the step between them stays inside the model;
@@ -268,7 +278,8 @@ bool insideStep(const std::vector<Node>& nodes, const std::vector<std::vector<st
 // Copied boundary nodes that stay fixed get the modified model's face or
 // curve as their entity. Returns the number of nodes freed.
 std::size_t freeCopiedNodes(const Domain& domain, double spacing, std::vector<Node>& nodes,
-                            const std::vector<std::size_t>& origin, std::size_t added, const NodeGrid& grid) {
+                            const std::vector<std::size_t>& origin, std::size_t added, const NodeGrid& grid,
+                            const NearestNodes& nearest) {
   std::size_t copied = origin.size();
   std::vector<bool> freed(nodes.size(), false);
   for (std::uint32_t a = 0; a < copied; ++a)
@@ -284,12 +295,11 @@ std::size_t freeCopiedNodes(const Domain& domain, double spacing, std::vector<No
       n.entity = n.kind == NodeKind::Face ? b.face : UINT32_MAX;
     }
   }
-  for (const Sample& s : domain.faceSamples()) {
-    std::uint32_t i = grid.nearest(s.p);
+  for (std::uint32_t i : nearest.face)
     if (i < copied && !isBoundary(nodes[i].kind)) freed[i] = true;
-  }
-  for (const Sample& s : domain.edgeSamples()) {
-    std::uint32_t i = grid.nearest(s.p);
+  for (std::size_t k = 0; k < nearest.edge.size(); ++k) {
+    const Sample& s = domain.edgeSamples()[k];
+    std::uint32_t i = nearest.edge[k];
     if (i >= copied || nodes[i].kind == NodeKind::Corner) continue;
     bool onCurve = nodes[i].kind == NodeKind::Edge &&
                    distance(nodes[i].p, domain.closestOnCurve(s.entity, nodes[i].p)) <= kTolerance * spacing;
@@ -357,12 +367,12 @@ std::vector<std::size_t> layersFrom(const std::vector<Node>& nodes, const std::v
   return layer;
 }
 
-std::vector<bool> pullingSamples(const std::vector<Sample>& samples, const NodeGrid& grid,
-                                 const std::vector<std::size_t>& layer, RemeshStats& stats) {
+std::vector<bool> pullingSamples(const std::vector<std::uint32_t>& nearest, const std::vector<std::size_t>& layer,
+                                 RemeshStats& stats) {
   std::vector<bool> pulling;
-  pulling.reserve(samples.size());
-  for (const Sample& s : samples) {
-    std::size_t l = layer[grid.nearest(s.p)];
+  pulling.reserve(nearest.size());
+  for (std::uint32_t i : nearest) {
+    std::size_t l = layer[i];
     pulling.push_back(l <= kSampleLayers);
     if (l == 0) ++stats.activeSamples;
     else if (pulling.back()) ++stats.borderSamples;
@@ -510,14 +520,15 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   NodeGrid grid(all, previousSpacing);
   std::size_t moved = std::count_if(all.begin(), all.begin() + static_cast<long>(origin.size()),
                                     [](const Node& n) { return !n.fixed; });
-  moved += freeCopiedNodes(*domain, previousSpacing, all, origin, added.size(), grid);
+  NearestNodes nearest(*domain, grid);
+  moved += freeCopiedNodes(*domain, previousSpacing, all, origin, added.size(), grid, nearest);
   std::size_t expansions = kExpansions.size();
   std::vector<bool> isFree;
   for (const Node& n : all) isFree.push_back(!n.fixed);
   auto layer = layersFrom(all, isFree, grid, previousSpacing, expansions + kHaloLayers);
   LocalOptimisation local;
-  local.faceSamples = pullingSamples(domain->faceSamples(), grid, layer, result.remesh);
-  local.edgeSamples = pullingSamples(domain->edgeSamples(), grid, layer, result.remesh);
+  local.faceSamples = pullingSamples(nearest.face, layer, result.remesh);
+  local.edgeSamples = pullingSamples(nearest.edge, layer, result.remesh);
   // The local optimisation starts with the free nodes and kHaloLayers of
   // fixed ones; each expansion of the free set brings in the next layer.
   std::vector<Node> inside, outside;
