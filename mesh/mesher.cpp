@@ -415,7 +415,9 @@ bool finishSplicedStages(const Domain& domain, const OptimisedNodes& optimised, 
   TetMesh mesh = meshOfNodes(optimised.nodes);
   std::vector<bool> boundaryNode = boundaryNodes(mesh);
   std::optional<Splice> spliced;
+  std::size_t layers = 0;
   for (const SpliceZone& z : kSpliceZones) {
+    layers = z.zone;
     std::vector<bool> zone, core;
     for (std::size_t l : reused.layer) {
       zone.push_back(l <= z.zone);
@@ -437,7 +439,7 @@ bool finishSplicedStages(const Domain& domain, const OptimisedNodes& optimised, 
   mesh.tets = std::move(spliced->tets);
   mesh.boundaryTriangles = std::move(spliced->boundary);
   dropUnusedPoints(mesh);
-  timer.done("splice", spliced->replaced, "previous tets replaced");
+  timer.done("splice", spliced->replaced, "previous tets replaced, in a zone of " + std::to_string(layers) + " layers");
 
   std::vector<Triangle> changed;
   for (std::size_t i = 0; i < mesh.boundaryTriangles.size(); ++i)

@@ -78,16 +78,7 @@ class Splicer {
 
   std::optional<Splice> run() {
     seed();
-    for (bool grew = true; grew && !aborted_;) {
-      std::size_t before = count(inR_) + count(inX_);
-      drain();
-      // A kept tet an R tet leant on may have gone to X since: check every
-      // R tet again until nothing more is needed.
-      for (std::size_t d = 0; d < delaunay_.size(); ++d)
-        if (inR_[d]) work_.push_back({Work::R, d});
-      drain();
-      grew = count(inR_) + count(inX_) != before;
-    }
+    drain();
     if (aborted_) return std::nullopt;
     Splice s;
     s.extraction = peel();
@@ -132,7 +123,6 @@ class Splicer {
   bool kept(std::size_t o) const { return mappable(o) && !inX_[o]; }
   bool reused(std::uint32_t v) const { return in_.previousOf[v] != kNotReused; }
   bool inCore(const Tet& t) const { return in_.core[t[0]] && in_.core[t[1]] && in_.core[t[2]] && in_.core[t[3]]; }
-  static std::size_t count(const std::vector<bool>& set) { return static_cast<std::size_t>(std::count(set.begin(), set.end(), true)); }
 
   // Previous mappable tets with face f (indices of `points`).
   template <class Visit>
@@ -214,6 +204,13 @@ class Splicer {
     delaunayAt_.around(t[0], [&](std::uint32_t d) {
       if (sameNodes(delaunay_[d], t)) addR(d);
     });
+    // The R tets that may have leant on o across one of its faces: check them again.
+    for (int k = 0; k < 4; ++k) {
+      Triangle f = tetFace(t, k);
+      delaunayAt_.around(f[0], [&](std::uint32_t d) {
+        if (inR_[d] && hasFace(delaunay_[d], f)) work_.push_back({Work::R, d});
+      });
+    }
   }
 
   void seed() {

@@ -137,7 +137,8 @@ int main(int argc, char** argv) {
                     remeshed.remesh.reused, remeshed.remesh.moved, remeshed.remesh.fresh, kept.c_str(),
                     quality(full.quality).c_str(), quality(remeshed.quality).c_str());
         std::fprintf(stderr, "%s %zu %d remesh stages:", name.c_str(), target, k);
-        for (const auto& s : remeshed.stats.stages) std::fprintf(stderr, " %s %.2f", s.name.c_str(), s.seconds);
+        for (const auto& s : remeshed.stats.stages)
+          std::fprintf(stderr, " %s %.2f%s", s.name.c_str(), s.seconds, s.name == "splice" ? (" (" + s.what + ")").c_str() : "");
         std::fprintf(stderr, " | full stages:");
         for (const auto& s : full.stats.stages) std::fprintf(stderr, " %s %.2f", s.name.c_str(), s.seconds);
         std::fprintf(stderr, "\n");
