@@ -73,7 +73,7 @@ struct ReusedConnectivity {
 struct SpliceZone {
   std::size_t zone, core;
 };
-inline constexpr std::array<SpliceZone, 2> kSpliceZones{{{3, 2}, {8, 6}}};
+inline constexpr std::array<SpliceZone, 2> kSpliceZones{{{2, 1}, {8, 6}}};
 
 // finishStages for a remesh: the previous tets are kept where their nodes
 // were reused and the Delaunay tets near the new and moved nodes agree with
