@@ -367,6 +367,59 @@ double spacingOf(const Domain& domain, const VtmOptions& options) {
   return nodeSpacing(domain.controlVolume(), options.nodes);
 }
 
+// The uniform distribution seeds the boundary (see distributeNodes). Greedy
+// Poisson-disk seeds at radius r are denser than a triangular lattice of
+// spacing r: at 0.85·a their count is 0.92–0.97 of the lattice's at spacing a
+// (bed, simple at 100,000 nodes). Interior nodes start 0.8·r deep where a
+// cell allows: every sample lies within r of a seed, so few samples find an
+// interior node nearer, and the seeds rather than random interior nodes
+// become the boundary nodes.
+constexpr double kSeedRadius = 0.85;  // seed radius over the surface spacing
+constexpr double kSeedDepth = 0.8;    // interior start depth over the seed radius
+
+// The spacing a of a uniform mesh of `nodes` nodes that counts its boundary:
+// interior nodes take the volume per node of nodeSpacing (c·a³), a boundary
+// node half of it plus its share of the surface (√3/2·a²): solves
+//   nodes = V / (c·a³) + A / (√3·a²)
+// (A the boundary area). Without the surface term a thin plate gets the
+// spacing of a solid and its surface too many nodes: sample pulls then
+// capture nearly every node of a plate two spacings thick.
+double surfaceSpacing(const Domain& domain, std::size_t nodes) {
+  double area = 0;
+  for (const Sample& s : domain.faceSamples()) area += s.measure;
+  double volume = domain.controlVolume(), c = 5.5 / (6.0 * std::numbers::sqrt2);
+  auto count = [&](double a) { return volume / (c * a * a * a) + area / (std::sqrt(3.0) * a * a); };
+  double lo = nodeSpacing(volume, nodes), hi = 2 * lo;
+  while (count(hi) > static_cast<double>(nodes)) hi *= 2;
+  for (int i = 0; i < 60; ++i) {
+    double mid = 0.5 * (lo + hi);
+    (count(mid) > static_cast<double>(nodes) ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// Greedy Poisson-disk selection of boundary samples, edges first, then faces
+// (in their Morton order): no two seeds closer than `radius`, and every
+// sample within `radius` of a seed.
+std::vector<Vec3> surfaceSeeds(const Domain& domain, double radius) {
+  Box box = domain.box();
+  Buckets grid = bucketsOver(box, radius);
+  std::vector<std::vector<Vec3>> members(grid.n[0] * grid.n[1] * grid.n[2]);
+  std::vector<Vec3> seeds;
+  auto consider = [&](const Vec3& p) {
+    bool clear = true;
+    grid.around(p, [&](std::size_t b) {
+      for (const Vec3& q : members[b]) clear = clear && distance(p, q) >= radius;
+    });
+    if (!clear) return;
+    members[grid.index(grid.at(p))].push_back(p);
+    seeds.push_back(p);
+  };
+  for (const Sample& s : domain.edgeSamples()) consider(s.p);
+  for (const Sample& s : domain.faceSamples()) consider(s.p);
+  return seeds;
+}
+
 }  // namespace
 
 Sizing::Sizing(const Domain& domain, double spacing) : hMin_(spacing / 3), hMax_(1.5 * spacing) {
@@ -450,6 +503,17 @@ std::vector<Node> distributeNodes(const Domain& domain, const VtmOptions& option
   for (const Vec3& c : domain.corners()) nodes.push_back({c, NodeKind::Corner, true, UINT32_MAX});
   if (options.nodes <= nodes.size()) return nodes;
   std::size_t free = options.nodes - nodes.size();
+  double depth = 0;  // interior nodes start at least this far from the boundary
+  if (!options.graded) {
+    double radius = kSeedRadius * surfaceSpacing(domain, free);
+    for (const Vec3& p : surfaceSeeds(domain, radius)) {
+      if (nodes.size() >= options.nodes) break;
+      nodes.push_back({p, NodeKind::Interior, false, UINT32_MAX});
+    }
+    free = options.nodes - nodes.size();
+    depth = kSeedDepth * radius;
+  }
+  if (free == 0) return nodes;
   Box box = domain.box();
   double cell = std::cbrt(domain.controlVolume() / static_cast<double>(free));
   if (options.graded) cell /= 2;  // resolve the grading: about 8 cells per node
@@ -488,12 +552,17 @@ std::vector<Node> distributeNodes(const Domain& domain, const VtmOptions& option
     const Vec3& corner = cells[k];
     owed += options.graded ? share[k] : perCell;
     for (; owed >= 1; owed -= 1) {
+      // The deepest of up to 8 random points inside the cell, the first
+      // one at least `depth` from the boundary.
       Vec3 p = corner + 0.5 * size;
-      for (int attempt = 0; attempt < 8; ++attempt) {
+      double deepest = -1;
+      for (int attempt = 0; attempt < 8 && deepest < depth; ++attempt) {
         Vec3 q{corner[0] + unit(random) * size[0], corner[1] + unit(random) * size[1], corner[2] + unit(random) * size[2]};
-        if (domain.inside(q)) {
+        if (!domain.inside(q)) continue;
+        double d = depth > 0 ? domain.closestBoundaryPoint(q).distance : 0;
+        if (d > deepest) {
+          deepest = d;
           p = q;
-          break;
         }
       }
       nodes.push_back({p, NodeKind::Interior, false, UINT32_MAX});

@@ -1,6 +1,8 @@
 // Node distribution and the node split (thesis 4.1, 4.3) on small domains.
 #include <catch2/catch.hpp>
 
+#include <limits>
+
 #include "mesh/control_mesh.hpp"
 #include "mesh/domain.hpp"
 #include "mesh/vtm.hpp"
@@ -56,13 +58,52 @@ TEST_CASE("nodes are distributed with the corners fixed, the same for the same s
   auto c = distributeNodes(d, o);
   CHECK(a.size() == Approx(500).margin(2));
   CHECK(std::count_if(a.begin(), a.end(), [](const Node& n) { return n.fixed && n.kind == NodeKind::Corner; }) == 8);
-  for (const Node& n : a) CHECK(d.inside(n.p));
+  // The free nodes: seeds on the boundary (boundary samples, no two closer
+  // than about the spacing), the rest inside, most of them away from it.
+  std::vector<Vec3> seeds;
+  std::size_t deep = 0, inner = 0;
+  for (const Node& n : a) {
+    if (n.fixed) continue;
+    double depth = d.closestBoundaryPoint(n.p).distance;
+    if (depth < 1e-9) {
+      seeds.push_back(n.p);
+      continue;
+    }
+    CHECK(d.inside(n.p));
+    ++inner;
+    if (depth > 1) ++deep;
+  }
+  double closest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < seeds.size(); ++i)
+    for (std::size_t j = i + 1; j < seeds.size(); ++j) closest = std::min(closest, distance(seeds[i], seeds[j]));
+  CHECK(seeds.size() > 150);
+  CHECK(seeds.size() < 350);
+  CHECK(closest > 0.5 * nodeSpacing(6000, 500));
+  CHECK(deep > inner / 2);
   REQUIRE(a.size() == b.size());
   bool same = true, differs = false;
   for (std::size_t i = 0; i < a.size(); ++i) same = same && a[i].p == b[i].p;
   for (std::size_t i = 0; i < std::min(a.size(), c.size()); ++i) differs = differs || a[i].p != c[i].p;
   CHECK(same);
   CHECK(differs);
+}
+
+TEST_CASE("a plate under two spacings thick keeps a layer of interior nodes", "[mesh]") {
+  // 1.8 spacings thick (the bed's boards at 73,000 nodes): seeded from random
+  // interior nodes alone, the sample pulls made 88 % of the nodes boundary
+  // nodes and the middle layer nearly empty; the ideal is three equal layers.
+  Domain d = boxDomain(300, 300, 20, 11);
+  VtmOptions o;
+  o.nodes = 2700;
+  auto optimised = optimiseNodes(d, distributeNodes(d, o), o);
+  std::size_t interior = 0, middle = 0;
+  for (const Node& n : optimised.nodes) {
+    if (n.kind != NodeKind::Interior) continue;
+    ++interior;
+    if (std::abs(n.p[2] - 10) < 3) ++middle;
+  }
+  CHECK(static_cast<double>(interior) > 0.25 * static_cast<double>(optimised.nodes.size()));
+  CHECK(static_cast<double>(middle) > 0.9 * static_cast<double>(interior));
 }
 
 TEST_CASE("a node pulled by samples of several model edges is split, one node per edge", "[mesh]") {
