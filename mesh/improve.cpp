@@ -283,6 +283,57 @@ std::size_t movePasses(std::vector<Vec3>& points, const std::vector<Tet>& tets, 
   return moved;
 }
 
+// The circumcentre of the tet abcd (not degenerate).
+Vec3 circumcentre(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  Vec3 u = b - a, v = c - a, w = d - a;
+  double twice = 2 * dot(u, cross(v, w));
+  return a + (1 / twice) * (dot(u, u) * cross(v, w) + dot(v, v) * cross(w, u) + dot(w, w) * cross(u, v));
+}
+
+// Eq. 4.1 on the final connectivity: the volume-weighted mean of the
+// circumcentres of v's ring.
+std::optional<Vec3> ringCentre(const std::vector<Vec3>& p, const std::vector<Tet>& tets, const Rings& rings,
+                               std::uint32_t v) {
+  Vec3 sum{0, 0, 0};
+  double weight = 0;
+  for (std::size_t k = rings.start[v]; k < rings.start[v + 1]; ++k) {
+    const Tet& t = tets[rings.tets[k]];
+    double volume = signedVolume(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
+    if (!(volume > 0)) continue;
+    sum = sum + volume * circumcentre(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
+    weight += volume;
+  }
+  if (!(weight > 0)) return std::nullopt;
+  return (1 / weight) * sum;
+}
+
+// Passes of eq. 4.1 over every movable node on the final connectivity,
+// boundary nodes placed on their face or edge: VTM moves boundary nodes only
+// by sample pulls, which spread them evenly on the surface but not for the
+// tets they make (on the bed's boards nearly every tet has boundary nodes).
+// A move is kept only when it raises the ring's mean q and keeps its worst q
+// at least min(its worst before, floor): the floor lets a good ring trade a
+// little of its worst for its mean, never a poor one.
+std::size_t smoothPasses(std::vector<Vec3>& points, const std::vector<Tet>& tets, const Rings& rings,
+                         const std::vector<bool>& movable, const Placement& place, int passes, double floor) {
+  std::size_t moved = 0;
+  for (int pass = 0; pass < passes; ++pass)
+    for (std::uint32_t v = 0; v < points.size(); ++v) {
+      if (!movable[v]) continue;
+      auto target = ringCentre(points, tets, rings, v);
+      if (!target) continue;
+      if (place) target = place(v, *target);
+      if (!target) continue;
+      RingQuality before = ringQuality(points, tets, rings, v);
+      Vec3 original = points[v];
+      points[v] = *target;
+      RingQuality after = ringQuality(points, tets, rings, v);
+      if (after.mean > before.mean && after.worst >= std::min(before.worst, floor)) ++moved;
+      else points[v] = original;
+    }
+  return moved;
+}
+
 }  // namespace
 
 MoveStats improveByMoves(std::vector<Vec3>& points, const std::vector<Tet>& tets, const std::vector<bool>& movable,
@@ -291,6 +342,7 @@ MoveStats improveByMoves(std::vector<Vec3>& points, const std::vector<Tet>& tets
   MoveStats stats;
   stats.moved = movePasses(points, tets, rings, movable, place, options, options.target, false);
   stats.moved += movePasses(points, tets, rings, movable, place, options, options.meanTarget, true);
+  stats.smoothed = smoothPasses(points, tets, rings, movable, place, options.smoothPasses, options.smoothFloor);
   return stats;
 }
 

@@ -32,10 +32,15 @@ struct MoveOptions {
   double meanTarget = 0.7;  // then those of tets below this q, keeping the ring's mean q
   int passes = 3;
   int trials = 24;      // candidate positions per node and pass
+  // Then eq. 4.1 for every movable node, kept when it raises the mean q of
+  // the node's ring and keeps its worst q at least min(worst before, floor).
+  int smoothPasses = 2;
+  double smoothFloor = 0.6;
 };
 
 struct MoveStats {
-  std::size_t moved = 0;  // accepted node moves
+  std::size_t moved = 0;     // accepted trial moves of the nodes of bad tets
+  std::size_t smoothed = 0;  // accepted eq. 4.1 moves
 };
 
 // Where a node may go when asked to go to `candidate`: the candidate itself
@@ -46,7 +51,9 @@ using Placement = std::function<std::optional<Vec3>(std::uint32_t node, const Ve
 // Moves the `movable` nodes of the worst tets to the candidate position —
 // small steps in deterministic pseudo-random directions, placed by `place`
 // (empty: anywhere) — that most raises the worst q of the tets around the
-// node. Never lowers any ring's worst q, never inverts a tet.
+// node; these moves never lower a ring's worst q. Then eq. 4.1 passes over
+// every movable node (placed by `place`) that raise a ring's mean q and
+// lower its worst q at most to options.smoothFloor. Never inverts a tet.
 MoveStats improveByMoves(std::vector<Vec3>& points, const std::vector<Tet>& tets,
                          const std::vector<bool>& movable, const Placement& place,
                          const MoveOptions& options = {});

@@ -93,3 +93,35 @@ TEST_CASE("moving a free node raises the worst quality of its ring, a fixed one 
   CHECK(worstOf(p, tets) > before);
   for (const Tet& t : tets) CHECK(tetQuality(p, t) > 0);
 }
+
+TEST_CASE("eq. 4.1 on the final connectivity moves a free node when it raises its ring's mean quality", "[mesh]") {
+  // The off-centre node of the tetrahedron split in four: its ring's
+  // circumcentres, weighted by volume, lie towards the centre.
+  std::vector<Vec3> p{{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}, {0.3, 0.3, 0.28}};
+  std::vector<Tet> tets;
+  for (int k = 0; k < 4; ++k) {
+    Tet t{0, 1, 2, 3};
+    t[k] = 4;
+    tets.push_back(positive(p, t));
+  }
+  auto mean = [&tets](const std::vector<Vec3>& points) {
+    double sum = 0;
+    for (const Tet& t : tets) sum += tetQuality(points, t);
+    return sum / static_cast<double>(tets.size());
+  };
+  MoveOptions smoothOnly{.target = 0, .meanTarget = 0, .passes = 0, .trials = 0, .smoothPasses = 1, .smoothFloor = 0.6};
+  std::vector<bool> movable{false, false, false, false, true};
+
+  auto refused = p;
+  auto nowhere = [](std::uint32_t, const Vec3&) -> std::optional<Vec3> { return std::nullopt; };
+  CHECK(improveByMoves(refused, tets, movable, nowhere, smoothOnly).smoothed == 0);
+  CHECK(refused == p);
+
+  double before = mean(p), offCentre = norm(p[4]);
+  auto stats = improveByMoves(p, tets, movable, {}, smoothOnly);
+  CHECK(stats.moved == 0);
+  CHECK(stats.smoothed == 1);
+  CHECK(mean(p) > before);
+  CHECK(norm(p[4]) < 0.5 * offCentre);
+  for (const Tet& t : tets) CHECK(tetQuality(p, t) > 0);
+}
