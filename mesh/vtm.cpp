@@ -552,12 +552,16 @@ std::vector<Node> distributeNodes(const Domain& domain, const VtmOptions& option
     const Vec3& corner = cells[k];
     owed += options.graded ? share[k] : perCell;
     for (; owed >= 1; owed -= 1) {
-      // The deepest of up to 8 random points inside the cell, the first
-      // one at least `depth` from the boundary.
+      // The deepest of up to 8 random points, the first one at least
+      // `depth` from the boundary: in the cell, or with seeds in the box of
+      // twice its size around it (still a uniform density away from the
+      // boundary), so that a cell that a plate's core only grazes can reach it.
       Vec3 p = corner + 0.5 * size;
+      Vec3 from = depth > 0 ? corner - 0.5 * size : corner;
+      Vec3 span = depth > 0 ? 2.0 * size : size;
       double deepest = -1;
       for (int attempt = 0; attempt < 8 && deepest < depth; ++attempt) {
-        Vec3 q{corner[0] + unit(random) * size[0], corner[1] + unit(random) * size[1], corner[2] + unit(random) * size[2]};
+        Vec3 q{from[0] + unit(random) * span[0], from[1] + unit(random) * span[1], from[2] + unit(random) * span[2]};
         if (!domain.inside(q)) continue;
         double d = depth > 0 ? domain.closestBoundaryPoint(q).distance : 0;
         if (d > deepest) {
