@@ -369,8 +369,8 @@ double spacingOf(const Domain& domain, const VtmOptions& options) {
 
 // The uniform distribution seeds the boundary (see distributeNodes). Greedy
 // Poisson-disk seeds at radius r are denser than a triangular lattice of
-// spacing r: at 0.85·a their count is 0.92–0.97 of the lattice's at spacing a
-// (bed, simple at 100,000 nodes). Interior nodes start 0.8·r deep where a
+// spacing r; of 0.78, 0.85 and 0.9 times a, 0.85 gave the bed's best mean
+// (docs/mesh.md, *Thin plates*). Interior nodes start 0.8·r deep where a
 // cell allows: every sample lies within r of a seed, so few samples find an
 // interior node nearer, and the seeds rather than random interior nodes
 // become the boundary nodes.

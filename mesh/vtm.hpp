@@ -78,10 +78,15 @@ double nodeSpacing(double volume, std::size_t nodes);
 // The inverse: nodes for spacing h.
 std::size_t nodesForSpacing(double volume, double spacing);
 
-// The corners as fixed nodes, then options.nodes minus that many free nodes
-// spread over a grid in serpentine order with spill-over (uniform sizing;
-// with options.graded a grid of 8 times as many cells, each given nodes in
-// proportion to 1/μ³ at its centre).
+// The corners as fixed nodes, then options.nodes minus that many free nodes.
+// Uniform sizing: first seeds on the boundary (boundary samples no two closer
+// than 0.85 times the spacing a mesh of that many nodes has when its boundary
+// is counted), then the rest spread over a grid in serpentine order with
+// spill-over, each at the deepest of a few random points around its cell, so
+// that the seeds, not random nodes near the surface, become the boundary
+// nodes (a thin plate keeps its middle layer). With options.graded no seeds,
+// and a grid of 8 times as many cells, each given nodes in proportion to 1/μ³
+// at its centre.
 std::vector<Node> distributeNodes(const Domain& domain, const VtmOptions& options);
 
 struct IterationStats {
