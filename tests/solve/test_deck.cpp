@@ -160,8 +160,11 @@ TEST_CASE("a pressure on a face covered by another feature is an error at its di
                                          "  load a.right pressure 1; mesh size 5; }\n";
   auto r = runCli({"run", dir.file("two.feat"), "--view", "analysis", "--mesh"});
   CHECK(r.code == 1);
-  CHECK(r.err.find(dir.file("two.feat") + ":6:3: error: no element face or edge of the mesh lies on 'a.right' "
-                   "(the face in the analysis view); is it covered by another feature?") == 0);
+  // Whether some node happens to lie on the covered face, inside the solid,
+  // depends on the node placement ("no node" or "no element face or edge").
+  CHECK(r.err.find(dir.file("two.feat") + ":6:3: error: no ") == 0);
+  CHECK(r.err.find(" of the mesh lies on 'a.right' (the face in the analysis view); is it covered by another "
+                   "feature?") != std::string::npos);
 }
 
 TEST_CASE("a feature the mesh does not join to any support is an error at its name", "[solve]") {
