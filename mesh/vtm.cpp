@@ -14,6 +14,7 @@
 #include <numbers>
 #include <optional>
 #include <random>
+#include <unordered_map>
 
 #include "mesh/quality.hpp"
 
@@ -402,14 +403,15 @@ double surfaceSpacing(const Domain& domain, std::size_t nodes) {
 // (in their Morton order): no two seeds closer than `radius`, and every
 // sample within `radius` of a seed.
 std::vector<Vec3> surfaceSeeds(const Domain& domain, double radius) {
-  Box box = domain.box();
-  Buckets grid = bucketsOver(box, radius);
-  std::vector<std::vector<Vec3>> members(grid.n[0] * grid.n[1] * grid.n[2]);
+  Buckets grid = bucketsOver(domain.box(), radius);
+  std::unordered_map<std::size_t, std::vector<Vec3>> members;  // only the cells near the boundary
   std::vector<Vec3> seeds;
   auto consider = [&](const Vec3& p) {
     bool clear = true;
     grid.around(p, [&](std::size_t b) {
-      for (const Vec3& q : members[b]) clear = clear && distance(p, q) >= radius;
+      auto cell = members.find(b);
+      if (cell == members.end()) return;
+      for (const Vec3& q : cell->second) clear = clear && distance(p, q) >= radius;
     });
     if (!clear) return;
     members[grid.index(grid.at(p))].push_back(p);
