@@ -272,6 +272,7 @@ std::string jsonDocument(const MeshArgs& m, const mesh::RemeshResult& r, const O
   j["flips"] = {{"flips23", r.stats.flips.flips23}, {"flips32", r.stats.flips.flips32},
                 {"below_before", r.stats.flips.before}, {"below_after", r.stats.flips.after}};
   j["moves"] = r.stats.moves.moved;
+  j["smoothed"] = r.stats.moves.smoothed;
   ordered_json stages = ordered_json::array();
   for (const auto& s : r.stats.stages)
     stages.push_back({{"name", s.name}, {"time_s", jsonNumber(s.seconds)}, {"count", s.count}, {"of", s.what}});

@@ -403,7 +403,8 @@ bool finishStages(const Domain& domain, const OptimisedNodes& optimised, const k
 
   improve(domain, mesh, mesh.tets, std::vector<bool>(mesh.points.size(), true), options, stats);
   mesh.boundaryTriangles = boundaryFaces(mesh.tets);
-  timer.done("improve", stats.flips.flips23 + stats.flips.flips32 + stats.moves.moved, "flips and moves");
+  timer.done("improve", stats.flips.flips23 + stats.flips.flips32 + stats.moves.moved + stats.moves.smoothed,
+               "flips and moves");
   finishMesh(domain, model, placement, std::move(mesh), result, timer);
   return true;
 }
@@ -466,7 +467,8 @@ bool finishSplicedStages(const Domain& domain, const OptimisedNodes& optimised, 
   improve(domain, mesh, region, inner, options, stats);
   mesh.tets = std::move(rest);
   mesh.tets.insert(mesh.tets.end(), region.begin(), region.end());
-  timer.done("improve", stats.flips.flips23 + stats.flips.flips32 + stats.moves.moved, "flips and moves");
+  timer.done("improve", stats.flips.flips23 + stats.flips.flips32 + stats.moves.moved + stats.moves.smoothed,
+               "flips and moves");
   finishMesh(domain, model, placement, std::move(mesh), result, timer);
   return true;
 }

@@ -61,6 +61,9 @@ void row(const std::string& model, std::size_t target, const std::string& tool, 
   std::fflush(stdout);
 }
 
+// Node counts within this fraction of each other count as the same.
+constexpr double kSameCount = 0.05;
+
 double since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -145,6 +148,16 @@ int main(int argc, char** argv) {
       row(model, target, "CGAL Mesh_3 plain", c.plain.points, c.plain.tets, c.plain.seconds, volume);
       row(model, target, "CGAL Mesh_3 odt+perturb+exude", c.optimised.points, c.optimised.tets, c.optimised.seconds,
           volume);
+      // CGAL's calibrated count misses the target: VTM again at its count,
+      // for the comparison at the same node count.
+      std::size_t cgalNodes = c.optimised.points.size();
+      if (std::abs(static_cast<double>(cgalNodes) / static_cast<double>(target) - 1) > kSameCount) {
+        options.vtm.nodes = cgalNodes;
+        auto again = mesh::meshSolid(*e.design, e.model, e.placement, options);
+        if (again.mesh)
+          row(model, target, "VTM 10 it. at CGAL's count", again.mesh->points, again.mesh->tets, again.stats.seconds,
+              volume);
+      }
     }
   }
   std::printf("\n| model | nodes | VTM iteration s (mean) | CGAL Delaunay of the nodes s | ratio |\n|---|---|---|---|---|\n");

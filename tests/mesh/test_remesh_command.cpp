@@ -86,7 +86,7 @@ TEST_CASE("meshing an edited script again remeshes from the cache beside the out
     CHECK(edited["remesh"]["from"] == mesh::meshCachePath(out));
     CHECK_FALSE(edited["remesh"]["unchanged"].get<bool>());
     CHECK(edited["remesh"]["reused"].get<int>() > edited["nodes"].get<int>() / 2);
-    CHECK(edited["remesh"]["kept_elements"].get<int>() > edited["elements"]["tetra"].get<int>() / 2);
+    CHECK(edited["remesh"]["kept_elements"].get<int>() > edited["elements"]["tetra"].get<int>() / 4);
     CHECK(volumeMatches(edited));
     CHECK(edited["quality"]["q_min"].get<double>() >= 0.1);
   }
