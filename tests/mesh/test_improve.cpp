@@ -40,6 +40,19 @@ double worstOf(const std::vector<Vec3>& p, const std::vector<Tet>& tets) {
   return q;
 }
 
+// A regular tetrahedron (points 0-3) split in four at the off-centre point 4.
+std::vector<Vec3> offCentreSplit() { return {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}, {0.3, 0.3, 0.28}}; }
+
+std::vector<Tet> splitTets(const std::vector<Vec3>& p) {
+  std::vector<Tet> tets;
+  for (int k = 0; k < 4; ++k) {
+    Tet t{0, 1, 2, 3};
+    t[k] = 4;
+    tets.push_back(positive(p, t));
+  }
+  return tets;
+}
+
 }  // namespace
 
 TEST_CASE("a 2-3 flip replaces two flat tets by three better ones", "[mesh]") {
@@ -77,13 +90,8 @@ TEST_CASE("no flip is made when it would not raise the worst quality", "[mesh]")
 TEST_CASE("moving a free node raises the worst quality of its ring, a fixed one stays", "[mesh]") {
   // A node pushed towards one face of the tetrahedron around it makes a flat
   // tet; moving it back towards the centre helps.
-  std::vector<Vec3> p{{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}, {0.3, 0.3, 0.28}};
-  std::vector<Tet> tets;
-  for (int k = 0; k < 4; ++k) {
-    Tet t{0, 1, 2, 3};
-    t[k] = 4;
-    tets.push_back(positive(p, t));
-  }
+  std::vector<Vec3> p = offCentreSplit();
+  std::vector<Tet> tets = splitTets(p);
   double before = worstOf(p, tets);
   auto fixed = p;
   CHECK(improveByMoves(fixed, tets, {false, false, false, false, false}, {}, {.target = 0.9}).moved == 0);
@@ -97,13 +105,8 @@ TEST_CASE("moving a free node raises the worst quality of its ring, a fixed one 
 TEST_CASE("eq. 4.1 on the final connectivity moves a free node when it raises its ring's mean quality", "[mesh]") {
   // The off-centre node of the tetrahedron split in four: its ring's
   // circumcentres, weighted by volume, lie towards the centre.
-  std::vector<Vec3> p{{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}, {0.3, 0.3, 0.28}};
-  std::vector<Tet> tets;
-  for (int k = 0; k < 4; ++k) {
-    Tet t{0, 1, 2, 3};
-    t[k] = 4;
-    tets.push_back(positive(p, t));
-  }
+  std::vector<Vec3> p = offCentreSplit();
+  std::vector<Tet> tets = splitTets(p);
   auto mean = [&tets](const std::vector<Vec3>& points) {
     double sum = 0;
     for (const Tet& t : tets) sum += tetQuality(points, t);
