@@ -182,25 +182,6 @@ FlipStats improveByFlips(const std::vector<Vec3>& points, std::vector<Tet>& tets
 
 namespace {
 
-// The tets around each node, as offsets into one array.
-struct Rings {
-  std::vector<std::size_t> start;
-  std::vector<std::uint32_t> tets;
-};
-
-Rings ringsOf(std::size_t nodes, const std::vector<Tet>& tets) {
-  Rings r;
-  r.start.assign(nodes + 1, 0);
-  for (const Tet& t : tets)
-    for (std::uint32_t v : t) ++r.start[v + 1];
-  for (std::size_t i = 0; i < nodes; ++i) r.start[i + 1] += r.start[i];
-  r.tets.resize(r.start[nodes]);
-  std::vector<std::size_t> fill(r.start.begin(), r.start.end() - 1);
-  for (std::size_t i = 0; i < tets.size(); ++i)
-    for (std::uint32_t v : tets[i]) r.tets[fill[v]++] = static_cast<std::uint32_t>(i);
-  return r;
-}
-
 struct RingQuality {
   double worst = 1, mean = 0;
   // Better: a higher worst q, and when keepMean also no lower mean.
@@ -209,7 +190,7 @@ struct RingQuality {
   }
 };
 
-RingQuality ringQuality(const std::vector<Vec3>& p, const std::vector<Tet>& tets, const Rings& rings, std::uint32_t v) {
+RingQuality ringQuality(const std::vector<Vec3>& p, const std::vector<Tet>& tets, const NodeRings& rings, std::uint32_t v) {
   RingQuality r;
   double sum = 0;
   for (std::size_t k = rings.start[v]; k < rings.start[v + 1]; ++k) {
@@ -221,7 +202,7 @@ RingQuality ringQuality(const std::vector<Vec3>& p, const std::vector<Tet>& tets
   return r;
 }
 
-double shortestEdge(const std::vector<Vec3>& p, const std::vector<Tet>& tets, const Rings& rings, std::uint32_t v) {
+double shortestEdge(const std::vector<Vec3>& p, const std::vector<Tet>& tets, const NodeRings& rings, std::uint32_t v) {
   double shortest = std::numeric_limits<double>::infinity();
   for (std::size_t k = rings.start[v]; k < rings.start[v + 1]; ++k)
     for (std::uint32_t w : tets[rings.tets[k]])
@@ -241,7 +222,7 @@ Vec3 direction(std::uint64_t seed) {
 }
 
 // Passes over the movable nodes of the tets below `target`.
-std::size_t movePasses(std::vector<Vec3>& points, const std::vector<Tet>& tets, const Rings& rings,
+std::size_t movePasses(std::vector<Vec3>& points, const std::vector<Tet>& tets, const NodeRings& rings,
                        const std::vector<bool>& movable, const Placement& place, const MoveOptions& options,
                        double target, bool keepMean) {
   std::size_t moved = 0;
@@ -292,7 +273,7 @@ Vec3 circumcentre(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
 
 // Eq. 4.1 on the final connectivity: the volume-weighted mean of the
 // circumcentres of v's ring.
-std::optional<Vec3> ringCentre(const std::vector<Vec3>& p, const std::vector<Tet>& tets, const Rings& rings,
+std::optional<Vec3> ringCentre(const std::vector<Vec3>& p, const std::vector<Tet>& tets, const NodeRings& rings,
                                std::uint32_t v) {
   Vec3 sum{0, 0, 0};
   double weight = 0;
@@ -314,7 +295,7 @@ std::optional<Vec3> ringCentre(const std::vector<Vec3>& p, const std::vector<Tet
 // A move is kept only when it raises the ring's mean q and keeps its worst q
 // at least min(its worst before, floor): the floor lets a good ring trade a
 // little of its worst for its mean, never a poor one.
-std::size_t smoothPasses(std::vector<Vec3>& points, const std::vector<Tet>& tets, const Rings& rings,
+std::size_t smoothPasses(std::vector<Vec3>& points, const std::vector<Tet>& tets, const NodeRings& rings,
                          const std::vector<bool>& movable, const Placement& place, int passes, double floor) {
   std::size_t moved = 0;
   for (int pass = 0; pass < passes; ++pass)
@@ -338,7 +319,7 @@ std::size_t smoothPasses(std::vector<Vec3>& points, const std::vector<Tet>& tets
 
 MoveStats improveByMoves(std::vector<Vec3>& points, const std::vector<Tet>& tets, const std::vector<bool>& movable,
                          const Placement& place, const MoveOptions& options) {
-  Rings rings = ringsOf(points.size(), tets);
+  NodeRings rings(points.size(), tets);
   MoveStats stats;
   stats.moved = movePasses(points, tets, rings, movable, place, options, options.target, false);
   stats.moved += movePasses(points, tets, rings, movable, place, options, options.meanTarget, true);

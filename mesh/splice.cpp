@@ -22,26 +22,6 @@ namespace {
 
 constexpr std::int64_t kNone = -1;
 
-// The tets around each node, as offsets into one array.
-struct Incidence {
-  std::vector<std::size_t> start;
-  std::vector<std::uint32_t> tets;
-
-  Incidence(std::size_t nodes, const std::vector<Tet>& all) : start(nodes + 1, 0) {
-    for (const Tet& t : all)
-      for (std::uint32_t v : t) ++start[v + 1];
-    for (std::size_t i = 0; i < nodes; ++i) start[i + 1] += start[i];
-    tets.resize(start[nodes]);
-    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < all.size(); ++i)
-      for (std::uint32_t v : all[i]) tets[fill[v]++] = static_cast<std::uint32_t>(i);
-  }
-  template <class Visit>
-  void around(std::uint32_t v, Visit visit) const {
-    for (std::size_t k = start[v]; k < start[v + 1]; ++k) visit(tets[k]);
-  }
-};
-
 bool hasNode(const Tet& t, std::uint32_t v) { return t[0] == v || t[1] == v || t[2] == v || t[3] == v; }
 
 bool hasFace(const Tet& t, const Triangle& f) { return hasNode(t, f[0]) && hasNode(t, f[1]) && hasNode(t, f[2]); }
@@ -151,7 +131,7 @@ class Splicer {
     return found;
   }
   // The Delaunay tet across the face of tet d opposite vertex k (the
-  // incidence finds it: only the tets near the change ask).
+  // node rings find it: only the tets near the change ask).
   std::int64_t delaunayAcross(std::size_t d, int k) const {
     Triangle f = tetFace(delaunay_[d], k);
     std::int64_t across = kNone;
@@ -388,9 +368,9 @@ class Splicer {
   }
 
   const SpliceInput& in_;
-  Incidence previousAt_;
+  NodeRings previousAt_;
   std::vector<Tet> delaunay_;
-  Incidence delaunayAt_;
+  NodeRings delaunayAt_;
   std::vector<bool> exterior_, inR_, inX_;
   std::vector<Work> work_;
   bool aborted_ = false;

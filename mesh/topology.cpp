@@ -44,6 +44,16 @@ std::vector<std::array<std::int64_t, 4>> tetNeighbours(const std::vector<Tet>& t
   return neighbours;
 }
 
+NodeRings::NodeRings(std::size_t nodes, const std::vector<Tet>& all) : start(nodes + 1, 0) {
+  for (const Tet& t : all)
+    for (std::uint32_t v : t) ++start[v + 1];
+  for (std::size_t i = 0; i < nodes; ++i) start[i + 1] += start[i];
+  tets.resize(start[nodes]);
+  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t i = 0; i < all.size(); ++i)
+    for (std::uint32_t v : all[i]) tets[fill[v]++] = static_cast<std::uint32_t>(i);
+}
+
 std::vector<Triangle> boundaryFaces(const std::vector<Tet>& tets) {
   auto neighbours = tetNeighbours(tets);
   std::vector<Triangle> faces;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -24,6 +25,19 @@ inline constexpr std::int64_t kNoNeighbour = -1;
 // (empty `alive`: all tets count).
 std::vector<std::array<std::int64_t, 4>> tetNeighbours(const std::vector<Tet>& tets,
                                                        const std::vector<bool>& alive = {});
+
+// The tets around each node, as offsets into one array: the tets of node v
+// are tets[start[v]] .. tets[start[v + 1] - 1].
+struct NodeRings {
+  std::vector<std::size_t> start;
+  std::vector<std::uint32_t> tets;
+
+  NodeRings(std::size_t nodes, const std::vector<Tet>& all);
+  template <class Visit>
+  void around(std::uint32_t v, Visit visit) const {
+    for (std::size_t k = start[v]; k < start[v + 1]; ++k) visit(tets[k]);
+  }
+};
 
 // The faces that belong to one tet only, oriented outward.
 std::vector<Triangle> boundaryFaces(const std::vector<Tet>& tets);

@@ -654,19 +654,22 @@ TEST_CASE("the mixed mesher refuses what it cannot mesh, with a reason", "[mesh]
     CHECK_FALSE(r.mesh);
     CHECK(r.error.find("feature 'p' stays a solid in an analysis view with plates or beams") != std::string::npos);
   }
+  // The analysis view of a script meshed at size 5.
+  auto meshedScript = [](const std::string& script) {
+    auto e = evaluationOf(script);
+    return cli::meshAnalysis(e, cli::analysisMeshOptions(e, std::nullopt, 5.0, 10, 1));
+  };
   SECTION("a plate lying on a solid's face") {
-    auto onTop = evaluationOf("units mm;\nblock a(width = 60, length = 40, height = 20);\n"
-                              "plate p(width = 40, length = 40, thickness = 2);\nattach p.bottom to a.top;\n"
-                              "position p.left to a.left = 20;\nposition p.front to a.front = 0;\n");
-    auto r = cli::meshAnalysis(onTop, cli::analysisMeshOptions(onTop, std::nullopt, 5.0, 10, 1));
+    auto r = meshedScript("units mm;\nblock a(width = 60, length = 40, height = 20);\n"
+                          "plate p(width = 40, length = 40, thickness = 2);\nattach p.bottom to a.top;\n"
+                          "position p.left to a.left = 20;\nposition p.front to a.front = 0;\n");
     CHECK_FALSE(r.mesh);
     CHECK(r.error == "plate 'p' lies on a face of a solid: plates on solids' faces are not meshed yet");
   }
   SECTION("a beam meeting a solid") {
-    auto beamOnBlock = evaluationOf("units mm;\nblock base(width = 50, length = 50, height = 10);\n"
-                                    "rod post(radius = 2, height = 40);\nattach post.bottom to base.top;\n"
-                                    "position post.axis to base.left = 25;\nposition post.axis to base.front = 25;\n");
-    auto r = cli::meshAnalysis(beamOnBlock, cli::analysisMeshOptions(beamOnBlock, std::nullopt, 5.0, 10, 1));
+    auto r = meshedScript("units mm;\nblock base(width = 50, length = 50, height = 10);\n"
+                          "rod post(radius = 2, height = 40);\nattach post.bottom to base.top;\n"
+                          "position post.axis to base.left = 25;\nposition post.axis to base.front = 25;\n");
     CHECK_FALSE(r.mesh);
     CHECK(r.error == "beam 'post' meets solid 'base': beams meeting solids are not meshed yet");
   }
