@@ -5,6 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "tests/support/cli.hpp"
+#include "tests/support/temp_dir.hpp"
 
 using namespace featc;
 
@@ -17,10 +18,17 @@ std::string example(const std::string& name) {
   return std::string(FEATC_SOURCE_DIR) + "/examples/" + name;
 }
 
+// This process's own scratch directory, so that test cases run in parallel
+// never write the same file.
+const test::TempDir& scratch() {
+  static const test::TempDir dir("featc_cli");
+  return dir;
+}
+
 std::string writeScript(const std::string& name, const std::string& text) {
-  auto path = std::filesystem::temp_directory_path() / ("featc_test_" + name);
+  auto path = scratch().file(name);
   std::ofstream(path) << text;
-  return path.string();
+  return path;
 }
 
 }  // namespace
@@ -74,7 +82,7 @@ TEST_CASE("check reports diagnostics and exits 1 on errors, 0 on warnings", "[cl
   auto bad = writeScript("bad.feat", "block a(width = -1, length = 1, height = 1);\n");
   auto e = runCli({"check", bad});
   CHECK(e.code == cli::kExitScriptError);
-  CHECK(e.err.find("featc_test_bad.feat:1:9: error: 'a.width' must be positive, got -1\n"
+  CHECK(e.err.find("/bad.feat:1:9: error: 'a.width' must be positive, got -1\n"
                    "  block a(width = -1, length = 1, height = 1);\n"
                    "          ^~~~~\n") != std::string::npos);
 }
@@ -87,8 +95,7 @@ TEST_CASE("option --set changes a parameter before anything is derived", "[cli]"
 }
 
 TEST_CASE("option -o writes STEP, STL and BREP through a temporary file", "[cli]") {
-  auto dir = std::filesystem::temp_directory_path() / "featc_export_test";
-  std::filesystem::create_directories(dir);
+  std::filesystem::path dir = scratch().path;
   for (const std::string ext : {".step", ".stl", ".brep"}) {
     auto path = (dir / ("rib" + ext)).string();
     std::filesystem::remove(path);
@@ -106,7 +113,7 @@ TEST_CASE("option -o writes STEP, STL and BREP through a temporary file", "[cli]
 }
 
 TEST_CASE("a STEP export declares the script's units", "[cli]") {
-  auto path = (std::filesystem::temp_directory_path() / "featc_table.step").string();
+  auto path = scratch().file("table.step");
   auto r = runCli({"run", example("table.feat"), "-o", path});
   REQUIRE(r.code == 0);
   std::ifstream in(path);

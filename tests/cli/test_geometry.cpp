@@ -9,6 +9,7 @@
 
 #include "cli/pipeline.hpp"
 #include "tests/support/script.hpp"
+#include "tests/support/temp_dir.hpp"
 
 using namespace featc;
 using std::numbers::pi;
@@ -87,7 +88,8 @@ TEST_CASE("the bracket's slot goes through its leg", "[cli][geometry]") {
 TEST_CASE("the bed's analysis view exports as one shape whose plates share their junctions",
           "[cli][geometry]") {
   auto e = evaluateExample("bed.feat");
-  auto path = (std::filesystem::temp_directory_path() / "featc_bed_analysis.step").string();
+  test::TempDir dir("featc_geometry");
+  auto path = dir.file("bed_analysis.step");
   REQUIRE_FALSE(cli::exportView(e, cli::View::Analysis, path));
   auto read = kernel::importSolid(path);
   INFO(read.error);

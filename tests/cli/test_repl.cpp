@@ -8,6 +8,7 @@
 #include "cli/commands.hpp"
 #include "cli/repl.hpp"
 #include "cli/session.hpp"
+#include "tests/support/temp_dir.hpp"
 
 using namespace featc;
 namespace fs = std::filesystem;
@@ -33,9 +34,17 @@ std::string readFile(const fs::path& path) {
   return text.str();
 }
 
+// This process's own scratch directory: CTest runs test cases in parallel
+// processes, and a shared file name lets one test's `save` change another's
+// script.
+const test::TempDir& scratch() {
+  static const test::TempDir dir("featc_repl");
+  return dir;
+}
+
 // A scratch copy of an example, so that `save` can write over it.
 std::string copyOfExample(const std::string& name) {
-  auto path = fs::temp_directory_path() / ("featc_repl_" + name);
+  fs::path path = scratch().file(name);
   fs::copy_file(fs::path(FEATC_SOURCE_DIR) / "examples" / name, path,
                 fs::copy_options::overwrite_existing);
   return path.string();
@@ -160,8 +169,8 @@ TEST_CASE("save writes the edits into the script, keeping comments and layout",
   replace("block head(width = W, length = t, height = H);",
           "block head(width = W, length = t, height = H + 50);");
   CHECK(after == expected);
-  for (const auto& entry : fs::directory_iterator(fs::temp_directory_path()))
-    CHECK(entry.path().string().find("featc_repl_bed.feat.tmp") == std::string::npos);
+  for (const auto& name : scratch().entries())
+    CHECK(name.find(".tmp") == std::string::npos);
   // The saved script is the new start: nothing left unsaved.
   auto again = repl(path, "changes\n");
   CHECK(again.out == "no changes\n");
@@ -170,7 +179,7 @@ TEST_CASE("save writes the edits into the script, keeping comments and layout",
 TEST_CASE("save FILE writes elsewhere and leaves the script alone", "[cli][repl]") {
   std::string path = copyOfExample("rib.feat");
   std::string before = readFile(path);
-  std::string other = (fs::temp_directory_path() / "featc_repl_rib_copy.feat").string();
+  std::string other = scratch().file("rib_copy.feat");
   auto t = repl(path, "set w = 120\nsave " + other + "\n");
   REQUIRE(t.err.empty());
   CHECK(readFile(path) == before);
@@ -194,7 +203,7 @@ TEST_CASE("show --json prints the featc run --json document", "[cli][repl]") {
 }
 
 TEST_CASE("a script with errors does not start a session", "[cli][repl]") {
-  auto path = (fs::temp_directory_path() / "featc_repl_broken.feat").string();
+  auto path = scratch().file("broken.feat");
   std::ofstream(path) << "block a(width = -1, length = 1, height = 1);\n";
   auto t = repl(path, "params\n");
   CHECK(t.code == cli::kExitScriptError);
