@@ -273,7 +273,9 @@ struct NearestNodes {
 //    edges, one way);
 //  - the nearest node of a face sample that is not a boundary node, of an
 //    edge sample that is not on that sample's model edge (persistent-
-//    different, the other way);
+//    different, the other way), unless a copied node still on that boundary
+//    lies within a neighbour's step: then the boundary was there before, and
+//    the previous mesh merely placed an interior node nearest;
 //  - near a model corner no copy supplied (`added`, after the copies).
 // Copied boundary nodes that stay fixed get the modified model's face or
 // curve as their entity. Returns the number of nodes freed.
@@ -287,25 +289,41 @@ std::size_t freeCopiedNodes(const Domain& domain, double spacing, std::vector<No
       if (!freed[a] && b < copied && origin[a] != origin[b] && domain.inside(0.5 * (nodes[a].p + nodes[b].p)))
         freed[a] = true;
     });
+  std::vector<bool> offBoundary(copied, false);
   for (std::uint32_t a = 0; a < copied; ++a) {
     Node& n = nodes[a];
     if (n.kind == NodeKind::Face || n.kind == NodeKind::Edge) {
       BoundaryPoint b = domain.closestBoundaryPoint(n.p);
-      if (b.distance > kTolerance * spacing) freed[a] = true;
+      offBoundary[a] = b.distance > kTolerance * spacing;
       n.entity = n.kind == NodeKind::Face ? b.face : UINT32_MAX;
     }
   }
-  for (std::uint32_t i : nearest.face)
-    if (i < copied && !isBoundary(nodes[i].kind)) freed[i] = true;
+  auto copiedNear = [&](const Vec3& p, auto&& accept) {
+    bool found = false;
+    grid.within(p, kNeighbourhood * spacing, [&](std::uint32_t b) {
+      found = found || (b < copied && !offBoundary[b] && accept(nodes[b]));
+    });
+    return found;
+  };
+  auto onCurve = [&](const Node& n, std::uint32_t curve) {
+    return (n.kind == NodeKind::Edge || n.kind == NodeKind::Corner) &&
+           distance(n.p, domain.closestOnCurve(curve, n.p)) <= kTolerance * spacing;
+  };
+  for (std::size_t k = 0; k < nearest.face.size(); ++k) {
+    std::uint32_t i = nearest.face[k];
+    if (i < copied && !isBoundary(nodes[i].kind) &&
+        !copiedNear(domain.faceSamples()[k].p, [](const Node& n) { return isBoundary(n.kind); }))
+      freed[i] = true;
+  }
   for (std::size_t k = 0; k < nearest.edge.size(); ++k) {
     const Sample& s = domain.edgeSamples()[k];
     std::uint32_t i = nearest.edge[k];
     if (i >= copied || nodes[i].kind == NodeKind::Corner) continue;
-    bool onCurve = nodes[i].kind == NodeKind::Edge &&
-                   distance(nodes[i].p, domain.closestOnCurve(s.entity, nodes[i].p)) <= kTolerance * spacing;
-    if (onCurve) nodes[i].entity = s.entity;
-    else freed[i] = true;
+    if (nodes[i].kind == NodeKind::Edge && onCurve(nodes[i], s.entity)) nodes[i].entity = s.entity;
+    else if (!copiedNear(s.p, [&](const Node& n) { return onCurve(n, s.entity); })) freed[i] = true;
   }
+  for (std::uint32_t a = 0; a < copied; ++a)
+    if (offBoundary[a]) freed[a] = true;
   for (std::uint32_t a = 0; a < copied; ++a)
     if (nodes[a].kind == NodeKind::Edge && nodes[a].entity == UINT32_MAX) freed[a] = true;
   for (std::size_t c = copied; c < copied + added; ++c)
