@@ -33,15 +33,17 @@ std::array<double, 2> dihedralRange(const Vec3& a, const Vec3& b, const Vec3& c,
     if (dot(m, p[k] - u) > 0) m = -1 * m;
     n[k] = m;
   }
-  double lo = 180, hi = 0;
+  // The angle (180° less the normals' angle) rises with the normals'
+  // cosine: two arc cosines per element instead of six.
+  double most = -1, least = 1;
   for (int k = 0; k < 4; ++k)
     for (int l = k + 1; l < 4; ++l) {
       double cosine = std::clamp(dot(n[k], n[l]), -1.0, 1.0);
-      double angle = 180.0 - std::acos(cosine) * 180.0 / std::numbers::pi;
-      lo = std::min(lo, angle);
-      hi = std::max(hi, angle);
+      most = std::max(most, cosine);
+      least = std::min(least, cosine);
     }
-  return {lo, hi};
+  auto angle = [](double cosine) { return 180.0 - std::acos(cosine) * 180.0 / std::numbers::pi; };
+  return {angle(least), angle(most)};
 }
 
 double tetQuality(const std::vector<Vec3>& points, const Tet& t) {

@@ -178,6 +178,18 @@ class NodeGrid {
             if (distance(nodes_[i].p, p) <= r) visit(i);
   }
 
+  // Whether a node within r of p satisfies `test` (stops at the first).
+  template <class Test>
+  bool any(const Vec3& p, double r, Test test) const {
+    auto lo = at(p - Vec3{r, r, r}), hi = at(p + Vec3{r, r, r});
+    for (long z = lo[2]; z <= hi[2]; ++z)
+      for (long y = lo[1]; y <= hi[1]; ++y)
+        for (long x = lo[0]; x <= hi[0]; ++x)
+          for (std::uint32_t i : buckets_[index({x, y, z})])
+            if (distance(nodes_[i].p, p) <= r && test(i)) return true;
+    return false;
+  }
+
   // The nearest node (ties: the lowest index).
   std::uint32_t nearest(const Vec3& p) const {
     auto c = at(p);
@@ -285,9 +297,8 @@ std::size_t freeCopiedNodes(const Domain& domain, double spacing, std::vector<No
   std::size_t copied = origin.size();
   std::vector<bool> freed(nodes.size(), false);
   for (std::uint32_t a = 0; a < copied; ++a)
-    grid.within(nodes[a].p, kNeighbourhood * spacing, [&](std::uint32_t b) {
-      if (!freed[a] && b < copied && origin[a] != origin[b] && domain.inside(0.5 * (nodes[a].p + nodes[b].p)))
-        freed[a] = true;
+    freed[a] = grid.any(nodes[a].p, kNeighbourhood * spacing, [&](std::uint32_t b) {
+      return b < copied && origin[a] != origin[b] && domain.inside(0.5 * (nodes[a].p + nodes[b].p));
     });
   std::vector<bool> offBoundary(copied, false);
   for (std::uint32_t a = 0; a < copied; ++a) {
@@ -299,11 +310,8 @@ std::size_t freeCopiedNodes(const Domain& domain, double spacing, std::vector<No
     }
   }
   auto copiedNear = [&](const Vec3& p, auto&& accept) {
-    bool found = false;
-    grid.within(p, kNeighbourhood * spacing, [&](std::uint32_t b) {
-      found = found || (b < copied && !offBoundary[b] && accept(nodes[b]));
-    });
-    return found;
+    return grid.any(p, kNeighbourhood * spacing,
+                    [&](std::uint32_t b) { return b < copied && !offBoundary[b] && accept(nodes[b]); });
   };
   auto onCurve = [&](const Node& n, std::uint32_t curve) {
     return (n.kind == NodeKind::Edge || n.kind == NodeKind::Corner) &&

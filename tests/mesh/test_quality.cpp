@@ -14,6 +14,14 @@ TEST_CASE("the regular tetrahedron has volume-length ratio 1 and dihedral angles
   CHECK(hi == Approx(70.5288).epsilon(1e-4));
 }
 
+TEST_CASE("a cube corner's tetrahedron has dihedral angles from 54.74 to 90 degrees", "[mesh]") {
+  // Right angles along the three axes' edges; acos(1/sqrt 3) where the
+  // slanted face meets the others.
+  auto [lo, hi] = dihedralRange({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1});
+  CHECK(lo == Approx(54.7356).epsilon(1e-4));
+  CHECK(hi == Approx(90.0).epsilon(1e-9));
+}
+
 TEST_CASE("a flat tetrahedron has volume-length ratio 0 and an inverted one a negative ratio", "[mesh]") {
   Vec3 a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0}, d{1, 1, 0};
   CHECK(volumeLengthRatio(a, b, c, d) == Approx(0.0).margin(1e-12));
