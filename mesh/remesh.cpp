@@ -285,9 +285,9 @@ struct NearestNodes {
 //    edges, one way);
 //  - the nearest node of a face sample that is not a boundary node, of an
 //    edge sample that is not on that sample's model edge (persistent-
-//    different, the other way), unless a copied node still on that boundary
-//    lies within a neighbour's step: then the boundary was there before, and
-//    the previous mesh merely placed an interior node nearest;
+//    different, the other way), unless a copied node still on that face or
+//    edge lies within a neighbour's step: then the boundary was there
+//    before, and the previous mesh merely placed an interior node nearest;
 //  - near a model corner no copy supplied (`added`, after the copies).
 // Copied boundary nodes that stay fixed get the modified model's face or
 // curve as their entity. Returns the number of nodes freed.
@@ -318,10 +318,12 @@ std::size_t freeCopiedNodes(const Domain& domain, double spacing, std::vector<No
            distance(n.p, domain.closestOnCurve(curve, n.p)) <= kTolerance * spacing;
   };
   for (std::size_t k = 0; k < nearest.face.size(); ++k) {
+    const Sample& s = domain.faceSamples()[k];
     std::uint32_t i = nearest.face[k];
-    if (i < copied && !isBoundary(nodes[i].kind) &&
-        !copiedNear(domain.faceSamples()[k].p, [](const Node& n) { return isBoundary(n.kind); }))
-      freed[i] = true;
+    auto onFace = [&s](const Node& n) {
+      return n.kind == NodeKind::Edge || n.kind == NodeKind::Corner || (n.kind == NodeKind::Face && n.entity == s.entity);
+    };
+    if (i < copied && !isBoundary(nodes[i].kind) && !copiedNear(s.p, onFace)) freed[i] = true;
   }
   for (std::size_t k = 0; k < nearest.edge.size(); ++k) {
     const Sample& s = domain.edgeSamples()[k];
