@@ -94,6 +94,45 @@ TEST_CASE("a translated feature's nodes are reused in its new place, and the mes
   CHECK(r.remesh.keptTets > r.mesh->tets.size() / 2);
 }
 
+TEST_CASE("the nodes far from a translated feature stay where they were", "[mesh][remesh]") {
+  // A long base, so that most of its top face lies far from both of the
+  // block's footprints (x in 40-70 before, 70-100 after).
+  auto longBase = [](double x) {
+    return "units mm;\n"
+           "block base(width = 200, length = 60, height = 20);\n"
+           "block top(width = 30, length = 20, height = 15);\n"
+           "attach top.bottom to base.top;\n"
+           "position top.left to base.left = " + std::to_string(x) + ";\n"
+           "position top.front to base.front = 15;\n";
+  };
+  auto a = test::designOf(longBase(40));
+  auto b = test::designOf(longBase(70));
+  auto full = test::meshOf(a, 4000);
+  REQUIRE(full.mesh);
+  MeshOptions options;
+  options.vtm.nodes = 4000;
+  auto r = remeshOf(a, *full.mesh, b, options);
+  INFO(r.error << " " << r.hint);
+  REQUIRE(r.mesh);
+  // The free set is the nodes near the change and two layers more; the
+  // improvement moves only nodes of new elements. Beyond that every node is
+  // a copy in place, however the previous mesh placed its nodes near the
+  // base's top face (which changed, but not there).
+  double far = 6 * r.stats.spacing;
+  std::size_t away = 0, inPlace = 0;
+  for (const Vec3& p : r.mesh->points) {
+    if (p[0] > 40 - far && p[0] < 100 + far) continue;
+    ++away;
+    for (const Vec3& q : full.mesh->points)
+      if (distance(p, q) < 1e-9) {
+        ++inPlace;
+        break;
+      }
+  }
+  CHECK(away > 1000);
+  CHECK(inPlace == away);
+}
+
 TEST_CASE("an enlarged pin (tool1-ab) remeshes and passes every check", "[mesh][remesh][slow]") {
   auto a = test::designOf(test::example("remesh/tool1_a"));
   auto b = test::designOf(test::example("remesh/tool1_b"));
