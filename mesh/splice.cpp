@@ -51,7 +51,7 @@ class Splicer {
  public:
   explicit Splicer(const SpliceInput& in)
       : in_(in), previousAt_(in.previousNodes, in.previous), delaunay_(zoneDelaunay()),
-        delaunayAt_(in.points.size(), delaunay_),
+        delaunayAt_(in.points.size(), delaunay_), delaunayAcross_(tetNeighbours(delaunay_)),
         exterior_(delaunay_.size(), false), inR_(delaunay_.size(), false), inX_(in.previous.size(), false) {
     for (std::size_t d = 0; d < delaunay_.size(); ++d) exterior_[d] = outsideByRule3(delaunay_[d]);
   }
@@ -130,16 +130,8 @@ class Splicer {
     });
     return found;
   }
-  // The Delaunay tet across the face of tet d opposite vertex k (the
-  // node rings find it: only the tets near the change ask).
-  std::int64_t delaunayAcross(std::size_t d, int k) const {
-    Triangle f = tetFace(delaunay_[d], k);
-    std::int64_t across = kNone;
-    delaunayAt_.around(f[0], [&](std::uint32_t n) {
-      if (n != d && hasFace(delaunay_[n], f)) across = n;
-    });
-    return across;
-  }
+  // The Delaunay tet across the face of tet d opposite vertex k.
+  std::int64_t delaunayAcross(std::size_t d, int k) const { return delaunayAcross_[d][k]; }
   bool keptOuter(const Triangle& f) const {
     bool found = false;
     previousWithFace(f, [&](std::uint32_t o) { found = found || (kept(o) && onOuterSide(in_.mapped[o], f)); });
@@ -375,6 +367,7 @@ class Splicer {
   NodeRings previousAt_;
   std::vector<Tet> delaunay_;
   NodeRings delaunayAt_;
+  std::vector<std::array<std::int64_t, 4>> delaunayAcross_;
   std::vector<bool> exterior_, inR_, inX_;
   std::vector<Work> work_;
   bool aborted_ = false;
