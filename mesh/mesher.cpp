@@ -221,6 +221,20 @@ void dropUnusedPoints(TetMesh& mesh) {
   mesh.nodeEntity = std::move(entities);
 }
 
+// The design face of a boundary triangle: that of two of its nodes when
+// they lie on one face (nodes stay on their face), else the face nearest to
+// its centroid. One face node is not enough: a triangle between a model
+// edge and a face node beside it may lie on the neighbouring face.
+std::uint32_t faceOfTriangle(const Domain& domain, const TetMesh& mesh, const Triangle& f) {
+  for (int i = 0; i < 3; ++i) {
+    std::uint32_t u = f[i], v = f[(i + 1) % 3];
+    if (mesh.nodeKind[u] == NodeKind::Face && mesh.nodeKind[v] == NodeKind::Face &&
+        mesh.nodeEntity[u] == mesh.nodeEntity[v])
+      return mesh.nodeEntity[u];
+  }
+  return domain.closestBoundaryPoint(centroidOf(mesh.points, f)).face;
+}
+
 // Per tet its feature, per boundary triangle (mesh.boundaryTriangles) its design face.
 void assignAttributes(const Domain& domain, const kernel::Model& model, const kernel::Placement& placement,
                       TetMesh& mesh) {
@@ -231,7 +245,7 @@ void assignAttributes(const Domain& domain, const kernel::Model& model, const ke
   }
   for (const auto& f : model.features) mesh.featureNames.push_back(f.name);
   for (const Triangle& f : mesh.boundaryTriangles)
-    mesh.triangleFace.push_back(domain.closestBoundaryPoint(centroidOf(mesh.points, f)).face);
+    mesh.triangleFace.push_back(faceOfTriangle(domain, mesh, f));
   mesh.faceCount = domain.boundary().faceCount;
 }
 

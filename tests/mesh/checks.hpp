@@ -101,6 +101,20 @@ inline void checkConforming(const TetMesh& m, const kernel::BoundaryTriangulatio
   CHECK(std::abs(area - modelArea) / modelArea < 0.01);
 }
 
+// No design face's triangles cover more than its area: a triangle tagged
+// with the wrong face adds area to it. (Less is the chords of a curved face.)
+inline void checkFaceAreas(const TetMesh& m, const kernel::BoundaryTriangulation& b) {
+  std::vector<double> mesh(m.faceCount, 0), model(m.faceCount, 0);
+  for (std::size_t i = 0; i < m.boundaryTriangles.size(); ++i)
+    mesh[m.triangleFace[i]] += areaOf(m.points, m.boundaryTriangles[i]);
+  for (std::size_t i = 0; i < b.triangles.size(); ++i)
+    model[b.triangleFace[i]] += areaOf(b.points, {b.triangles[i][0], b.triangles[i][1], b.triangles[i][2]});
+  for (std::size_t f = 0; f < m.faceCount; ++f) {
+    INFO("face " << f << ": mesh area " << mesh[f] << ", model area " << model[f]);
+    CHECK(mesh[f] <= 1.01 * model[f]);
+  }
+}
+
 inline void checkMesh(const test::Design& d, const MeshResult& r) {
   INFO(r.error << " " << r.hint);
   REQUIRE(r.mesh);
@@ -124,6 +138,7 @@ inline void checkMesh(const test::Design& d, const MeshResult& r) {
   for (std::uint32_t f : m.triangleFace) CHECK(f < m.faceCount);
   std::set<std::uint32_t> faces(m.triangleFace.begin(), m.triangleFace.end());
   CHECK(faces.size() == m.faceCount);
+  checkFaceAreas(m, *boundary.boundary);
 }
 
 
