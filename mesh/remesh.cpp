@@ -170,12 +170,10 @@ class NodeGrid {
   // Visits every node within r of p.
   template <class Visit>
   void within(const Vec3& p, double r, Visit visit) const {
-    auto lo = at(p - Vec3{r, r, r}), hi = at(p + Vec3{r, r, r});
-    for (long z = lo[2]; z <= hi[2]; ++z)
-      for (long y = lo[1]; y <= hi[1]; ++y)
-        for (long x = lo[0]; x <= hi[0]; ++x)
-          for (std::uint32_t i : buckets_[index({x, y, z})])
-            if (distance(nodes_[i].p, p) <= r) visit(i);
+    any(p, r, [&visit](std::uint32_t i) {
+      visit(i);
+      return false;
+    });
   }
 
   // Whether a node within r of p satisfies `test` (stops at the first).

@@ -33,6 +33,23 @@ RemeshResult remeshOf(const test::Design& before, const TetMesh& mesh, const tes
                      after.built.placement, options);
 }
 
+struct Remeshed {
+  MeshResult full;  // of the original
+  RemeshResult r;   // of the modified model, from it
+};
+
+// The original meshed at 4,000 nodes, and the modified model remeshed from it.
+Remeshed remeshedAt4000(const test::Design& before, const test::Design& after) {
+  Remeshed out{test::meshOf(before, 4000), {}};
+  REQUIRE(out.full.mesh);
+  MeshOptions options;
+  options.vtm.nodes = 4000;
+  out.r = remeshOf(before, *out.full.mesh, after, options);
+  INFO(out.r.error << " " << out.r.hint);
+  REQUIRE(out.r.mesh);
+  return out;
+}
+
 }  // namespace
 
 TEST_CASE("remeshing an unchanged model reuses every node and gives the same mesh", "[mesh][remesh]") {
@@ -57,13 +74,7 @@ TEST_CASE("a translated feature's nodes are reused in its new place, and the mes
           "[mesh][remesh]") {
   auto a = test::designOf(simpleAt(20));
   auto b = test::designOf(simpleAt(50));
-  auto full = test::meshOf(a, 4000);
-  REQUIRE(full.mesh);
-  MeshOptions options;
-  options.vtm.nodes = 4000;
-  auto r = remeshOf(a, *full.mesh, b, options);
-  INFO(r.error << " " << r.hint);
-  REQUIRE(r.mesh);
+  auto [full, r] = remeshedAt4000(a, b);
   CHECK_FALSE(r.remesh.full);
   CHECK_FALSE(r.remesh.unchanged);
   test::checkMesh(b, r);
@@ -105,15 +116,7 @@ TEST_CASE("the nodes far from a translated feature stay where they were", "[mesh
            "position top.left to base.left = " + std::to_string(x) + ";\n"
            "position top.front to base.front = 15;\n";
   };
-  auto a = test::designOf(longBase(40));
-  auto b = test::designOf(longBase(70));
-  auto full = test::meshOf(a, 4000);
-  REQUIRE(full.mesh);
-  MeshOptions options;
-  options.vtm.nodes = 4000;
-  auto r = remeshOf(a, *full.mesh, b, options);
-  INFO(r.error << " " << r.hint);
-  REQUIRE(r.mesh);
+  auto [full, r] = remeshedAt4000(test::designOf(longBase(40)), test::designOf(longBase(70)));
   // The free set is the nodes near the change and two layers more; the
   // improvement moves only nodes of new elements. Beyond that every node is
   // a copy in place, however the previous mesh placed its nodes near the
