@@ -327,7 +327,7 @@ std::size_t freeCopiedNodes(const Domain& domain, double spacing, std::vector<No
     const Sample& s = domain.edgeSamples()[k];
     std::uint32_t i = nearest.edge[k];
     if (i >= copied || nodes[i].kind == NodeKind::Corner) continue;
-    if (nodes[i].kind == NodeKind::Edge && onCurve(nodes[i], s.entity)) nodes[i].entity = s.entity;
+    if (onCurve(nodes[i], s.entity)) nodes[i].entity = s.entity;
     else if (!copiedNear(s.p, [&](const Node& n) { return onCurve(n, s.entity); })) freed[i] = true;
   }
   for (std::uint32_t a = 0; a < copied; ++a)
