@@ -18,15 +18,8 @@ std::string example(const std::string& name) {
   return std::string(FEATC_SOURCE_DIR) + "/examples/" + name;
 }
 
-// This process's own scratch directory, so that test cases run in parallel
-// never write the same file.
-const test::TempDir& scratch() {
-  static const test::TempDir dir("featc_cli");
-  return dir;
-}
-
 std::string writeScript(const std::string& name, const std::string& text) {
-  auto path = scratch().file(name);
+  auto path = test::processScratch().file(name);
   std::ofstream(path) << text;
   return path;
 }
@@ -95,7 +88,7 @@ TEST_CASE("option --set changes a parameter before anything is derived", "[cli]"
 }
 
 TEST_CASE("option -o writes STEP, STL and BREP through a temporary file", "[cli]") {
-  std::filesystem::path dir = scratch().path;
+  std::filesystem::path dir = test::processScratch().path;
   for (const std::string ext : {".step", ".stl", ".brep"}) {
     auto path = (dir / ("rib" + ext)).string();
     std::filesystem::remove(path);
@@ -113,7 +106,7 @@ TEST_CASE("option -o writes STEP, STL and BREP through a temporary file", "[cli]
 }
 
 TEST_CASE("a STEP export declares the script's units", "[cli]") {
-  auto path = scratch().file("table.step");
+  auto path = test::processScratch().file("table.step");
   auto r = runCli({"run", example("table.feat"), "-o", path});
   REQUIRE(r.code == 0);
   std::ifstream in(path);

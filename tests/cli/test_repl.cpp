@@ -34,17 +34,9 @@ std::string readFile(const fs::path& path) {
   return text.str();
 }
 
-// This process's own scratch directory: CTest runs test cases in parallel
-// processes, and a shared file name lets one test's `save` change another's
-// script.
-const test::TempDir& scratch() {
-  static const test::TempDir dir("featc_repl");
-  return dir;
-}
-
 // A scratch copy of an example, so that `save` can write over it.
 std::string copyOfExample(const std::string& name) {
-  fs::path path = scratch().file(name);
+  fs::path path = test::processScratch().file(name);
   fs::copy_file(fs::path(FEATC_SOURCE_DIR) / "examples" / name, path,
                 fs::copy_options::overwrite_existing);
   return path.string();
@@ -169,7 +161,7 @@ TEST_CASE("save writes the edits into the script, keeping comments and layout",
   replace("block head(width = W, length = t, height = H);",
           "block head(width = W, length = t, height = H + 50);");
   CHECK(after == expected);
-  for (const auto& name : scratch().entries())
+  for (const auto& name : test::processScratch().entries())
     CHECK(name.find(".tmp") == std::string::npos);
   // The saved script is the new start: nothing left unsaved.
   auto again = repl(path, "changes\n");
@@ -179,7 +171,7 @@ TEST_CASE("save writes the edits into the script, keeping comments and layout",
 TEST_CASE("save FILE writes elsewhere and leaves the script alone", "[cli][repl]") {
   std::string path = copyOfExample("rib.feat");
   std::string before = readFile(path);
-  std::string other = scratch().file("rib_copy.feat");
+  std::string other = test::processScratch().file("rib_copy.feat");
   auto t = repl(path, "set w = 120\nsave " + other + "\n");
   REQUIRE(t.err.empty());
   CHECK(readFile(path) == before);
@@ -203,7 +195,7 @@ TEST_CASE("show --json prints the featc run --json document", "[cli][repl]") {
 }
 
 TEST_CASE("a script with errors does not start a session", "[cli][repl]") {
-  auto path = scratch().file("broken.feat");
+  auto path = test::processScratch().file("broken.feat");
   std::ofstream(path) << "block a(width = -1, length = 1, height = 1);\n";
   auto t = repl(path, "params\n");
   CHECK(t.code == cli::kExitScriptError);

@@ -16,15 +16,23 @@ using namespace featc::mesh;
 
 namespace {
 
-std::string simpleAt(double x) {
+// simple: a top block at x on a base `baseWidth` long.
+std::string simpleAt(double x, double baseWidth = 100) {
   return "units mm;\n"
-         "block base(width = 100, length = 60, height = 20);\n"
+         "block base(width = " + std::to_string(baseWidth) + ", length = 60, height = 20);\n"
          "block top(width = 30, length = 20, height = 15);\n"
          "attach top.bottom to base.top;\n"
          "position top.left to base.left = " +
          std::to_string(x) +
          ";\n"
          "position top.front to base.front = 15;\n";
+}
+
+// Whether p is exactly a node of `mesh`.
+bool isNodeOf(const TetMesh& mesh, const Vec3& p) {
+  for (const Vec3& q : mesh.points)
+    if (distance(p, q) < 1e-9) return true;
+  return false;
 }
 
 RemeshResult remeshOf(const test::Design& before, const TetMesh& mesh, const test::Design& after,
@@ -82,15 +90,10 @@ TEST_CASE("a translated feature's nodes are reused in its new place, and the mes
   // The reused nodes are original nodes, either where they were (the base)
   // or moved with the top block by (30, 0, 0), up to the rounding of the
   // map; the improvement stage may then have moved some of them.
-  auto isOriginal = [&](const Vec3& p) {
-    for (const Vec3& q : full.mesh->points)
-      if (distance(p, q) < 1e-9) return true;
-    return false;
-  };
   std::size_t inPlace = 0, translated = 0;
   for (const Vec3& p : r.mesh->points) {
-    if (isOriginal(p)) ++inPlace;
-    else if (isOriginal(Vec3{p[0] - 30, p[1], p[2]})) ++translated;
+    if (isNodeOf(*full.mesh, p)) ++inPlace;
+    else if (isNodeOf(*full.mesh, Vec3{p[0] - 30, p[1], p[2]})) ++translated;
   }
   CHECK(inPlace + translated + r.stats.moves.moved >= r.remesh.reused);
   CHECK(inPlace + translated <= r.remesh.reused + 16);  // and the corners
@@ -108,15 +111,7 @@ TEST_CASE("a translated feature's nodes are reused in its new place, and the mes
 TEST_CASE("the nodes far from a translated feature stay where they were", "[mesh][remesh]") {
   // A long base, so that most of its top face lies far from both of the
   // block's footprints (x in 40-70 before, 70-100 after).
-  auto longBase = [](double x) {
-    return "units mm;\n"
-           "block base(width = 200, length = 60, height = 20);\n"
-           "block top(width = 30, length = 20, height = 15);\n"
-           "attach top.bottom to base.top;\n"
-           "position top.left to base.left = " + std::to_string(x) + ";\n"
-           "position top.front to base.front = 15;\n";
-  };
-  auto [full, r] = remeshedAt4000(test::designOf(longBase(40)), test::designOf(longBase(70)));
+  auto [full, r] = remeshedAt4000(test::designOf(simpleAt(40, 200)), test::designOf(simpleAt(70, 200)));
   // The free set is the nodes near the change and two layers more; the
   // improvement moves only nodes of new elements. Beyond that every node is
   // a copy in place, however the previous mesh placed its nodes near the
@@ -126,11 +121,7 @@ TEST_CASE("the nodes far from a translated feature stay where they were", "[mesh
   for (const Vec3& p : r.mesh->points) {
     if (p[0] > 40 - far && p[0] < 100 + far) continue;
     ++away;
-    for (const Vec3& q : full.mesh->points)
-      if (distance(p, q) < 1e-9) {
-        ++inPlace;
-        break;
-      }
+    if (isNodeOf(*full.mesh, p)) ++inPlace;
   }
   CHECK(away > 1000);
   CHECK(inPlace == away);

@@ -33,4 +33,12 @@ struct TempDir {
   }
 };
 
+// This test process's own scratch directory: CTest runs test cases in
+// parallel processes, and a shared file name lets one case's output change
+// another's input.
+inline const TempDir& processScratch() {
+  static const TempDir dir("featc_test");
+  return dir;
+}
+
 }  // namespace featc::test
