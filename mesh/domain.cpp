@@ -8,10 +8,11 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <tuple>
-#include <unordered_map>
 
 #include "mesh/control_mesh.hpp"
 
@@ -30,13 +31,20 @@ Vec3 toVec(const K::Point_3& p) { return {p.x(), p.y(), p.z()}; }
 // Samples of one face falling in the same cell of a grid of the sample
 // spacing merge into one, at their area-weighted centroid with their summed
 // area: BRepMesh's long thin triangles would otherwise crowd the samples.
+// At 100,000 nodes a boundary gives some two million pieces. The cells live
+// in one array, found through an open-addressed table that holds their keys,
+// both sized up front: a node-based hash map, and arrays grown piece by
+// piece, made this the domain's slowest part.
 class SampleGrid {
  public:
-  explicit SampleGrid(double cell) : cell_(cell) {}
+  // `expected`: about how many cells the pieces will fill.
+  SampleGrid(double cell, std::size_t expected) : cell_(cell), slots_(std::bit_ceil(2 * expected + 2)) {
+    cells_.reserve(2 * expected);
+  }
 
   void add(const Vec3& p, double area, std::uint32_t face) {
-    Key key{face, cellIndex(p[0]), cellIndex(p[1]), cellIndex(p[2])};
-    Cell& c = cells_[key];
+    std::array<long long, 3> at{cellIndex(p[0]), cellIndex(p[1]), cellIndex(p[2])};
+    Cell& c = cellAt(face, at);
     c.sum = c.sum + area * p;
     c.area += area;
   }
@@ -44,45 +52,82 @@ class SampleGrid {
   // In Morton order of the grid cells, so that consecutive samples are
   // close (the nearest-node search starts from the previous answer).
   std::vector<Sample> samples() const {
-    std::vector<std::pair<std::pair<std::uint64_t, Key>, Cell>> sorted;
+    std::vector<const Cell*> sorted;
     sorted.reserve(cells_.size());
-    for (const auto& [key, c] : cells_) sorted.push_back({{morton(key), key}, c});
-    std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const Cell& c : cells_) sorted.push_back(&c);
+    std::sort(sorted.begin(), sorted.end(), [](const Cell* a, const Cell* b) {
+      return std::tie(a->morton, a->face, a->at) < std::tie(b->morton, b->face, b->at);
+    });
     std::vector<Sample> out;
     out.reserve(sorted.size());
-    for (const auto& [key, c] : sorted)
-      if (c.area > 0) out.push_back({(1.0 / c.area) * c.sum, c.area, std::get<0>(key.second)});
+    for (const Cell* c : sorted)
+      if (c->area > 0) out.push_back({(1.0 / c->area) * c->sum, c->area, c->face});
     return out;
   }
 
  private:
-  using Key = std::tuple<std::uint32_t, long long, long long, long long>;
+  static constexpr std::uint32_t kEmpty = UINT32_MAX;
   struct Cell {
+    std::uint64_t morton;
+    std::uint32_t face;
+    std::array<long long, 3> at;
     Vec3 sum{0, 0, 0};
     double area = 0;
   };
-  struct KeyHash {
-    std::size_t operator()(const Key& k) const {
-      std::uint64_t h = std::get<0>(k);
-      for (long long v : {std::get<1>(k), std::get<2>(k), std::get<3>(k)})
-        h = h * 0x9E3779B97F4A7C15ULL ^ static_cast<std::uint64_t>(v);
-      return static_cast<std::size_t>(h ^ (h >> 31));
-    }
+  struct Slot {
+    std::uint64_t morton = 0;
+    std::uint32_t face = 0;
+    std::uint32_t cell = kEmpty;  // index into cells_
   };
+
+  Cell& cellAt(std::uint32_t face, const std::array<long long, 3>& at) {
+    std::uint64_t code = morton(at);
+    std::size_t mask = slots_.size() - 1;
+    for (std::size_t s = slot(code, face) & mask;; s = (s + 1) & mask) {
+      const Slot& e = slots_[s];
+      if (e.cell == kEmpty) break;
+      if (e.morton == code && e.face == face && cells_[e.cell].at == at) return cells_[e.cell];
+    }
+    cells_.push_back({code, face, at});
+    if (2 * cells_.size() > slots_.size()) rehash(2 * slots_.size());
+    else insertSlot(static_cast<std::uint32_t>(cells_.size() - 1));
+    return cells_.back();
+  }
+  static std::size_t slot(std::uint64_t code, std::uint32_t face) {
+    std::uint64_t h = (code ^ (static_cast<std::uint64_t>(face) << 40)) * 0x9E3779B97F4A7C15ULL;
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+  void insertSlot(std::uint32_t i) {
+    std::size_t mask = slots_.size() - 1;
+    std::size_t s = slot(cells_[i].morton, cells_[i].face) & mask;
+    while (slots_[s].cell != kEmpty) s = (s + 1) & mask;
+    slots_[s] = {cells_[i].morton, cells_[i].face, i};
+  }
+  void rehash(std::size_t size) {
+    slots_.assign(size, Slot{});
+    for (std::uint32_t i = 0; i < cells_.size(); ++i) insertSlot(i);
+  }
+
   long long cellIndex(double x) const { return static_cast<long long>(std::floor(x / cell_)); }
-  // The cell's position on a Z-order curve (21 bits per axis).
-  static std::uint64_t morton(const Key& k) {
-    std::uint64_t code = 0;
-    std::array<std::uint64_t, 3> c{static_cast<std::uint64_t>(std::get<1>(k) + (1LL << 20)) & 0x1FFFFF,
-                                   static_cast<std::uint64_t>(std::get<2>(k) + (1LL << 20)) & 0x1FFFFF,
-                                   static_cast<std::uint64_t>(std::get<3>(k) + (1LL << 20)) & 0x1FFFFF};
-    for (int bit = 20; bit >= 0; --bit)
-      for (int axis = 0; axis < 3; ++axis) code = (code << 1) | ((c[axis] >> bit) & 1);
-    return code;
+  // Every third bit of the low 21 bits of v.
+  static std::uint64_t spread(std::uint64_t v) {
+    v &= 0x1FFFFF;
+    v = (v | v << 32) & 0x1F00000000FFFFULL;
+    v = (v | v << 16) & 0x1F0000FF0000FFULL;
+    v = (v | v << 8) & 0x100F00F00F00F00FULL;
+    v = (v | v << 4) & 0x10C30C30C30C30C3ULL;
+    v = (v | v << 2) & 0x1249249249249249ULL;
+    return v;
+  }
+  // The cell's position on a Z-order curve (21 bits per axis, x highest).
+  static std::uint64_t morton(const std::array<long long, 3>& at) {
+    auto bits = [&](int axis) { return spread(static_cast<std::uint64_t>(at[axis] + (1LL << 20))); };
+    return bits(0) << 2 | bits(1) << 1 | bits(2);
   }
 
   double cell_;
-  std::unordered_map<Key, Cell, KeyHash> cells_;
+  std::vector<Cell> cells_;
+  std::vector<Slot> slots_;
 };
 
 // Longest-edge bisection until every edge is at most `maxEdge`; each piece
@@ -115,7 +160,9 @@ void sampleTriangle(const Vec3& a, const Vec3& b, const Vec3& c, double maxEdge,
 std::vector<Sample> faceSamplesOf(const kernel::BoundaryTriangulation& b, const DomainOptions& o) {
   double sampleArea = std::sqrt(3.0) / 2.0 * o.spacing * o.spacing / o.samplesPerBoundaryNode;
   double cell = std::sqrt(sampleArea);
-  SampleGrid grid(cell);
+  double area = 0;
+  for (const auto& t : b.triangles) area += 0.5 * norm(cross(b.points[t[1]] - b.points[t[0]], b.points[t[2]] - b.points[t[0]]));
+  SampleGrid grid(cell, static_cast<std::size_t>(area / (cell * cell)));
   for (std::size_t i = 0; i < b.triangles.size(); ++i) {
     const auto& t = b.triangles[i];
     sampleTriangle(b.points[t[0]], b.points[t[1]], b.points[t[2]], cell, b.triangleFace[i], grid);
