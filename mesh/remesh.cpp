@@ -94,10 +94,21 @@ struct CopiedNode {
 // the copy order.
 std::vector<CopiedNode> copyNodes(const TetMesh& previous, const Domain& domain, double tolerance,
                                   const Correspondence& c, std::vector<FeatureMap>& maps, std::size_t afterFeatures) {
-  for (FeatureMap& m : maps)
-    for (const Vec3& q : previous.points)
-      if (c.persistent(m, q, m.forward(q))) ++m.volume;
-  std::stable_sort(maps.begin(), maps.end(), [](const FeatureMap& a, const FeatureMap& b) { return a.volume > b.volume; });
+  // Per map, where each original node's copy is persistent-identical.
+  std::vector<std::vector<bool>> persistent(maps.size());
+  for (std::size_t k = 0; k < maps.size(); ++k) {
+    FeatureMap& m = maps[k];
+    for (const Vec3& q : previous.points) {
+      persistent[k].push_back(c.persistent(m, q, m.forward(q)));
+      if (persistent[k].back()) ++m.volume;
+    }
+  }
+  std::vector<std::size_t> order(maps.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return maps[a].volume > maps[b].volume; });
+  std::vector<FeatureMap> sorted;
+  for (std::size_t k : order) sorted.push_back(maps[k]);
+  maps = std::move(sorted);
   std::vector<std::size_t> rankOf(afterFeatures, SIZE_MAX);
   for (std::size_t r = 0; r < maps.size(); ++r) rankOf[maps[r].after.v] = r;
   std::vector<CopiedNode> copied;
@@ -106,8 +117,9 @@ std::vector<CopiedNode> copyNodes(const TetMesh& previous, const Domain& domain,
     const FeatureMap& m = maps[r];
     if (m.volume == 0) continue;
     for (std::size_t i = 0; i < previous.points.size(); ++i) {
+      if (!persistent[order[r]][i]) continue;
       Vec3 p = m.forward(previous.points[i]);
-      if (!c.persistent(m, previous.points[i], p) || filledBefore(c, maps, rankOf, r, p, owners)) continue;
+      if (filledBefore(c, maps, rankOf, r, p, owners)) continue;
       if (!c.additiveAfter(p) && domain.closestBoundaryPoint(p).distance > tolerance) continue;
       copied.push_back({{p, previous.nodeKind[i], true, previous.nodeEntity[i]}, m.origin, static_cast<std::uint32_t>(i)});
     }

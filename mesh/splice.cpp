@@ -11,6 +11,8 @@
 #include "mesh/splice.hpp"
 
 #include <algorithm>
+#include <array>
+#include <unordered_map>
 
 #include "mesh/quality.hpp"
 #include "mesh/topology.hpp"
@@ -112,14 +114,20 @@ class Splicer {
       if (mappable(o) && hasFace(in_.mapped[o], f)) visit(o);
     });
   }
-  // The previous tet across the face of previous tet o opposite vertex k.
-  std::int64_t previousAcross(std::size_t o, int k) const {
-    Triangle g = tetFace(in_.previous[o], k);
-    std::int64_t across = kNone;
-    previousAt_.around(g[0], [&](std::uint32_t n) {
-      if (n != o && hasFace(in_.previous[n], g)) across = n;
-    });
-    return across;
+  // The previous tets across the faces of previous tet o (opposite each
+  // vertex), searched once: seeding, the closure and collecting all ask.
+  const std::array<std::int64_t, 4>& previousAcross(std::size_t o) const {
+    auto [entry, added] = previousAcross_.try_emplace(o);
+    if (!added) return entry->second;
+    for (int k = 0; k < 4; ++k) {
+      Triangle g = tetFace(in_.previous[o], k);
+      std::int64_t& across = entry->second[k];
+      across = kNone;
+      previousAt_.around(g[0], [&](std::uint32_t n) {
+        if (n != o && hasFace(in_.previous[n], g)) across = n;
+      });
+    }
+    return entry->second;
   }
   // The Delaunay tet with face f on f's outer side (or inner side).
   std::int64_t delaunayWithFace(const Triangle& f, bool outer) const {
@@ -195,10 +203,8 @@ class Splicer {
     // Kept tets beside a previous tet that cannot be kept.
     for (std::size_t o = 0; o < in_.previous.size(); ++o) {
       if (mappable(o)) continue;
-      for (int k = 0; k < 4; ++k) {
-        std::int64_t n = previousAcross(o, k);
+      for (std::int64_t n : previousAcross(o))
         if (n != kNone && mappable(static_cast<std::size_t>(n))) work_.push_back({Work::K, static_cast<std::size_t>(n)});
-      }
     }
   }
 
@@ -237,10 +243,8 @@ class Splicer {
   }
 
   void checkX(std::size_t o) {
-    for (int k = 0; k < 4; ++k) {
-      std::int64_t n = previousAcross(o, k);
+    for (std::int64_t n : previousAcross(o))
       if (n != kNone && kept(static_cast<std::size_t>(n))) work_.push_back({Work::K, static_cast<std::size_t>(n)});
-    }
   }
 
   // A kept tet's face towards a previous tet that is not kept: an R tet
@@ -249,11 +253,11 @@ class Splicer {
   void checkKept(std::size_t o) {
     if (!kept(o)) return;
     for (int k = 0; k < 4 && !aborted_; ++k) {
-      std::int64_t n = previousAcross(o, k);
+      std::int64_t n = previousAcross(o)[k];
       if (n == kNone || kept(static_cast<std::size_t>(n))) continue;
       Triangle f = tetFace(in_.mapped[o], k);
       if (!in_.zone[f[0]] || !in_.zone[f[1]] || !in_.zone[f[2]]) {
-          aborted_ = true;
+        aborted_ = true;
         return;
       }
       std::int64_t across = delaunayWithFace(f, true);
@@ -350,8 +354,7 @@ class Splicer {
     // Faces of kept tets towards a previous tet that is gone, with no R tet across.
     for (std::size_t o = 0; o < in_.previous.size(); ++o) {
       if (kept(o)) continue;
-      for (int k = 0; k < 4; ++k) {
-        std::int64_t n = previousAcross(o, k);
+      for (std::int64_t n : previousAcross(o)) {
         if (n == kNone || !kept(static_cast<std::size_t>(n))) continue;
         // n's face towards o: opposite n's vertex that o does not have.
         const Tet& from = in_.previous[static_cast<std::size_t>(n)];
@@ -368,6 +371,7 @@ class Splicer {
   std::vector<Tet> delaunay_;
   NodeRings delaunayAt_;
   std::vector<std::array<std::int64_t, 4>> delaunayAcross_;
+  mutable std::unordered_map<std::size_t, std::array<std::int64_t, 4>> previousAcross_;
   std::vector<bool> exterior_, inR_, inX_;
   std::vector<Work> work_;
   bool aborted_ = false;
