@@ -12,6 +12,7 @@
 #include <cmath>
 #include <numeric>
 #include <random>
+#include <span>
 #include <unordered_map>
 
 #include "kernel/cellular.hpp"
@@ -163,7 +164,8 @@ std::vector<Node> fillNewCells(const Domain& domain, const Correspondence& c, co
   return fresh;
 }
 
-// Nearest-node queries on a bucket grid (nodes about h apart).
+// Nearest-node queries on a bucket grid (nodes about h apart), its buckets
+// in one array (bucket b: members_[start_[b] .. start_[b + 1])).
 class NodeGrid {
  public:
   NodeGrid(const std::vector<Node>& nodes, double cell) : nodes_(nodes), cell_(cell) {
@@ -175,8 +177,13 @@ class NodeGrid {
         max_[j] = std::max(max_[j], n.p[j]);
       }
     for (int j = 0; j < 3; ++j) n_[j] = static_cast<long>(std::floor((max_[j] - min_[j]) / cell_)) + 1;
-    buckets_.resize(static_cast<std::size_t>(n_[0] * n_[1] * n_[2]));
-    for (std::uint32_t i = 0; i < nodes.size(); ++i) buckets_[index(at(nodes[i].p))].push_back(i);
+    std::vector<std::size_t> bucketOf(nodes.size());
+    start_.assign(static_cast<std::size_t>(n_[0] * n_[1] * n_[2]) + 1, 0);
+    for (std::size_t i = 0; i < nodes.size(); ++i) ++start_[(bucketOf[i] = index(at(nodes[i].p))) + 1];
+    std::partial_sum(start_.begin(), start_.end(), start_.begin());
+    members_.resize(nodes.size());
+    std::vector<std::size_t> next(start_.begin(), start_.end() - 1);
+    for (std::uint32_t i = 0; i < nodes.size(); ++i) members_[next[bucketOf[i]]++] = i;
   }
 
   // Visits every node within r of p.
@@ -195,7 +202,7 @@ class NodeGrid {
     for (long z = lo[2]; z <= hi[2]; ++z)
       for (long y = lo[1]; y <= hi[1]; ++y)
         for (long x = lo[0]; x <= hi[0]; ++x)
-          for (std::uint32_t i : buckets_[index({x, y, z})])
+          for (std::uint32_t i : bucket(index({x, y, z})))
             if (distance(nodes_[i].p, p) <= r && test(i)) return true;
     return false;
   }
@@ -211,7 +218,7 @@ class NodeGrid {
           for (long x = c[0] - ring; x <= c[0] + ring; ++x) {
             bool shell = std::max({std::abs(x - c[0]), std::abs(y - c[1]), std::abs(z - c[2])}) == ring;
             if (!shell || x < 0 || y < 0 || z < 0 || x >= n_[0] || y >= n_[1] || z >= n_[2]) continue;
-            for (std::uint32_t i : buckets_[index({x, y, z})]) {
+            for (std::uint32_t i : bucket(index({x, y, z}))) {
               double d = distance(nodes_[i].p, p);
               if (d < bestDistance || (d == bestDistance && i < best)) {
                 bestDistance = d;
@@ -235,11 +242,15 @@ class NodeGrid {
   std::size_t index(const std::array<long, 3>& c) const {
     return static_cast<std::size_t>((c[2] * n_[1] + c[1]) * n_[0] + c[0]);
   }
+  std::span<const std::uint32_t> bucket(std::size_t b) const {
+    return {members_.data() + start_[b], members_.data() + start_[b + 1]};
+  }
   const std::vector<Node>& nodes_;
   double cell_;
   Vec3 min_{0, 0, 0}, max_{0, 0, 0};
   std::array<long, 3> n_{1, 1, 1};
-  std::vector<std::vector<std::uint32_t>> buckets_;
+  std::vector<std::size_t> start_;
+  std::vector<std::uint32_t> members_;
 };
 
 // Per node its neighbours along the tets' edges, sorted.
@@ -287,6 +298,30 @@ struct NearestNodes {
   }
 };
 
+// The copied nodes next to a copied node of another origin (a face between
+// copies), when the step between them stays inside the model. The relation
+// is symmetric, so only the nodes of the origins other than the most common
+// one look around, and mark both ends.
+std::vector<bool> besideOtherOrigin(const Domain& domain, double spacing, const std::vector<Node>& nodes,
+                                    const std::vector<std::size_t>& origin, const NodeGrid& grid) {
+  std::size_t copied = origin.size();
+  std::vector<bool> beside(nodes.size(), false);
+  std::unordered_map<std::size_t, std::size_t> count;
+  for (std::size_t o : origin) ++count[o];
+  if (count.size() < 2) return beside;
+  std::size_t common = std::max_element(count.begin(), count.end(), [](const auto& a, const auto& b) {
+                         return a.second < b.second;
+                       })->first;
+  for (std::uint32_t a = 0; a < copied; ++a) {
+    if (origin[a] == common) continue;
+    grid.within(nodes[a].p, kNeighbourhood * spacing, [&](std::uint32_t b) {
+      if (b < copied && origin[a] != origin[b] && domain.inside(0.5 * (nodes[a].p + nodes[b].p)))
+        beside[a] = beside[b] = true;
+    });
+  }
+  return beside;
+}
+
 // Thesis 6.5: the copied nodes that need attention, freed.
 //  - next to a copied node of another origin (a face between copies), when
 //    the step between them stays inside the model;
@@ -305,11 +340,7 @@ std::size_t freeCopiedNodes(const Domain& domain, double spacing, std::vector<No
                             const std::vector<std::size_t>& origin, std::size_t added, const NodeGrid& grid,
                             const NearestNodes& nearest) {
   std::size_t copied = origin.size();
-  std::vector<bool> freed(nodes.size(), false);
-  for (std::uint32_t a = 0; a < copied; ++a)
-    freed[a] = grid.any(nodes[a].p, kNeighbourhood * spacing, [&](std::uint32_t b) {
-      return b < copied && origin[a] != origin[b] && domain.inside(0.5 * (nodes[a].p + nodes[b].p));
-    });
+  std::vector<bool> freed = besideOtherOrigin(domain, spacing, nodes, origin, grid);
   std::vector<bool> offBoundary(copied, false);
   for (std::uint32_t a = 0; a < copied; ++a) {
     Node& n = nodes[a];
@@ -433,23 +464,35 @@ ReusedConnectivity reusedConnectivity(const TetMesh& previous, const std::vector
                                       const std::vector<Node>& nodes, double spacing) {
   ReusedConnectivity r{previous, {}, std::vector<std::uint32_t>(nodes.size(), kNotReused), {}};
   std::unordered_map<Vec3, std::uint32_t, PositionHash> fixedAt;
+  fixedAt.reserve(nodes.size());
   for (std::uint32_t i = 0; i < nodes.size(); ++i)
     if (nodes[i].fixed) fixedAt.emplace(nodes[i].p, i);
-  // Per previous node its unmoved copies: (origin, node).
-  std::vector<std::vector<std::pair<std::size_t, std::uint32_t>>> copiesOf(previous.points.size());
-  for (const CopiedNode& c : copies) {
-    auto found = fixedAt.find(c.node.p);
+  std::vector<std::uint32_t> copyAt(copies.size(), kNotReused);  // per copy its node, if unmoved
+  std::vector<std::size_t> start(previous.points.size() + 1, 0);
+  for (std::size_t k = 0; k < copies.size(); ++k) {
+    auto found = fixedAt.find(copies[k].node.p);
     if (found == fixedAt.end() || r.previousOf[found->second] != kNotReused) continue;
-    r.previousOf[found->second] = c.source;
-    copiesOf[c.source].push_back({c.origin, found->second});
+    r.previousOf[found->second] = copies[k].source;
+    copyAt[k] = found->second;
+    ++start[copies[k].source + 1];
   }
+  // Per previous node v its unmoved copies, (origin, node), in
+  // unmoved[start[v] .. start[v + 1]).
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<std::pair<std::size_t, std::uint32_t>> unmoved(start.back());
+  std::vector<std::size_t> next(start.begin(), start.end() - 1);
+  for (std::size_t k = 0; k < copies.size(); ++k)
+    if (copyAt[k] != kNotReused) unmoved[next[copies[k].source]++] = {copies[k].origin, copyAt[k]};
+  auto copiesOf = [&](std::uint32_t v) {
+    return std::span<const std::pair<std::size_t, std::uint32_t>>(unmoved.data() + start[v], unmoved.data() + start[v + 1]);
+  };
   r.mapped.assign(previous.tets.size(), Tet{kNotReused, kNotReused, kNotReused, kNotReused});
   for (std::size_t o = 0; o < previous.tets.size(); ++o) {
     const Tet& t = previous.tets[o];
-    for (auto [origin, first] : copiesOf[t[0]]) {
+    for (auto [origin, first] : copiesOf(t[0])) {
       Tet m{first, kNotReused, kNotReused, kNotReused};
       for (int j = 1; j < 4; ++j)
-        for (auto [o2, node] : copiesOf[t[j]])
+        for (auto [o2, node] : copiesOf(t[j]))
           if (o2 == origin) m[j] = node;
       if (m[1] != kNotReused && m[2] != kNotReused && m[3] != kNotReused) {
         r.mapped[o] = m;
@@ -465,7 +508,7 @@ ReusedConnectivity reusedConnectivity(const TetMesh& previous, const std::vector
   for (std::size_t o = 0; o < previous.tets.size(); ++o)
     if (r.mapped[o][0] == kNotReused)
       for (std::uint32_t v : previous.tets[o])
-        for (auto [origin, node] : copiesOf[v]) changed[node] = true;
+        for (auto [origin, node] : copiesOf(v)) changed[node] = true;
   r.layer = layersFrom(nodes, changed, NodeGrid(nodes, spacing), spacing, kSpliceZones.back().zone);
   return r;
 }
