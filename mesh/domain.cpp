@@ -31,14 +31,15 @@ Vec3 toVec(const K::Point_3& p) { return {p.x(), p.y(), p.z()}; }
 // Samples of one face falling in the same cell of a grid of the sample
 // spacing merge into one, at their area-weighted centroid with their summed
 // area: BRepMesh's long thin triangles would otherwise crowd the samples.
-// At 100,000 nodes a boundary gives some two million pieces. The cells live
-// in one array, found through an open-addressed table that holds their keys,
-// both sized up front: a node-based hash map, and arrays grown piece by
-// piece, made this the domain's slowest part.
+// At 100,000 nodes a boundary gives some two million pieces, and finding
+// their cells was the domain's slowest part. The cells are found through
+// blocks of 4³ of them: a triangle's consecutive pieces mostly fall in the
+// block of the piece before, and only a new block is looked up in an
+// open-addressed table.
 class SampleGrid {
  public:
   // `expected`: about how many cells the pieces will fill.
-  SampleGrid(double cell, std::size_t expected) : cell_(cell), slots_(std::bit_ceil(2 * expected + 2)) {
+  SampleGrid(double cell, std::size_t expected) : cell_(cell), slots_(std::bit_ceil(expected / 8 + 2)) {
     cells_.reserve(2 * expected);
   }
 
@@ -74,38 +75,57 @@ class SampleGrid {
     Vec3 sum{0, 0, 0};
     double area = 0;
   };
-  struct Slot {
-    std::uint64_t morton = 0;
-    std::uint32_t face = 0;
-    std::uint32_t cell = kEmpty;  // index into cells_
+  // A block: the face and the cell coordinates divided by 4.
+  struct BlockKey {
+    std::uint32_t face = kEmpty;
+    std::array<long long, 3> at{};
+    bool operator==(const BlockKey&) const = default;
   };
+  struct Slot {
+    BlockKey key;
+    std::uint32_t block = kEmpty;  // index into blocks_
+  };
+  using Block = std::array<std::uint32_t, 64>;  // per cell of the block its index into cells_, or kEmpty
 
   Cell& cellAt(std::uint32_t face, const std::array<long long, 3>& at) {
-    std::uint64_t code = morton(at);
-    std::size_t mask = slots_.size() - 1;
-    for (std::size_t s = slot(code, face) & mask;; s = (s + 1) & mask) {
-      const Slot& e = slots_[s];
-      if (e.cell == kEmpty) break;
-      if (e.morton == code && e.face == face && cells_[e.cell].at == at) return cells_[e.cell];
+    BlockKey key{face, {at[0] >> 2, at[1] >> 2, at[2] >> 2}};
+    if (!(key == lastKey_)) {
+      lastBlock_ = blockAt(key);
+      lastKey_ = key;
     }
-    cells_.push_back({code, face, at});
-    if (2 * cells_.size() > slots_.size()) rehash(2 * slots_.size());
-    else insertSlot(static_cast<std::uint32_t>(cells_.size() - 1));
-    return cells_.back();
+    std::uint32_t& c = blocks_[lastBlock_][(at[0] & 3) << 4 | (at[1] & 3) << 2 | (at[2] & 3)];
+    if (c == kEmpty) {
+      c = static_cast<std::uint32_t>(cells_.size());
+      cells_.push_back({morton(at), face, at});
+    }
+    return cells_[c];
   }
-  static std::size_t slot(std::uint64_t code, std::uint32_t face) {
-    std::uint64_t h = (code ^ (static_cast<std::uint64_t>(face) << 40)) * 0x9E3779B97F4A7C15ULL;
+  std::uint32_t blockAt(const BlockKey& key) {
+    std::size_t mask = slots_.size() - 1;
+    std::size_t s = slot(key) & mask;
+    for (; slots_[s].block != kEmpty; s = (s + 1) & mask)
+      if (slots_[s].key == key) return slots_[s].block;
+    slots_[s] = {key, static_cast<std::uint32_t>(blocks_.size())};
+    blocks_.emplace_back();
+    blocks_.back().fill(kEmpty);
+    if (2 * blocks_.size() > slots_.size()) rehash();
+    return static_cast<std::uint32_t>(blocks_.size() - 1);
+  }
+  static std::size_t slot(const BlockKey& key) {
+    std::uint64_t h = key.face;
+    for (long long v : key.at) h = (h ^ static_cast<std::uint64_t>(v)) * 0x9E3779B97F4A7C15ULL;
     return static_cast<std::size_t>(h ^ (h >> 29));
   }
-  void insertSlot(std::uint32_t i) {
+  void rehash() {
+    std::vector<Slot> old(2 * slots_.size());
+    old.swap(slots_);
     std::size_t mask = slots_.size() - 1;
-    std::size_t s = slot(cells_[i].morton, cells_[i].face) & mask;
-    while (slots_[s].cell != kEmpty) s = (s + 1) & mask;
-    slots_[s] = {cells_[i].morton, cells_[i].face, i};
-  }
-  void rehash(std::size_t size) {
-    slots_.assign(size, Slot{});
-    for (std::uint32_t i = 0; i < cells_.size(); ++i) insertSlot(i);
+    for (const Slot& e : old) {
+      if (e.block == kEmpty) continue;
+      std::size_t s = slot(e.key) & mask;
+      while (slots_[s].block != kEmpty) s = (s + 1) & mask;
+      slots_[s] = e;
+    }
   }
 
   long long cellIndex(double x) const { return static_cast<long long>(std::floor(x / cell_)); }
@@ -127,7 +147,10 @@ class SampleGrid {
 
   double cell_;
   std::vector<Cell> cells_;
+  std::vector<Block> blocks_;
   std::vector<Slot> slots_;
+  BlockKey lastKey_;
+  std::uint32_t lastBlock_ = kEmpty;
 };
 
 // Longest-edge bisection until every edge is at most `maxEdge`; each piece
