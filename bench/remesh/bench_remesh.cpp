@@ -6,14 +6,18 @@
 // reused / moved / new, the previous elements kept (thesis 6.8; "-" when the
 // whole mesh had to be extracted again), and both meshes' quality. Times are wall seconds and
 // processor seconds (std::clock): the machine is shared, and the processor
-// time is the steadier measure of the work.
+// time is the steadier measure of the work. With --repeat N both are run N
+// times and each reports its fastest run (the meshes are the same every
+// time): a slower run measures the other work on the machine as well.
 //
-//   bench_remesh [--targets 15000,100000] [--iterations 5,10] [--cases simple,tool1-ab,...]
+//   bench_remesh [--targets 15000,100000] [--iterations 5,10] [--cases simple,tool1-ab,...] [--repeat N]
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "cli/pipeline.hpp"
@@ -60,6 +64,26 @@ mesh::MeshOptions optionsFor(std::size_t nodes, int iterations) {
 // Processor seconds since `start`.
 double cpuSince(std::clock_t start) { return static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC; }
 
+template <class Result>
+struct Timed {
+  Result result;
+  double cpu = 0;  // processor seconds
+};
+
+// The run of `repeat` with the fewest wall seconds.
+template <class Run>
+auto fastestOf(int repeat, Run run) {
+  std::optional<Timed<decltype(run())>> best;
+  for (int r = 0; r < repeat; ++r) {
+    std::clock_t start = std::clock();
+    auto result = run();
+    double cpu = cpuSince(start);
+    if (!result.mesh) return Timed<decltype(run())>{std::move(result), cpu};
+    if (!best || result.stats.seconds < best->result.stats.seconds) best = {std::move(result), cpu};
+  }
+  return std::move(*best);
+}
+
 std::string quality(const mesh::QualityReport& q) {
   char text[128];
   std::snprintf(text, sizeof text, "%.3f / %.3f / %.3f | %.1f / %.1f", q.qMin, q.qP1, q.qMean, q.dihedralMin,
@@ -74,6 +98,7 @@ int main(int argc, char** argv) {
   std::vector<int> iterations{5, 10};
   std::vector<std::string> names;
   for (const Case& c : kCases) names.push_back(c.name);
+  int repeat = 1;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--targets" && i + 1 < argc) {
@@ -84,8 +109,11 @@ int main(int argc, char** argv) {
       for (const auto& t : split(argv[++i])) iterations.push_back(std::stoi(t));
     } else if (a == "--cases" && i + 1 < argc) {
       names = split(argv[++i]);
+    } else if (a == "--repeat" && i + 1 < argc && std::atoi(argv[i + 1]) > 0) {
+      repeat = std::atoi(argv[++i]);
     } else {
-      std::cerr << "usage: bench_remesh [--targets 15000,100000] [--iterations 5,10] [--cases simple,tool1-ab,...]\n";
+      std::cerr << "usage: bench_remesh [--targets 15000,100000] [--iterations 5,10] [--cases simple,tool1-ab,...] "
+                   "[--repeat N]\n";
       return 2;
     }
   }
@@ -113,16 +141,16 @@ int main(int argc, char** argv) {
         // 75 %: at the same node count it would be meshed from scratch).
         auto same = optionsFor(target, k);
         same.size = previous.stats.spacing;
-        std::clock_t start = std::clock();
-        auto remeshed = mesh::remeshSolid(a.model, a.placement, *previous.mesh, *b.design, b.model, b.placement, same);
-        double remeshCpu = cpuSince(start);
+        auto [remeshed, remeshCpu] = fastestOf(repeat, [&] {
+          return mesh::remeshSolid(a.model, a.placement, *previous.mesh, *b.design, b.model, b.placement, same);
+        });
         if (!remeshed.mesh) {
           std::printf("| %s | %zu | %d | remesh failed: %s |\n", name.c_str(), target, k, remeshed.error.c_str());
           continue;
         }
-        start = std::clock();
-        auto full = mesh::meshSolid(*b.design, b.model, b.placement, optionsFor(remeshed.mesh->points.size(), k));
-        double fullCpu = cpuSince(start);
+        auto [full, fullCpu] = fastestOf(repeat, [&] {
+          return mesh::meshSolid(*b.design, b.model, b.placement, optionsFor(remeshed.mesh->points.size(), k));
+        });
         if (!full.mesh) {
           std::printf("| %s | %zu | %d | full mesh failed: %s |\n", name.c_str(), target, k, full.error.c_str());
           continue;
