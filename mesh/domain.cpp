@@ -38,7 +38,9 @@ Vec3 toVec(const K::Point_3& p) { return {p.x(), p.y(), p.z()}; }
 // open-addressed table.
 class SampleGrid {
  public:
-  // `expected`: about how many cells the pieces will fill.
+  // `expected`: about how many cells the pieces will fill (an oblique face
+  // fills more). A face fills some 16 of a block's 64 cells, and the table
+  // stays at most half full.
   SampleGrid(double cell, std::size_t expected) : cell_(cell), slots_(std::bit_ceil(expected / 8 + 2)) {
     cells_.reserve(2 * expected);
   }
@@ -184,7 +186,8 @@ std::vector<Sample> faceSamplesOf(const kernel::BoundaryTriangulation& b, const 
   double sampleArea = std::sqrt(3.0) / 2.0 * o.spacing * o.spacing / o.samplesPerBoundaryNode;
   double cell = std::sqrt(sampleArea);
   double area = 0;
-  for (const auto& t : b.triangles) area += 0.5 * norm(cross(b.points[t[1]] - b.points[t[0]], b.points[t[2]] - b.points[t[0]]));
+  for (const auto& t : b.triangles)
+    area += 0.5 * norm(cross(b.points[t[1]] - b.points[t[0]], b.points[t[2]] - b.points[t[0]]));
   SampleGrid grid(cell, static_cast<std::size_t>(area / (cell * cell)));
   for (std::size_t i = 0; i < b.triangles.size(); ++i) {
     const auto& t = b.triangles[i];

@@ -106,7 +106,8 @@ std::vector<CopiedNode> copyNodes(const TetMesh& previous, const Domain& domain,
   }
   std::vector<std::size_t> order(maps.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return maps[a].volume > maps[b].volume; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return maps[a].volume > maps[b].volume; });
   std::vector<FeatureMap> sorted;
   for (std::size_t k : order) sorted.push_back(maps[k]);
   maps = std::move(sorted);
@@ -484,7 +485,8 @@ ReusedConnectivity reusedConnectivity(const TetMesh& previous, const std::vector
   for (std::size_t k = 0; k < copies.size(); ++k)
     if (copyAt[k] != kNotReused) unmoved[next[copies[k].source]++] = {copies[k].origin, copyAt[k]};
   auto copiesOf = [&](std::uint32_t v) {
-    return std::span<const std::pair<std::size_t, std::uint32_t>>(unmoved.data() + start[v], unmoved.data() + start[v + 1]);
+    return std::span<const std::pair<std::size_t, std::uint32_t>>(unmoved.data() + start[v],
+                                                                   unmoved.data() + start[v + 1]);
   };
   r.mapped.assign(previous.tets.size(), Tet{kNotReused, kNotReused, kNotReused, kNotReused});
   for (std::size_t o = 0; o < previous.tets.size(); ++o) {
