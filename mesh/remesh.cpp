@@ -17,6 +17,7 @@
 
 #include "kernel/cellular.hpp"
 #include "mesh/feature_map.hpp"
+#include "mesh/node_grid.hpp"
 #include "mesh/splice.hpp"
 #include "mesh/stages.hpp"
 
@@ -164,95 +165,6 @@ std::vector<Node> fillNewCells(const Domain& domain, const Correspondence& c, co
       }
   return fresh;
 }
-
-// Nearest-node queries on a bucket grid (nodes about h apart), its buckets
-// in one array (bucket b: members_[start_[b] .. start_[b + 1])).
-class NodeGrid {
- public:
-  NodeGrid(const std::vector<Node>& nodes, double cell) : nodes_(nodes), cell_(cell) {
-    if (nodes.empty()) return;
-    min_ = max_ = nodes[0].p;
-    for (const Node& n : nodes)
-      for (int j = 0; j < 3; ++j) {
-        min_[j] = std::min(min_[j], n.p[j]);
-        max_[j] = std::max(max_[j], n.p[j]);
-      }
-    for (int j = 0; j < 3; ++j) n_[j] = static_cast<long>(std::floor((max_[j] - min_[j]) / cell_)) + 1;
-    std::vector<std::size_t> bucketOf(nodes.size());
-    start_.assign(static_cast<std::size_t>(n_[0] * n_[1] * n_[2]) + 1, 0);
-    for (std::size_t i = 0; i < nodes.size(); ++i) ++start_[(bucketOf[i] = index(at(nodes[i].p))) + 1];
-    std::partial_sum(start_.begin(), start_.end(), start_.begin());
-    members_.resize(nodes.size());
-    std::vector<std::size_t> next(start_.begin(), start_.end() - 1);
-    for (std::uint32_t i = 0; i < nodes.size(); ++i) members_[next[bucketOf[i]]++] = i;
-  }
-
-  // Visits every node within r of p.
-  template <class Visit>
-  void within(const Vec3& p, double r, Visit visit) const {
-    any(p, r, [&visit](std::uint32_t i) {
-      visit(i);
-      return false;
-    });
-  }
-
-  // Whether a node within r of p satisfies `test` (stops at the first).
-  template <class Test>
-  bool any(const Vec3& p, double r, Test test) const {
-    auto lo = at(p - Vec3{r, r, r}), hi = at(p + Vec3{r, r, r});
-    for (long z = lo[2]; z <= hi[2]; ++z)
-      for (long y = lo[1]; y <= hi[1]; ++y)
-        for (long x = lo[0]; x <= hi[0]; ++x)
-          for (std::uint32_t i : bucket(index({x, y, z})))
-            if (distance(nodes_[i].p, p) <= r && test(i)) return true;
-    return false;
-  }
-
-  // The nearest node (ties: the lowest index).
-  std::uint32_t nearest(const Vec3& p) const {
-    auto c = at(p);
-    std::uint32_t best = UINT32_MAX;
-    double bestDistance = INFINITY;
-    for (long ring = 0;; ++ring) {
-      for (long z = c[2] - ring; z <= c[2] + ring; ++z)
-        for (long y = c[1] - ring; y <= c[1] + ring; ++y)
-          for (long x = c[0] - ring; x <= c[0] + ring; ++x) {
-            bool shell = std::max({std::abs(x - c[0]), std::abs(y - c[1]), std::abs(z - c[2])}) == ring;
-            if (!shell || x < 0 || y < 0 || z < 0 || x >= n_[0] || y >= n_[1] || z >= n_[2]) continue;
-            for (std::uint32_t i : bucket(index({x, y, z}))) {
-              double d = distance(nodes_[i].p, p);
-              if (d < bestDistance || (d == bestDistance && i < best)) {
-                bestDistance = d;
-                best = i;
-              }
-            }
-          }
-      // Every node outside the searched block is farther than ring cells.
-      bool all = ring > std::max({n_[0], n_[1], n_[2]});
-      if (all || (best != UINT32_MAX && bestDistance <= static_cast<double>(ring) * cell_)) return best;
-    }
-  }
-
- private:
-  std::array<long, 3> at(const Vec3& p) const {
-    std::array<long, 3> c{};
-    for (int j = 0; j < 3; ++j)
-      c[j] = std::clamp(static_cast<long>(std::floor((p[j] - min_[j]) / cell_)), 0L, n_[j] - 1);
-    return c;
-  }
-  std::size_t index(const std::array<long, 3>& c) const {
-    return static_cast<std::size_t>((c[2] * n_[1] + c[1]) * n_[0] + c[0]);
-  }
-  std::span<const std::uint32_t> bucket(std::size_t b) const {
-    return {members_.data() + start_[b], members_.data() + start_[b + 1]};
-  }
-  const std::vector<Node>& nodes_;
-  double cell_;
-  Vec3 min_{0, 0, 0}, max_{0, 0, 0};
-  std::array<long, 3> n_{1, 1, 1};
-  std::vector<std::size_t> start_;
-  std::vector<std::uint32_t> members_;
-};
 
 // Per node its neighbours along the tets' edges, sorted.
 std::vector<std::vector<std::uint32_t>> neighbours(std::size_t count, const std::vector<Tet>& tets) {

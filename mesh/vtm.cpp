@@ -16,6 +16,7 @@
 #include <random>
 #include <unordered_map>
 
+#include "mesh/node_grid.hpp"
 #include "mesh/quality.hpp"
 
 namespace featc::mesh {
@@ -78,114 +79,11 @@ double weightOf(const std::vector<double>* w, const std::vector<Sample>& samples
   return w ? (*w)[static_cast<std::size_t>(&s - samples.data())] : s.measure;
 }
 
-// A uniform grid of buckets over a box (cells clamped at its sides).
-struct Buckets {
-  Vec3 origin{0, 0, 0};
-  double cell = 1;
-  std::array<std::size_t, 3> n{1, 1, 1};
-  std::array<std::size_t, 3> at(const Vec3& p) const {
-    std::array<std::size_t, 3> c{};
-    for (int j = 0; j < 3; ++j) {
-      double k = std::floor((p[j] - origin[j]) / cell);
-      c[j] = static_cast<std::size_t>(std::clamp(k, 0.0, static_cast<double>(n[j] - 1)));
-    }
-    return c;
-  }
-  std::size_t index(const std::array<std::size_t, 3>& c) const { return (c[2] * n[1] + c[1]) * n[0] + c[0]; }
-  // Visits the buckets of the 3×3×3 block around p's cell.
-  template <class Visit>
-  void around(const Vec3& p, Visit visit) const {
-    auto c = at(p);
-    for (std::size_t z = c[2] ? c[2] - 1 : 0; z <= std::min(c[2] + 1, n[2] - 1); ++z)
-      for (std::size_t y = c[1] ? c[1] - 1 : 0; y <= std::min(c[1] + 1, n[1] - 1); ++y)
-        for (std::size_t x = c[0] ? c[0] - 1 : 0; x <= std::min(c[0] + 1, n[0] - 1); ++x) visit(index({x, y, z}));
-  }
-};
-
-Buckets bucketsOver(const Box& box, double cell) {
-  Buckets b;
-  b.origin = box.min;
-  b.cell = cell;
-  for (int j = 0; j < 3; ++j) b.n[j] = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(box.size()[j] / cell)));
-  return b;
-}
-
 struct Pull {
   Vec3 sum{0, 0, 0};
   double weight = 0;
   std::uint32_t entity = 0;
   Vec3 mean() const { return (1.0 / weight) * sum; }
-};
-
-// The nodes in a uniform grid of cells about the node spacing, for nearest
-// node queries: exact, and much cheaper than CGAL's nearest_vertex walk,
-// which is what the boundary phase spent its time in (thin boards put 14
-// samples on each node). The cells search outwards in shells until the
-// nearest node found is closer than any unsearched cell.
-class NodeGrid {
- public:
-  NodeGrid(const Domain& domain, const std::vector<Node>& nodes) : nodes_(nodes) {
-    Box box = domain.box();
-    for (const Node& n : nodes)
-      for (int j = 0; j < 3; ++j) {
-        box.min[j] = std::min(box.min[j], n.p[j]);
-        box.max[j] = std::max(box.max[j], n.p[j]);
-      }
-    double cell = std::cbrt(domain.controlVolume() / static_cast<double>(std::max<std::size_t>(nodes.size(), 1)));
-    grid_ = bucketsOver(box, cell);
-    start_.assign(grid_.n[0] * grid_.n[1] * grid_.n[2] + 1, 0);
-    std::vector<std::size_t> cellOf(nodes.size());
-    for (std::size_t i = 0; i < nodes.size(); ++i) ++start_[(cellOf[i] = grid_.index(grid_.at(nodes[i].p))) + 1];
-    for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
-    members_.resize(nodes.size());
-    std::vector<std::size_t> fill(start_.begin(), start_.end() - 1);
-    for (std::size_t i = 0; i < nodes.size(); ++i) members_[fill[cellOf[i]]++] = static_cast<std::uint32_t>(i);
-  }
-
-  // The nearest node to p (the first in index order among equally near).
-  std::uint32_t nearest(const Vec3& p) const {
-    auto c = grid_.at(p);
-    std::uint32_t best = 0;
-    double bestDistance = std::numeric_limits<double>::infinity();
-    std::size_t reach = *std::max_element(grid_.n.begin(), grid_.n.end());
-    for (std::size_t r = 0; r <= reach; ++r) {
-      forShell(c, r, [&](std::size_t cell) {
-        for (std::size_t k = start_[cell]; k < start_[cell + 1]; ++k) {
-          std::uint32_t i = members_[k];
-          Vec3 d = nodes_[i].p - p;
-          double d2 = dot(d, d);
-          if (d2 < bestDistance || (d2 == bestDistance && i < best)) {
-            bestDistance = d2;
-            best = i;
-          }
-        }
-      });
-      // Every node in a farther shell is at least r cells away from p.
-      double bound = static_cast<double>(r) * grid_.cell;
-      if (bestDistance <= bound * bound) break;
-    }
-    return best;
-  }
-
- private:
-  // Visits the cells at Chebyshev distance exactly r from cell c.
-  template <class Visit>
-  void forShell(const std::array<std::size_t, 3>& c, std::size_t r, Visit visit) const {
-    auto lo = [&](int j) { return c[j] >= r ? c[j] - r : 0; };
-    auto hi = [&](int j) { return std::min(c[j] + r, grid_.n[j] - 1); };
-    for (std::size_t z = lo(2); z <= hi(2); ++z)
-      for (std::size_t y = lo(1); y <= hi(1); ++y)
-        for (std::size_t x = lo(0); x <= hi(0); ++x) {
-          std::size_t d = std::max({x > c[0] ? x - c[0] : c[0] - x, y > c[1] ? y - c[1] : c[1] - y,
-                                    z > c[2] ? z - c[2] : c[2] - z});
-          if (d == r) visit(grid_.index({x, y, z}));
-        }
-  }
-
-  const std::vector<Node>& nodes_;
-  Buckets grid_;
-  std::vector<std::size_t> start_;
-  std::vector<std::uint32_t> members_;
 };
 
 // Each sample's nearest node; only the samples `pulling` marks, when it is
@@ -342,7 +240,8 @@ std::size_t boundaryPhase(const Domain& domain, std::vector<Node>& nodes, bool s
   // the edges act second, so a node an edge pulls ends on the edge.
   std::vector<std::vector<Pull>> pulls;
   {
-    NodeGrid grid(domain, nodes);
+    double cell = std::cbrt(domain.controlVolume() / static_cast<double>(std::max<std::size_t>(nodes.size(), 1)));
+    NodeGrid grid(nodes, cell, domain.box());
     pulls = edgePulls(grid, domain, nodes, weights, local.edgeSamples);
     pullByFaces(grid, domain, nodes, weights, local.faceSamples);
   }
