@@ -1,44 +1,44 @@
 #include "mesh/topology.hpp"
 
 #include <algorithm>
-#include <unordered_map>
 
 namespace featc::mesh {
 
-namespace {
-
-struct FaceKeyHash {
-  std::size_t operator()(const Triangle& f) const {
-    std::uint64_t h = f[0];
-    h = h * 0x9E3779B97F4A7C15ULL ^ f[1];
-    h = h * 0x9E3779B97F4A7C15ULL ^ f[2];
-    return static_cast<std::size_t>(h ^ (h >> 29));
-  }
-};
-
-Triangle sortedFace(Triangle f) {
-  std::sort(f.begin(), f.end());
-  return f;
-}
-
-}  // namespace
-
+// The tet across a face is found in the ring of one of the face's nodes,
+// the one with the fewest tets: a hash table of faces cost three times as
+// much (an allocation per face). A face already paired is skipped, so that
+// equal faces pair off in tet order even where more than two tets share one.
 std::vector<std::array<std::int64_t, 4>> tetNeighbours(const std::vector<Tet>& tets,
                                                        const std::vector<bool>& alive) {
   std::vector<std::array<std::int64_t, 4>> neighbours(
       tets.size(), {kNoNeighbour, kNoNeighbour, kNoNeighbour, kNoNeighbour});
-  std::unordered_map<Triangle, std::pair<std::int64_t, int>, FaceKeyHash> open;
-  open.reserve(tets.size() * 2);
+  auto counted = [&alive](std::size_t i) { return alive.empty() || alive[i]; };
+  std::uint32_t nodes = 0;
+  for (const Tet& t : tets)
+    for (std::uint32_t v : t) nodes = std::max(nodes, v + 1);
+  NodeRings rings(nodes, tets);
+  auto ringSize = [&rings](std::uint32_t v) { return rings.start[v + 1] - rings.start[v]; };
   for (std::size_t i = 0; i < tets.size(); ++i) {
-    if (!alive.empty() && !alive[i]) continue;
+    if (!counted(i)) continue;
     for (int k = 0; k < 4; ++k) {
-      Triangle key = sortedFace(tetFace(tets[i], k));
-      auto [it, inserted] = open.try_emplace(key, static_cast<std::int64_t>(i), k);
-      if (inserted) continue;
-      auto [other, otherK] = it->second;
-      neighbours[i][k] = other;
-      neighbours[other][otherK] = static_cast<std::int64_t>(i);
-      open.erase(it);
+      if (neighbours[i][k] != kNoNeighbour) continue;
+      Triangle f = tetFace(tets[i], k);
+      std::rotate(f.begin(), std::min_element(f.begin(), f.end(), [&](std::uint32_t a, std::uint32_t b) {
+                    return ringSize(a) < ringSize(b);
+                  }), f.end());
+      for (std::size_t q = rings.start[f[0]]; q < rings.start[f[0] + 1]; ++q) {
+        std::uint32_t j = rings.tets[q];
+        if (j == i || !counted(j)) continue;
+        int opposite = -1, shared = 0;
+        for (int r = 0; r < 4; ++r) {
+          if (tets[j][r] == f[1] || tets[j][r] == f[2]) ++shared;
+          else if (tets[j][r] != f[0]) opposite = r;
+        }
+        if (shared != 2 || neighbours[j][opposite] != kNoNeighbour) continue;
+        neighbours[i][k] = j;
+        neighbours[j][opposite] = static_cast<std::int64_t>(i);
+        break;
+      }
     }
   }
   return neighbours;
