@@ -264,13 +264,6 @@ std::size_t movePasses(std::vector<Vec3>& points, const std::vector<Tet>& tets, 
   return moved;
 }
 
-// The circumcentre of the tet abcd (not degenerate).
-Vec3 circumcentre(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  Vec3 u = b - a, v = c - a, w = d - a;
-  double twice = 2 * dot(u, cross(v, w));
-  return a + (1 / twice) * (dot(u, u) * cross(v, w) + dot(v, v) * cross(w, u) + dot(w, w) * cross(u, v));
-}
-
 // Eq. 4.1 on the final connectivity: the volume-weighted mean of the
 // circumcentres of v's ring.
 std::optional<Vec3> ringCentre(const std::vector<Vec3>& p, const std::vector<Tet>& tets, const NodeRings& rings,

@@ -12,6 +12,7 @@
 
 #include "mesh/domain.hpp"
 #include "mesh/features.hpp"
+#include "mesh/node_grid.hpp"
 #include "mesh/splice.hpp"
 #include "mesh/topology.hpp"
 
@@ -429,6 +430,19 @@ bool finishSplicedStages(const Domain& domain, const OptimisedNodes& optimised, 
   MeshStats& stats = result.stats;
   TetMesh mesh = meshOfNodes(optimised.nodes);
   std::vector<bool> boundaryNode = boundaryNodes(mesh);
+  // The nodes in a grid, for the splice's question whether a tet beyond its
+  // core is one of the triangulation of all nodes: built when first asked.
+  std::optional<NodeGrid> grid;
+  auto delaunay = [&](const Tet& t) {
+    if (!grid) grid.emplace(optimised.nodes, stats.spacing);
+    const auto& p = mesh.points;
+    Vec3 centre = circumcentre(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
+    double radius = distance(centre, p[t[0]]);
+    return !grid->any(centre, radius * (1 + 1e-9), [&](std::uint32_t i) {
+      return std::find(t.begin(), t.end(), i) == t.end() &&
+             inOrOnCircumsphere(p[t[0]], p[t[1]], p[t[2]], p[t[3]], p[i]);
+    });
+  };
   std::optional<Splice> spliced;
   std::size_t layers = 0;
   for (const SpliceZone& z : kSpliceZones) {
@@ -441,7 +455,8 @@ bool finishSplicedStages(const Domain& domain, const OptimisedNodes& optimised, 
     spliced = spliceConnectivity({mesh.points, boundaryNode, reused.previous.tets, reused.mapped,
                                   reused.previous.points.size(), reused.previousOf,
                                   reused.previous.boundaryTriangles, zone, core,
-                                  [&domain](const Vec3& p) { return domain.inside(p); }, options.extraction});
+                                  [&domain](const Vec3& p) { return domain.inside(p); }, delaunay,
+                                  options.extraction});
     if (spliced) break;
   }
   if (!spliced) {

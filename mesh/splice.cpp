@@ -105,6 +105,7 @@ class Splicer {
   bool kept(std::size_t o) const { return mappable(o) && !inX_[o]; }
   bool reused(std::uint32_t v) const { return in_.previousOf[v] != kNotReused; }
   bool inCore(const Tet& t) const { return in_.core[t[0]] && in_.core[t[1]] && in_.core[t[2]] && in_.core[t[3]]; }
+  bool inZone(const Tet& t) const { return in_.zone[t[0]] && in_.zone[t[1]] && in_.zone[t[2]] && in_.zone[t[3]]; }
 
   // Previous mappable tets with face f (indices of `points`).
   template <class Visit>
@@ -157,10 +158,13 @@ class Splicer {
       // A tet reaching out of the core across a face of boundary nodes, or
       // a flat one of boundary nodes, spans the outside of the model or a
       // planar face of it, where the zone has no nodes: the face is on the
-      // boundary (the boundary check tells). Any other tet there needs a
-      // larger zone.
-      aborted_ = aborted_ || !(outward || peelCandidate(delaunay_[d]));
-      return;
+      // boundary (the boundary check tells). Any other tet there must be
+      // one of the triangulation of all nodes, else a larger zone is needed.
+      if (outward || peelCandidate(delaunay_[d])) return;
+      if (!in_.delaunay(delaunay_[d])) {
+        aborted_ = true;
+        return;
+      }
     }
     inR_[d] = true;
     work_.push_back({Work::R, d});
@@ -172,9 +176,10 @@ class Splicer {
       });
   }
 
+  // A previous tet beyond the zone has no Delaunay tets to replace it.
   void addX(std::size_t o) {
     if (inX_[o] || !mappable(o)) return;
-    if (!inCore(in_.mapped[o])) {
+    if (!inZone(in_.mapped[o])) {
       aborted_ = true;
       return;
     }

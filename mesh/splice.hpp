@@ -38,9 +38,12 @@ struct SpliceInput {
   // The nodes the Delaunay triangulation is built over, and the ones a new
   // tet may use (within `zone`, away from its edge, where the triangulation
   // of the zone is that of all nodes). New and moved nodes lie in `core`.
+  // A new tet beyond the core is used when `delaunay` says it is a tet of
+  // the triangulation of all nodes.
   const std::vector<bool>& zone;
   const std::vector<bool>& core;
   std::function<bool(const Vec3&)> inside;  // inside the control mesh
+  std::function<bool(const Tet&)> delaunay;  // no node inside or on t's circumsphere
   ExtractionOptions extraction;
 };
 

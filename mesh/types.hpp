@@ -29,6 +29,13 @@ inline double signedVolume(const Vec3& a, const Vec3& b, const Vec3& c, const Ve
   return dot(cross(b - a, c - a), d - a) / 6.0;
 }
 
+// The circumcentre of the tet abcd (not degenerate).
+inline Vec3 circumcentre(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  Vec3 u = b - a, v = c - a, w = d - a;
+  double twice = 2 * dot(u, cross(v, w));
+  return a + (1 / twice) * (dot(u, u) * cross(v, w) + dot(v, v) * cross(w, u) + dot(w, w) * cross(u, v));
+}
+
 struct Box {
   Vec3 min{0, 0, 0}, max{0, 0, 0};
   Vec3 size() const { return max - min; }

@@ -523,4 +523,9 @@ std::vector<Tet> delaunayTets(const std::vector<Vec3>& points) {
   return tets;
 }
 
+bool inOrOnCircumsphere(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& p) {
+  return CGAL::side_of_bounded_sphere(toPoint(a), toPoint(b), toPoint(c), toPoint(d), toPoint(p)) !=
+         CGAL::ON_UNBOUNDED_SIDE;
+}
+
 }  // namespace featc::mesh

@@ -132,4 +132,8 @@ std::size_t boundaryPhase(const Domain& domain, std::vector<Node>& nodes, bool s
 // of coincident nodes it keeps a fixed one).
 std::vector<Tet> delaunayTets(const std::vector<Vec3>& points);
 
+// Whether p lies inside or on the circumsphere of tet abcd (CGAL's exact
+// predicate).
+bool inOrOnCircumsphere(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& p);
+
 }  // namespace featc::mesh

@@ -3,6 +3,7 @@
 // moved.
 #include <catch2/catch.hpp>
 
+#include <functional>
 #include <map>
 #include <set>
 
@@ -118,10 +119,23 @@ Reuse reuseAllBut(const Cube& c, const std::vector<Tet>& previous, std::optional
   return r;
 }
 
+// Whether no point lies inside or on t's circumsphere (every point tried).
+bool delaunayAmong(const std::vector<Vec3>& points, const Tet& t) {
+  const auto& p = points;
+  for (std::uint32_t i = 0; i < p.size(); ++i)
+    if (std::find(t.begin(), t.end(), i) == t.end() && inOrOnCircumsphere(p[t[0]], p[t[1]], p[t[2]], p[t[3]], p[i]))
+      return false;
+  return true;
+}
+
+// `delaunay` answers for the new tets beyond the core; by default every
+// point is tried.
 std::optional<Splice> splice(const std::vector<Vec3>& points, const Cube& c, const std::vector<Tet>& previous,
-                             const std::vector<Triangle>& previousBoundary, const Reuse& r) {
+                             const std::vector<Triangle>& previousBoundary, const Reuse& r,
+                             std::function<bool(const Tet&)> delaunay = {}) {
+  if (!delaunay) delaunay = [&points](const Tet& t) { return delaunayAmong(points, t); };
   return spliceConnectivity({points, c.boundary, previous, r.mapped, c.points.size(), r.previousOf, previousBoundary,
-                             r.zone, r.core, Cube::inside, {}});
+                             r.zone, r.core, Cube::inside, delaunay, {}});
 }
 
 }  // namespace
@@ -167,11 +181,37 @@ TEST_CASE("a splice around a moved node replaces only tets near it, and the mesh
   CHECK(s->keptCount + s->replaced <= previous.size());
 }
 
-TEST_CASE("a splice whose new tets would leave the core gives nothing", "[mesh][remesh]") {
+TEST_CASE("a splice whose new tets would leave the core, where they are not Delaunay tets of all nodes, gives nothing",
+          "[mesh][remesh]") {
   Cube c;
   std::size_t flips = 0;
   auto previous = improvedMesh(c, flips);
   auto points = c.points;
   points[c.centre] = points[c.centre] + Vec3{0.3, -0.2, 0.25};
-  CHECK_FALSE(splice(points, c, previous, boundaryFaces(previous), reuseAllBut(c, previous, c.centre, 1.1)));
+  CHECK_FALSE(splice(points, c, previous, boundaryFaces(previous), reuseAllBut(c, previous, c.centre, 1.1),
+                     [](const Tet&) { return false; }));
+}
+
+TEST_CASE("a splice uses new tets beyond the core that are Delaunay tets of all nodes", "[mesh][remesh]") {
+  Cube c;
+  std::size_t flips = 0;
+  auto previous = improvedMesh(c, flips);
+  auto points = c.points;
+  points[c.centre] = points[c.centre] + Vec3{0.3, -0.2, 0.25};
+  Reuse r = reuseAllBut(c, previous, c.centre, 1.1);
+  std::size_t asked = 0;
+  auto s = splice(points, c, previous, boundaryFaces(previous), r, [&](const Tet& t) {
+    ++asked;
+    return delaunayAmong(points, t);
+  });
+  REQUIRE(s);
+  CHECK(asked > 0);
+  checkConforming(s->tets, s->boundary);
+  CHECK(volumeOf(points, s->tets) == Approx(216.0).epsilon(1e-12));
+  for (const Tet& t : s->tets) CHECK(signedVolume(points[t[0]], points[t[1]], points[t[2]], points[t[3]]) > 0);
+  // Beyond the core only Delaunay tets of all nodes were added.
+  for (std::size_t i = s->keptCount; i < s->tets.size(); ++i) {
+    const Tet& t = s->tets[i];
+    if (!(r.core[t[0]] && r.core[t[1]] && r.core[t[2]] && r.core[t[3]])) CHECK(delaunayAmong(points, t));
+  }
 }
