@@ -240,19 +240,35 @@ struct Domain::Impl {
 
 bool Domain::inside(const Vec3& p) const { return impl_->control.contains(p); }
 
-BoundaryPoint Domain::closestBoundaryPoint(const Vec3& p) const {
-  auto [point, primitive] = impl_->tree.closest_point_and_primitive(toPoint(p));
-  std::size_t index = static_cast<std::size_t>(primitive - impl_->triangles.cbegin());
-  std::uint32_t original = impl_->triangleOf[index];
-  const auto& t = impl_->boundary.triangles[original];
-  const auto& pts = impl_->boundary.points;
+namespace {
+
+BoundaryPoint boundaryPointOf(const Domain::Impl& impl, const Vec3& p, const K::Point_3& point,
+                              Triangles::const_iterator primitive) {
+  std::size_t index = static_cast<std::size_t>(primitive - impl.triangles.cbegin());
+  std::uint32_t original = impl.triangleOf[index];
+  const auto& t = impl.boundary.triangles[original];
+  const auto& pts = impl.boundary.points;
   Vec3 normal = cross(pts[t[1]] - pts[t[0]], pts[t[2]] - pts[t[0]]);
   BoundaryPoint b;
   b.point = toVec(point);
   b.normal = (1.0 / norm(normal)) * normal;
-  b.face = impl_->boundary.triangleFace[original];
+  b.face = impl.boundary.triangleFace[original];
   b.distance = distance(p, b.point);
+  b.triangle = index;
   return b;
+}
+
+}  // namespace
+
+BoundaryPoint Domain::closestBoundaryPoint(const Vec3& p) const {
+  auto [point, primitive] = impl_->tree.closest_point_and_primitive(toPoint(p));
+  return boundaryPointOf(*impl_, p, point, primitive);
+}
+
+BoundaryPoint Domain::closestBoundaryPoint(const Vec3& p, const BoundaryPoint& near) const {
+  auto hint = std::make_pair(toPoint(near.point), impl_->triangles.cbegin() + static_cast<std::ptrdiff_t>(near.triangle));
+  auto [point, primitive] = impl_->tree.closest_point_and_primitive(toPoint(p), hint);
+  return boundaryPointOf(*impl_, p, point, primitive);
 }
 
 Vec3 Domain::closestOnCurve(std::uint32_t curve, const Vec3& p) const {

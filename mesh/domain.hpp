@@ -30,6 +30,7 @@ struct BoundaryPoint {
   Vec3 normal{0, 0, 1};  // outward unit normal of the boundary there
   std::uint32_t face = 0;  // design face id
   double distance = 0;
+  std::size_t triangle = 0;  // where the search found it (a hint for the next search)
 };
 
 struct DomainOptions {
@@ -45,6 +46,10 @@ class Domain {
   // Inside the control mesh (TetGen's tetrahedralisation of the boundary).
   bool inside(const Vec3& p) const;
   BoundaryPoint closestBoundaryPoint(const Vec3& p) const;
+  // The same, searched from `near`, a boundary point found before: much
+  // faster when p is close to it. Of equally close triangles (p nearest to
+  // an edge between them) it may name another.
+  BoundaryPoint closestBoundaryPoint(const Vec3& p, const BoundaryPoint& near) const;
   // The closest point of model edge boundary().curves[curve].
   Vec3 closestOnCurve(std::uint32_t curve, const Vec3& p) const;
 

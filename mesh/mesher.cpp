@@ -252,12 +252,17 @@ void assignAttributes(const Domain& domain, const kernel::Model& model, const ke
 
 // Boundary nodes move on their face (staying on it) or along their model edge.
 Placement onItsEntity(const Domain& domain, const TetMesh& mesh) {
-  return [&domain, &mesh](std::uint32_t v, const Vec3& candidate) -> std::optional<Vec3> {
+  // A face node's trials lie close to each other: the search for their
+  // closest boundary point starts from the one found for its trial before.
+  std::vector<std::optional<BoundaryPoint>> found(mesh.points.size());
+  return [&domain, &mesh, found](std::uint32_t v, const Vec3& candidate) mutable -> std::optional<Vec3> {
     switch (mesh.nodeKind[v]) {
       case NodeKind::Interior: return candidate;
       case NodeKind::Edge: return domain.closestOnCurve(mesh.nodeEntity[v], candidate);
       case NodeKind::Face: {
-        BoundaryPoint b = domain.closestBoundaryPoint(candidate);
+        std::optional<BoundaryPoint>& before = found[v];
+        BoundaryPoint b = before ? domain.closestBoundaryPoint(candidate, *before) : domain.closestBoundaryPoint(candidate);
+        before = b;
         if (b.face != mesh.nodeEntity[v]) return std::nullopt;
         return b.point;
       }
