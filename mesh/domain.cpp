@@ -6,6 +6,7 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Simple_cartesian.h>
 
 #include <algorithm>
 #include <array>
@@ -20,12 +21,23 @@ namespace featc::mesh {
 
 namespace {
 
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+// The AABB tree's kernel. Its predicates only steer the closest-point
+// search (a wrong one in a tie names another of the equally close
+// triangles), so plain doubles. With exact (filtered) predicates the
+// queries took a third longer: tool1-ab's remesh at 100,000 nodes spent
+// 0.24 s against 0.18 s in its free stage, for the same mesh.
+using K = CGAL::Simple_cartesian<double>;
 using Triangles = std::vector<K::Triangle_3>;
 using Primitive = CGAL::AABB_triangle_primitive<K, Triangles::const_iterator>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 
 K::Point_3 toPoint(const Vec3& p) { return {p[0], p[1], p[2]}; }
+
+// Exactly (a projection onto the triangle needs its plane).
+bool collinear(const Vec3& a, const Vec3& b, const Vec3& c) {
+  using Exact = CGAL::Exact_predicates_inexact_constructions_kernel::Point_3;
+  return CGAL::collinear(Exact(a[0], a[1], a[2]), Exact(b[0], b[1], b[2]), Exact(c[0], c[1], c[2]));
+}
 Vec3 toVec(const K::Point_3& p) { return {p.x(), p.y(), p.z()}; }
 
 // Samples of one face falling in the same cell of a grid of the sample
@@ -307,9 +319,8 @@ DomainResult makeDomain(kernel::BoundaryTriangulation boundary, const DomainOpti
   for (std::uint32_t c : b.corners) impl->corners.push_back(b.points[c]);
   for (std::size_t i = 0; i < b.triangles.size(); ++i) {
     const auto& t = b.triangles[i];
-    K::Triangle_3 triangle(toPoint(b.points[t[0]]), toPoint(b.points[t[1]]), toPoint(b.points[t[2]]));
-    if (triangle.is_degenerate()) continue;
-    impl->triangles.push_back(triangle);
+    if (collinear(b.points[t[0]], b.points[t[1]], b.points[t[2]])) continue;
+    impl->triangles.emplace_back(toPoint(b.points[t[0]]), toPoint(b.points[t[1]]), toPoint(b.points[t[2]]));
     impl->triangleOf.push_back(static_cast<std::uint32_t>(i));
   }
   impl->tree.insert(impl->triangles.cbegin(), impl->triangles.cend());
