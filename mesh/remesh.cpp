@@ -151,7 +151,9 @@ std::vector<Node> fillNewCells(const Domain& domain, const Correspondence& c, co
       for (std::size_t x = 0; x < n[0]; ++x) {
         Vec3 corner{box.min[0] + x * size[0], box.min[1] + y * size[1], box.min[2] + z * size[2]};
         Vec3 centre = corner + 0.5 * size;
-        if (!domain.inside(centre) || filledBefore(c, maps, rankOf, maps.size(), centre, owners)) continue;
+        // The point queries first: most cells lie in copycells, and the
+        // inside test costs more.
+        if (filledBefore(c, maps, rankOf, maps.size(), centre, owners) || !domain.inside(centre)) continue;
         Vec3 p = centre;
         for (int attempt = 0; attempt < 8; ++attempt) {
           Vec3 q{corner[0] + unit(random) * size[0], corner[1] + unit(random) * size[1],
