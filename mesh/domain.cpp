@@ -32,13 +32,13 @@ using Primitive = CGAL::AABB_triangle_primitive<K, Triangles::const_iterator>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 
 K::Point_3 toPoint(const Vec3& p) { return {p[0], p[1], p[2]}; }
+Vec3 toVec(const K::Point_3& p) { return {p.x(), p.y(), p.z()}; }
 
 // Exactly (a projection onto the triangle needs its plane).
 bool collinear(const Vec3& a, const Vec3& b, const Vec3& c) {
   using Exact = CGAL::Exact_predicates_inexact_constructions_kernel::Point_3;
   return CGAL::collinear(Exact(a[0], a[1], a[2]), Exact(b[0], b[1], b[2]), Exact(c[0], c[1], c[2]));
 }
-Vec3 toVec(const K::Point_3& p) { return {p.x(), p.y(), p.z()}; }
 
 // Samples of one face falling in the same cell of a grid of the sample
 // spacing merge into one, at their area-weighted centroid with their summed
