@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 namespace featc::mesh {
 
@@ -18,7 +19,12 @@ double volumeLengthRatio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3
   return 6.0 * std::numbers::sqrt2 * signedVolume(a, b, c, d) / (lrms * lrms * lrms);
 }
 
-std::array<double, 2> dihedralRange(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+namespace {
+
+// The least and the most cosine of the tet's six pairs of outward face
+// normals, or nothing when a face is degenerate (dihedral angles 0 and 180°).
+// The dihedral angle (180° less the normals' angle) rises with the cosine.
+std::optional<std::array<double, 2>> normalCosineRange(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   const std::array<Vec3, 4> p{a, b, c, d};
   // Outward normal of the face opposite vertex k.
   std::array<Vec3, 4> n;
@@ -28,13 +34,11 @@ std::array<double, 2> dihedralRange(const Vec3& a, const Vec3& b, const Vec3& c,
     const Vec3& w = p[(k + 3) % 4];
     Vec3 m = cross(v - u, w - u);
     double len = norm(m);
-    if (len == 0) return {0, 180};
+    if (len == 0) return std::nullopt;
     m = (1 / len) * m;
     if (dot(m, p[k] - u) > 0) m = -1 * m;
     n[k] = m;
   }
-  // The angle (180° less the normals' angle) rises with the normals'
-  // cosine: two arc cosines per element instead of six.
   double most = -1, least = 1;
   for (int k = 0; k < 4; ++k)
     for (int l = k + 1; l < 4; ++l) {
@@ -42,8 +46,38 @@ std::array<double, 2> dihedralRange(const Vec3& a, const Vec3& b, const Vec3& c,
       most = std::max(most, cosine);
       least = std::min(least, cosine);
     }
-  auto angle = [](double cosine) { return 180.0 - std::acos(cosine) * 180.0 / std::numbers::pi; };
-  return {angle(least), angle(most)};
+  return std::array<double, 2>{least, most};
+}
+
+double dihedralOfCosine(double cosine) { return 180.0 - std::acos(cosine) * 180.0 / std::numbers::pi; }
+
+constexpr int kDihedralBins = 18;  // of 10°
+
+int binOfDihedral(double degrees) { return std::clamp(static_cast<int>(degrees / 10), 0, kDihedralBins - 1); }
+
+// binOfDihedral(dihedralOfCosine(cosine)) without an arc cosine: the bin is
+// the number of bin edges (10°, 20°, ... 170°) whose cosine is at most this
+// one. Within 1e-9 of an edge's cosine (some 3e-7°) the angle decides, so
+// that the bins are those of the angles to the last bit.
+int binOfCosine(double cosine) {
+  static const std::array<double, kDihedralBins - 1> edges = [] {
+    std::array<double, kDihedralBins - 1> e{};
+    for (int k = 1; k < kDihedralBins; ++k) e[k - 1] = -std::cos(10.0 * k * std::numbers::pi / 180.0);
+    return e;
+  }();
+  auto above = std::upper_bound(edges.begin(), edges.end(), cosine);
+  bool nearEdge = (above != edges.end() && *above - cosine < 1e-9) ||
+                  (above != edges.begin() && cosine - *(above - 1) < 1e-9);
+  if (nearEdge) return binOfDihedral(dihedralOfCosine(cosine));
+  return static_cast<int>(above - edges.begin());
+}
+
+}  // namespace
+
+std::array<double, 2> dihedralRange(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  auto cosines = normalCosineRange(a, b, c, d);
+  if (!cosines) return {0, 180};
+  return {dihedralOfCosine((*cosines)[0]), dihedralOfCosine((*cosines)[1])};
 }
 
 double tetQuality(const std::vector<Vec3>& points, const Tet& t) {
@@ -62,8 +96,10 @@ QualityReport qualityOf(const std::vector<Vec3>& points, const std::vector<Tet>&
   if (tets.empty()) return r;
   std::vector<double> q;
   q.reserve(tets.size());
-  r.dihedralMin = 180;
-  r.dihedralMax = 0;
+  // The extreme angles come from the extreme cosines: two arc cosines per
+  // mesh, not per element.
+  double leastCosine = 1, mostCosine = -1;
+  bool flat = false;
   double sum = 0;
   for (const Tet& t : tets) {
     const Vec3 &a = points[t[0]], &b = points[t[1]], &c = points[t[2]], &d = points[t[3]];
@@ -74,12 +110,21 @@ QualityReport qualityOf(const std::vector<Vec3>& points, const std::vector<Tet>&
     if (value < 0.1) ++r.below01;
     int bin = std::clamp(static_cast<int>(value * 20), 0, 19);
     ++r.qHistogram[bin];
-    auto [lo, hi] = dihedralRange(a, b, c, d);
-    r.dihedralMin = std::min(r.dihedralMin, lo);
-    r.dihedralMax = std::max(r.dihedralMax, hi);
-    ++r.dihedralHistogram[std::clamp(static_cast<int>(lo / 10), 0, 17)];
-    ++r.dihedralHistogram[std::clamp(static_cast<int>(hi / 10), 0, 17)];
+    auto cosines = normalCosineRange(a, b, c, d);
+    if (!cosines) {
+      flat = true;
+      ++r.dihedralHistogram[binOfDihedral(0)];
+      ++r.dihedralHistogram[binOfDihedral(180)];
+      continue;
+    }
+    auto [least, most] = *cosines;
+    leastCosine = std::min(leastCosine, least);
+    mostCosine = std::max(mostCosine, most);
+    ++r.dihedralHistogram[binOfCosine(least)];
+    ++r.dihedralHistogram[binOfCosine(most)];
   }
+  r.dihedralMin = flat ? 0 : dihedralOfCosine(leastCosine);
+  r.dihedralMax = flat ? 180 : dihedralOfCosine(mostCosine);
   r.qMean = sum / static_cast<double>(q.size());
   std::size_t p1 = q.size() / 100;
   std::nth_element(q.begin(), q.begin() + static_cast<std::ptrdiff_t>(p1), q.end());

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "mesh/quality.hpp"
 
@@ -39,4 +41,40 @@ TEST_CASE("the quality report gives min, 1st percentile, mean, volume and histog
   std::size_t total = 0;
   for (auto n : r.qHistogram) total += n;
   CHECK(total == 1);
+}
+
+TEST_CASE("the quality report's dihedral extremes and bins are those of each element's angles", "[mesh]") {
+  // Random tets, and ones whose angles lie on a bin edge (a right angle: the
+  // cube corner) or a hair off it.
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Vec3> p;
+  std::vector<Tet> tets;
+  auto add = [&](const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+    std::uint32_t i = static_cast<std::uint32_t>(p.size());
+    p.insert(p.end(), {a, b, c, d});
+    tets.push_back({i, i + 1, i + 2, i + 3});
+  };
+  for (int k = 0; k < 2000; ++k)
+    add({unit(random), unit(random), unit(random)}, {unit(random), unit(random), unit(random)},
+        {unit(random), unit(random), unit(random)}, {unit(random), unit(random), unit(random)});
+  for (double tilt : {0.0, 1e-12, -1e-12, 1e-9, -1e-9}) add({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {tilt, 0, 1});
+  add({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0});  // flat
+  std::array<std::size_t, 18> bins{};
+  double least = 180, most = 0;
+  for (const Tet& t : tets) {
+    auto [lo, hi] = dihedralRange(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
+    least = std::min(least, lo);
+    most = std::max(most, hi);
+    ++bins[std::clamp(static_cast<int>(lo / 10), 0, 17)];
+    ++bins[std::clamp(static_cast<int>(hi / 10), 0, 17)];
+  }
+  QualityReport r = qualityOf(p, tets);
+  CHECK(r.dihedralHistogram == bins);
+  CHECK(r.dihedralMin == least);
+  CHECK(r.dihedralMax == most);
+  tets.pop_back();  // without the flat one
+  QualityReport solid = qualityOf(p, tets);
+  CHECK(solid.dihedralMin > 0);
+  CHECK(solid.dihedralMax < 180);
 }
