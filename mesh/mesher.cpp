@@ -9,6 +9,7 @@
 #include <map>
 #include <numbers>
 #include <sstream>
+#include <unordered_map>
 
 #include "mesh/domain.hpp"
 #include "mesh/features.hpp"
@@ -254,15 +255,17 @@ void assignAttributes(const Domain& domain, const kernel::Model& model, const ke
 Placement onItsEntity(const Domain& domain, const TetMesh& mesh) {
   // A face node's trials lie close to each other: the search for their
   // closest boundary point starts from the one found for its trial before.
-  std::vector<std::optional<BoundaryPoint>> found(mesh.points.size());
+  // Kept per node that has trials (a remesh moves few of the mesh's nodes).
+  std::unordered_map<std::uint32_t, BoundaryPoint> found;
   return [&domain, &mesh, found](std::uint32_t v, const Vec3& candidate) mutable -> std::optional<Vec3> {
     switch (mesh.nodeKind[v]) {
       case NodeKind::Interior: return candidate;
       case NodeKind::Edge: return domain.closestOnCurve(mesh.nodeEntity[v], candidate);
       case NodeKind::Face: {
-        std::optional<BoundaryPoint>& before = found[v];
-        BoundaryPoint b = before ? domain.closestBoundaryPoint(candidate, *before) : domain.closestBoundaryPoint(candidate);
-        before = b;
+        auto before = found.find(v);
+        BoundaryPoint b = before != found.end() ? domain.closestBoundaryPoint(candidate, before->second)
+                                                : domain.closestBoundaryPoint(candidate);
+        found.insert_or_assign(v, b);
         if (b.face != mesh.nodeEntity[v]) return std::nullopt;
         return b.point;
       }
