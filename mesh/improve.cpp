@@ -202,6 +202,23 @@ RingQuality ringQuality(const std::vector<Vec3>& p, const std::vector<Tet>& tets
   return r;
 }
 
+// v's ring quality when every tet of the ring has q above `floor`, else
+// nothing: a trial is kept only when it raises the ring's worst q, so most
+// trials are decided by the first tet they make no better than that.
+std::optional<RingQuality> ringQualityAbove(const std::vector<Vec3>& p, const std::vector<Tet>& tets,
+                                            const NodeRings& rings, std::uint32_t v, double floor) {
+  RingQuality r;
+  double sum = 0;
+  for (std::size_t k = rings.start[v]; k < rings.start[v + 1]; ++k) {
+    double q = tetQuality(p, tets[rings.tets[k]]);
+    if (q <= floor) return std::nullopt;
+    r.worst = std::min(r.worst, q);
+    sum += q;
+  }
+  r.mean = sum / static_cast<double>(std::max<std::size_t>(1, rings.start[v + 1] - rings.start[v]));
+  return r;
+}
+
 double shortestEdge(const std::vector<Vec3>& p, const std::vector<Tet>& tets, const NodeRings& rings, std::uint32_t v) {
   double shortest = std::numeric_limits<double>::infinity();
   for (std::size_t k = rings.start[v]; k < rings.start[v + 1]; ++k)
@@ -249,9 +266,9 @@ std::size_t movePasses(std::vector<Vec3>& points, const std::vector<Tet>& tets, 
           candidate = *placed;
         }
         points[v] = candidate;
-        RingQuality q = ringQuality(points, tets, rings, v);
-        if (q.betterThan(best, keepMean)) {
-          best = q;
+        auto q = ringQualityAbove(points, tets, rings, v, best.worst);
+        if (q && q->betterThan(best, keepMean)) {
+          best = *q;
           bestPosition = points[v];
         }
       }
