@@ -538,11 +538,12 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   timer.done("free", inside.size(), "nodes in the local optimisation");
 
   std::size_t expanded = 0;
-  local.afterIteration = [&](int iteration, std::vector<Node>& current) {
+  // The expansion follows the Delaunay edges of the iteration's interior
+  // step: its nodes have moved since by a fraction of an edge, and a
+  // triangulation of their new places would cost as much as an iteration's.
+  local.afterIteration = [&](int iteration, std::vector<Node>& current, const std::vector<Tet>& delaunay) {
     if (std::find(kExpansions.begin(), kExpansions.end(), iteration) == kExpansions.end()) return;
-    std::vector<Vec3> at;
-    for (const Node& n : current) at.push_back(n.p);
-    moved += expandFreeSet(current, delaunayTets(at));
+    moved += expandFreeSet(current, delaunay);
     current.insert(current.end(), later[expanded].begin(), later[expanded].end());
     ++expanded;
   };

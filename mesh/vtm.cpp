@@ -165,12 +165,13 @@ std::size_t pullByEdges(std::vector<std::vector<Pull>> pulls, std::vector<Node>&
 struct InteriorStep {
   double qMin = 1, qSum = 0;
   std::size_t cells = 0;
+  std::vector<Tet> delaunay;  // with keepTets: the tets it moved the nodes on
 };
 
 // Equation 4.1 with μ = 1: each free interior node to the volume-weighted
 // mean of the circumcentres of its one-ring; a move that would leave the
 // domain is not made.
-InteriorStep moveInterior(const Domain& domain, std::vector<Node>& nodes) {
+InteriorStep moveInterior(const Domain& domain, std::vector<Node>& nodes, bool keepTets) {
   Dt dt = triangulateNodes(nodes);
   std::vector<Vec3> sum(nodes.size(), Vec3{0, 0, 0});
   std::vector<double> weight(nodes.size(), 0);
@@ -187,6 +188,7 @@ InteriorStep moveInterior(const Domain& domain, std::vector<Node>& nodes) {
       step.qSum += q;
       ++step.cells;
     }
+    if (keepTets) step.delaunay.push_back({c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()});
     if (!(volume > 0)) continue;
     Vec3 centre = toVec(CGAL::circumcenter(a, b, cc, d));
     for (int k = 0; k < 4; ++k) {
@@ -493,7 +495,7 @@ OptimisedNodes optimiseNodes(const Domain& domain, std::vector<Node> nodes, cons
     IterationStats stats;
     stats.iteration = iteration;
     stats.splits = boundaryPhase(domain, nodes, split, weights, local);
-    InteriorStep step = moveInterior(domain, nodes);
+    InteriorStep step = moveInterior(domain, nodes, static_cast<bool>(local.afterIteration));
     stats.nodes = nodes.size();
     stats.boundaryNodes = countBoundary(nodes);
     stats.qMin = step.cells ? step.qMin : 0;
@@ -502,7 +504,7 @@ OptimisedNodes optimiseNodes(const Domain& domain, std::vector<Node> nodes, cons
     result.splits += stats.splits;
     result.iterations.push_back(stats);
     if (progress) progress(stats);
-    if (local.afterIteration) local.afterIteration(iteration, nodes);
+    if (local.afterIteration) local.afterIteration(iteration, nodes, step.delaunay);
   }
   boundaryPhase(domain, nodes, false, weights, local);
   projectBoundaryNodes(domain, nodes);

@@ -193,7 +193,18 @@ TEST_CASE("only the samples a local optimisation marks pull, and its hook runs a
   none.faceSamples.assign(d.faceSamples().size(), false);
   none.edgeSamples.assign(d.edgeSamples().size(), false);
   std::vector<int> calls;
-  none.afterIteration = [&calls](int iteration, std::vector<Node>&) { calls.push_back(iteration); };
+  bool tetsOfTheNodes = true;  // the interior step's Delaunay tets, over the nodes given
+  none.afterIteration = [&](int iteration, std::vector<Node>& current, const std::vector<Tet>& delaunay) {
+    calls.push_back(iteration);
+    std::vector<bool> used(current.size(), false);
+    for (const Tet& t : delaunay)
+      for (std::uint32_t v : t) {
+        tetsOfTheNodes = tetsOfTheNodes && v < current.size();
+        if (v < current.size()) used[v] = true;
+      }
+    tetsOfTheNodes = tetsOfTheNodes && std::count(used.begin(), used.end(), true) == static_cast<long>(current.size());
+  };
   CHECK(boundaryCount(optimiseNodes(d, nodes, o, {}, none).nodes) == 0);
   CHECK(calls == std::vector<int>{1, 2, 3});
+  CHECK(tetsOfTheNodes);
 }
