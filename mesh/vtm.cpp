@@ -69,6 +69,14 @@ Dt triangulateNodes(std::vector<Node>& nodes) {
   return triangulate(positions(nodes));
 }
 
+// Whether two nodes lie at exactly the same place (the triangulation would
+// give them one vertex).
+bool anyCoincide(const std::vector<Node>& nodes) {
+  std::vector<Vec3> at = positions(nodes);
+  std::sort(at.begin(), at.end());
+  return std::adjacent_find(at.begin(), at.end()) != at.end();
+}
+
 // Per-sample pull weights of graded meshing: ds/μ⁴ (faces), dl/μ³ (edges).
 // Null: μ = 1, the weight is the sample's measure.
 struct Weights {
@@ -508,7 +516,7 @@ OptimisedNodes optimiseNodes(const Domain& domain, std::vector<Node> nodes, cons
   }
   boundaryPhase(domain, nodes, false, weights, local);
   projectBoundaryNodes(domain, nodes);
-  triangulateNodes(nodes);  // drops nodes the projection made coincide
+  if (anyCoincide(nodes)) triangulateNodes(nodes);  // drops nodes the projection made coincide
   result.nodes = std::move(nodes);
   return result;
 }

@@ -1,6 +1,7 @@
 // Node distribution and the node split (thesis 4.1, 4.3) on small domains.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <limits>
 
 #include "mesh/control_mesh.hpp"
@@ -175,6 +176,20 @@ TEST_CASE("of a fixed and a free node at the same place the fixed one stays", "[
   }
   CHECK(fixedThere == 1);
   CHECK(freeThere == 0);
+}
+
+TEST_CASE("nodes at the same place after the last boundary phase are kept once", "[mesh]") {
+  Domain d = boxDomain(10, 20, 30, 2);
+  VtmOptions o;
+  o.nodes = 500;
+  o.iterations = 0;  // only the last boundary phase and projection
+  auto nodes = distributeNodes(d, o);
+  Vec3 centre{5, 10, 15};
+  nodes.push_back(Node{centre, NodeKind::Interior, false, UINT32_MAX});
+  nodes.push_back(Node{centre, NodeKind::Interior, false, UINT32_MAX});
+  auto optimised = optimiseNodes(d, nodes, o);
+  CHECK(optimised.nodes.size() == nodes.size() - 1);
+  CHECK(std::count_if(optimised.nodes.begin(), optimised.nodes.end(), [&](const Node& n) { return n.p == centre; }) == 1);
 }
 
 TEST_CASE("only the samples a local optimisation marks pull, and its hook runs after each iteration",
