@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <array>
-#include <unordered_map>
 
 #include "mesh/quality.hpp"
 #include "mesh/topology.hpp"
@@ -54,7 +53,8 @@ class Splicer {
   explicit Splicer(const SpliceInput& in)
       : in_(in), previousAt_(in.previousNodes, in.previous), delaunay_(zoneDelaunay()),
         delaunayAt_(in.points.size(), delaunay_), delaunayAcross_(tetNeighbours(delaunay_)),
-        exterior_(delaunay_.size(), false), inR_(delaunay_.size(), false), inX_(in.previous.size(), false) {
+        acrossSlot_(in.previous.size(), kNotSearched), exterior_(delaunay_.size(), false),
+        inR_(delaunay_.size(), false), inX_(in.previous.size(), false) {
     for (std::size_t d = 0; d < delaunay_.size(); ++d) exterior_[d] = outsideByRule3(delaunay_[d]);
   }
 
@@ -117,18 +117,26 @@ class Splicer {
   }
   // The previous tets across the faces of previous tet o (opposite each
   // vertex), searched once: seeding, the closure and collecting all ask.
-  const std::array<std::int64_t, 4>& previousAcross(std::size_t o) const {
-    auto [entry, added] = previousAcross_.try_emplace(o);
-    if (!added) return entry->second;
-    for (int k = 0; k < 4; ++k) {
-      Triangle g = tetFace(in_.previous[o], k);
-      std::int64_t& across = entry->second[k];
-      across = kNone;
-      previousAt_.around(g[0], [&](std::uint32_t n) {
-        if (n != o && hasFace(in_.previous[n], g)) across = n;
-      });
-    }
-    return entry->second;
+  // Two rings tell all four: the tet across a face with t[0] is in t[0]'s
+  // ring, the one across the face without it in t[1]'s.
+  std::array<std::int64_t, 4> previousAcross(std::size_t o) const {
+    std::uint32_t& slot = acrossSlot_[o];
+    if (slot != kNotSearched) return across_[slot];
+    const Tet& t = in_.previous[o];
+    std::array<std::int64_t, 4> found{kNone, kNone, kNone, kNone};
+    previousAt_.around(t[0], [&](std::uint32_t n) {
+      if (n == o) return;
+      const Tet& m = in_.previous[n];
+      std::array<bool, 4> has{true, hasNode(m, t[1]), hasNode(m, t[2]), hasNode(m, t[3])};
+      for (int k = 1; k < 4; ++k)
+        if (has[(k % 3) + 1] && has[((k + 1) % 3) + 1]) found[k] = n;  // the two of t[1..3] besides t[k]
+    });
+    previousAt_.around(t[1], [&](std::uint32_t n) {
+      if (n != o && hasNode(in_.previous[n], t[2]) && hasNode(in_.previous[n], t[3])) found[0] = n;
+    });
+    slot = static_cast<std::uint32_t>(across_.size());
+    across_.push_back(found);
+    return found;
   }
   // The Delaunay tet with face f on f's outer side (or inner side).
   std::int64_t delaunayWithFace(const Triangle& f, bool outer) const {
@@ -376,7 +384,9 @@ class Splicer {
   std::vector<Tet> delaunay_;
   NodeRings delaunayAt_;
   std::vector<std::array<std::int64_t, 4>> delaunayAcross_;
-  mutable std::unordered_map<std::size_t, std::array<std::int64_t, 4>> previousAcross_;
+  static constexpr std::uint32_t kNotSearched = UINT32_MAX;
+  mutable std::vector<std::uint32_t> acrossSlot_;  // per previous tet: its entry in across_, once searched
+  mutable std::vector<std::array<std::int64_t, 4>> across_;
   std::vector<bool> exterior_, inR_, inX_;
   std::vector<Work> work_;
   bool aborted_ = false;
