@@ -1,6 +1,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(featc_cli STATIC
+  allocator.cpp
   analysis_mesh.cpp
   calculix_deck.cpp
   calculix_results.cpp

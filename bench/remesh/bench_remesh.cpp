@@ -20,6 +20,7 @@
 #include <optional>
 #include <sstream>
 
+#include "cli/allocator.hpp"
 #include "cli/pipeline.hpp"
 #include "mesh/mesher.hpp"
 #include "mesh/remesh.hpp"
@@ -94,6 +95,7 @@ std::string quality(const mesh::QualityReport& q) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  featc::cli::keepFreedMemoryForReuse();  // as featc does
   std::vector<std::size_t> targets{15000, 100000};
   std::vector<int> iterations{5, 10};
   std::vector<std::string> names;

@@ -1,0 +1,11 @@
+// Process-wide allocator settings for the programs that mesh (featc and the
+// benchmarks, which must time what featc does).
+#pragma once
+
+namespace featc::cli {
+
+// Keeps freed memory in the heap for reuse instead of giving it back to the
+// kernel. Call once, first thing in main.
+void keepFreedMemoryForReuse();
+
+}  // namespace featc::cli
