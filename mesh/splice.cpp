@@ -126,10 +126,13 @@ class Splicer {
     std::array<std::int64_t, 4> found{kNone, kNone, kNone, kNone};
     previousAt_.around(t[0], [&](std::uint32_t n) {
       if (n == o) return;
-      const Tet& m = in_.previous[n];
-      std::array<bool, 4> has{true, hasNode(m, t[1]), hasNode(m, t[2]), hasNode(m, t[3])};
-      for (int k = 1; k < 4; ++k)
-        if (has[(k % 3) + 1] && has[((k + 1) % 3) + 1]) found[k] = n;  // the two of t[1..3] besides t[k]
+      std::array<bool, 4> has{};  // of o's nodes t[1..3]
+      for (int j = 1; j < 4; ++j) has[j] = hasNode(in_.previous[n], t[j]);
+      for (int k = 1; k < 4; ++k) {
+        bool acrossK = true;  // n has o's face opposite t[k]
+        for (int j = 1; j < 4; ++j) acrossK = acrossK && (j == k || has[j]);
+        if (acrossK) found[k] = n;
+      }
     });
     previousAt_.around(t[1], [&](std::uint32_t n) {
       if (n != o && hasNode(in_.previous[n], t[2]) && hasNode(in_.previous[n], t[3])) found[0] = n;

@@ -196,7 +196,8 @@ InteriorStep moveInterior(const Domain& domain, std::vector<Node>& nodes, bool k
       step.qSum += q;
       ++step.cells;
     }
-    if (keepTets) step.delaunay.push_back({c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()});
+    if (keepTets)
+      step.delaunay.push_back({c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()});
     if (!(volume > 0)) continue;
     Vec3 centre = toVec(CGAL::circumcenter(a, b, cc, d));
     for (int k = 0; k < 4; ++k) {
