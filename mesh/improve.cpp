@@ -190,18 +190,6 @@ struct RingQuality {
   }
 };
 
-RingQuality ringQuality(const std::vector<Vec3>& p, const std::vector<Tet>& tets, const NodeRings& rings, std::uint32_t v) {
-  RingQuality r;
-  double sum = 0;
-  for (std::size_t k = rings.start[v]; k < rings.start[v + 1]; ++k) {
-    double q = tetQuality(p, tets[rings.tets[k]]);
-    r.worst = std::min(r.worst, q);
-    sum += q;
-  }
-  r.mean = sum / static_cast<double>(std::max<std::size_t>(1, rings.start[v + 1] - rings.start[v]));
-  return r;
-}
-
 // v's ring quality when every tet of the ring has q above `floor`, else
 // nothing: a trial is kept only when it raises the ring's worst q, so most
 // trials are decided by the first tet they make no better than that.
@@ -217,6 +205,10 @@ std::optional<RingQuality> ringQualityAbove(const std::vector<Vec3>& p, const st
   }
   r.mean = sum / static_cast<double>(std::max<std::size_t>(1, rings.start[v + 1] - rings.start[v]));
   return r;
+}
+
+RingQuality ringQuality(const std::vector<Vec3>& p, const std::vector<Tet>& tets, const NodeRings& rings, std::uint32_t v) {
+  return *ringQualityAbove(p, tets, rings, v, -std::numeric_limits<double>::infinity());
 }
 
 double shortestEdge(const std::vector<Vec3>& p, const std::vector<Tet>& tets, const NodeRings& rings, std::uint32_t v) {

@@ -13,8 +13,8 @@
 #include <map>
 #include <sstream>
 
-#include "cli/allocator.hpp"
 #include "bench/mesh/peers.hpp"
+#include "cli/allocator.hpp"
 #include "cli/pipeline.hpp"
 #include "mesh/mesher.hpp"
 #include "mesh/quality.hpp"
