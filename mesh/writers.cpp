@@ -2,16 +2,72 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
+#include <concepts>
 #include <filesystem>
 #include <functional>
 #include <map>
-#include <sstream>
+#include <ostream>
+#include <string_view>
 
 #include "grammar/atomic_file.hpp"
 
 namespace featc::mesh {
 
 namespace {
+
+// Mesh text through std::to_chars into a buffer: iostream formatting took
+// most of the time to write a mesh. Doubles are written in the shortest
+// form that reads back to the same value.
+class NumberText {
+ public:
+  explicit NumberText(std::ostream& out) : out_(out) {}
+  NumberText(const NumberText&) = delete;
+  NumberText& operator=(const NumberText&) = delete;
+  ~NumberText() { flush(); }
+
+  NumberText& operator<<(double x) { return put([x](char* first, char* last) { return std::to_chars(first, last, x); }); }
+  template <std::integral T>
+  NumberText& operator<<(T x) {
+    return put([x](char* first, char* last) { return std::to_chars(first, last, x); });
+  }
+  NumberText& operator<<(char c) {
+    room(1);
+    buffer_[used_++] = c;
+    return *this;
+  }
+  NumberText& operator<<(std::string_view text) {
+    room(text.size());
+    if (text.size() > buffer_.size()) {
+      out_.write(text.data(), static_cast<std::streamsize>(text.size()));
+    } else {
+      std::copy(text.begin(), text.end(), buffer_.data() + used_);
+      used_ += text.size();
+    }
+    return *this;
+  }
+
+ private:
+  static constexpr std::size_t kNumber = 32;  // the longest double or 64-bit integer, with room to spare
+
+  template <class Convert>
+  NumberText& put(Convert convert) {
+    room(kNumber);
+    used_ = static_cast<std::size_t>(convert(buffer_.data() + used_, buffer_.data() + buffer_.size()).ptr - buffer_.data());
+    return *this;
+  }
+  void room(std::size_t n) {
+    if (buffer_.size() - used_ < n) flush();
+  }
+  void flush() {
+    out_.write(buffer_.data(), static_cast<std::streamsize>(used_));
+    used_ = 0;
+  }
+
+  std::ostream& out_;
+  std::array<char, 1 << 16> buffer_;
+  std::size_t used_ = 0;
+};
 
 std::string lowercase(std::string text) {
   std::transform(text.begin(), text.end(), text.begin(),
@@ -66,17 +122,10 @@ int vtkCellType(const ElementBlock& b) { return b.nodesPer == 4 ? 10 : b.nodesPe
 // MSH 4.1: a Gmsh entity and physical group (tag + 1) per tag of each block,
 // physical names block by block, entities by dimension, every node in one
 // block of the first entity.
-void writeMsh(const std::vector<Vec3>& points, const std::vector<ElementBlock>& blocks, std::ostream& out) {
+void writeMsh(const std::vector<Vec3>& points, const std::vector<ElementBlock>& blocks, NumberText& out) {
   std::vector<std::map<std::uint32_t, std::vector<std::size_t>>> groups;
   for (const auto& b : blocks) groups.push_back(groupBy(*b.tags));
   Box box = boxOf(points);
-  auto boxText = [&box] {
-    std::ostringstream s;
-    s.precision(17);
-    s << box.min[0] << ' ' << box.min[1] << ' ' << box.min[2] << ' ' << box.max[0] << ' ' << box.max[1] << ' '
-      << box.max[2];
-    return s.str();
-  }();
   std::size_t entities = 0;
   std::array<std::size_t, 4> perDimension{};
   for (std::size_t i = 0; i < blocks.size(); ++i) {
@@ -94,7 +143,8 @@ void writeMsh(const std::vector<Vec3>& points, const std::vector<ElementBlock>& 
     for (std::size_t i = 0; i < blocks.size(); ++i)
       if (blocks[i].dimension == dimension)
         for (const auto& [tag, members] : groups[i])  // one physical tag, no bounding entities listed
-          out << tag + 1 << ' ' << boxText << " 1 " << tag + 1 << " 0\n";
+          out << tag + 1 << ' ' << box.min[0] << ' ' << box.min[1] << ' ' << box.min[2] << ' ' << box.max[0] << ' '
+              << box.max[1] << ' ' << box.max[2] << " 1 " << tag + 1 << " 0\n";
   out << "$EndEntities\n";
   std::size_t n = points.size();
   int nodeDimension = 3;
@@ -134,7 +184,7 @@ double cellQuality(const std::vector<Vec3>& points, const ElementBlock& b, const
 }
 
 // VTU: the blocks' cells in order, cell data `feature` (the tag) and `quality`.
-void writeVtu(const std::vector<Vec3>& points, const std::vector<ElementBlock>& blocks, std::ostream& out) {
+void writeVtu(const std::vector<Vec3>& points, const std::vector<ElementBlock>& blocks, NumberText& out) {
   std::size_t cells = 0;
   for (const auto& b : blocks) cells += b.elements.size();
   out << "<?xml version=\"1.0\"?>\n"
@@ -168,7 +218,7 @@ void writeVtu(const std::vector<Vec3>& points, const std::vector<ElementBlock>& 
 
 // Medit: Edges (only when there are segments), Triangles, Tetrahedra, each
 // element with ref tag + 1.
-void writeMedit(const std::vector<Vec3>& points, const std::vector<ElementBlock>& blocks, std::ostream& out) {
+void writeMedit(const std::vector<Vec3>& points, const std::vector<ElementBlock>& blocks, NumberText& out) {
   out << "MeshVersionFormatted 2\nDimension 3\nVertices\n" << points.size() << "\n";
   for (const Vec3& p : points) out << p[0] << ' ' << p[1] << ' ' << p[2] << " 0\n";
   for (std::size_t nodesPer : {2, 3, 4}) {
@@ -211,7 +261,8 @@ void svgHistogram(std::ostream& out, const std::array<std::size_t, N>& bins, dou
 
 std::optional<std::string> writeBlocks(const std::vector<Vec3>& points, const std::vector<ElementBlock>& blocks,
                                        const std::string& path, MeshFormat format) {
-  return writeAtomically(path, [&](std::ostream& out) {
+  return writeAtomically(path, [&](std::ostream& stream) {
+    NumberText out(stream);
     switch (format) {
       case MeshFormat::Msh: writeMsh(points, blocks, out); break;
       case MeshFormat::Vtu: writeVtu(points, blocks, out); break;

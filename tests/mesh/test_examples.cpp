@@ -1,9 +1,11 @@
 // The acceptance checks of issue 4 on the examples: volume, corners, model
 // edges, positive volumes, worst element, determinism, and the errors.
 #include <catch2/catch.hpp>
+#include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <unistd.h>
 
 #include "mesh/writers.hpp"
@@ -214,5 +216,55 @@ TEST_CASE("the writers write MSH 4.1, VTU and Medit through a temporary file", "
   }
   CHECK(files == 4);
   CHECK(writeMesh(*r.mesh, (dir / "missing" / "m.msh").string(), MeshFormat::Msh).has_value());
+  std::filesystem::remove_all(dir);
+}
+
+namespace {
+
+// The n coordinate triples that follow the line `after` (and, in MSH, the
+// block header and the n node tags), read as doubles.
+std::vector<Vec3> coordinatesAfter(const std::string& path, const std::string& after, std::size_t skipLines,
+                                   std::size_t n) {
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line) && line.find(after) == std::string::npos) {
+  }
+  for (std::size_t i = 0; i < skipLines; ++i) std::getline(in, line);
+  std::vector<Vec3> points(n);
+  for (Vec3& p : points) {
+    std::getline(in, line);
+    std::istringstream fields(line);
+    for (double& x : p) {
+      std::string text;
+      fields >> text;
+      std::from_chars(text.data(), text.data() + text.size(), x);
+    }
+  }
+  return points;
+}
+
+}  // namespace
+
+TEST_CASE("the writers' coordinates read back to the same doubles", "[mesh]") {
+  TetMesh m;
+  m.points = {{0.1, 1.0 / 3.0, 60.000000000000007},
+              {-1.1102230246251565e-16, 2.0 / 3.0, 1e-300},
+              {123456789.125, -0.0, 5e-324},
+              {100, 1.7976931348623157e308, -2.5}};
+  m.tets = {{0, 1, 2, 3}};
+  m.tetFeature = {0};
+  m.boundaryTriangles = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+  m.triangleFace = {0, 1, 2, 3};
+  m.featureNames = {"block"};
+  auto dir = std::filesystem::temp_directory_path() / ("featc_exact_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::string msh = (dir / "m.msh").string(), vtu = (dir / "m.vtu").string(), medit = (dir / "m.mesh").string();
+  for (const auto& path : {msh, vtu, medit}) REQUIRE_FALSE(writeMesh(m, path, *meshFormatFor(path)));
+  CHECK(coordinatesAfter(msh, "$Nodes", 2 + m.points.size(), m.points.size()) == m.points);
+  CHECK(coordinatesAfter(vtu, "NumberOfComponents=\"3\"", 0, m.points.size()) == m.points);
+  CHECK(coordinatesAfter(medit, "Vertices", 1, m.points.size()) == m.points);
+  std::ifstream in(msh);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK_THAT(text, Catch::Contains("$Elements\n5 5 1 5\n3 1 4 1\n1 1 2 3 4\n2 1 2 1\n2 1 3 2\n"));
   std::filesystem::remove_all(dir);
 }
