@@ -456,7 +456,7 @@ bool finishSplicedStages(const Domain& domain, const OptimisedNodes& optimised, 
   for (const SpliceZone& z : kSpliceZones) {
     layers = z.zone;
     std::vector<bool> zone, core;
-    for (std::size_t l : reused.layer) {
+    for (std::size_t l : reused.layers(z.zone)) {
       zone.push_back(l <= z.zone);
       core.push_back(l <= z.core);
     }

@@ -9,8 +9,10 @@
 #include "mesh/remesh.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <span>
 #include <unordered_map>
@@ -257,10 +259,13 @@ std::size_t freeCopiedNodes(const Domain& domain, double spacing, std::vector<No
   std::size_t copied = origin.size();
   std::vector<bool> freed = besideOtherOrigin(domain, spacing, nodes, origin, grid);
   std::vector<bool> offBoundary(copied, false);
+  std::optional<BoundaryPoint> last;  // consecutive boundary nodes mostly lie close: the search starts there
   for (std::uint32_t a = 0; a < copied; ++a) {
     Node& n = nodes[a];
     if (n.kind == NodeKind::Face || n.kind == NodeKind::Edge) {
-      BoundaryPoint b = domain.closestBoundaryPoint(n.p);
+      BoundaryPoint b = last && distance(last->point, n.p) < spacing ? domain.closestBoundaryPoint(n.p, *last)
+                                                                      : domain.closestBoundaryPoint(n.p);
+      last = b;
       offBoundary[a] = b.distance > kTolerance * spacing;
       n.entity = n.kind == NodeKind::Face ? b.face : UINT32_MAX;
     }
@@ -364,12 +369,35 @@ std::vector<bool> pullingSamples(const std::vector<std::uint32_t>& nearest, cons
   return pulling;
 }
 
-struct PositionHash {
-  std::size_t operator()(const Vec3& p) const {
-    std::size_t h = 0;
-    for (double x : p) h = h * 0x9E3779B97F4A7C15ULL ^ std::hash<double>{}(x);
-    return h;
+// The fixed nodes by their exact position, in an open-addressing table: a
+// node-based hash map spent most of the reuse stage allocating its entries.
+// Of fixed nodes at one place it finds the first.
+class FixedNodes {
+ public:
+  explicit FixedNodes(const std::vector<Node>& nodes)
+      : nodes_(nodes), slots_(std::bit_ceil(2 * nodes.size() + 1), kNotReused), mask_(slots_.size() - 1) {
+    for (std::uint32_t i = 0; i < nodes.size(); ++i) {
+      if (!nodes[i].fixed) continue;
+      std::size_t s = slotOf(nodes[i].p);
+      while (slots_[s] != kNotReused) s = (s + 1) & mask_;
+      slots_[s] = i;
+    }
   }
+  std::uint32_t at(const Vec3& p) const {
+    for (std::size_t s = slotOf(p); slots_[s] != kNotReused; s = (s + 1) & mask_)
+      if (nodes_[slots_[s]].p == p) return slots_[s];
+    return kNotReused;
+  }
+
+ private:
+  std::size_t slotOf(const Vec3& p) const {
+    std::uint64_t h = 0;
+    for (double x : p) h = (h ^ std::bit_cast<std::uint64_t>(x + 0.0)) * 0x9E3779B97F4A7C15ULL;  // + 0.0: -0 is 0
+    return static_cast<std::size_t>(h ^ (h >> 29)) & mask_;
+  }
+  const std::vector<Node>& nodes_;
+  std::vector<std::uint32_t> slots_;
+  std::size_t mask_;
 };
 
 // Thesis 6.8: the optimised nodes that are copies never moved, and the
@@ -378,17 +406,14 @@ struct PositionHash {
 ReusedConnectivity reusedConnectivity(const TetMesh& previous, const std::vector<CopiedNode>& copies,
                                       const std::vector<Node>& nodes, double spacing) {
   ReusedConnectivity r{previous, {}, std::vector<std::uint32_t>(nodes.size(), kNotReused), {}};
-  std::unordered_map<Vec3, std::uint32_t, PositionHash> fixedAt;
-  fixedAt.reserve(nodes.size());
-  for (std::uint32_t i = 0; i < nodes.size(); ++i)
-    if (nodes[i].fixed) fixedAt.emplace(nodes[i].p, i);
+  FixedNodes fixedAt(nodes);
   std::vector<std::uint32_t> copyAt(copies.size(), kNotReused);  // per copy its node, if unmoved
   std::vector<std::size_t> start(previous.points.size() + 1, 0);
   for (std::size_t k = 0; k < copies.size(); ++k) {
-    auto found = fixedAt.find(copies[k].node.p);
-    if (found == fixedAt.end() || r.previousOf[found->second] != kNotReused) continue;
-    r.previousOf[found->second] = copies[k].source;
-    copyAt[k] = found->second;
+    std::uint32_t found = fixedAt.at(copies[k].node.p);
+    if (found == kNotReused || r.previousOf[found] != kNotReused) continue;
+    r.previousOf[found] = copies[k].source;
+    copyAt[k] = found;
     ++start[copies[k].source + 1];
   }
   // Per previous node v its unmoved copies, (origin, node), in
@@ -425,7 +450,9 @@ ReusedConnectivity reusedConnectivity(const TetMesh& previous, const std::vector
     if (r.mapped[o][0] == kNotReused)
       for (std::uint32_t v : previous.tets[o])
         for (auto [origin, node] : copiesOf(v)) changed[node] = true;
-  r.layer = layersFrom(nodes, changed, NodeGrid(nodes, spacing), spacing, kSpliceZones.back().zone);
+  r.layers = [&nodes, changed = std::move(changed), spacing](std::size_t layers) {
+    return layersFrom(nodes, changed, NodeGrid(nodes, spacing), spacing, layers);
+  };
   return r;
 }
 

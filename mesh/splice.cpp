@@ -331,13 +331,11 @@ class Splicer {
 
   void collect(Splice& s) const {
     s.tets.reserve(in_.previous.size() + delaunay_.size());
-    s.keptFrom.reserve(in_.previous.size());
     s.boundary.reserve(in_.previousBoundary.size());
     s.zoneBoundary.reserve(in_.previousBoundary.size());
     for (std::size_t o = 0; o < in_.previous.size(); ++o)
       if (kept(o)) {
         s.tets.push_back(in_.mapped[o]);
-        s.keptFrom.push_back(o);
       } else if (inX_[o]) {
         ++s.replaced;
       }

@@ -51,7 +51,6 @@ struct Splice {
   // The previous tets kept (in indices of `points`), then the new ones.
   std::vector<Tet> tets;
   std::size_t keptCount = 0;
-  std::vector<std::size_t> keptFrom;  // per kept tet: its index in `previous`
   // The boundary of the mesh, outward; `zoneBoundary[i]`: triangle i is new
   // or lies in the zone (the rest are previous boundary triangles far from
   // any change, which need no check).

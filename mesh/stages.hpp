@@ -5,6 +5,7 @@
 
 #include <array>
 #include <chrono>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -63,9 +64,10 @@ struct ReusedConnectivity {
   std::vector<Tet> mapped;                // per previous tet
   std::vector<std::uint32_t> previousOf;  // per node
   // Per node: its layer counted from the changed nodes (0: not reused, or
-  // a node of a previous tet that cannot be kept) in steps of
-  // about a mesh edge, up to the largest zone tried; SIZE_MAX beyond.
-  std::vector<std::size_t> layer;
+  // a node of a previous tet that cannot be kept) in steps of about a mesh
+  // edge, up to the given layer; SIZE_MAX beyond. Counted for each zone
+  // tried, as most splices need only the first.
+  std::function<std::vector<std::size_t>(std::size_t layers)> layers;
 };
 
 // The zones finishSplicedStages tries, in layers: the Delaunay
