@@ -495,14 +495,17 @@ bool finishSplicedStages(const Domain& domain, const OptimisedNodes& optimised, 
   std::vector<bool> inner(mesh.points.size(), false);
   for (std::size_t i = spliced->keptCount; i < mesh.tets.size(); ++i)
     for (std::uint32_t v : mesh.tets[i]) inner[v] = true;
-  std::vector<Tet> region, rest;
+  // The rest stay in place, in their order, ahead of the region.
+  std::vector<Tet> region;
+  std::size_t rest = 0;
   for (std::size_t i = 0; i < mesh.tets.size(); ++i) {
     const Tet& t = mesh.tets[i];
     bool near = i >= spliced->keptCount || inner[t[0]] || inner[t[1]] || inner[t[2]] || inner[t[3]];
-    (near ? region : rest).push_back(t);
+    if (near) region.push_back(t);
+    else mesh.tets[rest++] = t;
   }
+  mesh.tets.resize(rest);
   improve(domain, mesh, region, inner, options, stats);
-  mesh.tets = std::move(rest);
   mesh.tets.insert(mesh.tets.end(), region.begin(), region.end());
   timer.done("improve", stats.flips.flips23 + stats.flips.flips32 + stats.moves.moved + stats.moves.smoothed,
                "flips and moves");
