@@ -60,6 +60,32 @@ class Correspondence {
   bool persistent(const FeatureMap& m, const Vec3& q, const Vec3& p) const {
     return covers(before_, m.before, q) && covers(after_, m.after, p) && before_.natureAt(q) == after_.natureAt(p);
   }
+  // Per map, whether it makes each of the original's `points` persistent:
+  // the features covering a point are found once for all maps.
+  std::vector<std::vector<bool>> persistentUnder(const std::vector<FeatureMap>& maps,
+                                                 const std::vector<Vec3>& points) const {
+    std::vector<std::vector<bool>> persistent(maps.size(), std::vector<bool>(points.size(), false));
+    std::vector<std::size_t> mapOf;  // per original feature
+    for (std::size_t k = 0; k < maps.size(); ++k) {
+      if (maps[k].before.v >= mapOf.size()) mapOf.resize(maps[k].before.v + 1, SIZE_MAX);
+      mapOf[maps[k].before.v] = k;
+    }
+    std::vector<kernel::FeatureId> owners;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const Vec3& q = points[i];
+      before_.owners(q, owners);
+      std::optional<std::optional<kernel::Nature>> nature;  // at q, once asked
+      for (kernel::FeatureId f : owners) {
+        std::size_t k = f.v < mapOf.size() ? mapOf[f.v] : SIZE_MAX;
+        if (k == SIZE_MAX) continue;
+        Vec3 p = maps[k].forward(q);
+        if (!covers(after_, maps[k].after, p)) continue;
+        if (!nature) nature = before_.natureAt(q);
+        persistent[k][i] = *nature == after_.natureAt(p);
+      }
+    }
+    return persistent;
+  }
   void ownersAfter(const Vec3& p, std::vector<kernel::FeatureId>& out) const { after_.owners(p, out); }
   bool additiveAfter(const Vec3& p) const { return after_.natureAt(p) == kernel::Nature::Additive; }
 
@@ -99,14 +125,9 @@ struct CopiedNode {
 std::vector<CopiedNode> copyNodes(const TetMesh& previous, const Domain& domain, double tolerance,
                                   const Correspondence& c, std::vector<FeatureMap>& maps, std::size_t afterFeatures) {
   // Per map, where each original node's copy is persistent-identical.
-  std::vector<std::vector<bool>> persistent(maps.size());
-  for (std::size_t k = 0; k < maps.size(); ++k) {
-    FeatureMap& m = maps[k];
-    for (const Vec3& q : previous.points) {
-      persistent[k].push_back(c.persistent(m, q, m.forward(q)));
-      if (persistent[k].back()) ++m.volume;
-    }
-  }
+  std::vector<std::vector<bool>> persistent = c.persistentUnder(maps, previous.points);
+  for (std::size_t k = 0; k < maps.size(); ++k)
+    maps[k].volume = static_cast<std::size_t>(std::count(persistent[k].begin(), persistent[k].end(), true));
   std::vector<std::size_t> order(maps.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
