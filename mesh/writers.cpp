@@ -26,10 +26,13 @@ class NumberText {
   NumberText& operator=(const NumberText&) = delete;
   ~NumberText() { flush(); }
 
-  NumberText& operator<<(double x) { return put([x](char* first, char* last) { return std::to_chars(first, last, x); }); }
-  template <std::integral T>
+  template <class T>
+    requires std::integral<T> || std::floating_point<T>
   NumberText& operator<<(T x) {
-    return put([x](char* first, char* last) { return std::to_chars(first, last, x); });
+    room(kNumber);
+    char* end = std::to_chars(buffer_.data() + used_, buffer_.data() + buffer_.size(), x).ptr;
+    used_ = static_cast<std::size_t>(end - buffer_.data());
+    return *this;
   }
   NumberText& operator<<(char c) {
     room(1);
@@ -50,12 +53,6 @@ class NumberText {
  private:
   static constexpr std::size_t kNumber = 32;  // the longest double or 64-bit integer, with room to spare
 
-  template <class Convert>
-  NumberText& put(Convert convert) {
-    room(kNumber);
-    used_ = static_cast<std::size_t>(convert(buffer_.data() + used_, buffer_.data() + buffer_.size()).ptr - buffer_.data());
-    return *this;
-  }
   void room(std::size_t n) {
     if (buffer_.size() - used_ < n) flush();
   }
