@@ -283,6 +283,44 @@ BoundaryPoint Domain::closestBoundaryPoint(const Vec3& p, const BoundaryPoint& n
   return boundaryPointOf(*impl_, p, point, primitive);
 }
 
+BoundaryPatch Domain::patchAround(const Vec3& centre, double halfWidth) const {
+  BoundaryPatch patch;
+  patch.impl_ = impl_;
+  patch.centre_ = centre;
+  patch.halfWidth_ = halfWidth;
+  // Widened a little: the box test rounds, and the patch must hold every
+  // triangle that reaches into the box it answers for.
+  double w = halfWidth * (1 + 1e-9);
+  CGAL::Bbox_3 box(centre[0] - w, centre[1] - w, centre[2] - w, centre[0] + w, centre[1] + w, centre[2] + w);
+  std::vector<Triangles::const_iterator> hits;
+  impl_->tree.all_intersected_primitives(box, std::back_inserter(hits));
+  for (auto t : hits) patch.triangles_.push_back(static_cast<std::size_t>(t - impl_->triangles.cbegin()));
+  std::sort(patch.triangles_.begin(), patch.triangles_.end());
+  return patch;
+}
+
+std::optional<BoundaryPoint> BoundaryPatch::closest(const Vec3& p) const {
+  const Domain::Impl& impl = *impl_;
+  K::Point_3 q = toPoint(p);
+  auto project = K().construct_projected_point_3_object();
+  std::optional<std::pair<K::Point_3, std::size_t>> best;
+  double bestSquared = std::numeric_limits<double>::infinity();
+  for (std::size_t i : triangles_) {
+    K::Point_3 point = project(impl.triangles[i], q);
+    double d = CGAL::squared_distance(q, point);
+    if (d < bestSquared) {
+      bestSquared = d;
+      best.emplace(point, i);
+    }
+  }
+  // Every triangle outside the patch lies outside the box, so at least as
+  // far from p as the box's nearest side.
+  double toSide = halfWidth_;
+  for (int j = 0; j < 3; ++j) toSide = std::min(toSide, halfWidth_ - std::abs(p[j] - centre_[j]));
+  if (!best || !(std::sqrt(bestSquared) < toSide)) return std::nullopt;
+  return boundaryPointOf(impl, p, best->first, impl.triangles.cbegin() + static_cast<std::ptrdiff_t>(best->second));
+}
+
 Vec3 Domain::closestOnCurve(std::uint32_t curve, const Vec3& p) const {
   const auto& points = impl_->boundary.curves.at(curve).points;
   const auto& pts = impl_->boundary.points;

@@ -38,6 +38,8 @@ struct DomainOptions {
   double samplesPerBoundaryNode = 10;  // samples around each boundary node (thesis 4.5)
 };
 
+class BoundaryPatch;
+
 class Domain {
  public:
   struct Impl;  // domain.cpp
@@ -50,6 +52,8 @@ class Domain {
   // faster when p is close to it. Of equally close triangles (p nearest to
   // an edge between them) it may name another.
   BoundaryPoint closestBoundaryPoint(const Vec3& p, const BoundaryPoint& near) const;
+  // The triangles meeting the cube of half-width `halfWidth` about `centre`.
+  BoundaryPatch patchAround(const Vec3& centre, double halfWidth) const;
   // The closest point of model edge boundary().curves[curve].
   Vec3 closestOnCurve(std::uint32_t curve, const Vec3& p) const;
 
@@ -63,6 +67,22 @@ class Domain {
 
  private:
   std::shared_ptr<const Impl> impl_;
+};
+
+// The boundary triangles that meet a box around a point, for the many
+// closest-point searches a node's trial moves make around it: a search over
+// a few triangles instead of the whole boundary's tree. It answers only when
+// no triangle outside the box can be closer than the one it found.
+class BoundaryPatch {
+ public:
+  std::optional<BoundaryPoint> closest(const Vec3& p) const;
+
+ private:
+  friend class Domain;
+  std::shared_ptr<const Domain::Impl> impl_;
+  Vec3 centre_{0, 0, 0};
+  double halfWidth_ = 0;
+  std::vector<std::size_t> triangles_;
 };
 
 struct DomainResult {

@@ -252,22 +252,28 @@ void assignAttributes(const Domain& domain, const kernel::Model& model, const ke
 }
 
 // Boundary nodes move on their face (staying on it) or along their model edge.
-Placement onItsEntity(const Domain& domain, const TetMesh& mesh) {
-  // A face node's trials lie close to each other: the search for their
-  // closest boundary point starts from the one found for its trial before.
-  // Kept per node that has trials (a remesh moves few of the mesh's nodes).
-  std::unordered_map<std::uint32_t, BoundaryPoint> found;
-  return [&domain, &mesh, found](std::uint32_t v, const Vec3& candidate) mutable -> std::optional<Vec3> {
+Placement onItsEntity(const Domain& domain, const TetMesh& mesh, double spacing) {
+  // A face node's trials lie within a fraction of an edge of each other:
+  // their closest boundary points are searched among the few triangles near
+  // the node's first trial, and the whole boundary only when one of those
+  // may not be the closest. Kept per node that has trials (a remesh moves
+  // few of the mesh's nodes).
+  std::unordered_map<std::uint32_t, BoundaryPatch> patches;
+  return [&domain, &mesh, spacing, patches](std::uint32_t v, const Vec3& candidate) mutable -> std::optional<Vec3> {
     switch (mesh.nodeKind[v]) {
       case NodeKind::Interior: return candidate;
       case NodeKind::Edge: return domain.closestOnCurve(mesh.nodeEntity[v], candidate);
       case NodeKind::Face: {
-        auto before = found.find(v);
-        BoundaryPoint b = before != found.end() ? domain.closestBoundaryPoint(candidate, before->second)
-                                                : domain.closestBoundaryPoint(candidate);
-        found.insert_or_assign(v, b);
-        if (b.face != mesh.nodeEntity[v]) return std::nullopt;
-        return b.point;
+        auto patch = patches.find(v);
+        std::optional<BoundaryPoint> b;
+        if (patch != patches.end()) b = patch->second.closest(candidate);
+        if (!b) {
+          patch = patches.insert_or_assign(v, domain.patchAround(candidate, 0.5 * spacing)).first;
+          b = patch->second.closest(candidate);
+        }
+        if (!b) b = domain.closestBoundaryPoint(candidate);
+        if (b->face != mesh.nodeEntity[v]) return std::nullopt;
+        return b->point;
       }
       case NodeKind::Corner: return std::nullopt;
     }
@@ -388,7 +394,7 @@ void improve(const Domain& domain, TetMesh& mesh, std::vector<Tet>& tets, const 
   }
   for (std::size_t i = 0; i < mesh.points.size(); ++i)
     movable[i] = inner[i] && (movable[i] || !mesh.nodeFixed[i]) && mesh.nodeKind[i] != NodeKind::Corner;
-  stats.moves = improveByMoves(mesh.points, tets, movable, onItsEntity(domain, mesh), options.moves);
+  stats.moves = improveByMoves(mesh.points, tets, movable, onItsEntity(domain, mesh, stats.spacing), options.moves);
   FlipStats again = improveByFlips(mesh.points, tets, options.flips);
   stats.flips.flips23 += again.flips23;
   stats.flips.flips32 += again.flips32;

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "mesh/control_mesh.hpp"
@@ -47,6 +48,34 @@ TEST_CASE("the domain of a box: inside test, closest boundary point, samples and
   for (const auto& s : d.edgeSamples()) length += s.measure;
   CHECK(area == Approx(2 * (10 * 20 + 20 * 30 + 10 * 30)));
   CHECK(length == Approx(4 * (10 + 20 + 30)));
+}
+
+TEST_CASE("a boundary patch finds the closest boundary point the whole boundary's search finds, or says it cannot", "[mesh]") {
+  auto design = test::designOf("units mm;\ncylinder c(radius = 5, height = 20);\n");
+  auto boundary = kernel::triangulateBoundary(design.solid, 0.01, 0.25);
+  REQUIRE(boundary.boundary);
+  auto made = makeDomain(*boundary.boundary, {1, 10});
+  REQUIRE(made.domain);
+  const Domain& d = *made.domain;
+  // About a point on the curved face, where many thin triangles meet.
+  Vec3 centre = d.closestBoundaryPoint({6, 0.5, 7}).point;
+  BoundaryPatch patch = d.patchAround(centre, 0.5);
+  std::size_t answered = 0;
+  for (int i = 0; i < 200; ++i) {
+    double a = 0.1 * i, r = 0.002 * i;
+    Vec3 p = centre + Vec3{r * std::cos(a), r * std::sin(a), r * std::cos(3 * a)};
+    auto near = patch.closest(p);
+    if (!near) continue;
+    ++answered;
+    BoundaryPoint all = d.closestBoundaryPoint(p);
+    CHECK(near->distance == Approx(all.distance).margin(1e-12));
+    CHECK(distance(near->point, all.point) < 1e-9);
+    CHECK(near->face == all.face);
+  }
+  CHECK(answered > 150);
+  // Beyond the patch's box it cannot vouch for its triangles.
+  CHECK_FALSE(patch.closest(centre + Vec3{0.6, 0, 0}));
+  CHECK_FALSE(patch.closest(Vec3{0, 0, 10}));
 }
 
 TEST_CASE("nodes are distributed with the corners fixed, the same for the same seed", "[mesh]") {
