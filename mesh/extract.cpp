@@ -25,9 +25,8 @@ int facesOnBoundary(std::size_t i, const std::vector<std::array<std::int64_t, 4>
 
 // Rule 5, until no candidate can go.
 std::size_t peel(const std::vector<Vec3>& points, const std::vector<Tet>& tets,
-                 const std::vector<std::size_t>& candidates, const ExtractionOptions& options,
-                 std::vector<bool>& kept) {
-  auto neighbours = tetNeighbours(tets);
+                 const std::vector<std::array<std::int64_t, 4>>& neighbours, const std::vector<std::size_t>& candidates,
+                 const ExtractionOptions& options, std::vector<bool>& kept) {
   std::size_t peeled = 0;
   for (bool changed = true; changed;) {
     changed = false;
@@ -48,7 +47,8 @@ std::size_t peel(const std::vector<Vec3>& points, const std::vector<Tet>& tets,
 }  // namespace
 
 Extraction extractMesh(const std::vector<Vec3>& points, const std::vector<bool>& boundaryNode,
-                       const std::vector<Tet>& tets, const std::function<bool(const Vec3&)>& inside,
+                       const std::vector<Tet>& tets, const std::vector<std::array<std::int64_t, 4>>& neighbours,
+                       const std::function<bool(const Vec3&)>& inside,
                        const ExtractionOptions& options) {
   Extraction e;
   e.kept.assign(tets.size(), true);  // rule 1
@@ -64,7 +64,7 @@ Extraction extractMesh(const std::vector<Vec3>& points, const std::vector<bool>&
     }
   }
   e.stats.candidates = candidates.size();
-  e.stats.peeled = peel(points, tets, candidates, options, e.kept);
+  e.stats.peeled = peel(points, tets, neighbours, candidates, options, e.kept);
   return e;
 }
 

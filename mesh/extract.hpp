@@ -3,7 +3,9 @@
 // that each rule can be tested on a constructed configuration.
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -30,6 +32,7 @@ struct Extraction {
 
 // `boundaryNode[i]`: node i lies on the model boundary (it was pulled by a
 // boundary sample in the last iteration and projected onto the boundary).
+// `neighbours`: the tet across each face (topology.hpp tetNeighbours).
 // `inside(p)`: p is inside the control mesh.
 //  1. every tet starts inside;
 //  2. a tet with an interior node stays;
@@ -39,7 +42,8 @@ struct Extraction {
 //     more of its faces are on it, or one and its q is below flatQuality;
 //     repeated until nothing changes.
 Extraction extractMesh(const std::vector<Vec3>& points, const std::vector<bool>& boundaryNode,
-                       const std::vector<Tet>& tets, const std::function<bool(const Vec3&)>& inside,
+                       const std::vector<Tet>& tets, const std::vector<std::array<std::int64_t, 4>>& neighbours,
+                       const std::function<bool(const Vec3&)>& inside,
                        const ExtractionOptions& options = {});
 
 }  // namespace featc::mesh

@@ -416,12 +416,12 @@ bool finishStages(const Domain& domain, const OptimisedNodes& optimised, const k
                   StageTimer& timer) {
   MeshStats& stats = result.stats;
   TetMesh mesh = meshOfNodes(optimised.nodes);
-  std::vector<Tet> delaunay = delaunayTets(mesh.points);
-  Extraction extraction = extractMesh(mesh.points, boundaryNodes(mesh), delaunay,
+  DelaunayTets delaunay = delaunayTets(mesh.points);
+  Extraction extraction = extractMesh(mesh.points, boundaryNodes(mesh), delaunay.tets, delaunay.neighbours,
                                       [&domain](const Vec3& p) { return domain.inside(p); }, options.extraction);
   stats.extraction = extraction.stats;
-  for (std::size_t i = 0; i < delaunay.size(); ++i)
-    if (extraction.kept[i]) mesh.tets.push_back(delaunay[i]);
+  for (std::size_t i = 0; i < delaunay.tets.size(); ++i)
+    if (extraction.kept[i]) mesh.tets.push_back(delaunay.tets[i]);
   dropUnusedPoints(mesh);
   timer.done("extract", mesh.tets.size(), "tets");
 

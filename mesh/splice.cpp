@@ -51,11 +51,11 @@ bool sameNodes(Tet a, Tet b) {
 class Splicer {
  public:
   explicit Splicer(const SpliceInput& in)
-      : in_(in), previousAt_(in.previousNodes, in.previous), delaunay_(zoneDelaunay()),
-        delaunayAt_(in.points.size(), delaunay_), delaunayAcross_(tetNeighbours(delaunay_)),
-        acrossSlot_(in.previous.size(), kNotSearched), exterior_(delaunay_.size(), false),
-        inR_(delaunay_.size(), false), inX_(in.previous.size(), false) {
-    for (std::size_t d = 0; d < delaunay_.size(); ++d) exterior_[d] = outsideByRule3(delaunay_[d]);
+      : in_(in), previousAt_(in.previousNodes, in.previous), zone_(zoneDelaunay()),
+        delaunayAt_(in.points.size(), zone_.tets),
+        acrossSlot_(in.previous.size(), kNotSearched), exterior_(zone_.tets.size(), false),
+        inR_(zone_.tets.size(), false), inX_(in.previous.size(), false) {
+    for (std::size_t d = 0; d < zone_.tets.size(); ++d) exterior_[d] = outsideByRule3(zone_.tets[d]);
   }
 
   std::optional<Splice> run() {
@@ -74,7 +74,7 @@ class Splicer {
     std::size_t index;
   };
 
-  std::vector<Tet> zoneDelaunay() const {
+  DelaunayTets zoneDelaunay() const {
     std::vector<std::uint32_t> global;
     std::vector<Vec3> at;
     for (std::uint32_t i = 0; i < in_.points.size(); ++i)
@@ -82,10 +82,10 @@ class Splicer {
         global.push_back(i);
         at.push_back(in_.points[i]);
       }
-    std::vector<Tet> tets = delaunayTets(at);
-    for (Tet& t : tets)
+    DelaunayTets zone = delaunayTets(at);
+    for (Tet& t : zone.tets)
       for (std::uint32_t& v : t) v = global[v];
-    return tets;
+    return zone;
   }
 
   bool allBoundary(const Tet& t) const {
@@ -146,12 +146,12 @@ class Splicer {
     if (!in_.zone[f[0]] || !in_.zone[f[1]] || !in_.zone[f[2]]) return kNone;
     std::int64_t found = kNone;
     delaunayAt_.around(f[0], [&](std::uint32_t d) {
-      if (hasFace(delaunay_[d], f) && onOuterSide(delaunay_[d], f) == outer) found = d;
+      if (hasFace(zone_.tets[d], f) && onOuterSide(zone_.tets[d], f) == outer) found = d;
     });
     return found;
   }
   // The Delaunay tet across the face of tet d opposite vertex k.
-  std::int64_t delaunayAcross(std::size_t d, int k) const { return delaunayAcross_[d][k]; }
+  std::int64_t delaunayAcross(std::size_t d, int k) const { return zone_.neighbours[d][k]; }
   bool keptOuter(const Triangle& f) const {
     bool found = false;
     previousWithFace(f, [&](std::uint32_t o) { found = found || (kept(o) && onOuterSide(in_.mapped[o], f)); });
@@ -165,14 +165,14 @@ class Splicer {
   // `outward`: d is reached across a face of three boundary nodes.
   void addR(std::size_t d, bool outward = false) {
     if (inR_[d] || exterior_[d]) return;
-    if (!inCore(delaunay_[d])) {
+    if (!inCore(zone_.tets[d])) {
       // A tet reaching out of the core across a face of boundary nodes, or
       // a flat one of boundary nodes, spans the outside of the model or a
       // planar face of it, where the zone has no nodes: the face is on the
       // boundary (the boundary check tells). Any other tet there must be
       // one of the triangulation of all nodes, else a larger zone is needed.
-      if (outward || peelCandidate(delaunay_[d])) return;
-      if (!in_.delaunay(delaunay_[d])) {
+      if (outward || peelCandidate(zone_.tets[d])) return;
+      if (!in_.delaunay(zone_.tets[d])) {
         aborted_ = true;
         return;
       }
@@ -180,7 +180,7 @@ class Splicer {
     inR_[d] = true;
     work_.push_back({Work::R, d});
     // The same tet in the previous mesh: it is replaced by itself.
-    const Tet& t = delaunay_[d];
+    const Tet& t = zone_.tets[d];
     if (reused(t[0]) && reused(t[1]) && reused(t[2]) && reused(t[3]))
       previousAt_.around(in_.previousOf[t[0]], [&](std::uint32_t o) {
         if (mappable(o) && sameNodes(in_.mapped[o], t)) addX(o);
@@ -198,20 +198,20 @@ class Splicer {
     work_.push_back({Work::X, o});
     const Tet& t = in_.mapped[o];
     delaunayAt_.around(t[0], [&](std::uint32_t d) {
-      if (sameNodes(delaunay_[d], t)) addR(d);
+      if (sameNodes(zone_.tets[d], t)) addR(d);
     });
     // The R tets that may have leant on o across one of its faces: check them again.
     for (int k = 0; k < 4; ++k) {
       Triangle f = tetFace(t, k);
       delaunayAt_.around(f[0], [&](std::uint32_t d) {
-        if (inR_[d] && hasFace(delaunay_[d], f)) work_.push_back({Work::R, d});
+        if (inR_[d] && hasFace(zone_.tets[d], f)) work_.push_back({Work::R, d});
       });
     }
   }
 
   void seed() {
-    for (std::size_t d = 0; d < delaunay_.size(); ++d) {
-      const Tet& t = delaunay_[d];
+    for (std::size_t d = 0; d < zone_.tets.size(); ++d) {
+      const Tet& t = zone_.tets[d];
       // A tet reaching beyond the core spans where the zone has no nodes:
       // it is not one of the triangulation of all nodes.
       if ((!reused(t[0]) || !reused(t[1]) || !reused(t[2]) || !reused(t[3])) && inCore(t)) addR(d);
@@ -239,7 +239,7 @@ class Splicer {
   // unless it is outside the model.
   void checkR(std::size_t d) {
     for (int k = 0; k < 4 && !aborted_; ++k) {
-      Triangle f = tetFace(delaunay_[d], k);
+      Triangle f = tetFace(zone_.tets[d], k);
       bool keptAcross = false;
       std::vector<std::uint32_t> overlapping;
       previousWithFace(f, [&](std::uint32_t o) {
@@ -253,7 +253,7 @@ class Splicer {
       if (keptAcross) continue;
       // Peeling candidates stop the growth among themselves: flat tets on a
       // planar face of the model chain along it, and extraction peels them.
-      if (n != kNone && !(peelCandidate(delaunay_[d]) && peelCandidate(delaunay_[static_cast<std::size_t>(n)])))
+      if (n != kNone && !(peelCandidate(zone_.tets[d]) && peelCandidate(zone_.tets[static_cast<std::size_t>(n)])))
         addR(static_cast<std::size_t>(n), boundaryFace(f));
     }
   }
@@ -290,7 +290,7 @@ class Splicer {
     int open = 0;
     for (int k = 0; k < 4; ++k) {
       std::int64_t n = delaunayAcross(d, k);
-      if ((n == kNone || !inR_[static_cast<std::size_t>(n)]) && !keptOuter(tetFace(delaunay_[d], k))) ++open;
+      if ((n == kNone || !inR_[static_cast<std::size_t>(n)]) && !keptOuter(tetFace(zone_.tets[d], k))) ++open;
     }
     return open;
   }
@@ -300,12 +300,12 @@ class Splicer {
   ExtractionStats peel() {
     ExtractionStats stats;
     std::vector<std::size_t> candidates;
-    for (std::size_t d = 0; d < delaunay_.size(); ++d) {
-      if (!allBoundary(delaunay_[d])) continue;
+    for (std::size_t d = 0; d < zone_.tets.size(); ++d) {
+      if (!allBoundary(zone_.tets[d])) continue;
       if (exterior_[d]) ++stats.centroidOutside;
       if (!inR_[d]) continue;
       ++stats.allBoundary;
-      if (peelCandidate(delaunay_[d])) candidates.push_back(d);
+      if (peelCandidate(zone_.tets[d])) candidates.push_back(d);
     }
     stats.candidates = candidates.size();
     for (bool changed = true; changed;) {
@@ -314,7 +314,7 @@ class Splicer {
         if (!inR_[d]) continue;
         int open = openFaces(d);
         if (open == 0) continue;
-        if (open >= 2 || tetQuality(in_.points, delaunay_[d]) < in_.extraction.flatQuality) {
+        if (open >= 2 || tetQuality(in_.points, zone_.tets[d]) < in_.extraction.flatQuality) {
           inR_[d] = false;
           ++stats.peeled;
           changed = true;
@@ -330,7 +330,7 @@ class Splicer {
   }
 
   void collect(Splice& s) const {
-    s.tets.reserve(in_.previous.size() + delaunay_.size());
+    s.tets.reserve(in_.previous.size() + zone_.tets.size());
     s.boundary.reserve(in_.previousBoundary.size());
     s.zoneBoundary.reserve(in_.previousBoundary.size());
     for (std::size_t o = 0; o < in_.previous.size(); ++o)
@@ -340,8 +340,8 @@ class Splicer {
         ++s.replaced;
       }
     s.keptCount = s.tets.size();
-    for (std::size_t d = 0; d < delaunay_.size(); ++d)
-      if (inR_[d]) s.tets.push_back(delaunay_[d]);
+    for (std::size_t d = 0; d < zone_.tets.size(); ++d)
+      if (inR_[d]) s.tets.push_back(zone_.tets[d]);
 
     // Previous boundary triangles of kept tets, unless an R tet now lies across.
     for (const Triangle& b : in_.previousBoundary) {
@@ -357,11 +357,11 @@ class Splicer {
       addBoundary(s, f, in_.zone[f[0]] || in_.zone[f[1]] || in_.zone[f[2]]);
     }
     // Open faces of R tets.
-    for (std::size_t d = 0; d < delaunay_.size(); ++d) {
+    for (std::size_t d = 0; d < zone_.tets.size(); ++d) {
       if (!inR_[d]) continue;
       for (int k = 0; k < 4; ++k) {
         std::int64_t n = delaunayAcross(d, k);
-        Triangle f = tetFace(delaunay_[d], k);
+        Triangle f = tetFace(zone_.tets[d], k);
         if ((n == kNone || !inR_[static_cast<std::size_t>(n)]) && !keptOuter(f)) addBoundary(s, f, true);
       }
     }
@@ -382,9 +382,8 @@ class Splicer {
 
   const SpliceInput& in_;
   NodeRings previousAt_;
-  std::vector<Tet> delaunay_;
+  DelaunayTets zone_;  // the Delaunay tets of the zone's nodes
   NodeRings delaunayAt_;
-  std::vector<std::array<std::int64_t, 4>> delaunayAcross_;
   static constexpr std::uint32_t kNotSearched = UINT32_MAX;
   mutable std::vector<std::uint32_t> acrossSlot_;  // per previous tet: its entry in across_, once searched
   mutable std::vector<std::array<std::int64_t, 4>> across_;

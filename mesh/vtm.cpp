@@ -5,6 +5,7 @@
 
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include <algorithm>
@@ -18,6 +19,7 @@
 
 #include "mesh/node_grid.hpp"
 #include "mesh/quality.hpp"
+#include "mesh/topology.hpp"
 
 namespace featc::mesh {
 
@@ -25,7 +27,8 @@ namespace {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, K>;
-using Cb = CGAL::Delaunay_triangulation_cell_base_3<K>;
+// A cell's info: its index among the finite cells, for their neighbours.
+using Cb = CGAL::Triangulation_cell_base_with_info_3<std::size_t, K, CGAL::Delaunay_triangulation_cell_base_3<K>>;
 using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
 using Dt = CGAL::Delaunay_triangulation_3<K, Tds>;
 
@@ -522,16 +525,28 @@ OptimisedNodes optimiseNodes(const Domain& domain, std::vector<Node> nodes, cons
   return result;
 }
 
-std::vector<Tet> delaunayTets(const std::vector<Vec3>& points) {
+DelaunayTets delaunayTets(const std::vector<Vec3>& points) {
   Dt dt = triangulate(points);
-  std::vector<Tet> tets;
-  tets.reserve(dt.number_of_finite_cells());
+  std::size_t count = 0;
+  for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) c->info() = count++;
+  DelaunayTets result;
+  result.tets.reserve(count);
+  result.neighbours.reserve(count);
   for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
     Tet t{c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()};
-    if (signedVolume(points[t[0]], points[t[1]], points[t[2]], points[t[3]]) < 0) std::swap(t[0], t[1]);
-    tets.push_back(t);
+    std::array<std::int64_t, 4> across;
+    for (int k = 0; k < 4; ++k) {
+      auto n = c->neighbor(k);
+      across[k] = dt.is_infinite(n) ? kNoNeighbour : static_cast<std::int64_t>(n->info());
+    }
+    if (signedVolume(points[t[0]], points[t[1]], points[t[2]], points[t[3]]) < 0) {
+      std::swap(t[0], t[1]);
+      std::swap(across[0], across[1]);
+    }
+    result.tets.push_back(t);
+    result.neighbours.push_back(across);
   }
-  return tets;
+  return result;
 }
 
 bool inOrOnCircumsphere(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& p) {

@@ -129,10 +129,16 @@ OptimisedNodes optimiseNodes(const Domain& domain, std::vector<Node> nodes,
 // node-split test. Returns the number of splits.
 std::size_t boundaryPhase(const Domain& domain, std::vector<Node>& nodes, bool split);
 
-// The Delaunay tets of the points (CGAL), positively oriented, finite only.
+// The Delaunay tets of the points (CGAL), positively oriented, finite only,
+// and the tet across each face as tetNeighbours gives it (kNoNeighbour on
+// the hull), which the triangulation knows already.
 // Coincident points: only the first is used (optimiseNodes returns none:
 // of coincident nodes it keeps a fixed one).
-std::vector<Tet> delaunayTets(const std::vector<Vec3>& points);
+struct DelaunayTets {
+  std::vector<Tet> tets;
+  std::vector<std::array<std::int64_t, 4>> neighbours;
+};
+DelaunayTets delaunayTets(const std::vector<Vec3>& points);
 
 // Whether p lies inside or on the circumsphere of tet abcd (CGAL's exact
 // predicate).

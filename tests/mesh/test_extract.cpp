@@ -3,6 +3,7 @@
 
 #include "mesh/extract.hpp"
 #include "mesh/quality.hpp"
+#include "mesh/topology.hpp"
 
 using namespace featc::mesh;
 
@@ -39,7 +40,7 @@ Capped capped(double lift) {
 TEST_CASE("extraction rule 2: a tet with an interior node stays, wherever its centroid is", "[mesh]") {
   std::vector<Vec3> p{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   std::vector<Tet> tets{positive(p, {0, 1, 2, 3})};
-  auto e = extractMesh(p, {true, true, true, false}, tets, nowhere);
+  auto e = extractMesh(p, {true, true, true, false}, tets, tetNeighbours(tets), nowhere);
   CHECK(e.kept[0]);
   CHECK(e.stats.allBoundary == 0);
 }
@@ -47,7 +48,7 @@ TEST_CASE("extraction rule 2: a tet with an interior node stays, wherever its ce
 TEST_CASE("extraction rule 3: a tet of four boundary nodes with its centroid outside goes", "[mesh]") {
   std::vector<Vec3> p{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   std::vector<Tet> tets{positive(p, {0, 1, 2, 3})};
-  auto e = extractMesh(p, {true, true, true, true}, tets, nowhere);
+  auto e = extractMesh(p, {true, true, true, true}, tets, tetNeighbours(tets), nowhere);
   CHECK_FALSE(e.kept[0]);
   CHECK(e.stats.centroidOutside == 1);
 }
@@ -55,7 +56,7 @@ TEST_CASE("extraction rule 3: a tet of four boundary nodes with its centroid out
 TEST_CASE("extraction rule 4: a good tet of four boundary nodes with its centroid inside stays", "[mesh]") {
   std::vector<Vec3> p{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   std::vector<Tet> tets{positive(p, {0, 1, 2, 3})};
-  auto e = extractMesh(p, {true, true, true, true}, tets, everywhere);
+  auto e = extractMesh(p, {true, true, true, true}, tets, tetNeighbours(tets), everywhere);
   CHECK(e.kept[0]);
   CHECK(e.stats.candidates == 0);
 }
@@ -64,7 +65,7 @@ TEST_CASE("extraction rule 5: a flat candidate with two or more faces on the bou
   std::vector<Vec3> p{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.3, 0.3, 0.01}};
   std::vector<Tet> tets{positive(p, {0, 1, 2, 3})};
   REQUIRE(tetQuality(p, tets[0]) < 0.1);
-  auto e = extractMesh(p, {true, true, true, true}, tets, everywhere);
+  auto e = extractMesh(p, {true, true, true, true}, tets, tetNeighbours(tets), everywhere);
   CHECK(e.stats.candidates == 1);
   CHECK_FALSE(e.kept[0]);
   CHECK(e.stats.peeled == 1);
@@ -73,7 +74,7 @@ TEST_CASE("extraction rule 5: a flat candidate with two or more faces on the bou
 TEST_CASE("extraction rule 5: a candidate with one face on the boundary goes only below 1e-4", "[mesh]") {
   Capped nearlyFlat = capped(1e-6);
   REQUIRE(tetQuality(nearlyFlat.points, nearlyFlat.tets[0]) < 1e-4);
-  auto e = extractMesh(nearlyFlat.points, nearlyFlat.boundary, nearlyFlat.tets, everywhere);
+  auto e = extractMesh(nearlyFlat.points, nearlyFlat.boundary, nearlyFlat.tets, tetNeighbours(nearlyFlat.tets), everywhere);
   CHECK_FALSE(e.kept[0]);
   CHECK(e.kept[1]);
   CHECK(e.kept[2]);
@@ -83,7 +84,7 @@ TEST_CASE("extraction rule 5: a candidate with one face on the boundary goes onl
   double q = tetQuality(flat.points, flat.tets[0]);
   REQUIRE(q > 1e-4);
   REQUIRE(q < 0.1);
-  e = extractMesh(flat.points, flat.boundary, flat.tets, everywhere);
+  e = extractMesh(flat.points, flat.boundary, flat.tets, tetNeighbours(flat.tets), everywhere);
   CHECK(e.stats.candidates == 1);
   CHECK(e.kept[0]);
 }
@@ -95,6 +96,6 @@ TEST_CASE("extraction rule 5 peels layer by layer until nothing changes", "[mesh
   std::vector<Vec3> p{{0, 0, 0}, {1, 0, 0}, {0.5, 0.9, 0}, {0.5, 0.3, 0.01}, {0.5, 0.3, 0.0100001}};
   std::vector<Tet> tets{positive(p, {0, 1, 2, 3}), positive(p, {0, 1, 3, 4}), positive(p, {1, 2, 3, 4}),
                         positive(p, {2, 0, 3, 4})};
-  auto e = extractMesh(p, {true, true, true, true, true}, tets, everywhere);
+  auto e = extractMesh(p, {true, true, true, true, true}, tets, tetNeighbours(tets), everywhere);
   CHECK(e.stats.peeled == 4);
 }

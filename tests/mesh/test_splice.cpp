@@ -61,11 +61,11 @@ struct Cube {
 
 // The Delaunay mesh of the cube, then flipped wherever that raises the worst q.
 std::vector<Tet> improvedMesh(const Cube& c, std::size_t& flips) {
-  std::vector<Tet> tets = delaunayTets(c.points);
-  Extraction e = extractMesh(c.points, c.boundary, tets, Cube::inside);
+  DelaunayTets delaunay = delaunayTets(c.points);
+  Extraction e = extractMesh(c.points, c.boundary, delaunay.tets, delaunay.neighbours, Cube::inside);
   std::vector<Tet> kept;
-  for (std::size_t i = 0; i < tets.size(); ++i)
-    if (e.kept[i]) kept.push_back(tets[i]);
+  for (std::size_t i = 0; i < delaunay.tets.size(); ++i)
+    if (e.kept[i]) kept.push_back(delaunay.tets[i]);
   FlipStats s = improveByFlips(c.points, kept, {.target = 0.9, .maxPasses = 8});
   flips = s.flips23 + s.flips32;
   return kept;

@@ -7,6 +7,7 @@
 
 #include "mesh/control_mesh.hpp"
 #include "mesh/domain.hpp"
+#include "mesh/topology.hpp"
 #include "mesh/vtm.hpp"
 #include "tests/mesh/helpers.hpp"
 
@@ -76,6 +77,21 @@ TEST_CASE("a boundary patch finds the closest boundary point the whole boundary'
   // Beyond the patch's box it cannot vouch for its triangles.
   CHECK_FALSE(patch.closest(centre + Vec3{0.6, 0, 0}));
   CHECK_FALSE(patch.closest(Vec3{0, 0, 10}));
+}
+
+TEST_CASE("the Delaunay tets come with the neighbours their faces give", "[mesh]") {
+  std::vector<Vec3> points;
+  std::uint64_t seed = 7;
+  auto next = [&seed] {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(seed >> 11) / static_cast<double>(1ULL << 53);
+  };
+  for (int i = 0; i < 500; ++i) points.push_back({next(), next(), next()});
+  DelaunayTets delaunay = delaunayTets(points);
+  REQUIRE(delaunay.tets.size() > 2000);
+  for (const Tet& t : delaunay.tets)
+    CHECK(signedVolume(points[t[0]], points[t[1]], points[t[2]], points[t[3]]) > 0);
+  CHECK(delaunay.neighbours == tetNeighbours(delaunay.tets));
 }
 
 TEST_CASE("nodes are distributed with the corners fixed, the same for the same seed", "[mesh]") {
