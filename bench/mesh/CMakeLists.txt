@@ -1,6 +1,7 @@
 # bench_mesh: VTM against TetGen and CGAL Mesh_3 (issue 4), run by hand.
 find_package(CGAL REQUIRED)
 add_executable(bench_mesh bench_mesh.cpp peer_tetgen.cpp peer_cgal.cpp)
-target_include_directories(bench_mesh PRIVATE ${PROJECT_SOURCE_DIR})
+target_include_directories(bench_mesh PRIVATE ${PROJECT_SOURCE_DIR} ${FEATC_BENCH_BUILD_INFO_DIR})
+add_dependencies(bench_mesh bench_build_info)
 target_compile_definitions(bench_mesh PRIVATE FEATC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(bench_mesh PRIVATE featc_cli featc_mesh CGAL::CGAL tet)

@@ -13,6 +13,7 @@
 #include <map>
 #include <sstream>
 
+#include "build_info.hpp"  // generated: the commit it is built from
 #include "bench/mesh/peers.hpp"
 #include "cli/allocator.hpp"
 #include "cli/pipeline.hpp"
@@ -90,6 +91,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  std::printf("bench_mesh, built from %s\n\n", kBuiltFrom);
   std::printf("| model | target | tool / config | nodes | elements | wall s | q min | q p1 | q mean | dih min | dih max "
               "| #q<0.1 | vol err |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<std::string> floors;

@@ -20,6 +20,7 @@
 #include <optional>
 #include <sstream>
 
+#include "build_info.hpp"  // generated: the commit it is built from
 #include "cli/allocator.hpp"
 #include "cli/pipeline.hpp"
 #include "mesh/mesher.hpp"
@@ -119,6 +120,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  std::printf("bench_remesh, built from %s\n\n", kBuiltFrom);
   std::printf("| case | target | it. | full nodes | full s (cpu) | remesh nodes | remesh s (cpu) | %% wall (cpu) "
               "| reused | moved | new | kept elements | full q min / p1 / mean | full dih min / max "
               "| remesh q min / p1 / mean | remesh dih min / max |\n"
