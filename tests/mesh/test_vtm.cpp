@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "mesh/control_mesh.hpp"
 #include "mesh/domain.hpp"
@@ -80,13 +81,10 @@ TEST_CASE("a boundary patch finds the closest boundary point the whole boundary'
 }
 
 TEST_CASE("the Delaunay tets come with the neighbours their faces give", "[mesh]") {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<Vec3> points;
-  std::uint64_t seed = 7;
-  auto next = [&seed] {
-    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
-    return static_cast<double>(seed >> 11) / static_cast<double>(1ULL << 53);
-  };
-  for (int i = 0; i < 500; ++i) points.push_back({next(), next(), next()});
+  for (int i = 0; i < 500; ++i) points.push_back({unit(random), unit(random), unit(random)});
   DelaunayTets delaunay = delaunayTets(points);
   REQUIRE(delaunay.tets.size() > 2000);
   for (const Tet& t : delaunay.tets)
