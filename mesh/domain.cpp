@@ -266,7 +266,6 @@ BoundaryPoint boundaryPointOf(const Domain::Impl& impl, const Vec3& p, const K::
   b.normal = (1.0 / norm(normal)) * normal;
   b.face = impl.boundary.triangleFace[original];
   b.distance = distance(p, b.point);
-  b.triangle = index;
   return b;
 }
 
@@ -274,12 +273,6 @@ BoundaryPoint boundaryPointOf(const Domain::Impl& impl, const Vec3& p, const K::
 
 BoundaryPoint Domain::closestBoundaryPoint(const Vec3& p) const {
   auto [point, primitive] = impl_->tree.closest_point_and_primitive(toPoint(p));
-  return boundaryPointOf(*impl_, p, point, primitive);
-}
-
-BoundaryPoint Domain::closestBoundaryPoint(const Vec3& p, const BoundaryPoint& near) const {
-  auto hint = std::make_pair(toPoint(near.point), impl_->triangles.cbegin() + static_cast<std::ptrdiff_t>(near.triangle));
-  auto [point, primitive] = impl_->tree.closest_point_and_primitive(toPoint(p), hint);
   return boundaryPointOf(*impl_, p, point, primitive);
 }
 
@@ -319,6 +312,14 @@ std::optional<BoundaryPoint> BoundaryPatch::closest(const Vec3& p) const {
   for (int j = 0; j < 3; ++j) toSide = std::min(toSide, halfWidth_ - std::abs(p[j] - centre_[j]));
   if (!best || !(std::sqrt(bestSquared) < toSide)) return std::nullopt;
   return boundaryPointOf(impl, p, best->first, impl.triangles.cbegin() + static_cast<std::ptrdiff_t>(best->second));
+}
+
+BoundaryPoint BoundarySearch::closest(const Vec3& p) {
+  if (patch_)
+    if (auto b = patch_->closest(p)) return *b;
+  patch_ = domain_->patchAround(p, halfWidth_);
+  if (auto b = patch_->closest(p)) return *b;
+  return domain_->closestBoundaryPoint(p);
 }
 
 Vec3 Domain::closestOnCurve(std::uint32_t curve, const Vec3& p) const {

@@ -30,7 +30,6 @@ struct BoundaryPoint {
   Vec3 normal{0, 0, 1};  // outward unit normal of the boundary there
   std::uint32_t face = 0;  // design face id
   double distance = 0;
-  std::size_t triangle = 0;  // where the search found it (a hint for the next search)
 };
 
 struct DomainOptions {
@@ -48,10 +47,6 @@ class Domain {
   // Inside the control mesh (TetGen's tetrahedralisation of the boundary).
   bool inside(const Vec3& p) const;
   BoundaryPoint closestBoundaryPoint(const Vec3& p) const;
-  // The same, searched from `near`, a boundary point found before: much
-  // faster when p is close to it. Of equally close triangles (p nearest to
-  // an edge between them) it may name another.
-  BoundaryPoint closestBoundaryPoint(const Vec3& p, const BoundaryPoint& near) const;
   // The triangles meeting the cube of half-width `halfWidth` about `centre`.
   BoundaryPatch patchAround(const Vec3& centre, double halfWidth) const;
   // The closest point of model edge boundary().curves[curve].
@@ -83,6 +78,21 @@ class BoundaryPatch {
   Vec3 centre_{0, 0, 0};
   double halfWidth_ = 0;
   std::vector<std::size_t> triangles_;
+};
+
+// Closest boundary points of a run of points that mostly lie near the one
+// before: searched in the patch of half-width `halfWidth` around an earlier
+// point of the run while it answers, in a patch around the point when it
+// does not, and in the whole boundary when neither can.
+class BoundarySearch {
+ public:
+  BoundarySearch(const Domain& domain, double halfWidth) : domain_(&domain), halfWidth_(halfWidth) {}
+  BoundaryPoint closest(const Vec3& p);
+
+ private:
+  const Domain* domain_;
+  double halfWidth_;
+  std::optional<BoundaryPatch> patch_;
 };
 
 struct DomainResult {

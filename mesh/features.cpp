@@ -10,12 +10,23 @@ FeatureLocator::FeatureLocator(const kernel::Model& model, const kernel::Placeme
   double largest = 0;
   for (std::size_t i = 0; i < model.features.size(); ++i) {
     const kernel::Feature& f = model.features[i];
-    Placed placed{f.shape(), f.nature(), placement.frames.at(i), f.extent()};
+    Placed placed{f.shape(), f.nature(), placement.frames.at(i), f.extent(), kernel::worldBox(f, placement.frames.at(i))};
     if (f.shape() == kernel::Shape::Cylinder) placed.extent = {f.arg("radius"), f.arg("radius"), f.arg("height")};
     for (double e : placed.extent) largest = std::max(largest, e);
     features_.push_back(placed);
   }
   tolerance_ = 1e-6 * largest;
+  for (Placed& f : features_)
+    for (int j = 0; j < 3; ++j) {
+      f.box.min[j] -= 2 * tolerance_;
+      f.box.max[j] += 2 * tolerance_;
+    }
+}
+
+bool FeatureLocator::inBox(const Placed& f, const Vec3& p) {
+  for (int j = 0; j < 3; ++j)
+    if (p[j] < f.box.min[j] || p[j] > f.box.max[j]) return false;
+  return true;
 }
 
 double FeatureLocator::outside(const Placed& f, const Vec3& p) {
@@ -30,15 +41,18 @@ double FeatureLocator::outside(const Placed& f, const Vec3& p) {
   return std::max({-local[0], local[0] - f.extent[0], -local[1], local[1] - f.extent[1], height});
 }
 
+// A subtractive feature containing p does not decide: an earlier feature
+// holds the material around its cut.
 std::uint32_t FeatureLocator::featureAt(const Vec3& p) const {
+  for (std::size_t i = features_.size(); i-- > 0;) {
+    const Placed& f = features_[i];
+    if (f.nature == kernel::Nature::Additive && inBox(f, p) && outside(f, p) <= tolerance_)
+      return static_cast<std::uint32_t>(i);
+  }
   std::uint32_t closest = 0;
   double closestDistance = std::numeric_limits<double>::infinity();
   for (std::size_t i = features_.size(); i-- > 0;) {
     double d = outside(features_[i], p);
-    if (d <= tolerance_) {
-      if (features_[i].nature == kernel::Nature::Additive) return static_cast<std::uint32_t>(i);
-      continue;  // cut away there: an earlier feature holds the material around it
-    }
     if (features_[i].nature == kernel::Nature::Additive && d < closestDistance) {
       closestDistance = d;
       closest = static_cast<std::uint32_t>(i);

@@ -25,9 +25,13 @@ class FeatureLocator {
     kernel::Nature nature;
     kernel::Frame frame;
     std::array<double, 3> extent;  // box: width, length, height; cylinder: radius, radius, height
+    // The world box, widened beyond `tolerance_` (the rotations map axes
+    // to axes): outside it the feature does not contain a point.
+    kernel::Box3 box;
   };
   // How far p lies outside the feature (0 or less: inside), model units.
   static double outside(const Placed& f, const Vec3& p);
+  static bool inBox(const Placed& f, const Vec3& p);
   std::vector<Placed> features_;
   double tolerance_ = 0;
 };

@@ -168,11 +168,12 @@ std::optional<std::string> checkBoundary(const Domain& domain, const std::vector
                                          const std::vector<Triangle>& faces, double spacing,
                                          const MeshOptions& options) {
   double minCos = std::cos(options.boundaryAngle * std::numbers::pi / 180);
+  BoundarySearch search(domain, spacing);  // consecutive triangles mostly lie close
   for (const Triangle& f : faces) {
     Vec3 c = centroidOf(points, f);
     Vec3 n = cross(points[f[1]] - points[f[0]], points[f[2]] - points[f[0]]);
     double len = norm(n);
-    BoundaryPoint b = domain.closestBoundaryPoint(c);
+    BoundaryPoint b = search.closest(c);
     bool far = b.distance > options.boundaryDistance * spacing;
     bool turned = len == 0 || dot((1.0 / len) * n, b.normal) < minCos;
     if (!far && !turned) continue;
@@ -227,27 +228,27 @@ void dropUnusedPoints(TetMesh& mesh) {
 // they lie on one face (nodes stay on their face), else the face nearest to
 // its centroid. One face node is not enough: a triangle between a model
 // edge and a face node beside it may lie on the neighbouring face.
-std::uint32_t faceOfTriangle(const Domain& domain, const TetMesh& mesh, const Triangle& f) {
+std::uint32_t faceOfTriangle(BoundarySearch& search, const TetMesh& mesh, const Triangle& f) {
   for (int i = 0; i < 3; ++i) {
     std::uint32_t u = f[i], v = f[(i + 1) % 3];
     if (mesh.nodeKind[u] == NodeKind::Face && mesh.nodeKind[v] == NodeKind::Face &&
         mesh.nodeEntity[u] == mesh.nodeEntity[v])
       return mesh.nodeEntity[u];
   }
-  return domain.closestBoundaryPoint(centroidOf(mesh.points, f)).face;
+  return search.closest(centroidOf(mesh.points, f)).face;
 }
 
 // Per tet its feature, per boundary triangle (mesh.boundaryTriangles) its design face.
 void assignAttributes(const Domain& domain, const kernel::Model& model, const kernel::Placement& placement,
-                      TetMesh& mesh) {
+                      double spacing, TetMesh& mesh) {
   FeatureLocator locator(model, placement);
   for (const Tet& t : mesh.tets) {
     Vec3 c = 0.25 * (mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]] + mesh.points[t[3]]);
     mesh.tetFeature.push_back(locator.featureAt(c));
   }
   for (const auto& f : model.features) mesh.featureNames.push_back(f.name);
-  for (const Triangle& f : mesh.boundaryTriangles)
-    mesh.triangleFace.push_back(faceOfTriangle(domain, mesh, f));
+  BoundarySearch search(domain, spacing);
+  for (const Triangle& f : mesh.boundaryTriangles) mesh.triangleFace.push_back(faceOfTriangle(search, mesh, f));
   mesh.faceCount = domain.boundary().faceCount;
 }
 
@@ -255,25 +256,17 @@ void assignAttributes(const Domain& domain, const kernel::Model& model, const ke
 Placement onItsEntity(const Domain& domain, const TetMesh& mesh, double spacing) {
   // A face node's trials lie within a fraction of an edge of each other:
   // their closest boundary points are searched among the few triangles near
-  // the node's first trial, and the whole boundary only when one of those
-  // may not be the closest. Kept per node that has trials (a remesh moves
+  // the node's first trial. Kept per node that has trials (a remesh moves
   // few of the mesh's nodes).
-  std::unordered_map<std::uint32_t, BoundaryPatch> patches;
-  return [&domain, &mesh, spacing, patches](std::uint32_t v, const Vec3& candidate) mutable -> std::optional<Vec3> {
+  std::unordered_map<std::uint32_t, BoundarySearch> searches;
+  return [&domain, &mesh, spacing, searches](std::uint32_t v, const Vec3& candidate) mutable -> std::optional<Vec3> {
     switch (mesh.nodeKind[v]) {
       case NodeKind::Interior: return candidate;
       case NodeKind::Edge: return domain.closestOnCurve(mesh.nodeEntity[v], candidate);
       case NodeKind::Face: {
-        auto patch = patches.find(v);
-        std::optional<BoundaryPoint> b;
-        if (patch != patches.end()) b = patch->second.closest(candidate);
-        if (!b) {
-          patch = patches.insert_or_assign(v, domain.patchAround(candidate, 0.5 * spacing)).first;
-          b = patch->second.closest(candidate);
-        }
-        if (!b) b = domain.closestBoundaryPoint(candidate);
-        if (b->face != mesh.nodeEntity[v]) return std::nullopt;
-        return b->point;
+        BoundaryPoint b = searches.try_emplace(v, domain, 0.5 * spacing).first->second.closest(candidate);
+        if (b.face != mesh.nodeEntity[v]) return std::nullopt;
+        return b.point;
       }
       case NodeKind::Corner: return std::nullopt;
     }
@@ -403,7 +396,7 @@ void improve(const Domain& domain, TetMesh& mesh, std::vector<Tet>& tets, const 
 
 void finishMesh(const Domain& domain, const kernel::Model& model, const kernel::Placement& placement,
                 TetMesh mesh, MeshResult& result, StageTimer& timer) {
-  assignAttributes(domain, model, placement, mesh);
+  assignAttributes(domain, model, placement, result.stats.spacing, mesh);
   result.quality = qualityOf(mesh.points, mesh.tets);
   timer.done("attributes", mesh.boundaryTriangles.size(), "boundary triangles");
   result.mesh = std::move(mesh);

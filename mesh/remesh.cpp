@@ -280,13 +280,11 @@ std::size_t freeCopiedNodes(const Domain& domain, double spacing, std::vector<No
   std::size_t copied = origin.size();
   std::vector<bool> freed = besideOtherOrigin(domain, spacing, nodes, origin, grid);
   std::vector<bool> offBoundary(copied, false);
-  std::optional<BoundaryPoint> last;  // consecutive boundary nodes mostly lie close: the search starts there
+  BoundarySearch search(domain, spacing);  // consecutive boundary nodes mostly lie close
   for (std::uint32_t a = 0; a < copied; ++a) {
     Node& n = nodes[a];
     if (n.kind == NodeKind::Face || n.kind == NodeKind::Edge) {
-      BoundaryPoint b = last && distance(last->point, n.p) < spacing ? domain.closestBoundaryPoint(n.p, *last)
-                                                                      : domain.closestBoundaryPoint(n.p);
-      last = b;
+      BoundaryPoint b = search.closest(n.p);
       offBoundary[a] = b.distance > kTolerance * spacing;
       n.entity = n.kind == NodeKind::Face ? b.face : UINT32_MAX;
     }

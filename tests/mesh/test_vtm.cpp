@@ -80,6 +80,33 @@ TEST_CASE("a boundary patch finds the closest boundary point the whole boundary'
   CHECK_FALSE(patch.closest(Vec3{0, 0, 10}));
 }
 
+TEST_CASE("a boundary search finds, along a run of points, the closest points the whole boundary's search finds", "[mesh]") {
+  auto design = test::designOf("units mm;\nblock b(width = 20, length = 10, height = 10);\n"
+                               "cylinder c(radius = 5, height = 20);\nattach c.bottom to b.top;\n"
+                               "position c.axis to b.left = 10;\nposition c.axis to b.front = 5;\n");
+  auto boundary = kernel::triangulateBoundary(design.solid, 0.01, 0.25);
+  REQUIRE(boundary.boundary);
+  auto made = makeDomain(*boundary.boundary, {1, 10});
+  REQUIRE(made.domain);
+  const Domain& d = *made.domain;
+  BoundarySearch search(d, 1);
+  // A spiral about the pin, a walk over the block's top, a jump far off:
+  // never equally close to two faces.
+  std::vector<Vec3> run;
+  for (int i = 0; i < 300; ++i) {
+    double a = 0.05 * i;
+    run.push_back({10 + 5.2 * std::cos(a), 5 + 5.2 * std::sin(a), 28 - 0.05 * i});
+  }
+  for (int i = 0; i < 60; ++i) run.push_back({16 + 0.05 * i, 2 + 0.1 * i, 10.2});
+  run.push_back({30, 5, 5});
+  for (const Vec3& p : run) {
+    BoundaryPoint near = search.closest(p), all = d.closestBoundaryPoint(p);
+    CHECK(near.distance == Approx(all.distance).margin(1e-12));
+    CHECK(distance(near.point, all.point) < 1e-9);
+    CHECK(near.face == all.face);
+  }
+}
+
 TEST_CASE("the Delaunay tets come with the neighbours their faces give", "[mesh]") {
   std::mt19937 random(7);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
