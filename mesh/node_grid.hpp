@@ -104,6 +104,29 @@ class NodeGrid {
     return best;
   }
 
+  // The same, searched among the nodes no farther from p than `hint`, a
+  // node likely near it (the answer for the point before, in a run of close
+  // points): a box of a few cells instead of the shells' 27 or more.
+  std::uint32_t nearest(const Vec3& p, std::uint32_t hint) const {
+    double r = distance(nodes_[hint].p, p) * (1 + 1e-9);
+    if (!(r < grid_.cell)) return nearest(p);
+    std::uint32_t best = hint;
+    double bestDistance = std::numeric_limits<double>::infinity();
+    auto lo = grid_.at(p - Vec3{r, r, r}), hi = grid_.at(p + Vec3{r, r, r});
+    for (std::size_t z = lo[2]; z <= hi[2]; ++z)
+      for (std::size_t y = lo[1]; y <= hi[1]; ++y)
+        for (std::size_t x = lo[0]; x <= hi[0]; ++x)
+          for (std::uint32_t i : bucket(grid_.index({x, y, z}))) {
+            Vec3 d = nodes_[i].p - p;
+            double d2 = dot(d, d);
+            if (d2 < bestDistance || (d2 == bestDistance && i < best)) {
+              bestDistance = d2;
+              best = i;
+            }
+          }
+    return best;
+  }
+
   // Visits every node within r of p.
   template <class Visit>
   void within(const Vec3& p, double r, Visit visit) const {

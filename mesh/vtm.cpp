@@ -98,12 +98,17 @@ struct Pull {
 };
 
 // Each sample's nearest node; only the samples `pulling` marks, when it is
-// not empty.
+// not empty. Consecutive samples lie close: each search starts from the
+// answer before.
 template <class Visit>
 void forNearestNodes(const NodeGrid& grid, const std::vector<Sample>& samples, const std::vector<bool>& pulling,
                      Visit visit) {
-  for (std::size_t k = 0; k < samples.size(); ++k)
-    if (pulling.empty() || pulling[k]) visit(samples[k], grid.nearest(samples[k].p));
+  std::optional<std::uint32_t> last;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    if (!pulling.empty() && !pulling[k]) continue;
+    last = last ? grid.nearest(samples[k].p, *last) : grid.nearest(samples[k].p);
+    visit(samples[k], *last);
+  }
 }
 
 void pullByFaces(const NodeGrid& grid, const Domain& domain, std::vector<Node>& nodes, const Weights* weights,
