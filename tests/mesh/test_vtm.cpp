@@ -9,6 +9,7 @@
 #include "mesh/control_mesh.hpp"
 #include "mesh/domain.hpp"
 #include "mesh/topology.hpp"
+#include "mesh/node_grid.hpp"
 #include "mesh/vtm.hpp"
 #include "tests/mesh/helpers.hpp"
 
@@ -104,6 +105,25 @@ TEST_CASE("a boundary search finds, along a run of points, the closest points th
     CHECK(near.distance == Approx(all.distance).margin(1e-12));
     CHECK(distance(near.point, all.point) < 1e-9);
     CHECK(near.face == all.face);
+  }
+}
+
+TEST_CASE("the nearest node searched from a hint is the one the shells find", "[mesh]") {
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Node> nodes;
+  for (int i = 0; i < 2000; ++i) nodes.push_back({{10 * unit(random), 10 * unit(random), 10 * unit(random)}});
+  NodeGrid grid(nodes, 0.8);
+  // A run of close points, each searched from the answer before, and
+  // points far from their hint (the shells then decide).
+  std::uint32_t last = grid.nearest({0, 0, 0});
+  for (int i = 0; i < 500; ++i) {
+    Vec3 p{0.02 * i, 5 + 2 * std::sin(0.1 * i), 5 + 2 * std::cos(0.1 * i)};
+    std::uint32_t fromHint = grid.nearest(p, last);
+    CHECK(fromHint == grid.nearest(p));
+    last = fromHint;
+    Vec3 q{10 * unit(random), 10 * unit(random), 10 * unit(random)};
+    CHECK(grid.nearest(q, static_cast<std::uint32_t>(i)) == grid.nearest(q));
   }
 }
 
