@@ -8,12 +8,14 @@
 
 namespace featc::mesh {
 
+// The improvement asks for it millions of times: the six edges are summed
+// in place (a list of the pairs of corners copied them on every call).
 double volumeLengthRatio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  double sum = 0;
-  for (const auto& [p, q] : {std::pair{a, b}, {a, c}, {a, d}, {b, c}, {b, d}, {c, d}}) {
+  auto squared = [](const Vec3& p, const Vec3& q) {
     Vec3 e = q - p;
-    sum += dot(e, e);
-  }
+    return dot(e, e);
+  };
+  double sum = squared(a, b) + squared(a, c) + squared(a, d) + squared(b, c) + squared(b, d) + squared(c, d);
   double lrms = std::sqrt(sum / 6.0);
   if (lrms == 0) return 0;
   return 6.0 * std::numbers::sqrt2 * signedVolume(a, b, c, d) / (lrms * lrms * lrms);
