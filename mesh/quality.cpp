@@ -27,18 +27,18 @@ namespace {
 // normals, or nothing when a face is degenerate (dihedral angles 0 and 180°).
 // The dihedral angle (180° less the normals' angle) rises with the cosine.
 std::optional<std::array<double, 2>> normalCosineRange(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  const std::array<Vec3, 4> p{a, b, c, d};
+  const std::array<const Vec3*, 4> p{&a, &b, &c, &d};  // not copied: qualityOf asks for every tet
   // Outward normal of the face opposite vertex k.
   std::array<Vec3, 4> n;
   for (int k = 0; k < 4; ++k) {
-    const Vec3& u = p[(k + 1) % 4];
-    const Vec3& v = p[(k + 2) % 4];
-    const Vec3& w = p[(k + 3) % 4];
+    const Vec3& u = *p[(k + 1) % 4];
+    const Vec3& v = *p[(k + 2) % 4];
+    const Vec3& w = *p[(k + 3) % 4];
     Vec3 m = cross(v - u, w - u);
     double len = norm(m);
     if (len == 0) return std::nullopt;
     m = (1 / len) * m;
-    if (dot(m, p[k] - u) > 0) m = -1 * m;
+    if (dot(m, *p[k] - u) > 0) m = -1 * m;
     n[k] = m;
   }
   double most = -1, least = 1;
