@@ -10,7 +10,8 @@ FeatureLocator::FeatureLocator(const kernel::Model& model, const kernel::Placeme
   double largest = 0;
   for (std::size_t i = 0; i < model.features.size(); ++i) {
     const kernel::Feature& f = model.features[i];
-    Placed placed{f.shape(), f.nature(), placement.frames.at(i), f.extent(), kernel::worldBox(f, placement.frames.at(i))};
+    const kernel::Frame& frame = placement.frames.at(i);
+    Placed placed{f.shape(), f.nature(), frame, f.extent(), kernel::worldBox(f, frame)};
     if (f.shape() == kernel::Shape::Cylinder) placed.extent = {f.arg("radius"), f.arg("radius"), f.arg("height")};
     for (double e : placed.extent) largest = std::max(largest, e);
     features_.push_back(placed);

@@ -111,7 +111,8 @@ class NodeGrid {
     double r = distance(nodes_[hint].p, p) * (1 + 1e-9);
     if (!(r < grid_.cell)) return nearest(p);
     std::uint32_t best = hint;
-    double bestDistance = std::numeric_limits<double>::infinity();
+    Vec3 toHint = nodes_[hint].p - p;
+    double bestDistance = dot(toHint, toHint);
     auto lo = grid_.at(p - Vec3{r, r, r}), hi = grid_.at(p + Vec3{r, r, r});
     for (std::size_t z = lo[2]; z <= hi[2]; ++z)
       for (std::size_t y = lo[1]; y <= hi[1]; ++y)

@@ -237,7 +237,8 @@ struct NearestNodes {
   static std::vector<std::uint32_t> nearestOf(const std::vector<Sample>& samples, const NodeGrid& grid) {
     std::vector<std::uint32_t> nearest;
     nearest.reserve(samples.size());
-    for (const Sample& s : samples) nearest.push_back(nearest.empty() ? grid.nearest(s.p) : grid.nearest(s.p, nearest.back()));
+    for (const Sample& s : samples)
+      nearest.push_back(nearest.empty() ? grid.nearest(s.p) : grid.nearest(s.p, nearest.back()));
     return nearest;
   }
 };
