@@ -128,6 +128,19 @@ class NodeGrid {
     return best;
   }
 
+  // Visits each of `samples` (those `pulling` marks, when it is not empty)
+  // with its nearest node. Consecutive samples lie close (they are in Morton
+  // order): each search starts from the answer before.
+  template <class Visit>
+  void forNearest(const std::vector<Sample>& samples, const std::vector<bool>& pulling, Visit visit) const {
+    std::optional<std::uint32_t> last;
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      if (!pulling.empty() && !pulling[k]) continue;
+      last = last ? nearest(samples[k].p, *last) : nearest(samples[k].p);
+      visit(samples[k], *last);
+    }
+  }
+
   // Visits every node within r of p.
   template <class Visit>
   void within(const Vec3& p, double r, Visit visit) const {

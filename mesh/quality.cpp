@@ -8,8 +8,8 @@
 
 namespace featc::mesh {
 
-// The improvement asks for it millions of times: the six edges are summed
-// in place (a list of the pairs of corners copied them on every call).
+// The six edges are summed in place, the corners never copied: the
+// improvement asks for it millions of times.
 double volumeLengthRatio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   auto squared = [](const Vec3& p, const Vec3& q) {
     Vec3 e = q - p;

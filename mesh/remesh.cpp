@@ -230,16 +230,9 @@ bool insideStep(const std::vector<Node>& nodes, const std::vector<std::vector<st
 // the optimisation).
 struct NearestNodes {
   std::vector<std::uint32_t> face, edge;
-  NearestNodes(const Domain& domain, const NodeGrid& grid)
-      : face(nearestOf(domain.faceSamples(), grid)), edge(nearestOf(domain.edgeSamples(), grid)) {}
-
-  // Consecutive samples lie close: each search starts from the answer before.
-  static std::vector<std::uint32_t> nearestOf(const std::vector<Sample>& samples, const NodeGrid& grid) {
-    std::vector<std::uint32_t> nearest;
-    nearest.reserve(samples.size());
-    for (const Sample& s : samples)
-      nearest.push_back(nearest.empty() ? grid.nearest(s.p) : grid.nearest(s.p, nearest.back()));
-    return nearest;
+  NearestNodes(const Domain& domain, const NodeGrid& grid) {
+    grid.forNearest(domain.faceSamples(), {}, [&](const Sample&, std::uint32_t i) { face.push_back(i); });
+    grid.forNearest(domain.edgeSamples(), {}, [&](const Sample&, std::uint32_t i) { edge.push_back(i); });
   }
 };
 

@@ -97,25 +97,11 @@ struct Pull {
   Vec3 mean() const { return (1.0 / weight) * sum; }
 };
 
-// Each sample's nearest node; only the samples `pulling` marks, when it is
-// not empty. Consecutive samples lie close: each search starts from the
-// answer before.
-template <class Visit>
-void forNearestNodes(const NodeGrid& grid, const std::vector<Sample>& samples, const std::vector<bool>& pulling,
-                     Visit visit) {
-  std::optional<std::uint32_t> last;
-  for (std::size_t k = 0; k < samples.size(); ++k) {
-    if (!pulling.empty() && !pulling[k]) continue;
-    last = last ? grid.nearest(samples[k].p, *last) : grid.nearest(samples[k].p);
-    visit(samples[k], *last);
-  }
-}
-
 void pullByFaces(const NodeGrid& grid, const Domain& domain, std::vector<Node>& nodes, const Weights* weights,
                  const std::vector<bool>& pulling) {
   std::vector<Pull> pulls(nodes.size());
   const auto& samples = domain.faceSamples();
-  forNearestNodes(grid, samples, pulling, [&](const Sample& s, std::uint32_t i) {
+  grid.forNearest(samples, pulling, [&](const Sample& s, std::uint32_t i) {
     if (nodes[i].fixed) return;
     Pull& pull = pulls[i];
     double w = weightOf(weights ? &weights->face : nullptr, samples, s);  // ds / μ⁴
@@ -136,7 +122,7 @@ std::vector<std::vector<Pull>> edgePulls(const NodeGrid& grid, const Domain& dom
                                          const Weights* weights, const std::vector<bool>& pulling) {
   std::vector<std::vector<Pull>> pulls(nodes.size());
   const auto& samples = domain.edgeSamples();
-  forNearestNodes(grid, samples, pulling, [&](const Sample& s, std::uint32_t i) {
+  grid.forNearest(samples, pulling, [&](const Sample& s, std::uint32_t i) {
     if (nodes[i].fixed) return;
     auto& groups = pulls[i];
     auto group = std::find_if(groups.begin(), groups.end(), [&](const Pull& p) { return p.entity == s.entity; });
