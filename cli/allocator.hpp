@@ -5,7 +5,8 @@
 namespace featc::cli {
 
 // Keeps freed memory in the heap for reuse instead of giving it back to the
-// kernel. Call once, first thing in main.
-void keepFreedMemoryForReuse();
+// kernel, and puts the heap on transparent huge pages. Call once, first
+// thing in main.
+void setUpHeapForMeshing();
 
 }  // namespace featc::cli

@@ -4,7 +4,7 @@
 #include "cli/commands.hpp"
 
 int main(int argc, char** argv) {
-  featc::cli::keepFreedMemoryForReuse();
+  featc::cli::setUpHeapForMeshing();
   std::vector<std::string> args(argv + 1, argv + argc);
   return featc::cli::runFeatc(args, std::cout, std::cerr);
 }

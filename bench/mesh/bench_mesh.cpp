@@ -73,7 +73,7 @@ double since(std::chrono::steady_clock::time_point start) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  featc::cli::keepFreedMemoryForReuse();  // as featc does
+  featc::cli::setUpHeapForMeshing();  // as featc does
   std::vector<std::string> models{"simple", "tool1", "bed3d"};
   std::vector<std::size_t> targets{15000, 100000};
   bool cgal = true;

@@ -96,7 +96,7 @@ std::string quality(const mesh::QualityReport& q) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  featc::cli::keepFreedMemoryForReuse();  // as featc does
+  featc::cli::setUpHeapForMeshing();  // as featc does
   std::vector<std::size_t> targets{15000, 100000};
   std::vector<int> iterations{5, 10};
   std::vector<std::string> names;
