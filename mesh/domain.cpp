@@ -13,7 +13,6 @@
 #include <bit>
 #include <cmath>
 #include <limits>
-#include <tuple>
 
 #include "mesh/control_mesh.hpp"
 
@@ -67,16 +66,26 @@ class SampleGrid {
   // In Morton order of the grid cells, so that consecutive samples are
   // close (the nearest-node search starts from the previous answer).
   std::vector<Sample> samples() const {
-    std::vector<const Cell*> sorted;
-    sorted.reserve(cells_.size());
-    for (const Cell& c : cells_) sorted.push_back(&c);
-    std::sort(sorted.begin(), sorted.end(), [](const Cell* a, const Cell* b) {
-      return std::tie(a->morton, a->face, a->at) < std::tie(b->morton, b->face, b->at);
+    // Sorted as keys beside the cells' index: sorting pointers to the cells
+    // fetched two cells per comparison.
+    struct Key {
+      std::uint64_t morton;
+      std::uint32_t face, cell;
+    };
+    std::vector<Key> order;
+    order.reserve(cells_.size());
+    for (std::uint32_t i = 0; i < cells_.size(); ++i) order.push_back({cells_[i].morton, cells_[i].face, i});
+    std::sort(order.begin(), order.end(), [this](const Key& a, const Key& b) {
+      if (a.morton != b.morton) return a.morton < b.morton;
+      if (a.face != b.face) return a.face < b.face;
+      return cells_[a.cell].at < cells_[b.cell].at;  // the Morton code wrapped (beyond 2²⁰ cells from 0)
     });
     std::vector<Sample> out;
-    out.reserve(sorted.size());
-    for (const Cell* c : sorted)
-      if (c->area > 0) out.push_back({(1.0 / c->area) * c->sum, c->area, c->face});
+    out.reserve(order.size());
+    for (const Key& k : order) {
+      const Cell& c = cells_[k.cell];
+      if (c.area > 0) out.push_back({(1.0 / c.area) * c.sum, c.area, c.face});
+    }
     return out;
   }
 
