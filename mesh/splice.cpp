@@ -54,8 +54,11 @@ class Splicer {
       : in_(in), previousAt_(in.previousNodes, in.previous), zone_(zoneDelaunay()),
         delaunayAt_(in.points.size(), zone_.tets),
         acrossSlot_(in.previous.size(), kNotSearched), exterior_(zone_.tets.size(), false),
-        inR_(zone_.tets.size(), false), inX_(in.previous.size(), false) {
+        inR_(zone_.tets.size(), false), inX_(in.previous.size(), false),
+        copiedUnmoved_(in.previousNodes, false) {
     for (std::size_t d = 0; d < zone_.tets.size(); ++d) exterior_[d] = outsideByRule3(zone_.tets[d]);
+    for (std::uint32_t v : in.previousOf)
+      if (v != kNotReused) copiedUnmoved_[v] = true;
   }
 
   std::optional<Splice> run() {
@@ -102,6 +105,14 @@ class Splicer {
     return allBoundary(t) && tetQuality(in_.points, t) < in_.extraction.cleanupQuality;
   }
   bool mappable(std::size_t o) const { return in_.mapped[o][0] != kNotReused; }
+  // Previous tet o may have a mappable tet across a face: one of its faces
+  // has three previous nodes with unmoved copies, as a mappable tet's nodes
+  // all have. Most tets that are not mappable lie where the nodes moved and
+  // have two such nodes or fewer: their neighbours need no search.
+  bool mayBorderMappable(std::size_t o) const {
+    const Tet& t = in_.previous[o];
+    return copiedUnmoved_[t[0]] + copiedUnmoved_[t[1]] + copiedUnmoved_[t[2]] + copiedUnmoved_[t[3]] >= 3;
+  }
   bool kept(std::size_t o) const { return mappable(o) && !inX_[o]; }
   bool reused(std::uint32_t v) const { return in_.previousOf[v] != kNotReused; }
   bool inCore(const Tet& t) const { return in_.core[t[0]] && in_.core[t[1]] && in_.core[t[2]] && in_.core[t[3]]; }
@@ -218,7 +229,7 @@ class Splicer {
     }
     // Kept tets beside a previous tet that cannot be kept.
     for (std::size_t o = 0; o < in_.previous.size(); ++o) {
-      if (mappable(o)) continue;
+      if (mappable(o) || !mayBorderMappable(o)) continue;
       for (std::int64_t n : previousAcross(o))
         if (n != kNone && mappable(static_cast<std::size_t>(n))) work_.push_back({Work::K, static_cast<std::size_t>(n)});
     }
@@ -367,7 +378,7 @@ class Splicer {
     }
     // Faces of kept tets towards a previous tet that is gone, with no R tet across.
     for (std::size_t o = 0; o < in_.previous.size(); ++o) {
-      if (kept(o)) continue;
+      if (kept(o) || !mayBorderMappable(o)) continue;
       for (std::int64_t n : previousAcross(o)) {
         if (n == kNone || !kept(static_cast<std::size_t>(n))) continue;
         // n's face towards o: opposite n's vertex that o does not have.
@@ -388,6 +399,7 @@ class Splicer {
   mutable std::vector<std::uint32_t> acrossSlot_;  // per previous tet: its entry in across_, once searched
   mutable std::vector<std::array<std::int64_t, 4>> across_;
   std::vector<bool> exterior_, inR_, inX_;
+  std::vector<bool> copiedUnmoved_;  // per previous node
   std::vector<Work> work_;
   bool aborted_ = false;
 };
