@@ -67,11 +67,13 @@ int binOfCosine(double cosine) {
     for (int k = 1; k < kDihedralBins; ++k) e[k - 1] = -std::cos(10.0 * k * std::numbers::pi / 180.0);
     return e;
   }();
-  auto above = std::upper_bound(edges.begin(), edges.end(), cosine);
-  bool nearEdge = (above != edges.end() && *above - cosine < 1e-9) ||
-                  (above != edges.begin() && cosine - *(above - 1) < 1e-9);
+  // Counted without branches: a binary search mispredicted most of its
+  // steps, on cosines that come in no order.
+  int bin = 0;
+  for (double edge : edges) bin += edge <= cosine;
+  bool nearEdge = (bin < kDihedralBins - 1 && edges[bin] - cosine < 1e-9) || (bin > 0 && cosine - edges[bin - 1] < 1e-9);
   if (nearEdge) return binOfDihedral(dihedralOfCosine(cosine));
-  return static_cast<int>(above - edges.begin());
+  return bin;
 }
 
 }  // namespace
