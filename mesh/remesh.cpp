@@ -513,7 +513,8 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   stats.modelVolume = solid.volume();
   auto target = nodeTarget(options, result);
   if (!target) return result;
-  double previousSpacing = nodeSpacing(meshVolume(previous), previous.points.size());
+  double previousVolume = meshVolume(previous);
+  double previousSpacing = nodeSpacing(previousVolume, previous.points.size());
   double asked = options.size ? *options.size : nodeSpacing(stats.modelVolume, *target);
   if (options.vtm.graded || std::abs(asked / previousSpacing - 1) > kDensityTolerance) {
     // Another density (or graded sizing, which copying does not follow):
@@ -553,7 +554,7 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   std::vector<Node> added;
   placeCorners(*domain, previousSpacing, all, added);
   for (std::size_t k = 0; k < copies.size(); ++k) copies[k].node = all[k];
-  double volumePerNode = meshVolume(previous) / static_cast<double>(previous.points.size());
+  double volumePerNode = previousVolume / static_cast<double>(previous.points.size());
   std::vector<Node> fresh = fillNewCells(*domain, correspondence, maps, model.features.size(), volumePerNode,
                                          options.vtm.seed);
   all.insert(all.end(), added.begin(), added.end());
