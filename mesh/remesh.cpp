@@ -55,10 +55,11 @@ class Correspondence {
                  const kernel::Placement& afterAt, double tolerance)
       : before_(before, beforeAt, tolerance), after_(after, afterAt, tolerance) {}
 
-  // Feature m covers q in the original and p = m.forward(q) in the modified
-  // model, with the same nature at both: p lies in one of its copycells.
-  bool persistent(const FeatureMap& m, const Vec3& q, const Vec3& p) const {
-    return covers(before_, m.before, q) && covers(after_, m.after, p) && before_.natureAt(q) == after_.natureAt(p);
+  // For p = m.forward(q), where feature m covers p in the modified model
+  // (the caller found it among p's owners): m covers q in the original too,
+  // with the same nature at both, so p lies in one of its copycells.
+  bool persistentAt(const FeatureMap& m, const Vec3& q, const Vec3& p) const {
+    return covers(before_, m.before, q) && before_.natureAt(q) == after_.natureAt(p);
   }
   // Per map, whether it makes each of the original's `points` persistent:
   // the features covering a point are found once for all maps.
@@ -105,7 +106,7 @@ bool filledBefore(const Correspondence& c, const std::vector<FeatureMap>& maps, 
   c.ownersAfter(p, owners);
   for (kernel::FeatureId f : owners) {
     std::size_t r = rankOf[f.v];
-    if (r < rank && c.persistent(maps[r], maps[r].backward(p), p)) return true;
+    if (r < rank && c.persistentAt(maps[r], maps[r].backward(p), p)) return true;
   }
   return false;
 }
