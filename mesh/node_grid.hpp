@@ -87,16 +87,7 @@ class NodeGrid {
     double bestDistance = std::numeric_limits<double>::infinity();
     std::size_t reach = *std::max_element(grid_.n.begin(), grid_.n.end());
     for (std::size_t r = 0; r <= reach; ++r) {
-      forShell(c, r, [&](std::size_t cell) {
-        for (std::uint32_t i : bucket(cell)) {
-          Vec3 d = nodes_[i].p - p;
-          double d2 = dot(d, d);
-          if (d2 < bestDistance || (d2 == bestDistance && i < best)) {
-            bestDistance = d2;
-            best = i;
-          }
-        }
-      });
+      forShell(c, r, [&](std::size_t cell) { nearestIn(cell, p, best, bestDistance); });
       // Every node in a farther shell is at least r cells away from p.
       double bound = static_cast<double>(r) * grid_.cell;
       if (bestDistance <= bound * bound) break;
@@ -113,18 +104,10 @@ class NodeGrid {
     std::uint32_t best = hint;
     Vec3 toHint = nodes_[hint].p - p;
     double bestDistance = dot(toHint, toHint);
-    auto lo = grid_.at(p - Vec3{r, r, r}), hi = grid_.at(p + Vec3{r, r, r});
-    for (std::size_t z = lo[2]; z <= hi[2]; ++z)
-      for (std::size_t y = lo[1]; y <= hi[1]; ++y)
-        for (std::size_t x = lo[0]; x <= hi[0]; ++x)
-          for (std::uint32_t i : bucket(grid_.index({x, y, z}))) {
-            Vec3 d = nodes_[i].p - p;
-            double d2 = dot(d, d);
-            if (d2 < bestDistance || (d2 == bestDistance && i < best)) {
-              bestDistance = d2;
-              best = i;
-            }
-          }
+    forCellsAround(p, r, [&](std::size_t cell) {
+      nearestIn(cell, p, best, bestDistance);
+      return false;
+    });
     return best;
   }
 
@@ -153,18 +136,41 @@ class NodeGrid {
   // Whether a node within r of p satisfies `test` (stops at the first).
   template <class Test>
   bool any(const Vec3& p, double r, Test test) const {
-    auto lo = grid_.at(p - Vec3{r, r, r}), hi = grid_.at(p + Vec3{r, r, r});
-    for (std::size_t z = lo[2]; z <= hi[2]; ++z)
-      for (std::size_t y = lo[1]; y <= hi[1]; ++y)
-        for (std::size_t x = lo[0]; x <= hi[0]; ++x)
-          for (std::uint32_t i : bucket(grid_.index({x, y, z})))
-            if (distance(nodes_[i].p, p) <= r && test(i)) return true;
-    return false;
+    return forCellsAround(p, r, [&](std::size_t cell) {
+      for (std::uint32_t i : bucket(cell))
+        if (distance(nodes_[i].p, p) <= r && test(i)) return true;
+      return false;
+    });
   }
 
  private:
   std::span<const std::uint32_t> bucket(std::size_t b) const {
     return {members_.data() + start_[b], members_.data() + start_[b + 1]};
+  }
+
+  // Visits the cells meeting the cube of half-width r about p until `visit`
+  // returns true; returns whether it did.
+  template <class Visit>
+  bool forCellsAround(const Vec3& p, double r, Visit visit) const {
+    auto lo = grid_.at(p - Vec3{r, r, r}), hi = grid_.at(p + Vec3{r, r, r});
+    for (std::size_t z = lo[2]; z <= hi[2]; ++z)
+      for (std::size_t y = lo[1]; y <= hi[1]; ++y)
+        for (std::size_t x = lo[0]; x <= hi[0]; ++x)
+          if (visit(grid_.index({x, y, z}))) return true;
+    return false;
+  }
+
+  // The node of `cell` nearer to p than `best`, if any, becomes `best` (of
+  // equally near nodes the first in index order).
+  void nearestIn(std::size_t cell, const Vec3& p, std::uint32_t& best, double& bestDistance) const {
+    for (std::uint32_t i : bucket(cell)) {
+      Vec3 d = nodes_[i].p - p;
+      double d2 = dot(d, d);
+      if (d2 < bestDistance || (d2 == bestDistance && i < best)) {
+        bestDistance = d2;
+        best = i;
+      }
+    }
   }
 
   // Visits the cells at Chebyshev distance exactly r from cell c.
