@@ -268,7 +268,8 @@ std::string jsonDocument(const MeshArgs& m, const mesh::RemeshResult& r, const O
   j["extraction"] = {{"all_boundary", r.stats.extraction.allBoundary},
                      {"centroid_outside", r.stats.extraction.centroidOutside},
                      {"candidates", r.stats.extraction.candidates},
-                     {"peeled", r.stats.extraction.peeled}};
+                     {"peeled", r.stats.extraction.peeled},
+                     {"fault_peeled", r.stats.extraction.faultPeeled}};
   j["flips"] = {{"flips23", r.stats.flips.flips23}, {"flips32", r.stats.flips.flips32},
                 {"below_before", r.stats.flips.before}, {"below_after", r.stats.flips.after}};
   j["moves"] = r.stats.moves.moved;

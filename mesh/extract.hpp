@@ -23,6 +23,7 @@ struct ExtractionStats {
   std::size_t centroidOutside = 0;  // removed by rule 3
   std::size_t candidates = 0;       // rule 4: kept for the clean-up peeling
   std::size_t peeled = 0;           // removed by rule 5
+  std::size_t faultPeeled = 0;      // removed after the boundary check (mesher.cpp)
 };
 
 struct Extraction {

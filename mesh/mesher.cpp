@@ -26,6 +26,8 @@ constexpr double kRodSegments = 12;   // nodes per turn of a rod
 constexpr std::size_t kMaxNodes = 100000000;
 // Of h: how far in front of a spliced boundary triangle the material is looked for.
 constexpr double kCrackProbe = 0.2;
+// Rounds of peelFaultyBoundaryTets: each uncovers one layer of tets.
+constexpr int kPeelRounds = 4;
 
 std::string number(double value) {
   std::ostringstream out;
@@ -163,25 +165,60 @@ std::optional<std::string> cuspCorner(const kernel::BoundaryTriangulation& b, co
 
 Vec3 centroidOf(const std::vector<Vec3>& p, const Triangle& t) { return (1.0 / 3.0) * (p[t[0]] + p[t[1]] + p[t[2]]); }
 
-// Thesis 4.4: every boundary triangle against the control mesh.
+// Thesis 4.4: a boundary triangle against the control mesh. Nothing when it
+// follows the model boundary, else why not.
+std::optional<std::string> boundaryFault(BoundarySearch& search, const std::vector<Vec3>& points, const Triangle& f,
+                                         double spacing, const MeshOptions& options) {
+  double minCos = std::cos(options.boundaryAngle * std::numbers::pi / 180);
+  Vec3 n = cross(points[f[1]] - points[f[0]], points[f[2]] - points[f[0]]);
+  double len = norm(n);
+  BoundaryPoint b = search.closest(centroidOf(points, f));
+  bool far = b.distance > options.boundaryDistance * spacing;
+  bool turned = len == 0 || dot((1.0 / len) * n, b.normal) < minCos;
+  if (!far && !turned) return std::nullopt;
+  return "the mesh does not follow design face " + std::to_string(b.face) + " near " + pointText(b.point) +
+         (far ? ": a boundary triangle lies " + number(b.distance) + " from it"
+              : ": a boundary triangle there is turned away from it");
+}
+
 std::optional<std::string> checkBoundary(const Domain& domain, const std::vector<Vec3>& points,
                                          const std::vector<Triangle>& faces, double spacing,
                                          const MeshOptions& options) {
-  double minCos = std::cos(options.boundaryAngle * std::numbers::pi / 180);
   BoundarySearch search(domain, spacing);  // consecutive triangles mostly lie close
-  for (const Triangle& f : faces) {
-    Vec3 c = centroidOf(points, f);
-    Vec3 n = cross(points[f[1]] - points[f[0]], points[f[2]] - points[f[0]]);
-    double len = norm(n);
-    BoundaryPoint b = search.closest(c);
-    bool far = b.distance > options.boundaryDistance * spacing;
-    bool turned = len == 0 || dot((1.0 / len) * n, b.normal) < minCos;
-    if (!far && !turned) continue;
-    return "the mesh does not follow design face " + std::to_string(b.face) + " near " + pointText(b.point) +
-           (far ? ": a boundary triangle lies " + number(b.distance) + " from it"
-                : ": a boundary triangle there is turned away from it");
-  }
+  for (const Triangle& f : faces)
+    if (auto fault = boundaryFault(search, points, f, spacing, options)) return fault;
   return std::nullopt;
+}
+
+// Extraction rule 3 keeps a tet of four boundary nodes whose centroid lies
+// inside. In a concave corner between a curved face and a plane (a table leg
+// and the stretcher that ends in it) such a tet can span the air of the
+// corner with its centroid just inside the curved face, by a fraction of its
+// sagitta; its exposed faces then fail the boundary check. These tets go,
+// and those they uncover are tried in turn, as rule 5 peels. Only a mesh
+// that failed the check is peeled, so a mesh that passes is not changed.
+std::size_t peelFaultyBoundaryTets(const Domain& domain, TetMesh& mesh, double spacing, const MeshOptions& options) {
+  auto allBoundary = [&mesh](const Tet& t) {
+    return isBoundary(mesh.nodeKind[t[0]]) && isBoundary(mesh.nodeKind[t[1]]) && isBoundary(mesh.nodeKind[t[2]]) &&
+           isBoundary(mesh.nodeKind[t[3]]);
+  };
+  std::size_t peeled = 0;
+  for (int round = 0; round < kPeelRounds; ++round) {
+    auto neighbours = tetNeighbours(mesh.tets);
+    BoundarySearch search(domain, spacing);
+    std::vector<Tet> kept;
+    for (std::size_t i = 0; i < mesh.tets.size(); ++i) {
+      bool faulty = false;
+      for (int k = 0; k < 4 && !faulty && allBoundary(mesh.tets[i]); ++k)
+        faulty = neighbours[i][k] == kNoNeighbour &&
+                 boundaryFault(search, mesh.points, tetFace(mesh.tets[i], k), spacing, options);
+      if (!faulty) kept.push_back(mesh.tets[i]);
+    }
+    if (kept.size() == mesh.tets.size()) break;
+    peeled += mesh.tets.size() - kept.size();
+    mesh.tets = std::move(kept);
+  }
+  return peeled;
 }
 
 // A boundary triangle with the model's material in front of it: a crack
@@ -419,9 +456,13 @@ bool finishStages(const Domain& domain, const OptimisedNodes& optimised, const k
   timer.done("extract", mesh.tets.size(), "tets");
 
   if (mesh.tets.empty()) return fail(result, "no element was left inside the model", moreNodesHint(stats));
-  if (auto problem = checkBoundary(domain, mesh.points, boundaryFaces(mesh.tets), stats.spacing, options))
-    return fail(result, *problem, moreNodesHint(stats));
-  timer.done("check", 0, "");
+  if (auto problem = checkBoundary(domain, mesh.points, boundaryFaces(mesh.tets), stats.spacing, options)) {
+    stats.extraction.faultPeeled = peelFaultyBoundaryTets(domain, mesh, stats.spacing, options);
+    dropUnusedPoints(mesh);
+    problem = checkBoundary(domain, mesh.points, boundaryFaces(mesh.tets), stats.spacing, options);
+    if (problem) return fail(result, *problem, moreNodesHint(stats));
+  }
+  timer.done("check", stats.extraction.faultPeeled, "tets peeled where the boundary check failed");
 
   improve(domain, mesh, mesh.tets, std::vector<bool>(mesh.points.size(), true), options, stats);
   mesh.boundaryTriangles = boundaryFaces(mesh.tets);

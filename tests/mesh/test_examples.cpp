@@ -182,6 +182,18 @@ TEST_CASE("table: thin legs ask for the node count that passes every check", "[m
   checkMesh(d, test::meshOf(d, nodes));
 }
 
+TEST_CASE("table: above the hinted count, tets spanning the air where the stretcher meets a leg are peeled",
+          "[mesh][slow]") {
+  // At 50,000 nodes rule 3 keeps tets of four boundary nodes in the concave
+  // corners of the stretcher and leg1 (their centroids lie just inside the
+  // leg); their exposed faces face the material, and the check failed there.
+  auto d = test::designOf(test::example("table"));
+  auto r = test::meshOf(d, 50000);
+  REQUIRE(r.mesh);
+  CHECK(r.stats.extraction.faultPeeled > 0);
+  checkMesh(d, r);
+}
+
 TEST_CASE("a model too fine for the node count fails with a clear error and a hint", "[mesh]") {
   auto d = test::designOf(test::example("pins"));
   auto r = test::meshOf(d, 1000);
