@@ -134,29 +134,80 @@ std::optional<Flip> bestFlip(const std::vector<Vec3>& p, const std::vector<Tet>&
   return best;
 }
 
-std::size_t countBelow(const std::vector<Vec3>& p, const std::vector<Tet>& tets, double target) {
-  std::size_t n = 0;
-  for (const Tet& t : tets)
-    if (tetQuality(p, t) < target) ++n;
-  return n;
+// The neighbours of the tets a pass leaves, `next`: the `before` tets still
+// alive, in order, then those the flips added. A tet that stays keeps its
+// neighbours but those across the faces of a flipped cavity; these pair with
+// the added tets' faces, as the added tets' faces pair with each other. On a
+// mesh where no face has three tets this is tetNeighbours(next), found
+// without the rings of every node; otherwise that is what it returns.
+Neighbours neighboursAfterPass(const std::vector<Tet>& next, const Neighbours& before, const std::vector<bool>& alive) {
+  std::vector<std::int64_t> index(before.size(), kNoNeighbour);
+  std::size_t survivors = 0;
+  for (std::size_t i = 0; i < before.size(); ++i)
+    if (alive[i]) index[i] = static_cast<std::int64_t>(survivors++);
+  Neighbours neighbours(next.size(), {kNoNeighbour, kNoNeighbour, kNoNeighbour, kNoNeighbour});
+  struct Open {
+    Triangle key;  // the face's nodes, sorted
+    std::size_t tet;
+    int k;
+    bool operator<(const Open& o) const { return key < o.key; }
+  };
+  std::vector<Open> open;
+  auto addOpen = [&](std::size_t t, int k) {
+    Triangle f = tetFace(next[t], k);
+    std::sort(f.begin(), f.end());
+    open.push_back({f, t, k});
+  };
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    if (!alive[i]) continue;
+    auto t = static_cast<std::size_t>(index[i]);
+    for (int k = 0; k < 4; ++k) {
+      std::int64_t n = before[i][k];
+      if (n == kNoNeighbour) continue;
+      if (alive[static_cast<std::size_t>(n)]) neighbours[t][k] = index[static_cast<std::size_t>(n)];
+      else addOpen(t, k);
+    }
+  }
+  for (std::size_t t = survivors; t < next.size(); ++t)
+    for (int k = 0; k < 4; ++k) addOpen(t, k);
+  std::sort(open.begin(), open.end());
+  for (std::size_t a = 0; a < open.size();) {
+    std::size_t b = a + 1;
+    while (b < open.size() && open[b].key == open[a].key) ++b;
+    if (b - a > 2) return tetNeighbours(next);
+    if (b - a == 2) {
+      neighbours[open[a].tet][open[a].k] = static_cast<std::int64_t>(open[a + 1].tet);
+      neighbours[open[a + 1].tet][open[a + 1].k] = static_cast<std::int64_t>(open[a].tet);
+    }
+    a = b;
+  }
+  return neighbours;
 }
 
 }  // namespace
 
+// The neighbours are found once and then carried from pass to pass, and so
+// are the tets' qualities: a pass flips a few of a mesh's tets.
 FlipStats improveByFlips(const std::vector<Vec3>& points, std::vector<Tet>& tets,
                          const FlipOptions& options) {
   FlipStats stats;
-  stats.before = countBelow(points, tets, options.target);
+  std::vector<double> quality;
+  quality.reserve(tets.size());
+  for (const Tet& t : tets) quality.push_back(tetQuality(points, t));
+  auto below = [&quality, &options] {
+    return static_cast<std::size_t>(
+        std::count_if(quality.begin(), quality.end(), [&](double q) { return q < options.target; }));
+  };
+  stats.before = below();
+  Neighbours neighbours;
   for (int pass = 0; pass < options.maxPasses; ++pass) {
     std::vector<std::pair<double, std::size_t>> bad;
-    for (std::size_t i = 0; i < tets.size(); ++i) {
-      double q = tetQuality(points, tets[i]);
-      if (q < options.target) bad.emplace_back(q, i);
-    }
+    for (std::size_t i = 0; i < tets.size(); ++i)
+      if (quality[i] < options.target) bad.emplace_back(quality[i], i);
     if (bad.empty()) break;
     std::sort(bad.begin(), bad.end());
     std::vector<bool> alive(tets.size(), true);
-    auto neighbours = tetNeighbours(tets);
+    if (neighbours.empty()) neighbours = tetNeighbours(tets);
     std::size_t flips = 0;
     for (const auto& [q, i] : bad) {
       if (!alive[i]) continue;
@@ -165,18 +216,26 @@ FlipStats improveByFlips(const std::vector<Vec3>& points, std::vector<Tet>& tets
       for (std::size_t r : flip->removed) alive[r] = false;
       for (const Tet& t : flip->added) {
         tets.push_back(t);
+        quality.push_back(tetQuality(points, t));
         alive.push_back(false);  // its neighbours are known from the next pass on
       }
       (flip->added.size() == 3 ? stats.flips23 : stats.flips32)++;
       ++flips;
     }
-    std::vector<Tet> next;
-    for (std::size_t i = 0; i < tets.size(); ++i)
-      if (i >= neighbours.size() || alive[i]) next.push_back(tets[i]);  // new, or not flipped
-    tets = std::move(next);
     if (flips == 0) break;
+    std::vector<Tet> next;
+    std::vector<double> nextQuality;
+    for (std::size_t i = 0; i < tets.size(); ++i)
+      if (i >= neighbours.size() || alive[i]) {  // new, or not flipped
+        next.push_back(tets[i]);
+        nextQuality.push_back(quality[i]);
+      }
+    alive.resize(neighbours.size());
+    neighbours = neighboursAfterPass(next, neighbours, alive);
+    tets = std::move(next);
+    quality = std::move(nextQuality);
   }
-  stats.after = countBelow(points, tets, options.target);
+  stats.after = below();
   return stats;
 }
 
