@@ -90,11 +90,27 @@ std::optional<Evaluation> Session::evaluateWith(const Edits& edits, std::string&
 }
 
 EditOutcome Session::commit(Edits edits, Evaluation evaluation, std::string message) {
-  undo_.push_back(edits_);
+  undo_.push_back(leave());
   redo_.clear();
+  forgetOldMeshes();
   edits_ = std::move(edits);
   current_ = std::move(evaluation);
   return {true, std::move(message)};
+}
+
+Session::State Session::leave() const { return {edits_, mesh_ ? mesh_->design : nullptr}; }
+
+void Session::enter(State state, Evaluation evaluation) {
+  edits_ = std::move(state.edits);
+  current_ = std::move(evaluation);
+  if (mesh_ && state.mesh) mesh_->design = std::move(state.mesh);
+}
+
+// A mesh of 100,000 nodes takes some 20 MB: the history keeps the meshes of
+// its last kMeshedStates states; undoing further remeshes.
+void Session::forgetOldMeshes() {
+  constexpr std::size_t kMeshedStates = 16;
+  for (std::size_t i = 0; i + kMeshedStates < undo_.size(); ++i) undo_[i].mesh.reset();
 }
 
 EditOutcome Session::setDesign(const std::string& target, const std::string& expression) {
@@ -180,24 +196,24 @@ EditOutcome Session::setAnalysis(const std::string& target, double value,
 bool Session::undo() {
   if (undo_.empty()) return false;
   std::string problem;
-  auto e = evaluateWith(undo_.back(), problem);
+  auto e = evaluateWith(undo_.back().edits, problem);
   if (!e) return false;  // every state in the history was valid when made
-  redo_.push_back(edits_);
-  edits_ = undo_.back();
+  redo_.push_back(leave());
+  State state = std::move(undo_.back());
   undo_.pop_back();
-  current_ = std::move(*e);
+  enter(std::move(state), std::move(*e));
   return true;
 }
 
 bool Session::redo() {
   if (redo_.empty()) return false;
   std::string problem;
-  auto e = evaluateWith(redo_.back(), problem);
+  auto e = evaluateWith(redo_.back().edits, problem);
   if (!e) return false;
-  undo_.push_back(edits_);
-  edits_ = redo_.back();
+  undo_.push_back(leave());
+  State state = std::move(redo_.back());
   redo_.pop_back();
-  current_ = std::move(*e);
+  enter(std::move(state), std::move(*e));
   return true;
 }
 
@@ -234,8 +250,10 @@ std::optional<std::string> Session::save(const std::optional<std::string>& path)
   std::string text = editedText();
   if (auto problem = writeAtomically(target, [&](std::ostream& out) { out << text; })) return problem;
   if (target != source_->path) return std::nullopt;
-  // The saved script is the new start: its text holds the edits now.
+  // The saved script is the new start: its text holds the edits now. The
+  // kept mesh is the mesh of the same design, so edits go on remeshing it.
   Session reloaded(std::make_shared<const SourceFile>(SourceFile{source_->path, text}));
+  reloaded.mesh_ = std::move(mesh_);
   *this = std::move(reloaded);
   return std::nullopt;
 }
@@ -243,7 +261,7 @@ std::optional<std::string> Session::save(const std::optional<std::string>& path)
 // The mesh of a result as the one kept, written to the kept output; an
 // error message when writing failed.
 std::optional<std::string> Session::keep(const mesh::RemeshResult& result) {
-  mesh_->design = keepMesh(current_, result);
+  mesh_->design = std::make_shared<const MeshedDesign>(keepMesh(current_, result));
   if (!mesh_->output) return std::nullopt;
   return mesh::writeMesh(*result.mesh, *mesh_->output, *mesh::meshFormatFor(*mesh_->output));
 }
@@ -255,6 +273,9 @@ EditOutcome Session::meshCurrent(const MeshRequest& request, const std::optional
   auto result = meshDesign(current_, options, nullptr);
   if (!result.mesh) return {false, result.error + (result.hint.empty() ? "" : "\n  hint: " + result.hint)};
   mesh_ = KeptMesh{{}, options, output, result.stats.seconds};  // keep() fills in the mesh
+  // The history's meshes were made with other options, or by another mesh.
+  for (std::vector<State>* history : {&undo_, &redo_})
+    for (State& state : *history) state.mesh.reset();
   std::string message = meshSummary(current_.source->path, result);
   if (auto problem = keep(result)) return {false, *problem};
   if (output) message += "wrote " + *output + "\n";
@@ -262,7 +283,7 @@ EditOutcome Session::meshCurrent(const MeshRequest& request, const std::optional
 }
 
 EditOutcome Session::remeshCurrent() {
-  auto result = meshDesign(current_, mesh_->options, &mesh_->design);
+  auto result = meshDesign(current_, mesh_->options, mesh_->design.get());
   if (!result.mesh)
     return {false, "the remesh failed: " + result.error + (result.hint.empty() ? "" : "\n  hint: " + result.hint)};
   std::ostringstream message;

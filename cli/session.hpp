@@ -69,17 +69,27 @@ class Session {
   std::optional<std::string> keep(const mesh::RemeshResult& result);
 
   struct KeptMesh {
-    MeshedDesign design;
+    std::shared_ptr<const MeshedDesign> design;
     mesh::MeshOptions options;
     std::optional<std::string> output;  // rewritten after every remesh
     double fullSeconds = 0;             // how long meshing from scratch took
   };
+  // A state of the history: its edits, and the mesh kept when it was left,
+  // which undo and redo remesh from: a state's own mesh comes back as it
+  // was, without a remesh (nothing changed).
+  struct State {
+    Edits edits;
+    std::shared_ptr<const MeshedDesign> mesh;
+  };
+  State leave() const;
+  void enter(State state, Evaluation evaluation);
+  void forgetOldMeshes();
 
   std::shared_ptr<const SourceFile> source_;
   grammar::Script script_;
   Evaluation original_, current_;
   Edits edits_;
-  std::vector<Edits> undo_, redo_;
+  std::vector<State> undo_, redo_;
   std::optional<KeptMesh> mesh_;
 };
 

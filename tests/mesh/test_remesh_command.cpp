@@ -11,6 +11,7 @@
 
 #include "cli/mesh_command.hpp"
 #include "cli/repl.hpp"
+#include "cli/session.hpp"
 #include "mesh/cache.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -202,4 +203,44 @@ TEST_CASE("the REPL remeshes after every edit once it has meshed", "[remesh][rep
   CHECK(std::filesystem::exists(out));
   CHECK_THAT(err.str(), Catch::Contains("unknown mesh format of 'rib.stl'"));
   CHECK_THAT(err.str(), Catch::Contains("--nodes takes an integer"));
+}
+
+TEST_CASE("undo and redo bring back each state's mesh as it was, and a saved session goes on remeshing",
+          "[remesh][repl]") {
+  test::TempDir dir("featc_remesh_undo");
+  std::string script = dir.file("rib.feat"), out = dir.file("rib.msh");
+  writeFile(script, ribScript("27"));
+  cli::Session session(std::make_shared<const SourceFile>(SourceFile{script, readFile(script)}));
+  REQUIRE(session.loaded());
+  cli::MeshRequest request;
+  request.nodes = 2000;
+  REQUIRE(session.meshCurrent(request, out).applied);
+  std::string original = readFile(out);
+
+  REQUIRE(session.setDesign("rib_h", "20").applied);
+  auto edited = session.remeshCurrent();
+  REQUIRE(edited.applied);
+  CHECK_THAT(edited.message, Catch::Contains(" moved, "));
+  std::string afterEdit = readFile(out);
+  CHECK(afterEdit != original);
+
+  REQUIRE(session.undo());
+  auto undone = session.remeshCurrent();
+  REQUIRE(undone.applied);
+  CHECK_THAT(undone.message, Catch::StartsWith("remeshed: nothing changed, all "));
+  CHECK(readFile(out) == original);
+
+  REQUIRE(session.redo());
+  auto redone = session.remeshCurrent();
+  REQUIRE(redone.applied);
+  CHECK_THAT(redone.message, Catch::StartsWith("remeshed: nothing changed, all "));
+  CHECK(readFile(out) == afterEdit);
+
+  // Saving over the script makes it the new start; the mesh stays kept.
+  REQUIRE_FALSE(session.save(std::nullopt));
+  REQUIRE(session.hasMesh());
+  REQUIRE(session.setDesign("rib_h", "25").applied);
+  auto afterSave = session.remeshCurrent();
+  REQUIRE(afterSave.applied);
+  CHECK_THAT(afterSave.message, Catch::Contains(" moved, "));
 }
