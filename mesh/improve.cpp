@@ -1,6 +1,7 @@
 #include "mesh/improve.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -14,14 +15,33 @@ namespace {
 
 using Neighbours = std::vector<std::array<std::int64_t, 4>>;
 
-// A flip: the tets it removes and the ones it adds.
+// Up to N items in place: a flip pass weighs ten flips for each of tens
+// of thousands of tets, and heap vectors made most of that time.
+template <class T, std::size_t N>
+class Few {
+ public:
+  bool full() const { return size_ == N; }
+  void push_back(const T& t) { items_[size_++] = t; }
+  std::size_t size() const { return size_; }
+  const T& operator[](std::size_t i) const { return items_[i]; }
+  T& operator[](std::size_t i) { return items_[i]; }
+  const T* begin() const { return items_.data(); }
+  const T* end() const { return items_.data() + size_; }
+
+ private:
+  std::array<T, N> items_{};
+  std::size_t size_ = 0;
+};
+
+// A flip: the tets it removes and the ones it adds (two or three each).
 struct Flip {
-  std::vector<std::size_t> removed;
-  std::vector<Tet> added;
+  Few<std::size_t, 3> removed;
+  Few<Tet, 3> added;
   double quality = -1;  // worst q of `added`
 };
 
-double worst(const std::vector<Vec3>& p, const std::vector<Tet>& tets) {
+template <class Tets>
+double worst(const std::vector<Vec3>& p, const Tets& tets) {
   double q = 1;
   for (const Tet& t : tets) q = std::min(q, tetQuality(p, t));
   return q;
@@ -44,7 +64,9 @@ std::optional<Flip> flip23(const std::vector<Vec3>& p, const std::vector<Tet>& t
   std::uint32_t d = tets[i][k];
   std::uint32_t e = apexOpposite(tets[static_cast<std::size_t>(n)], f);
   // The face is oriented away from d, towards e: (f0, f1, d, e) and so on are positive.
-  Flip flip{{i, static_cast<std::size_t>(n)}, {}, -1};
+  Flip flip;
+  flip.removed.push_back(i);
+  flip.removed.push_back(static_cast<std::size_t>(n));
   for (int j = 0; j < 3; ++j) {
     Tet t{f[j], f[(j + 1) % 3], d, e};
     if (signedVolume(p[t[0]], p[t[1]], p[t[2]], p[t[3]]) <= 0) return std::nullopt;
@@ -56,12 +78,11 @@ std::optional<Flip> flip23(const std::vector<Vec3>& p, const std::vector<Tet>& t
 
 // The tets around the edge (u, v) of tets[i], if there are exactly three and
 // none is on the mesh boundary side of the ring.
-std::optional<std::vector<std::size_t>> ringOfThree(const std::vector<Tet>& tets,
-                                                    const Neighbours& neighbours,
-                                                    const std::vector<bool>& alive,
-                                                    std::size_t i, std::uint32_t u,
-                                                    std::uint32_t v) {
-  std::vector<std::size_t> ring{i};
+std::optional<Few<std::size_t, 3>> ringOfThree(const std::vector<Tet>& tets, const Neighbours& neighbours,
+                                               const std::vector<bool>& alive, std::size_t i, std::uint32_t u,
+                                               std::uint32_t v) {
+  Few<std::size_t, 3> ring;
+  ring.push_back(i);
   std::size_t current = i;
   std::int64_t previous = kNoNeighbour;
   for (int step = 0; step < 4; ++step) {
@@ -77,6 +98,7 @@ std::optional<std::vector<std::size_t>> ringOfThree(const std::vector<Tet>& tets
     }
     if (next == kNoNeighbour || !alive[static_cast<std::size_t>(next)]) return std::nullopt;
     if (static_cast<std::size_t>(next) == i) break;
+    if (ring.full()) return std::nullopt;  // more than three around the edge
     previous = static_cast<std::int64_t>(current);
     current = static_cast<std::size_t>(next);
     ring.push_back(current);
@@ -92,7 +114,7 @@ std::optional<Flip> flip32(const std::vector<Vec3>& p, const std::vector<Tet>& t
                            std::size_t i, std::uint32_t u, std::uint32_t v) {
   auto ring = ringOfThree(tets, neighbours, alive, i, u, v);
   if (!ring) return std::nullopt;
-  std::vector<std::uint32_t> others;
+  Few<std::uint32_t, 6> others;  // three ring tets have at most six vertices besides u and v
   for (std::size_t t : *ring)
     for (std::uint32_t w : tets[t])
       if (w != u && w != v && std::find(others.begin(), others.end(), w) == others.end())
@@ -103,7 +125,8 @@ std::optional<Flip> flip32(const std::vector<Vec3>& p, const std::vector<Tet>& t
   double sv = signedVolume(a, b, c, p[v]);
   if (su * sv >= 0) return std::nullopt;  // u and v must lie on opposite sides
   if (su < 0) std::swap(others[1], others[2]);
-  Flip flip{*ring, {}, -1};
+  Flip flip;
+  flip.removed = *ring;
   flip.added.push_back({others[0], others[1], others[2], u});
   flip.added.push_back({others[0], others[2], others[1], v});
   // The two tets must fill exactly the ring's space.
@@ -123,7 +146,7 @@ std::optional<Flip> bestFlip(const std::vector<Vec3>& p, const std::vector<Tet>&
     if (!flip) return;
     for (std::size_t r : flip->removed)
       if (!alive[r]) return;
-    std::vector<Tet> old;
+    Few<Tet, 3> old;
     for (std::size_t r : flip->removed) old.push_back(tets[r]);
     if (flip->quality <= worst(p, old)) return;
     if (!best || flip->quality > best->quality) best = std::move(flip);
