@@ -209,9 +209,14 @@ Neighbours neighboursAfterPass(const std::vector<Tet>& next, const Neighbours& b
 
 }  // namespace
 
+FlipStats improveByFlips(const std::vector<Vec3>& points, std::vector<Tet>& tets, const FlipOptions& options) {
+  Neighbours neighbours;
+  return improveByFlips(points, tets, neighbours, options);
+}
+
 // The neighbours are found once and then carried from pass to pass, and so
 // are the tets' qualities: a pass flips a few of a mesh's tets.
-FlipStats improveByFlips(const std::vector<Vec3>& points, std::vector<Tet>& tets,
+FlipStats improveByFlips(const std::vector<Vec3>& points, std::vector<Tet>& tets, Neighbours& neighbours,
                          const FlipOptions& options) {
   FlipStats stats;
   std::vector<double> quality;
@@ -222,7 +227,6 @@ FlipStats improveByFlips(const std::vector<Vec3>& points, std::vector<Tet>& tets
         std::count_if(quality.begin(), quality.end(), [&](double q) { return q < options.target; }));
   };
   stats.before = below();
-  Neighbours neighbours;
   for (int pass = 0; pass < options.maxPasses; ++pass) {
     std::vector<std::pair<double, std::size_t>> bad;
     for (std::size_t i = 0; i < tets.size(); ++i)

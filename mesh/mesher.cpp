@@ -21,6 +21,8 @@ namespace featc::mesh {
 
 namespace {
 
+using Neighbours = std::vector<std::array<std::int64_t, 4>>;  // topology.hpp tetNeighbours
+
 constexpr double kHoleSegments = 6;   // nodes per turn of a hole
 constexpr double kRodSegments = 12;   // nodes per turn of a rod
 constexpr std::size_t kMaxNodes = 100000000;
@@ -234,6 +236,26 @@ bool materialInFront(const Domain& domain, const std::vector<Vec3>& points, cons
   return false;
 }
 
+// The neighbours of the kept Delaunay tets, in their order, from all the
+// Delaunay tets' neighbours: a face towards a tet that went is on the
+// boundary. (tetNeighbours of the kept tets, without pairing their faces.)
+Neighbours keptNeighbours(const Neighbours& all, const std::vector<bool>& kept) {
+  std::vector<std::int64_t> index(all.size(), kNoNeighbour);
+  std::int64_t count = 0;
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (kept[i]) index[i] = count++;
+  Neighbours neighbours;
+  neighbours.reserve(static_cast<std::size_t>(count));
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (!kept[i]) continue;
+    std::array<std::int64_t, 4> across;
+    for (int k = 0; k < 4; ++k)
+      across[k] = all[i][k] == kNoNeighbour ? kNoNeighbour : index[static_cast<std::size_t>(all[i][k])];
+    neighbours.push_back(across);
+  }
+  return neighbours;
+}
+
 // Keeps the points the tets use, renumbered in order.
 void dropUnusedPoints(TetMesh& mesh) {
   std::vector<std::uint32_t> index(mesh.points.size(), UINT32_MAX);
@@ -413,9 +435,10 @@ std::string moreNodesHint(const MeshStats& stats) {
 // Fixed nodes (the copied ones when remeshing) move only in a tet below
 // the first move target: the flips made in the mesh they were copied from
 // are not in their Delaunay connectivity. Corners never move.
+// `neighbours`: empty or those of `tets`; on return those of the improved tets.
 void improve(const Domain& domain, TetMesh& mesh, std::vector<Tet>& tets, const std::vector<bool>& inner,
-             const MeshOptions& options, MeshStats& stats) {
-  stats.flips = improveByFlips(mesh.points, tets, options.flips);
+             const MeshOptions& options, MeshStats& stats, Neighbours& neighbours) {
+  stats.flips = improveByFlips(mesh.points, tets, neighbours, options.flips);
   std::vector<bool> movable(mesh.points.size(), false);
   for (const Tet& t : tets) {
     const auto& p = mesh.points;
@@ -425,7 +448,7 @@ void improve(const Domain& domain, TetMesh& mesh, std::vector<Tet>& tets, const 
   for (std::size_t i = 0; i < mesh.points.size(); ++i)
     movable[i] = inner[i] && (movable[i] || !mesh.nodeFixed[i]) && mesh.nodeKind[i] != NodeKind::Corner;
   stats.moves = improveByMoves(mesh.points, tets, movable, onItsEntity(domain, mesh, stats.spacing), options.moves);
-  FlipStats again = improveByFlips(mesh.points, tets, options.flips);
+  FlipStats again = improveByFlips(mesh.points, tets, neighbours, options.flips);  // the moves keep the connectivity
   stats.flips.flips23 += again.flips23;
   stats.flips.flips32 += again.flips32;
   stats.flips.after = again.after;
@@ -452,20 +475,22 @@ bool finishStages(const Domain& domain, const OptimisedNodes& optimised, const k
   stats.extraction = extraction.stats;
   for (std::size_t i = 0; i < delaunay.tets.size(); ++i)
     if (extraction.kept[i]) mesh.tets.push_back(delaunay.tets[i]);
+  Neighbours neighbours = keptNeighbours(delaunay.neighbours, extraction.kept);
   dropUnusedPoints(mesh);
   timer.done("extract", mesh.tets.size(), "tets");
 
   if (mesh.tets.empty()) return fail(result, "no element was left inside the model", moreNodesHint(stats));
-  if (auto problem = checkBoundary(domain, mesh.points, boundaryFaces(mesh.tets), stats.spacing, options)) {
+  if (auto problem = checkBoundary(domain, mesh.points, boundaryFaces(mesh.tets, neighbours), stats.spacing, options)) {
     stats.extraction.faultPeeled = peelFaultyBoundaryTets(domain, mesh, stats.spacing, options);
     dropUnusedPoints(mesh);
-    problem = checkBoundary(domain, mesh.points, boundaryFaces(mesh.tets), stats.spacing, options);
+    neighbours = tetNeighbours(mesh.tets);
+    problem = checkBoundary(domain, mesh.points, boundaryFaces(mesh.tets, neighbours), stats.spacing, options);
     if (problem) return fail(result, *problem, moreNodesHint(stats));
   }
   timer.done("check", stats.extraction.faultPeeled, "tets peeled where the boundary check failed");
 
-  improve(domain, mesh, mesh.tets, std::vector<bool>(mesh.points.size(), true), options, stats);
-  mesh.boundaryTriangles = boundaryFaces(mesh.tets);
+  improve(domain, mesh, mesh.tets, std::vector<bool>(mesh.points.size(), true), options, stats, neighbours);
+  mesh.boundaryTriangles = boundaryFaces(mesh.tets, neighbours);
   timer.done("improve", stats.flips.flips23 + stats.flips.flips32 + stats.moves.moved + stats.moves.smoothed,
                "flips and moves");
   finishMesh(domain, model, placement, std::move(mesh), result, timer);
@@ -545,7 +570,8 @@ bool finishSplicedStages(const Domain& domain, const OptimisedNodes& optimised, 
     else mesh.tets[rest++] = t;
   }
   mesh.tets.resize(rest);
-  improve(domain, mesh, region, inner, options, stats);
+  Neighbours regionNeighbours;
+  improve(domain, mesh, region, inner, options, stats, regionNeighbours);
   mesh.tets.insert(mesh.tets.end(), region.begin(), region.end());
   timer.done("improve", stats.flips.flips23 + stats.flips.flips32 + stats.moves.moved + stats.moves.smoothed,
                "flips and moves");

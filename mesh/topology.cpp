@@ -54,8 +54,10 @@ NodeRings::NodeRings(std::size_t nodes, const std::vector<Tet>& all) : start(nod
     for (std::uint32_t v : all[i]) tets[fill[v]++] = static_cast<std::uint32_t>(i);
 }
 
-std::vector<Triangle> boundaryFaces(const std::vector<Tet>& tets) {
-  auto neighbours = tetNeighbours(tets);
+std::vector<Triangle> boundaryFaces(const std::vector<Tet>& tets) { return boundaryFaces(tets, tetNeighbours(tets)); }
+
+std::vector<Triangle> boundaryFaces(const std::vector<Tet>& tets,
+                                    const std::vector<std::array<std::int64_t, 4>>& neighbours) {
   std::vector<Triangle> faces;
   for (std::size_t i = 0; i < tets.size(); ++i)
     for (int k = 0; k < 4; ++k)

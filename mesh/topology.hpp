@@ -39,7 +39,10 @@ struct NodeRings {
   }
 };
 
-// The faces that belong to one tet only, oriented outward.
+// The faces that belong to one tet only, oriented outward; `neighbours`:
+// tetNeighbours(tets), when known.
 std::vector<Triangle> boundaryFaces(const std::vector<Tet>& tets);
+std::vector<Triangle> boundaryFaces(const std::vector<Tet>& tets,
+                                    const std::vector<std::array<std::int64_t, 4>>& neighbours);
 
 }  // namespace featc::mesh
