@@ -106,7 +106,7 @@ void Session::enter(State state, Evaluation evaluation) {
   if (mesh_ && state.mesh) mesh_->design = std::move(state.mesh);
 }
 
-// A mesh of 100,000 nodes takes some 20 MB: the history keeps the meshes of
+// A mesh of 100,000 nodes takes some 15 MB: the history keeps the meshes of
 // its last kMeshedStates states; undoing further remeshes.
 void Session::forgetOldMeshes() {
   constexpr std::size_t kMeshedStates = 16;
