@@ -13,8 +13,6 @@ namespace featc::mesh {
 
 namespace {
 
-using Neighbours = std::vector<std::array<std::int64_t, 4>>;
-
 // Up to N items in place: a flip pass weighs ten flips for each of tens
 // of thousands of tets, and heap vectors made most of that time.
 template <class T, std::size_t N>
@@ -56,7 +54,7 @@ std::uint32_t apexOpposite(const Tet& t, const Triangle& f) {
 // 2-3 across the face of tets[i] opposite vertex k: the face abc between
 // apexes d and e becomes three tets around the edge de.
 std::optional<Flip> flip23(const std::vector<Vec3>& p, const std::vector<Tet>& tets,
-                           const Neighbours& neighbours, const std::vector<bool>& alive,
+                           const TetNeighbours& neighbours, const std::vector<bool>& alive,
                            std::size_t i, int k) {
   std::int64_t n = neighbours[i][k];
   if (n == kNoNeighbour || !alive[static_cast<std::size_t>(n)]) return std::nullopt;
@@ -78,7 +76,7 @@ std::optional<Flip> flip23(const std::vector<Vec3>& p, const std::vector<Tet>& t
 
 // The tets around the edge (u, v) of tets[i], if there are exactly three and
 // none is on the mesh boundary side of the ring.
-std::optional<Few<std::size_t, 3>> ringOfThree(const std::vector<Tet>& tets, const Neighbours& neighbours,
+std::optional<Few<std::size_t, 3>> ringOfThree(const std::vector<Tet>& tets, const TetNeighbours& neighbours,
                                                const std::vector<bool>& alive, std::size_t i, std::uint32_t u,
                                                std::uint32_t v) {
   Few<std::size_t, 3> ring;
@@ -110,7 +108,7 @@ std::optional<Few<std::size_t, 3>> ringOfThree(const std::vector<Tet>& tets, con
 // 3-2 around the edge (u, v): its three tets become two sharing the triangle
 // of the three other vertices.
 std::optional<Flip> flip32(const std::vector<Vec3>& p, const std::vector<Tet>& tets,
-                           const Neighbours& neighbours, const std::vector<bool>& alive,
+                           const TetNeighbours& neighbours, const std::vector<bool>& alive,
                            std::size_t i, std::uint32_t u, std::uint32_t v) {
   auto ring = ringOfThree(tets, neighbours, alive, i, u, v);
   if (!ring) return std::nullopt;
@@ -139,7 +137,7 @@ std::optional<Flip> flip32(const std::vector<Vec3>& p, const std::vector<Tet>& t
 }
 
 std::optional<Flip> bestFlip(const std::vector<Vec3>& p, const std::vector<Tet>& tets,
-                             const Neighbours& neighbours, const std::vector<bool>& alive,
+                             const TetNeighbours& neighbours, const std::vector<bool>& alive,
                              std::size_t i) {
   std::optional<Flip> best;
   auto consider = [&](std::optional<Flip> flip) {
@@ -163,12 +161,11 @@ std::optional<Flip> bestFlip(const std::vector<Vec3>& p, const std::vector<Tet>&
 // the added tets' faces, as the added tets' faces pair with each other. On a
 // mesh where no face has three tets this is tetNeighbours(next), found
 // without the rings of every node; otherwise that is what it returns.
-Neighbours neighboursAfterPass(const std::vector<Tet>& next, const Neighbours& before, const std::vector<bool>& alive) {
-  std::vector<std::int64_t> index(before.size(), kNoNeighbour);
-  std::size_t survivors = 0;
-  for (std::size_t i = 0; i < before.size(); ++i)
-    if (alive[i]) index[i] = static_cast<std::int64_t>(survivors++);
-  Neighbours neighbours(next.size(), {kNoNeighbour, kNoNeighbour, kNoNeighbour, kNoNeighbour});
+TetNeighbours neighboursAfterPass(const std::vector<Tet>& next, const TetNeighbours& before,
+                                  const std::vector<bool>& alive) {
+  TetNeighbours neighbours = keptNeighbours(before, alive);
+  std::size_t survivors = neighbours.size();
+  neighbours.resize(next.size(), {kNoNeighbour, kNoNeighbour, kNoNeighbour, kNoNeighbour});
   struct Open {
     Triangle key;  // the face's nodes, sorted
     std::size_t tet;
@@ -181,15 +178,12 @@ Neighbours neighboursAfterPass(const std::vector<Tet>& next, const Neighbours& b
     std::sort(f.begin(), f.end());
     open.push_back({f, t, k});
   };
-  for (std::size_t i = 0; i < before.size(); ++i) {
+  // A survivor's face that had a neighbour and has none now faced a flipped tet.
+  for (std::size_t i = 0, t = 0; i < before.size(); ++i) {
     if (!alive[i]) continue;
-    auto t = static_cast<std::size_t>(index[i]);
-    for (int k = 0; k < 4; ++k) {
-      std::int64_t n = before[i][k];
-      if (n == kNoNeighbour) continue;
-      if (alive[static_cast<std::size_t>(n)]) neighbours[t][k] = index[static_cast<std::size_t>(n)];
-      else addOpen(t, k);
-    }
+    for (int k = 0; k < 4; ++k)
+      if (before[i][k] != kNoNeighbour && neighbours[t][k] == kNoNeighbour) addOpen(t, k);
+    ++t;
   }
   for (std::size_t t = survivors; t < next.size(); ++t)
     for (int k = 0; k < 4; ++k) addOpen(t, k);
@@ -210,13 +204,13 @@ Neighbours neighboursAfterPass(const std::vector<Tet>& next, const Neighbours& b
 }  // namespace
 
 FlipStats improveByFlips(const std::vector<Vec3>& points, std::vector<Tet>& tets, const FlipOptions& options) {
-  Neighbours neighbours;
+  TetNeighbours neighbours;
   return improveByFlips(points, tets, neighbours, options);
 }
 
 // The neighbours are found once and then carried from pass to pass, and so
 // are the tets' qualities: a pass flips a few of a mesh's tets.
-FlipStats improveByFlips(const std::vector<Vec3>& points, std::vector<Tet>& tets, Neighbours& neighbours,
+FlipStats improveByFlips(const std::vector<Vec3>& points, std::vector<Tet>& tets, TetNeighbours& neighbours,
                          const FlipOptions& options) {
   FlipStats stats;
   std::vector<double> quality;

@@ -4,13 +4,13 @@
 // of the mesh is never changed (both flips only rearrange inner faces).
 #pragma once
 
-#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <optional>
 #include <vector>
 
+#include "mesh/topology.hpp"
 #include "mesh/types.hpp"
 
 namespace featc::mesh {
@@ -27,11 +27,11 @@ struct FlipStats {
 
 FlipStats improveByFlips(const std::vector<Vec3>& points, std::vector<Tet>& tets,
                          const FlipOptions& options = {});
-// The same, given `neighbours`: empty, or the tets' (topology.hpp
-// tetNeighbours); on return the flipped tets', so that the caller's next
-// flips or boundary need not pair the faces again.
-FlipStats improveByFlips(const std::vector<Vec3>& points, std::vector<Tet>& tets,
-                         std::vector<std::array<std::int64_t, 4>>& neighbours, const FlipOptions& options);
+// The same, given `neighbours`: empty, or the tets'; on return the flipped
+// tets', so that the caller's next flips or boundary need not pair the
+// faces again.
+FlipStats improveByFlips(const std::vector<Vec3>& points, std::vector<Tet>& tets, TetNeighbours& neighbours,
+                         const FlipOptions& options);
 
 struct MoveOptions {
   double target = 0.3;      // first the movable nodes of tets below this q, for the ring's worst q

@@ -21,8 +21,6 @@ namespace featc::mesh {
 
 namespace {
 
-using Neighbours = std::vector<std::array<std::int64_t, 4>>;  // topology.hpp tetNeighbours
-
 constexpr double kHoleSegments = 6;   // nodes per turn of a hole
 constexpr double kRodSegments = 12;   // nodes per turn of a rod
 constexpr std::size_t kMaxNodes = 100000000;
@@ -199,25 +197,28 @@ std::optional<std::string> checkBoundary(const Domain& domain, const std::vector
 // sagitta; its exposed faces then fail the boundary check. These tets go,
 // and those they uncover are tried in turn, as rule 5 peels. Only a mesh
 // that failed the check is peeled, so a mesh that passes is not changed.
-std::size_t peelFaultyBoundaryTets(const Domain& domain, TetMesh& mesh, double spacing, const MeshOptions& options) {
+// `neighbours`: those of mesh.tets, before and after.
+std::size_t peelFaultyBoundaryTets(const Domain& domain, TetMesh& mesh, TetNeighbours& neighbours, double spacing,
+                                   const MeshOptions& options) {
   auto allBoundary = [&mesh](const Tet& t) {
     return isBoundary(mesh.nodeKind[t[0]]) && isBoundary(mesh.nodeKind[t[1]]) && isBoundary(mesh.nodeKind[t[2]]) &&
            isBoundary(mesh.nodeKind[t[3]]);
   };
   std::size_t peeled = 0;
   for (int round = 0; round < kPeelRounds; ++round) {
-    auto neighbours = tetNeighbours(mesh.tets);
     BoundarySearch search(domain, spacing);
+    std::vector<bool> keep(mesh.tets.size(), true);
     std::vector<Tet> kept;
     for (std::size_t i = 0; i < mesh.tets.size(); ++i) {
-      bool faulty = false;
-      for (int k = 0; k < 4 && !faulty && allBoundary(mesh.tets[i]); ++k)
-        faulty = neighbours[i][k] == kNoNeighbour &&
-                 boundaryFault(search, mesh.points, tetFace(mesh.tets[i], k), spacing, options);
-      if (!faulty) kept.push_back(mesh.tets[i]);
+      const Tet& t = mesh.tets[i];
+      if (allBoundary(t))
+        for (int k = 0; k < 4 && keep[i]; ++k)
+          keep[i] = neighbours[i][k] != kNoNeighbour || !boundaryFault(search, mesh.points, tetFace(t, k), spacing, options);
+      if (keep[i]) kept.push_back(t);
     }
     if (kept.size() == mesh.tets.size()) break;
     peeled += mesh.tets.size() - kept.size();
+    neighbours = keptNeighbours(neighbours, keep);
     mesh.tets = std::move(kept);
   }
   return peeled;
@@ -234,26 +235,6 @@ bool materialInFront(const Domain& domain, const std::vector<Vec3>& points, cons
     if (domain.inside(centroidOf(points, f) + (kCrackProbe * spacing / norm(n)) * n)) return true;
   }
   return false;
-}
-
-// The neighbours of the kept Delaunay tets, in their order, from all the
-// Delaunay tets' neighbours: a face towards a tet that went is on the
-// boundary. (tetNeighbours of the kept tets, without pairing their faces.)
-Neighbours keptNeighbours(const Neighbours& all, const std::vector<bool>& kept) {
-  std::vector<std::int64_t> index(all.size(), kNoNeighbour);
-  std::int64_t count = 0;
-  for (std::size_t i = 0; i < all.size(); ++i)
-    if (kept[i]) index[i] = count++;
-  Neighbours neighbours;
-  neighbours.reserve(static_cast<std::size_t>(count));
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    if (!kept[i]) continue;
-    std::array<std::int64_t, 4> across;
-    for (int k = 0; k < 4; ++k)
-      across[k] = all[i][k] == kNoNeighbour ? kNoNeighbour : index[static_cast<std::size_t>(all[i][k])];
-    neighbours.push_back(across);
-  }
-  return neighbours;
 }
 
 // Keeps the points the tets use, renumbered in order.
@@ -437,7 +418,7 @@ std::string moreNodesHint(const MeshStats& stats) {
 // are not in their Delaunay connectivity. Corners never move.
 // `neighbours`: empty or those of `tets`; on return those of the improved tets.
 void improve(const Domain& domain, TetMesh& mesh, std::vector<Tet>& tets, const std::vector<bool>& inner,
-             const MeshOptions& options, MeshStats& stats, Neighbours& neighbours) {
+             const MeshOptions& options, MeshStats& stats, TetNeighbours& neighbours) {
   stats.flips = improveByFlips(mesh.points, tets, neighbours, options.flips);
   std::vector<bool> movable(mesh.points.size(), false);
   for (const Tet& t : tets) {
@@ -475,15 +456,14 @@ bool finishStages(const Domain& domain, const OptimisedNodes& optimised, const k
   stats.extraction = extraction.stats;
   for (std::size_t i = 0; i < delaunay.tets.size(); ++i)
     if (extraction.kept[i]) mesh.tets.push_back(delaunay.tets[i]);
-  Neighbours neighbours = keptNeighbours(delaunay.neighbours, extraction.kept);
+  TetNeighbours neighbours = keptNeighbours(delaunay.neighbours, extraction.kept);
   dropUnusedPoints(mesh);
   timer.done("extract", mesh.tets.size(), "tets");
 
   if (mesh.tets.empty()) return fail(result, "no element was left inside the model", moreNodesHint(stats));
   if (auto problem = checkBoundary(domain, mesh.points, boundaryFaces(mesh.tets, neighbours), stats.spacing, options)) {
-    stats.extraction.faultPeeled = peelFaultyBoundaryTets(domain, mesh, stats.spacing, options);
+    stats.extraction.faultPeeled = peelFaultyBoundaryTets(domain, mesh, neighbours, stats.spacing, options);
     dropUnusedPoints(mesh);
-    neighbours = tetNeighbours(mesh.tets);
     problem = checkBoundary(domain, mesh.points, boundaryFaces(mesh.tets, neighbours), stats.spacing, options);
     if (problem) return fail(result, *problem, moreNodesHint(stats));
   }
@@ -570,7 +550,7 @@ bool finishSplicedStages(const Domain& domain, const OptimisedNodes& optimised, 
     else mesh.tets[rest++] = t;
   }
   mesh.tets.resize(rest);
-  Neighbours regionNeighbours;
+  TetNeighbours regionNeighbours;
   improve(domain, mesh, region, inner, options, stats, regionNeighbours);
   mesh.tets.insert(mesh.tets.end(), region.begin(), region.end());
   timer.done("improve", stats.flips.flips23 + stats.flips.flips32 + stats.moves.moved + stats.moves.smoothed,

@@ -8,9 +8,8 @@ namespace featc::mesh {
 // the one with the fewest tets: a hash table of faces cost three times as
 // much (an allocation per face). A face already paired is skipped, so that
 // equal faces pair off in tet order even where more than two tets share one.
-std::vector<std::array<std::int64_t, 4>> tetNeighbours(const std::vector<Tet>& tets,
-                                                       const std::vector<bool>& alive) {
-  std::vector<std::array<std::int64_t, 4>> neighbours(
+TetNeighbours tetNeighbours(const std::vector<Tet>& tets, const std::vector<bool>& alive) {
+  TetNeighbours neighbours(
       tets.size(), {kNoNeighbour, kNoNeighbour, kNoNeighbour, kNoNeighbour});
   auto counted = [&alive](std::size_t i) { return alive.empty() || alive[i]; };
   std::uint32_t nodes = 0;
@@ -56,8 +55,24 @@ NodeRings::NodeRings(std::size_t nodes, const std::vector<Tet>& all) : start(nod
 
 std::vector<Triangle> boundaryFaces(const std::vector<Tet>& tets) { return boundaryFaces(tets, tetNeighbours(tets)); }
 
-std::vector<Triangle> boundaryFaces(const std::vector<Tet>& tets,
-                                    const std::vector<std::array<std::int64_t, 4>>& neighbours) {
+TetNeighbours keptNeighbours(const TetNeighbours& neighbours, const std::vector<bool>& kept) {
+  std::vector<std::int64_t> index(neighbours.size(), kNoNeighbour);
+  std::int64_t count = 0;
+  for (std::size_t i = 0; i < neighbours.size(); ++i)
+    if (kept[i]) index[i] = count++;
+  TetNeighbours result;
+  result.reserve(static_cast<std::size_t>(count));
+  for (std::size_t i = 0; i < neighbours.size(); ++i) {
+    if (!kept[i]) continue;
+    std::array<std::int64_t, 4> across;
+    for (int k = 0; k < 4; ++k)
+      across[k] = neighbours[i][k] == kNoNeighbour ? kNoNeighbour : index[static_cast<std::size_t>(neighbours[i][k])];
+    result.push_back(across);
+  }
+  return result;
+}
+
+std::vector<Triangle> boundaryFaces(const std::vector<Tet>& tets, const TetNeighbours& neighbours) {
   std::vector<Triangle> faces;
   for (std::size_t i = 0; i < tets.size(); ++i)
     for (int k = 0; k < 4; ++k)

@@ -21,10 +21,17 @@ inline Triangle tetFace(const Tet& t, int k) {
 inline constexpr std::int64_t kNoNeighbour = -1;
 
 // neighbours[i][k]: the tet across the face of tets[i] opposite vertex k, or
-// kNoNeighbour on the boundary. Tets with `alive[i] == false` are ignored
+// kNoNeighbour on the boundary.
+using TetNeighbours = std::vector<std::array<std::int64_t, 4>>;
+
+// The neighbours of `tets`. Tets with `alive[i] == false` are ignored
 // (empty `alive`: all tets count).
-std::vector<std::array<std::int64_t, 4>> tetNeighbours(const std::vector<Tet>& tets,
-                                                       const std::vector<bool>& alive = {});
+TetNeighbours tetNeighbours(const std::vector<Tet>& tets, const std::vector<bool>& alive = {});
+
+// The neighbours of the tets `kept` marks, in their order, from all the
+// tets' `neighbours`: a face towards a tet that is not kept is on the
+// boundary. (tetNeighbours of the kept tets, without pairing their faces.)
+TetNeighbours keptNeighbours(const TetNeighbours& neighbours, const std::vector<bool>& kept);
 
 // The tets around each node, as offsets into one array: the tets of node v
 // are tets[start[v]] .. tets[start[v + 1] - 1].
@@ -42,7 +49,6 @@ struct NodeRings {
 // The faces that belong to one tet only, oriented outward; `neighbours`:
 // tetNeighbours(tets), when known.
 std::vector<Triangle> boundaryFaces(const std::vector<Tet>& tets);
-std::vector<Triangle> boundaryFaces(const std::vector<Tet>& tets,
-                                    const std::vector<std::array<std::int64_t, 4>>& neighbours);
+std::vector<Triangle> boundaryFaces(const std::vector<Tet>& tets, const TetNeighbours& neighbours);
 
 }  // namespace featc::mesh
