@@ -192,27 +192,43 @@ std::vector<Node> fillNewCells(const Domain& domain, const Correspondence& c, co
   return fresh;
 }
 
-// Per node its neighbours along the tets' edges, sorted.
-std::vector<std::vector<std::uint32_t>> neighbours(std::size_t count, const std::vector<Tet>& tets) {
-  std::vector<std::vector<std::uint32_t>> adjacent(count);
-  for (const Tet& t : tets)
-    for (int a = 0; a < 4; ++a)
-      for (int b = 0; b < 4; ++b)
-        if (a != b) adjacent[t[a]].push_back(t[b]);
-  for (auto& list : adjacent) {
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
+// Per node its neighbours along the tets' edges, sorted, in one array (a
+// vector per node spent most of an expansion allocating: tool3's two
+// expansions at 100,000 nodes took 0.13 s).
+class EdgeNeighbours {
+ public:
+  EdgeNeighbours(std::size_t count, const std::vector<Tet>& tets) : start_(count + 1, 0), end_(count) {
+    for (const Tet& t : tets)
+      for (std::uint32_t v : t) start_[v + 1] += 3;
+    std::partial_sum(start_.begin(), start_.end(), start_.begin());
+    list_.resize(start_.back());
+    std::vector<std::size_t> next(start_.begin(), start_.end() - 1);
+    for (const Tet& t : tets)
+      for (int a = 0; a < 4; ++a)
+        for (int b = 0; b < 4; ++b)
+          if (a != b) list_[next[t[a]]++] = t[b];
+    for (std::size_t v = 0; v < count; ++v) {
+      auto first = list_.begin() + static_cast<std::ptrdiff_t>(start_[v]);
+      std::sort(first, list_.begin() + static_cast<std::ptrdiff_t>(start_[v + 1]));
+      end_[v] = static_cast<std::size_t>(
+          std::unique(first, list_.begin() + static_cast<std::ptrdiff_t>(start_[v + 1])) - list_.begin());
+    }
   }
-  return adjacent;
-}
+  std::span<const std::uint32_t> of(std::uint32_t v) const {
+    return {list_.data() + start_[v], end_[v] - start_[v]};
+  }
+
+ private:
+  std::vector<std::size_t> start_, end_;
+  std::vector<std::uint32_t> list_;
+};
 
 // An edge between two nodes that stays inside the model, as far as the
 // thesis's rule tells: not between two boundary nodes without a common
 // interior neighbour.
-bool insideStep(const std::vector<Node>& nodes, const std::vector<std::vector<std::uint32_t>>& adjacent,
-                std::uint32_t a, std::uint32_t b) {
+bool insideStep(const std::vector<Node>& nodes, const EdgeNeighbours& adjacent, std::uint32_t a, std::uint32_t b) {
   if (!isBoundary(nodes[a].kind) || !isBoundary(nodes[b].kind)) return true;
-  const auto &la = adjacent[a], &lb = adjacent[b];
+  auto la = adjacent.of(a), lb = adjacent.of(b);
   for (std::size_t i = 0, j = 0; i < la.size() && j < lb.size();) {
     if (la[i] < lb[j]) {
       ++i;
@@ -485,11 +501,11 @@ double meshVolume(const TetMesh& mesh) {
 }  // namespace
 
 std::size_t expandFreeSet(std::vector<Node>& nodes, const std::vector<Tet>& tets) {
-  auto adjacent = neighbours(nodes.size(), tets);
+  EdgeNeighbours adjacent(nodes.size(), tets);
   std::vector<std::uint32_t> freed;
   for (std::uint32_t a = 0; a < nodes.size(); ++a) {
     if (!nodes[a].fixed || nodes[a].kind == NodeKind::Corner) continue;
-    for (std::uint32_t b : adjacent[a])
+    for (std::uint32_t b : adjacent.of(a))
       if (!nodes[b].fixed && insideStep(nodes, adjacent, a, b)) {
         freed.push_back(a);
         break;
