@@ -272,6 +272,10 @@ EditOutcome Session::meshCurrent(const MeshRequest& request, const std::optional
   auto options = meshOptions(request, current_.abstraction.settings);
   auto result = meshDesign(current_, options, nullptr);
   if (!result.mesh) return {false, result.error + (result.hint.empty() ? "" : "\n  hint: " + result.hint)};
+  // Edits remesh at this mesh's density, as the thesis remeshes: a node
+  // count asked for holds for this design, and an edit that changes the
+  // volume by more than some 16 % would otherwise mesh from scratch.
+  if (!options.vtm.graded) options.size = result.stats.spacing;
   mesh_ = KeptMesh{{}, options, output, result.stats.seconds};  // keep() fills in the mesh
   // The history's meshes were made with other options, or by another mesh.
   for (std::vector<State>* history : {&undo_, &redo_})

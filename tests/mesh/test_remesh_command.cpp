@@ -244,3 +244,20 @@ TEST_CASE("undo and redo bring back each state's mesh as it was, and a saved ses
   REQUIRE(afterSave.applied);
   CHECK_THAT(afterSave.message, Catch::Contains(" moved, "));
 }
+
+TEST_CASE("an edit that changes the volume much remeshes at the kept mesh's density", "[remesh][repl]") {
+  test::TempDir dir("featc_remesh_density");
+  std::string script = dir.file("rib.feat");
+  writeFile(script, ribScript("27"));
+  cli::Session session(std::make_shared<const SourceFile>(SourceFile{script, readFile(script)}));
+  REQUIRE(session.loaded());
+  cli::MeshRequest request;
+  request.nodes = 2000;
+  REQUIRE(session.meshCurrent(request, std::nullopt).applied);
+
+  // The block and the rib 30 % wider: at 2,000 nodes the spacing would be 8 % finer.
+  REQUIRE(session.setDesign("w", "130").applied);
+  auto wider = session.remeshCurrent();
+  REQUIRE(wider.applied);
+  CHECK_THAT(wider.message, Catch::StartsWith("remeshed: ") && Catch::Contains(" moved, "));
+}
