@@ -1,6 +1,7 @@
 #include "cli/analysis_mesh.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "kernel/analysis_geometry.hpp"
@@ -112,33 +113,60 @@ mesh::MixedMeshResult meshAnalysis(Evaluation& e, const mesh::MixedMeshOptions& 
   return mesh::meshAnalysisView(*view.geometry, options, solidMesher(e, view, options));
 }
 
+std::string mixedMeshSummary(const std::string& name, const mesh::MixedMeshResult& r) {
+  const mesh::MixedMesh& mm = *r.mesh;
+  std::ostringstream text;
+  text.precision(4);
+  text << name << ": " << mm.points.size() << " nodes, " << mm.tets.size() << " tets, " << mm.triangles.size()
+       << " triangles, " << mm.segments.size() << " segments in " << r.stats.seconds << " s\n";
+  if (!mm.triangles.empty())
+    text << "triangle quality min " << r.stats.triangleQMin << ", mean " << r.stats.triangleQMean << "\n";
+  return text.str();
+}
+
+std::optional<std::string> omittedFromSolidView(const Evaluation& e) {
+  for (std::size_t i = 0; i < e.abstraction.features.size(); ++i) {
+    auto kind = e.abstraction.features[i].kind;
+    if (kind == views::Abstraction::Solid) continue;
+    return "the analysis view of '" + e.source->path + "' is " + std::string(views::abstractionName(kind)) +
+           " feature '" + e.model.features[i].name +
+           "' and has no plates or beams; meshing solids with omitted features is not supported yet (use --view "
+           "design)";
+  }
+  return std::nullopt;
+}
+
 MeshedAnalysis meshAnalysisToRemesh(Evaluation& e, const mesh::MixedMeshOptions& options) {
   MeshedAnalysis meshed{e.model, e.placement, {}, {}};
   if (!hasPlatesOrBeams(e)) {
-    meshed.result = failure("its analysis view has no plates or beams to remesh from",
-                            "remesh from a script whose analysis view has plates or beams, or mesh from scratch");
+    static_cast<mesh::MixedMeshResult&>(meshed.result) =
+        failure("its analysis view has no plates or beams to remesh from",
+                "remesh from a script whose analysis view has plates or beams, or mesh from scratch");
     return meshed;
   }
   ViewGeometry view = viewGeometry(e);
   if (!view.geometry) {
-    meshed.result = failure(view.error);
+    static_cast<mesh::MixedMeshResult&>(meshed.result) = failure(view.error);
     return meshed;
   }
-  meshed.result = mesh::meshAnalysisView(*view.geometry, options, solidMesher(e, view, options));
+  static_cast<mesh::MixedMeshResult&>(meshed.result) =
+      mesh::meshAnalysisView(*view.geometry, options, solidMesher(e, view, options));
   meshed.geometry = std::move(*view.geometry);
   return meshed;
 }
 
-mesh::MixedRemeshResult remeshAnalysis(Evaluation& e, const MeshedAnalysis& previous,
-                                       const mesh::MixedMeshOptions& options) {
+MeshedAnalysis remeshAnalysis(Evaluation& e, const MeshedAnalysis& previous, const mesh::MixedMeshOptions& options) {
+  MeshedAnalysis meshed{e.model, e.placement, {}, {}};
   ViewGeometry view = viewGeometry(e);
   if (!view.geometry) {
-    mesh::MixedRemeshResult failed;
-    failed.error = view.error;
-    return failed;
+    meshed.result.error = view.error;
+    return meshed;
   }
-  return mesh::remeshAnalysisView(previous.model, previous.placement, previous.geometry, previous.result,
-                                  *view.geometry, e.model, e.placement, options, solidMesher(e, view, options));
+  meshed.result = mesh::remeshAnalysisView(previous.model, previous.placement, previous.geometry, previous.result,
+                                           *view.geometry, e.model, e.placement, options,
+                                           solidMesher(e, view, options));
+  meshed.geometry = std::move(*view.geometry);
+  return meshed;
 }
 
 }  // namespace featc::cli

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 
 #include "cli/pipeline.hpp"
 #include "kernel/analysis_geometry.hpp"
@@ -26,12 +27,20 @@ mesh::MixedMeshOptions analysisMeshOptions(const Evaluation& evaluation, std::op
 // The mesh of an evaluation whose analysis view is complete (no errors).
 mesh::MixedMeshResult meshAnalysis(Evaluation& evaluation, const mesh::MixedMeshOptions& options);
 
+// The summary of a mixed mesh of `name`'s analysis view: its nodes and
+// elements, the time it took, its triangles' quality.
+std::string mixedMeshSummary(const std::string& name, const mesh::MixedMeshResult& result);
+
+// Why an analysis view without plates or beams cannot be meshed as the
+// design: the feature it omits (its mesher is not there yet); else nothing.
+std::optional<std::string> omittedFromSolidView(const Evaluation& evaluation);
+
 // An analysis view with plates or beams, meshed: what a remesh starts from.
 struct MeshedAnalysis {
   kernel::Model model;
   kernel::Placement placement;
   kernel::AnalysisGeometry geometry;
-  mesh::MixedMeshResult result;  // result.mesh empty on failure, result.error says why
+  mesh::MixedRemeshResult result;  // result.mesh empty on failure, result.error says why
 };
 
 // meshAnalysis of an evaluation whose analysis view has plates or beams,
@@ -39,8 +48,9 @@ struct MeshedAnalysis {
 MeshedAnalysis meshAnalysisToRemesh(Evaluation& evaluation, const mesh::MixedMeshOptions& options);
 
 // The mesh of an evaluation's analysis view with plates or beams from
-// `previous` (mesh::remeshAnalysisView; its solids meshed from scratch).
-mesh::MixedRemeshResult remeshAnalysis(Evaluation& evaluation, const MeshedAnalysis& previous,
-                                       const mesh::MixedMeshOptions& options);
+// `previous` (mesh::remeshAnalysisView; its solids meshed from scratch),
+// kept for the next remesh.
+MeshedAnalysis remeshAnalysis(Evaluation& evaluation, const MeshedAnalysis& previous,
+                              const mesh::MixedMeshOptions& options);
 
 }  // namespace featc::cli

@@ -83,14 +83,7 @@ MeshArgs parseMeshArgs(const std::vector<std::string>& args) {
 // report); omitted features there wait for their mesher. Views with plates or
 // beams go to the mixed mesher (mixedMeshCommand).
 void refuseOmitted(const Evaluation& e) {
-  for (std::size_t i = 0; i < e.abstraction.features.size(); ++i) {
-    auto kind = e.abstraction.features[i].kind;
-    if (kind == views::Abstraction::Solid) continue;
-    throw UsageError{"the analysis view of '" + e.source->path + "' is " +
-                         std::string(views::abstractionName(kind)) + " feature '" + e.model.features[i].name +
-                         "' and has no plates or beams; meshing solids with omitted features is not "
-                         "supported yet (use --view design)"};
-  }
+  if (auto problem = omittedFromSolidView(e)) throw UsageError{*problem};
 }
 
 // The fields every `featc mesh --json` document starts with.
@@ -143,7 +136,7 @@ int mixedMeshCommand(const MeshArgs& m, Evaluation& e, std::ostream& out, std::o
       if (!previous.result.hint.empty()) err << "  hint: " << previous.result.hint << "\n";
       return kExitScriptError;
     }
-    result = remeshAnalysis(e, previous, options);
+    result = remeshAnalysis(e, previous, options).result;
   } else {
     static_cast<mesh::MixedMeshResult&>(result) = meshAnalysis(e, options);
   }
@@ -157,13 +150,8 @@ int mixedMeshCommand(const MeshArgs& m, Evaluation& e, std::ostream& out, std::o
     err << "featc: " << *problem << "\n";
     return kExitScriptError;
   }
-  const mesh::MixedMesh& mm = *result.mesh;
   std::ostringstream text;
-  text.precision(4);
-  text << m.file << ": " << mm.points.size() << " nodes, " << mm.tets.size() << " tets, " << mm.triangles.size()
-       << " triangles, " << mm.segments.size() << " segments in " << result.stats.seconds << " s\n";
-  if (!mm.triangles.empty())
-    text << "triangle quality min " << result.stats.triangleQMin << ", mean " << result.stats.triangleQMean << "\n";
+  text << mixedMeshSummary(m.file, result);
   if (m.from) text << remeshSummary(result.remesh) << "  from " << *m.from << "\n";
   text << "wrote " << m.output << "\n";
   out << (m.json ? mixedJsonDocument(m, result) : text.str());

@@ -33,9 +33,12 @@ constexpr const char* kHelp =
     "  changes                                  what the edits changed in both views\n"
     "  save [FILE]                              write the edits into the script (or FILE)\n"
     "  export FILE [--view design|analysis]     write STEP, STL or BREP\n"
-    "  mesh [--nodes N | --size H] [--iterations K] [--seed S] [--graded] [-o OUT]\n"
-    "                                           mesh the design; after that every edit remeshes\n"
+    "  mesh [--view design|analysis] [--nodes N | --size H] [--iterations K] [--seed S] [--graded] [-o OUT]\n"
+    "                                           mesh a view; after that every edit remeshes\n"
     "  help | quit\n";
+
+constexpr const char* kMeshUsage =
+    "mesh [--view design|analysis] [--nodes N | --size H] [--iterations K] [--seed S] [--graded] [-o OUT]";
 
 std::string trim(std::string_view text) {
   auto first = text.find_first_not_of(" \t\r");
@@ -54,6 +57,12 @@ std::vector<std::string> words(const std::string& text) {
 struct CommandError {
   std::string message;
 };
+
+View viewNamed(const std::string& name) {
+  if (name != "design" && name != "analysis")
+    throw CommandError{"--view takes 'design' or 'analysis', not '" + name + "'"};
+  return name == "design" ? View::Design : View::Analysis;
+}
 
 // Reads lines from a terminal with readline, or from a stream as they are.
 class LineReader {
@@ -190,7 +199,7 @@ class Repl {
   void exportTo(const std::string&, const std::vector<std::string>& w) {
     if (w.size() != 2 && !(w.size() == 4 && w[2] == "--view"))
       throw CommandError{"export FILE [--view design|analysis]"};
-    View view = w.size() == 4 && w[3] == "analysis" ? View::Analysis : View::Design;
+    View view = w.size() == 4 ? viewNamed(w[3]) : View::Design;
     if (auto problem = exportView(session_.withShape(view), view, w[1]))
       throw CommandError{*problem};
     out_ << "wrote " << w[1] << "\n";
@@ -199,18 +208,22 @@ class Repl {
   void mesh(const std::string&, const std::vector<std::string>& w) {
     MeshRequest request;
     std::optional<std::string> output;
+    View view = View::Design;
     std::vector<std::string> args(w.begin() + 1, w.end());
     try {
       for (std::size_t i = 0; i < args.size(); ++i) {
         if (readMeshFlag(args, i, request)) continue;
-        if (args[i] != "-o" || i + 1 >= args.size())
-          throw CommandError{"mesh [--nodes N | --size H] [--iterations K] [--seed S] [--graded] [-o OUT]"};
+        if (args[i] == "--view" && i + 1 < args.size()) {
+          view = viewNamed(args[++i]);
+          continue;
+        }
+        if (args[i] != "-o" || i + 1 >= args.size()) throw CommandError{kMeshUsage};
         output = args[++i];
       }
     } catch (const UsageError& e) {
       throw CommandError{e.message};
     }
-    EditOutcome outcome = session_.meshCurrent(request, output);
+    EditOutcome outcome = session_.meshCurrent(request, output, view);
     if (!outcome.applied) throw CommandError{outcome.message};
     out_ << outcome.message;
   }

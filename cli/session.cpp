@@ -98,19 +98,19 @@ EditOutcome Session::commit(Edits edits, Evaluation evaluation, std::string mess
   return {true, std::move(message)};
 }
 
-Session::State Session::leave() const { return {edits_, mesh_ ? mesh_->design : nullptr}; }
+Session::State Session::leave() const { return {edits_, mesh_ ? mesh_->from : Remeshable{}}; }
 
 void Session::enter(State state, Evaluation evaluation) {
   edits_ = std::move(state.edits);
   current_ = std::move(evaluation);
-  if (mesh_ && state.mesh) mesh_->design = std::move(state.mesh);
+  if (mesh_ && !std::holds_alternative<std::monostate>(state.mesh)) mesh_->from = std::move(state.mesh);
 }
 
 // A mesh of 100,000 nodes takes some 15 MB: the history keeps the meshes of
 // its last kMeshedStates states; undoing further remeshes.
 void Session::forgetOldMeshes() {
   constexpr std::size_t kMeshedStates = 16;
-  for (std::size_t i = 0; i + kMeshedStates < undo_.size(); ++i) undo_[i].mesh.reset();
+  for (std::size_t i = 0; i + kMeshedStates < undo_.size(); ++i) undo_[i].mesh = {};
 }
 
 EditOutcome Session::setDesign(const std::string& target, const std::string& expression) {
@@ -258,38 +258,85 @@ std::optional<std::string> Session::save(const std::optional<std::string>& path)
   return std::nullopt;
 }
 
+namespace {
+
+std::string failureMessage(const std::string& error, const std::string& hint) {
+  return error + (hint.empty() ? "" : "\n  hint: " + hint);
+}
+
+template <class Mesh>
+std::optional<std::string> writeKept(const Mesh& mesh, const std::optional<std::string>& output) {
+  if (!output) return std::nullopt;
+  return mesh::writeMesh(mesh, *output, *mesh::meshFormatFor(*output));
+}
+
+}  // namespace
+
 // The mesh of a result as the one kept, written to the kept output; an
 // error message when writing failed.
 std::optional<std::string> Session::keep(const mesh::RemeshResult& result) {
-  mesh_->design = std::make_shared<const MeshedDesign>(keepMesh(current_, result));
-  if (!mesh_->output) return std::nullopt;
-  return mesh::writeMesh(*result.mesh, *mesh_->output, *mesh::meshFormatFor(*mesh_->output));
+  mesh_->from = std::make_shared<const MeshedDesign>(keepMesh(current_, result));
+  return writeKept(*result.mesh, mesh_->output);
 }
 
-EditOutcome Session::meshCurrent(const MeshRequest& request, const std::optional<std::string>& output) {
+std::optional<std::string> Session::keep(MeshedAnalysis meshed) {
+  auto kept = std::make_shared<const MeshedAnalysis>(std::move(meshed));
+  mesh_->from = kept;
+  return writeKept(*kept->result.mesh, mesh_->output);
+}
+
+EditOutcome Session::meshCurrent(const MeshRequest& request, const std::optional<std::string>& output, View view) {
   if (output && !mesh::meshFormatFor(*output))
     return {false, "unknown mesh format of '" + *output + "' (use .msh, .vtu or .mesh)"};
-  auto options = meshOptions(request, current_.abstraction.settings);
-  auto result = meshDesign(current_, options, nullptr);
-  if (!result.mesh) return {false, result.error + (result.hint.empty() ? "" : "\n  hint: " + result.hint)};
-  // Edits remesh at this mesh's density, as the thesis remeshes: a node
-  // count asked for holds for this design, and an edit that changes the
-  // volume by more than some 16 % would otherwise mesh from scratch.
-  if (!options.vtm.graded) options.size = result.stats.spacing;
-  mesh_ = KeptMesh{{}, options, output, result.stats.seconds};  // keep() fills in the mesh
+  bool mixed = view == View::Analysis && hasPlatesOrBeams(current_);
+  if (view == View::Analysis && !mixed)
+    if (auto problem = omittedFromSolidView(current_)) return {false, *problem};
+  EditOutcome outcome = mixed ? meshMixedView(request, output) : meshDesignView(request, output);
+  if (!outcome.applied) return outcome;
   // The history's meshes were made with other options, or by another mesh.
   for (std::vector<State>* history : {&undo_, &redo_})
-    for (State& state : *history) state.mesh.reset();
+    for (State& state : *history) state.mesh = {};
+  return outcome;
+}
+
+// Edits remesh at the new mesh's density, as the thesis remeshes: a node
+// count asked for holds for this design, and an edit that changes the
+// volume (or area) by more than some 16 % would otherwise mesh from scratch.
+EditOutcome Session::meshDesignView(const MeshRequest& request, const std::optional<std::string>& output) {
+  auto options = meshOptions(request, current_.abstraction.settings);
+  auto result = meshDesign(current_, options, nullptr);
+  if (!result.mesh) return {false, failureMessage(result.error, result.hint)};
+  if (!options.vtm.graded) options.size = result.stats.spacing;
+  mesh_ = KeptMesh{{}, options, {}, output, result.stats.seconds};  // keep() fills in the mesh
   std::string message = meshSummary(current_.source->path, result);
   if (auto problem = keep(result)) return {false, *problem};
   if (output) message += "wrote " + *output + "\n";
   return {true, message};
 }
 
+EditOutcome Session::meshMixedView(const MeshRequest& request, const std::optional<std::string>& output) {
+  if (request.graded)
+    return {false, "--graded applies to tet meshes; the analysis view of '" + current_.source->path +
+                       "' has plates or beams"};
+  auto options = analysisMeshOptions(current_, request.nodes, request.size, request.iterations, request.seed);
+  MeshedAnalysis meshed = meshAnalysisToRemesh(current_, options);
+  if (!meshed.result.mesh) return {false, failureMessage(meshed.result.error, meshed.result.hint)};
+  options.size = meshed.result.stats.spacing;
+  mesh_ = KeptMesh{{}, {}, options, output, meshed.result.stats.seconds};  // keep() fills in the mesh
+  std::string message = mixedMeshSummary(current_.source->path, meshed.result);
+  if (auto problem = keep(std::move(meshed))) return {false, *problem};
+  if (output) message += "wrote " + *output + "\n";
+  return {true, message};
+}
+
 EditOutcome Session::remeshCurrent() {
-  auto result = meshDesign(current_, mesh_->options, mesh_->design.get());
-  if (!result.mesh)
-    return {false, "the remesh failed: " + result.error + (result.hint.empty() ? "" : "\n  hint: " + result.hint)};
+  if (auto* analysis = std::get_if<std::shared_ptr<const MeshedAnalysis>>(&mesh_->from)) return remeshMixed(**analysis);
+  return remeshDesign(*std::get<std::shared_ptr<const MeshedDesign>>(mesh_->from));
+}
+
+EditOutcome Session::remeshDesign(const MeshedDesign& previous) {
+  auto result = meshDesign(current_, mesh_->options, &previous);
+  if (!result.mesh) return {false, "the remesh failed: " + failureMessage(result.error, result.hint)};
   std::ostringstream message;
   message.precision(4);
   const mesh::QualityReport& q = result.quality;
@@ -297,6 +344,21 @@ EditOutcome Session::remeshCurrent() {
           << " tets, q min " << q.qMin << " mean " << q.qMean << "; a full mesh took " << mesh_->fullSeconds
           << " s\n";
   if (auto problem = keep(result)) return {false, *problem};
+  if (mesh_->output) message << "wrote " << *mesh_->output << "\n";
+  return {true, message.str()};
+}
+
+EditOutcome Session::remeshMixed(const MeshedAnalysis& previous) {
+  MeshedAnalysis meshed = remeshAnalysis(current_, previous, mesh_->mixedOptions);
+  const mesh::MixedRemeshResult& r = meshed.result;
+  if (!r.mesh) return {false, "the remesh failed: " + failureMessage(r.error, r.hint)};
+  std::ostringstream message;
+  message.precision(4);
+  message << remeshSummary(r.remesh) << "  " << r.mesh->points.size() << " nodes, " << r.mesh->tets.size()
+          << " tets, " << r.mesh->triangles.size() << " triangles, " << r.mesh->segments.size()
+          << " segments, triangle q min " << r.stats.triangleQMin << " mean " << r.stats.triangleQMean
+          << "; a full mesh took " << mesh_->fullSeconds << " s\n";
+  if (auto problem = keep(std::move(meshed))) return {false, *problem};
   if (mesh_->output) message << "wrote " << *mesh_->output << "\n";
   return {true, message.str()};
 }

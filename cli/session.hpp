@@ -7,8 +7,10 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
+#include "cli/analysis_mesh.hpp"
 #include "cli/meshing.hpp"
 #include "cli/pipeline.hpp"
 
@@ -48,10 +50,13 @@ class Session {
   // Saving over the script itself makes the saved text the new start.
   std::optional<std::string> save(const std::optional<std::string>& path);
 
-  // Meshes the current design from scratch and keeps the mesh (written to
-  // `output` when given); once a mesh is kept, remeshCurrent brings it up to
-  // date after an edit (issue 6). The message is the report, or why it failed.
-  EditOutcome meshCurrent(const MeshRequest& request, const std::optional<std::string>& output);
+  // Meshes the current design, or its analysis view, from scratch and keeps
+  // the mesh (written to `output` when given); once a mesh is kept,
+  // remeshCurrent brings it up to date after an edit (issue 6). An analysis
+  // view with plates or beams is meshed by the mixed mesher, one of solids
+  // only as the design. The message is the report, or why it failed.
+  EditOutcome meshCurrent(const MeshRequest& request, const std::optional<std::string>& output,
+                          View view = View::Design);
   bool hasMesh() const { return mesh_.has_value(); }
   // Remeshes the kept mesh to the current design; on failure the kept mesh
   // stays, and remains what the next remesh starts from.
@@ -66,20 +71,31 @@ class Session {
                                              const std::optional<std::string>& via,
                                              std::string& problem) const;
   std::string editedText() const;
+  EditOutcome meshDesignView(const MeshRequest& request, const std::optional<std::string>& output);
+  EditOutcome meshMixedView(const MeshRequest& request, const std::optional<std::string>& output);
+  EditOutcome remeshDesign(const MeshedDesign& previous);
+  EditOutcome remeshMixed(const MeshedAnalysis& previous);
   std::optional<std::string> keep(const mesh::RemeshResult& result);
+  std::optional<std::string> keep(MeshedAnalysis meshed);
 
+  // What a remesh starts from: a mesh of the design (VTM) or of an analysis
+  // view with plates or beams (the mixed mesher), with the model it was
+  // made of; none for a history state whose mesh was forgotten.
+  using Remeshable =
+      std::variant<std::monostate, std::shared_ptr<const MeshedDesign>, std::shared_ptr<const MeshedAnalysis>>;
   struct KeptMesh {
-    std::shared_ptr<const MeshedDesign> design;
-    mesh::MeshOptions options;
-    std::optional<std::string> output;  // rewritten after every remesh
-    double fullSeconds = 0;             // how long meshing from scratch took
+    Remeshable from;
+    mesh::MeshOptions options;            // of a design mesh
+    mesh::MixedMeshOptions mixedOptions;  // of an analysis view's
+    std::optional<std::string> output;    // rewritten after every remesh
+    double fullSeconds = 0;               // how long meshing from scratch took
   };
   // A state of the history: its edits, and the mesh kept when it was left,
   // which undo and redo remesh from: a state's own mesh comes back as it
   // was, without a remesh (nothing changed).
   struct State {
     Edits edits;
-    std::shared_ptr<const MeshedDesign> mesh;
+    Remeshable mesh;
   };
   State leave() const;
   void enter(State state, Evaluation evaluation);

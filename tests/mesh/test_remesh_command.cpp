@@ -261,3 +261,55 @@ TEST_CASE("an edit that changes the volume much remeshes at the kept mesh's dens
   REQUIRE(wider.applied);
   CHECK_THAT(wider.message, Catch::StartsWith("remeshed: ") && Catch::Contains(" moved, "));
 }
+
+TEST_CASE("the REPL meshes the bed's analysis view and remeshes its plates after an edit", "[remesh][repl][mixed]") {
+  test::TempDir dir("featc_remesh_repl_mixed");
+  std::string script = dir.file("bed.feat"), out = dir.file("bed.vtu");
+  writeFile(script, readFile(std::string(FEATC_SOURCE_DIR) + "/examples/bed.feat"));
+  cli::Session session(std::make_shared<const SourceFile>(SourceFile{script, readFile(script)}));
+  REQUIRE(session.loaded());
+  auto meshed = session.meshCurrent({}, out, cli::View::Analysis);
+  REQUIRE(meshed.applied);
+  CHECK_THAT(meshed.message, Catch::Contains(" triangles, ") && Catch::Contains("triangle quality min "));
+  std::string original = readFile(out);
+
+  REQUIRE(session.setDesign("W", "950").applied);
+  auto wider = session.remeshCurrent();
+  REQUIRE(wider.applied);
+  CHECK_THAT(wider.message, Catch::StartsWith("remeshed: ") && Catch::Contains(" moved, ") &&
+                                Catch::Contains(" triangles, ") && Catch::Contains("a full mesh took "));
+  CHECK(readFile(out) != original);
+
+  REQUIRE(session.undo());
+  auto undone = session.remeshCurrent();
+  REQUIRE(undone.applied);
+  CHECK_THAT(undone.message, Catch::StartsWith("remeshed: nothing changed, all "));
+  CHECK(readFile(out) == original);
+
+  SECTION("graded sizing is for tet meshes") {
+    cli::MeshRequest graded;
+    graded.graded = true;
+    auto refused = session.meshCurrent(graded, std::nullopt, cli::View::Analysis);
+    CHECK_FALSE(refused.applied);
+    CHECK_THAT(refused.message, Catch::Contains("--graded applies to tet meshes"));
+  }
+  SECTION("an analysis view of solids that omits a feature is refused") {
+    std::string solids = dir.file("solids.feat");
+    writeFile(solids, "units mm;\nblock a(width = 10, length = 10, height = 10);\n"
+                      "block b(width = 2, length = 2, height = 2);\nattach b.bottom to a.top;\n"
+                      "analysis { omit b; }\n");
+    cli::Session other(std::make_shared<const SourceFile>(SourceFile{solids, readFile(solids)}));
+    REQUIRE(other.loaded());
+    auto refused = other.meshCurrent({}, std::nullopt, cli::View::Analysis);
+    CHECK_FALSE(refused.applied);
+    CHECK_THAT(refused.message, Catch::Contains("omitted feature 'b' and has no plates or beams"));
+    CHECK_FALSE(other.hasMesh());
+  }
+  SECTION("the REPL names a view it does not know") {
+    std::istringstream in("mesh --view plates\nexport x.step --view plates\n");
+    std::ostringstream outText, err;
+    REQUIRE(cli::runRepl(script, in, outText, err, /*interactive=*/false) == 0);
+    CHECK_THAT(err.str(), Catch::Contains("--view takes 'design' or 'analysis', not 'plates'"));
+    CHECK(outText.str().find("wrote") == std::string::npos);
+  }
+}
