@@ -259,6 +259,7 @@ int runRepl(const std::string& path, std::istream& in, std::ostream& out, std::o
 
   Repl repl(session, out);
   LineReader reader(in, interactive);
+  bool failed = false;
   for (std::string line; reader.next(line); out.flush()) {
     // Flushed after every command: a program driving the session through a
     // pipe gets each answer before it sends the next command.
@@ -266,16 +267,20 @@ int runRepl(const std::string& path, std::istream& in, std::ostream& out, std::o
       if (repl.execute(line)) continue;
     } catch (const CommandError& e) {
       err << "error: " << e.message << (e.message.ends_with('\n') ? "" : "\n");
+      failed = true;
       continue;
     } catch (const std::exception& e) {
       err << "error: " << e.what() << "\n";
+      failed = true;
       continue;
     }
     if (!interactive || !session.hasUnsavedEdits() ||
         reader.confirm("the edits are not saved; quit anyway?"))
       break;
   }
-  return kExitOk;
+  // A script of commands that failed somewhere fails as a whole, once all
+  // of it ran; at a terminal the person saw each error as it came.
+  return failed && !interactive ? kExitScriptError : kExitOk;
 }
 
 }  // namespace featc::cli

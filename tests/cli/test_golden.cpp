@@ -116,7 +116,7 @@ TEST_CASE("featc repl remeshes after an edit, driven through standard input", "[
 
 TEST_CASE("featc repl reads its commands from standard input", "[cli][golden]") {
   auto out = featc("repl examples/bed.feat < tests/golden/repl/bed_session.txt", true);
-  CHECK(out.code == 0);
+  CHECK(out.code == 1);  // its last edit fails on purpose
   CHECK(out.text ==
         "analysis head.width = 900 by W = 920 (exact, 4 derivations)\n"
         "t = 25\n"

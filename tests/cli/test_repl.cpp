@@ -132,7 +132,8 @@ TEST_CASE("an error in one command never ends the session", "[cli][repl]") {
   auto t = repl(copyOfExample("bed.feat"),
                 "bogus\nset\nset nope = 1\nset t = 1 +\nset t = -1\nshow sideways\n"
                 "show analysis --values odd\nexport /nonexistent/dir/x.step\nset t = 22\nparams\n");
-  CHECK(t.code == 0);
+  // Read from a stream, the session runs to the end and then fails.
+  CHECK(t.code == cli::kExitScriptError);
   CHECK(t.err.find("error: unknown command 'bogus' (try 'help')") != std::string::npos);
   CHECK(t.err.find("no parameter or feature argument 'nope'") != std::string::npos);
   CHECK(t.err.find("'head.length' must be positive, got -1") != std::string::npos);

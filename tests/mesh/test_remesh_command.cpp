@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli/commands.hpp"
 #include "cli/mesh_command.hpp"
 #include "cli/repl.hpp"
 #include "cli/session.hpp"
@@ -188,7 +189,7 @@ TEST_CASE("the REPL remeshes after every edit once it has meshed", "[remesh][rep
                         "mesh --nodes 2000 -o rib.stl\n"
                         "mesh --nodes lots\n");
   std::ostringstream outText, err;
-  REQUIRE(cli::runRepl(script, in, outText, err, /*interactive=*/false) == 0);
+  REQUIRE(cli::runRepl(script, in, outText, err, /*interactive=*/false) == cli::kExitScriptError);
   std::string text = outText.str();
   // No mesh yet: the first edit does not remesh.
   auto meshed = text.find("boundary triangles in");
@@ -308,7 +309,7 @@ TEST_CASE("the REPL meshes the bed's analysis view and remeshes its plates after
   SECTION("the REPL names a view it does not know") {
     std::istringstream in("mesh --view plates\nexport x.step --view plates\n");
     std::ostringstream outText, err;
-    REQUIRE(cli::runRepl(script, in, outText, err, /*interactive=*/false) == 0);
+    REQUIRE(cli::runRepl(script, in, outText, err, /*interactive=*/false) == cli::kExitScriptError);
     CHECK_THAT(err.str(), Catch::Contains("--view takes 'design' or 'analysis', not 'plates'"));
     CHECK(outText.str().find("wrote") == std::string::npos);
   }
