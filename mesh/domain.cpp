@@ -176,21 +176,41 @@ class SampleGrid {
   std::uint32_t lastBlock_ = kEmpty;
 };
 
+// The edges' squares decide most comparisons of their lengths; within a
+// relative 1e-12 the lengths themselves do, so that every decision is the
+// one the lengths give (the pieces, and so the samples, to the bit) with
+// few square roots: the bisection took most of the domain stage.
+double squaredDistance(const Vec3& a, const Vec3& b) {
+  Vec3 d = a - b;
+  return dot(d, d);
+}
+bool rootAtMost(double squared, double bound) {
+  double boundSquared = bound * bound;
+  if (squared < boundSquared * (1 - 1e-12)) return true;
+  if (squared > boundSquared * (1 + 1e-12)) return false;
+  return std::sqrt(squared) <= bound;
+}
+// sqrt(squared) == sqrt(longest), for squared <= longest.
+bool sameRoot(double squared, double longest) {
+  return squared == longest || (squared > longest * (1 - 1e-12) && std::sqrt(squared) == std::sqrt(longest));
+}
+
 // Longest-edge bisection until every edge is at most `maxEdge`; each piece
-// goes to the grid at its centroid with its area.
+// goes to the grid at its centroid with its area. Of edges of one length
+// the first in the order ab, bc, ca is split.
 void sampleTriangle(const Vec3& a, const Vec3& b, const Vec3& c, double maxEdge, std::uint32_t face,
                     SampleGrid& grid) {
-  double ab = distance(a, b), bc = distance(b, c), ca = distance(c, a);
+  double ab = squaredDistance(a, b), bc = squaredDistance(b, c), ca = squaredDistance(c, a);
   double longest = std::max({ab, bc, ca});
-  if (longest <= maxEdge) {
+  if (rootAtMost(longest, maxEdge)) {
     grid.add((1.0 / 3.0) * (a + b + c), 0.5 * norm(cross(b - a, c - a)), face);
     return;
   }
-  if (longest == ab) {
+  if (sameRoot(ab, longest)) {
     Vec3 m = 0.5 * (a + b);
     sampleTriangle(a, m, c, maxEdge, face, grid);
     sampleTriangle(m, b, c, maxEdge, face, grid);
-  } else if (longest == bc) {
+  } else if (sameRoot(bc, longest)) {
     Vec3 m = 0.5 * (b + c);
     sampleTriangle(a, b, m, maxEdge, face, grid);
     sampleTriangle(a, m, c, maxEdge, face, grid);
