@@ -192,26 +192,28 @@ std::vector<Node> fillNewCells(const Domain& domain, const Correspondence& c, co
   return fresh;
 }
 
-// Per node its neighbours along the tets' edges, sorted, in one array (a
-// vector per node spent most of an expansion allocating: tool3's two
-// expansions at 100,000 nodes took 0.13 s).
+// Per node of `wanted` its neighbours along the tets' edges, sorted, in one
+// array.
 class EdgeNeighbours {
  public:
-  EdgeNeighbours(std::size_t count, const std::vector<Tet>& tets) : start_(count + 1, 0), end_(count) {
+  EdgeNeighbours(const std::vector<bool>& wanted, const std::vector<Tet>& tets)
+      : start_(wanted.size() + 1, 0), end_(wanted.size()) {
     for (const Tet& t : tets)
-      for (std::uint32_t v : t) start_[v + 1] += 3;
+      for (std::uint32_t v : t)
+        if (wanted[v]) start_[v + 1] += 3;
     std::partial_sum(start_.begin(), start_.end(), start_.begin());
     list_.resize(start_.back());
     std::vector<std::size_t> next(start_.begin(), start_.end() - 1);
     for (const Tet& t : tets)
       for (int a = 0; a < 4; ++a)
-        for (int b = 0; b < 4; ++b)
-          if (a != b) list_[next[t[a]]++] = t[b];
-    for (std::size_t v = 0; v < count; ++v) {
+        if (wanted[t[a]])
+          for (int b = 0; b < 4; ++b)
+            if (a != b) list_[next[t[a]]++] = t[b];
+    for (std::size_t v = 0; v < wanted.size(); ++v) {
       auto first = list_.begin() + static_cast<std::ptrdiff_t>(start_[v]);
-      std::sort(first, list_.begin() + static_cast<std::ptrdiff_t>(start_[v + 1]));
-      end_[v] = static_cast<std::size_t>(
-          std::unique(first, list_.begin() + static_cast<std::ptrdiff_t>(start_[v + 1])) - list_.begin());
+      auto last = list_.begin() + static_cast<std::ptrdiff_t>(start_[v + 1]);
+      std::sort(first, last);
+      end_[v] = static_cast<std::size_t>(std::unique(first, last) - list_.begin());
     }
   }
   std::span<const std::uint32_t> of(std::uint32_t v) const {
@@ -500,19 +502,36 @@ double meshVolume(const TetMesh& mesh) {
 
 }  // namespace
 
+// A step to a free node frees a fixed one at once unless both are boundary
+// nodes; only those steps need the nodes' neighbours (insideStep), and
+// only theirs are listed: listing every node's took most of an expansion
+// (tool3's two at 100,000 nodes, 0.12-0.14 s).
 std::size_t expandFreeSet(std::vector<Node>& nodes, const std::vector<Tet>& tets) {
-  EdgeNeighbours adjacent(nodes.size(), tets);
-  std::vector<std::uint32_t> freed;
-  for (std::uint32_t a = 0; a < nodes.size(); ++a) {
-    if (!nodes[a].fixed || nodes[a].kind == NodeKind::Corner) continue;
-    for (std::uint32_t b : adjacent.of(a))
-      if (!nodes[b].fixed && insideStep(nodes, adjacent, a, b)) {
-        freed.push_back(a);
-        break;
+  std::vector<bool> freed(nodes.size(), false), listed(nodes.size(), false);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> boundarySteps;
+  for (const Tet& t : tets)
+    for (std::uint32_t a : t) {
+      if (!nodes[a].fixed || nodes[a].kind == NodeKind::Corner || freed[a]) continue;
+      for (std::uint32_t b : t) {
+        if (nodes[b].fixed) continue;
+        if (!isBoundary(nodes[a].kind) || !isBoundary(nodes[b].kind)) {
+          freed[a] = true;
+          break;
+        }
+        boundarySteps.emplace_back(a, b);
+        listed[a] = listed[b] = true;
       }
-  }
-  for (std::uint32_t a : freed) nodes[a].fixed = false;
-  return freed.size();
+    }
+  EdgeNeighbours adjacent(listed, tets);
+  for (auto [a, b] : boundarySteps)
+    if (!freed[a] && insideStep(nodes, adjacent, a, b)) freed[a] = true;
+  std::size_t count = 0;
+  for (std::size_t a = 0; a < nodes.size(); ++a)
+    if (freed[a]) {
+      nodes[a].fixed = false;
+      ++count;
+    }
+  return count;
 }
 
 RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Placement& previousPlacement,
