@@ -141,6 +141,8 @@ class PointQuery {
   void owners(const Vec3& p, std::vector<FeatureId>& out) const;
   // The nature of the last-declared owner; empty outside every feature.
   std::optional<Nature> natureAt(const Vec3& p) const;
+  // natureAt(p) from owners(p), without searching again.
+  std::optional<Nature> natureOf(const std::vector<FeatureId>& owners) const;
 
  private:
   struct LocalExtent {

@@ -102,6 +102,11 @@ void PointQuery::owners(const Vec3& p, std::vector<FeatureId>& out) const {
     if (holds(extents_[f], p)) out.push_back(FeatureId{f});
 }
 
+std::optional<Nature> PointQuery::natureOf(const std::vector<FeatureId>& owners) const {
+  if (owners.empty()) return std::nullopt;
+  return extents_[owners.back().v].nature;
+}
+
 std::optional<Nature> PointQuery::natureAt(const Vec3& p) const {
   const auto& near = candidates(p);
   for (auto f = near.rbegin(); f != near.rend(); ++f)

@@ -56,10 +56,12 @@ class Correspondence {
       : before_(before, beforeAt, tolerance), after_(after, afterAt, tolerance) {}
 
   // For p = m.forward(q), where feature m covers p in the modified model
-  // (the caller found it among p's owners): m covers q in the original too,
-  // with the same nature at both, so p lies in one of its copycells.
-  bool persistentAt(const FeatureMap& m, const Vec3& q, const Vec3& p) const {
-    return covers(before_, m.before, q) && before_.natureAt(q) == after_.natureAt(p);
+  // (among `ownersOfP`, ownersAfter(p)): m covers q in the original too,
+  // with the same nature at both, so p lies in one of its copycells. The
+  // natures come from the owners found: each search of a point's owners
+  // costs as much as the rest.
+  bool persistentAt(const FeatureMap& m, const Vec3& q, const std::vector<kernel::FeatureId>& ownersOfP) const {
+    return covers(before_, m.before, q) && before_.natureOf(scratch_) == after_.natureOf(ownersOfP);
   }
   // Per map, whether it makes each of the original's `points` persistent:
   // the features covering a point are found once for all maps.
@@ -81,16 +83,20 @@ class Correspondence {
         if (k == SIZE_MAX) continue;
         Vec3 p = maps[k].forward(q);
         if (!covers(after_, maps[k].after, p)) continue;
-        if (!nature) nature = before_.natureAt(q);
-        persistent[k][i] = *nature == after_.natureAt(p);
+        if (!nature) nature = before_.natureOf(owners);
+        persistent[k][i] = *nature == after_.natureOf(scratch_);
       }
     }
     return persistent;
   }
   void ownersAfter(const Vec3& p, std::vector<kernel::FeatureId>& out) const { after_.owners(p, out); }
-  bool additiveAfter(const Vec3& p) const { return after_.natureAt(p) == kernel::Nature::Additive; }
+  // Whether the modified model is additive at a point of these owners.
+  bool additiveAmong(const std::vector<kernel::FeatureId>& ownersOfP) const {
+    return after_.natureOf(ownersOfP) == kernel::Nature::Additive;
+  }
 
  private:
+  // Whether f is among p's owners, which it leaves in scratch_.
   bool covers(const kernel::PointQuery& query, kernel::FeatureId f, const Vec3& p) const {
     query.owners(p, scratch_);
     return std::find(scratch_.begin(), scratch_.end(), f) != scratch_.end();
@@ -100,13 +106,14 @@ class Correspondence {
 };
 
 // Copycell of a feature earlier in the copy order (rank below `rank`) at p:
-// those are filled already.
+// those are filled already. Leaves p's owners in the modified model in
+// `owners`.
 bool filledBefore(const Correspondence& c, const std::vector<FeatureMap>& maps, const std::vector<std::size_t>& rankOf,
                   std::size_t rank, const Vec3& p, std::vector<kernel::FeatureId>& owners) {
   c.ownersAfter(p, owners);
   for (kernel::FeatureId f : owners) {
     std::size_t r = rankOf[f.v];
-    if (r < rank && c.persistentAt(maps[r], maps[r].backward(p), p)) return true;
+    if (r < rank && c.persistentAt(maps[r], maps[r].backward(p), owners)) return true;
   }
   return false;
 }
@@ -147,7 +154,7 @@ std::vector<CopiedNode> copyNodes(const TetMesh& previous, const Domain& domain,
       if (!persistent[order[r]][i]) continue;
       Vec3 p = m.forward(previous.points[i]);
       if (filledBefore(c, maps, rankOf, r, p, owners)) continue;
-      if (!c.additiveAfter(p) && domain.closestBoundaryPoint(p).distance > tolerance) continue;
+      if (!c.additiveAmong(owners) && domain.closestBoundaryPoint(p).distance > tolerance) continue;
       copied.push_back({{p, previous.nodeKind[i], true, previous.nodeEntity[i]}, m.origin, static_cast<std::uint32_t>(i)});
     }
   }

@@ -117,6 +117,11 @@ TEST_CASE("the point query gives owners and nature exactly", "[kernel]") {
   CHECK_FALSE(query.natureAt({20, 20, 10.001}).has_value());
   PointQuery tolerant(b.model, b.placement, 0.01);
   CHECK(tolerant.natureAt({20, 20, 10.001}) == Nature::Additive);
+  // The nature of a point's owners is its nature.
+  for (Vec3 p : {Vec3{1, 1, 1}, Vec3{24, 20, 5}, Vec3{20, 20, 5}, Vec3{41, 20, 5}}) {
+    query.owners(p, owners);
+    CHECK(query.natureOf(owners) == query.natureAt(p));
+  }
 }
 
 TEST_CASE("the point query follows rotated frames", "[kernel]") {
