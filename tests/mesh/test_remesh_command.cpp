@@ -306,11 +306,13 @@ TEST_CASE("the REPL meshes the bed's analysis view and remeshes its plates after
     CHECK_THAT(refused.message, Catch::Contains("omitted feature 'b' and has no plates or beams"));
     CHECK_FALSE(other.hasMesh());
   }
-  SECTION("the REPL names a view it does not know") {
-    std::istringstream in("mesh --view plates\nexport x.step --view plates\n");
+  SECTION("through standard input, and naming a view it does not know") {
+    std::istringstream in("mesh --view plates\nexport x.step --view plates\nmesh --view analysis\nset W = 950\n");
     std::ostringstream outText, err;
     REQUIRE(cli::runRepl(script, in, outText, err, /*interactive=*/false) == cli::kExitScriptError);
     CHECK_THAT(err.str(), Catch::Contains("--view takes 'design' or 'analysis', not 'plates'"));
     CHECK(outText.str().find("wrote") == std::string::npos);
+    CHECK_THAT(outText.str(), Catch::Contains(" triangles, ") && Catch::Contains("W = 950\nremeshed: ") &&
+                                  Catch::Contains("triangle q min "));
   }
 }
