@@ -321,7 +321,7 @@ EditOutcome Session::meshMixedView(const MeshRequest& request, const std::option
   auto options = analysisMeshOptions(current_, request.nodes, request.size, request.iterations, request.seed);
   MeshedAnalysis meshed = meshAnalysisToRemesh(current_, options);
   if (!meshed.result.mesh) return {false, failureMessage(meshed.result.error, meshed.result.hint)};
-  options.size = meshed.result.stats.spacing;
+  options.size = meshed.result.stats.spacing;  // edits remesh at this density, as meshDesignView's
   mesh_ = KeptMesh{{}, {}, options, output, meshed.result.stats.seconds};  // keep() fills in the mesh
   std::string message = mixedMeshSummary(current_.source->path, meshed.result);
   if (auto problem = keep(std::move(meshed))) return {false, *problem};
