@@ -61,10 +61,7 @@ Options parseOptions(const std::vector<std::string>& args) {
       return args[++i];
     };
     if (isRun && a == "--view") {
-      std::string v = value("--view");
-      if (v != "design" && v != "analysis")
-        throw UsageError{"--view takes 'design' or 'analysis', not '" + v + "'"};
-      o.view = v == "design" ? View::Design : View::Analysis;
+      o.view = viewNamed(value("--view"));
     } else if (isRun && a == "--json") {
       o.json = true;
     } else if (isRun && a == "--set") {
@@ -157,6 +154,12 @@ int run(const Options& o, std::ostream& out, std::ostream& err) {
 }
 
 }  // namespace
+
+View viewNamed(const std::string& name) {
+  if (name != "design" && name != "analysis")
+    throw UsageError{"--view takes 'design' or 'analysis', not '" + name + "'"};
+  return name == "design" ? View::Design : View::Analysis;
+}
 
 std::shared_ptr<const SourceFile> readScriptArgument(const std::string& path) {
   std::string error;

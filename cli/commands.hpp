@@ -20,6 +20,11 @@ struct UsageError {
   std::string message;
 };
 
+enum class View;  // cli/pipeline.hpp
+
+// The view a --view value names; UsageError for any other word.
+View viewNamed(const std::string& name);
+
 // A script named on the command line; UsageError when it cannot be read.
 std::shared_ptr<const SourceFile> readScriptArgument(const std::string& path);
 

@@ -50,9 +50,7 @@ MeshArgs parseMeshArgs(const std::vector<std::string>& args) {
     };
     if (readMeshFlag(args, i, m.request)) continue;
     if (a == "--view") {
-      std::string v = value();
-      if (v != "design" && v != "analysis") throw UsageError{"--view takes 'design' or 'analysis', not '" + v + "'"};
-      m.view = v == "design" ? View::Design : View::Analysis;
+      m.view = viewNamed(value());
     } else if (a == "-o") {
       m.output = value();
     } else if (a == "--report") {

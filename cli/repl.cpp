@@ -58,12 +58,6 @@ struct CommandError {
   std::string message;
 };
 
-View viewNamed(const std::string& name) {
-  if (name != "design" && name != "analysis")
-    throw CommandError{"--view takes 'design' or 'analysis', not '" + name + "'"};
-  return name == "design" ? View::Design : View::Analysis;
-}
-
 // Reads lines from a terminal with readline, or from a stream as they are.
 class LineReader {
  public:
@@ -199,7 +193,12 @@ class Repl {
   void exportTo(const std::string&, const std::vector<std::string>& w) {
     if (w.size() != 2 && !(w.size() == 4 && w[2] == "--view"))
       throw CommandError{"export FILE [--view design|analysis]"};
-    View view = w.size() == 4 ? viewNamed(w[3]) : View::Design;
+    View view = View::Design;
+    try {
+      if (w.size() == 4) view = viewNamed(w[3]);
+    } catch (const UsageError& e) {
+      throw CommandError{e.message};
+    }
     if (auto problem = exportView(session_.withShape(view), view, w[1]))
       throw CommandError{*problem};
     out_ << "wrote " << w[1] << "\n";
