@@ -232,11 +232,10 @@ class EdgeNeighbours {
   std::vector<std::uint32_t> list_;
 };
 
-// An edge between two nodes that stays inside the model, as far as the
-// thesis's rule tells: not between two boundary nodes without a common
-// interior neighbour.
-bool insideStep(const std::vector<Node>& nodes, const EdgeNeighbours& adjacent, std::uint32_t a, std::uint32_t b) {
-  if (!isBoundary(nodes[a].kind) || !isBoundary(nodes[b].kind)) return true;
+// Whether a step between two boundary nodes stays inside the model, as far
+// as the thesis's rule tells: they have a common interior neighbour.
+bool sharesInteriorNeighbour(const std::vector<Node>& nodes, const EdgeNeighbours& adjacent, std::uint32_t a,
+                             std::uint32_t b) {
   auto la = adjacent.of(a), lb = adjacent.of(b);
   for (std::size_t i = 0, j = 0; i < la.size() && j < lb.size();) {
     if (la[i] < lb[j]) {
@@ -510,9 +509,10 @@ double meshVolume(const TetMesh& mesh) {
 }  // namespace
 
 // A step to a free node frees a fixed one at once unless both are boundary
-// nodes; only those steps need the nodes' neighbours (insideStep), and
-// only theirs are listed: listing every node's took most of an expansion
-// (tool3's two at 100,000 nodes, 0.12-0.14 s).
+// nodes; only those steps need the nodes' neighbours
+// (sharesInteriorNeighbour), and only theirs are listed: listing every
+// node's took most of an expansion (tool3's two at 100,000 nodes,
+// 0.12-0.14 s).
 std::size_t expandFreeSet(std::vector<Node>& nodes, const std::vector<Tet>& tets) {
   std::vector<bool> freed(nodes.size(), false), listed(nodes.size(), false);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> boundarySteps;
@@ -531,7 +531,7 @@ std::size_t expandFreeSet(std::vector<Node>& nodes, const std::vector<Tet>& tets
     }
   EdgeNeighbours adjacent(listed, tets);
   for (auto [a, b] : boundarySteps)
-    if (!freed[a] && insideStep(nodes, adjacent, a, b)) freed[a] = true;
+    if (!freed[a] && sharesInteriorNeighbour(nodes, adjacent, a, b)) freed[a] = true;
   std::size_t count = 0;
   for (std::size_t a = 0; a < nodes.size(); ++a)
     if (freed[a]) {
