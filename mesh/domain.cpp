@@ -15,6 +15,7 @@
 #include <limits>
 
 #include "mesh/control_mesh.hpp"
+#include "mesh/morton.hpp"
 
 namespace featc::mesh {
 
@@ -119,7 +120,7 @@ class SampleGrid {
     std::uint32_t& c = blocks_[lastBlock_][(at[0] & 3) << 4 | (at[1] & 3) << 2 | (at[2] & 3)];
     if (c == kEmpty) {
       c = static_cast<std::uint32_t>(cells_.size());
-      cells_.push_back({morton(at), face, at});
+      cells_.push_back({mortonCode(at), face, at});
     }
     return cells_[c];
   }
@@ -152,21 +153,6 @@ class SampleGrid {
   }
 
   long long cellIndex(double x) const { return static_cast<long long>(std::floor(x / cell_)); }
-  // Every third bit of the low 21 bits of v.
-  static std::uint64_t spread(std::uint64_t v) {
-    v &= 0x1FFFFF;
-    v = (v | v << 32) & 0x1F00000000FFFFULL;
-    v = (v | v << 16) & 0x1F0000FF0000FFULL;
-    v = (v | v << 8) & 0x100F00F00F00F00FULL;
-    v = (v | v << 4) & 0x10C30C30C30C30C3ULL;
-    v = (v | v << 2) & 0x1249249249249249ULL;
-    return v;
-  }
-  // The cell's position on a Z-order curve (21 bits per axis, x highest).
-  static std::uint64_t morton(const std::array<long long, 3>& at) {
-    auto bits = [&](int axis) { return spread(static_cast<std::uint64_t>(at[axis] + (1LL << 20))); };
-    return bits(0) << 2 | bits(1) << 1 | bits(2);
-  }
 
   double cell_;
   std::vector<Cell> cells_;
@@ -298,6 +284,25 @@ BoundaryPoint boundaryPointOf(const Domain::Impl& impl, const Vec3& p, const K::
   return b;
 }
 
+Box boxOf(const K::Triangle_3& t) {
+  Box b{toVec(t[0]), toVec(t[0])};
+  for (int k = 1; k < 3; ++k)
+    for (int j = 0; j < 3; ++j) {
+      b.min[j] = std::min(b.min[j], t[k][j]);
+      b.max[j] = std::max(b.max[j], t[k][j]);
+    }
+  return b;
+}
+
+double squaredDistanceToBox(const Vec3& p, const Box& b) {
+  double sum = 0;
+  for (int j = 0; j < 3; ++j) {
+    double out = std::max({b.min[j] - p[j], 0.0, p[j] - b.max[j]});
+    sum += out * out;
+  }
+  return sum;
+}
+
 }  // namespace
 
 BoundaryPoint Domain::closestBoundaryPoint(const Vec3& p) const {
@@ -318,6 +323,7 @@ BoundaryPatch Domain::patchAround(const Vec3& centre, double halfWidth) const {
   impl_->tree.all_intersected_primitives(box, std::back_inserter(hits));
   for (auto t : hits) patch.triangles_.push_back(static_cast<std::size_t>(t - impl_->triangles.cbegin()));
   std::sort(patch.triangles_.begin(), patch.triangles_.end());
+  for (std::size_t i : patch.triangles_) patch.boxes_.push_back(boxOf(impl_->triangles[i]));
   return patch;
 }
 
@@ -327,14 +333,27 @@ std::optional<BoundaryPoint> BoundaryPatch::closest(const Vec3& p) const {
   auto project = K().construct_projected_point_3_object();
   std::optional<std::pair<K::Point_3, std::size_t>> best;
   double bestSquared = std::numeric_limits<double>::infinity();
-  for (std::size_t i : triangles_) {
-    K::Point_3 point = project(impl.triangles[i], q);
+  std::size_t bestAt = 0;  // best's place in triangles_
+  // The projection is most of a search. A triangle whose box lies farther
+  // than the best so far (by more than rounding) cannot be nearer, and the
+  // one with the nearest box most likely is the nearest. Of equally near
+  // triangles the first in triangles_ wins, as in a scan of all of them.
+  std::vector<double> lower(triangles_.size());
+  for (std::size_t k = 0; k < triangles_.size(); ++k) lower[k] = squaredDistanceToBox(p, boxes_[k]);
+  auto consider = [&](std::size_t k) {
+    if (best && lower[k] > bestSquared * (1 + 1e-6) + 1e-12 * halfWidth_ * halfWidth_) return;
+    K::Point_3 point = project(impl.triangles[triangles_[k]], q);
     double d = CGAL::squared_distance(q, point);
-    if (d < bestSquared) {
+    if (!best || d < bestSquared || (d == bestSquared && k < bestAt)) {
       bestSquared = d;
-      best.emplace(point, i);
+      bestAt = k;
+      best.emplace(point, triangles_[k]);
     }
-  }
+  };
+  std::size_t nearest = static_cast<std::size_t>(std::min_element(lower.begin(), lower.end()) - lower.begin());
+  if (nearest < lower.size()) consider(nearest);
+  for (std::size_t k = 0; k < triangles_.size(); ++k)
+    if (k != nearest) consider(k);
   // Every triangle outside the patch lies outside the box, so at least as
   // far from p as the box's nearest side.
   double toSide = halfWidth_;

@@ -77,7 +77,8 @@ class BoundaryPatch {
   std::shared_ptr<const Domain::Impl> impl_;
   Vec3 centre_{0, 0, 0};
   double halfWidth_ = 0;
-  std::vector<std::size_t> triangles_;
+  std::vector<std::size_t> triangles_;  // in increasing order
+  std::vector<Box> boxes_;              // per triangle of triangles_
 };
 
 // Closest boundary points of a run of points that mostly lie near the one

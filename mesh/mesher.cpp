@@ -13,6 +13,7 @@
 
 #include "mesh/domain.hpp"
 #include "mesh/features.hpp"
+#include "mesh/morton.hpp"
 #include "mesh/node_grid.hpp"
 #include "mesh/splice.hpp"
 #include "mesh/topology.hpp"
@@ -184,7 +185,20 @@ std::optional<std::string> boundaryFault(BoundarySearch& search, const std::vect
 std::optional<std::string> checkBoundary(const Domain& domain, const std::vector<Vec3>& points,
                                          const std::vector<Triangle>& faces, double spacing,
                                          const MeshOptions& options) {
-  BoundarySearch search(domain, spacing);  // consecutive triangles mostly lie close
+  // In the Morton order of their centroids consecutive triangles lie close,
+  // and mostly share a boundary patch. A failing mesh is checked again in
+  // the given order, so that the fault named is the first there.
+  std::vector<Vec3> centroids;
+  centroids.reserve(faces.size());
+  for (const Triangle& f : faces) centroids.push_back(centroidOf(points, f));
+  BoundarySearch search(domain, spacing);
+  bool passes = true;
+  for (std::size_t i : mortonOrder(centroids, spacing))
+    if (boundaryFault(search, points, faces[i], spacing, options)) {
+      passes = false;
+      break;
+    }
+  if (passes) return std::nullopt;
   for (const Triangle& f : faces)
     if (auto fault = boundaryFault(search, points, f, spacing, options)) return fault;
   return std::nullopt;

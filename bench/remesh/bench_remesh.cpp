@@ -171,6 +171,8 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "%s %zu %d remesh stages:", name.c_str(), target, k);
         for (const auto& s : remeshed.stats.stages)
           std::fprintf(stderr, " %s %.2f%s", s.name.c_str(), s.seconds, s.name == "splice" ? (" (" + s.what + ")").c_str() : "");
+        std::fprintf(stderr, " | nodes in the local optimisation per iteration:");
+        for (const auto& it : remeshed.stats.iterations) std::fprintf(stderr, " %zu", it.nodes);
         std::fprintf(stderr, " | full stages:");
         for (const auto& s : full.stats.stages) std::fprintf(stderr, " %s %.2f", s.name.c_str(), s.seconds);
         std::fprintf(stderr, "\n");

@@ -9,6 +9,7 @@
 #include "mesh/control_mesh.hpp"
 #include "mesh/domain.hpp"
 #include "mesh/topology.hpp"
+#include "mesh/morton.hpp"
 #include "mesh/node_grid.hpp"
 #include "mesh/vtm.hpp"
 #include "tests/mesh/helpers.hpp"
@@ -106,6 +107,27 @@ TEST_CASE("a boundary search finds, along a run of points, the closest points th
     CHECK(distance(near.point, all.point) < 1e-9);
     CHECK(near.face == all.face);
   }
+}
+
+TEST_CASE("points in Morton order visit each block of 2×2×2 cells before the next", "[mesh]") {
+  // The cells of a 4×4×4 grid, one point each, in shuffled order.
+  std::vector<Vec3> points;
+  for (int z = 0; z < 4; ++z)
+    for (int y = 0; y < 4; ++y)
+      for (int x = 0; x < 4; ++x) points.push_back({x + 0.5, y + 0.5, z + 0.5});
+  std::shuffle(points.begin(), points.end(), std::mt19937(3));
+  std::vector<std::size_t> order = mortonOrder(points, 1.0);
+  REQUIRE(order.size() == points.size());
+  auto block = [&](std::size_t k) {
+    const Vec3& p = points[order[k]];
+    return std::array<int, 3>{static_cast<int>(p[0]) / 2, static_cast<int>(p[1]) / 2, static_cast<int>(p[2]) / 2};
+  };
+  for (std::size_t k = 0; k < order.size(); ++k) CHECK(block(k) == block(k - k % 8));
+  // Within a block, z changes fastest, then y, then x.
+  CHECK(points[order[0]] == Vec3{0.5, 0.5, 0.5});
+  CHECK(points[order[1]] == Vec3{0.5, 0.5, 1.5});
+  CHECK(points[order[2]] == Vec3{0.5, 1.5, 0.5});
+  CHECK(points[order[4]] == Vec3{1.5, 0.5, 0.5});
 }
 
 TEST_CASE("the nearest node searched from a hint is the one the shells find", "[mesh]") {
