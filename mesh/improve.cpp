@@ -264,6 +264,7 @@ namespace {
 
 struct RingQuality {
   double worst = 1, mean = 0;
+  std::size_t worstAt = 0;  // the worst tet's place in the ring (the first, of equals)
   // Better: a higher worst q, and when keepMean also no lower mean.
   bool betterThan(const RingQuality& o, bool keepMean) const {
     return worst > o.worst && (!keepMean || mean >= o.mean);
@@ -272,18 +273,27 @@ struct RingQuality {
 
 // v's ring quality when every tet of the ring has q above `floor`, else
 // nothing: a trial is kept only when it raises the ring's worst q, so most
-// trials are decided by the first tet they make no better than that.
+// trials are decided by the first tet they make no better than that. The
+// tet at `first` (a place in the ring, likely the one that decides: the
+// ring's worst before) is asked first; the mean sums in the ring's order.
 std::optional<RingQuality> ringQualityAbove(const std::vector<Vec3>& p, const std::vector<Tet>& tets,
-                                            const NodeRings& rings, std::uint32_t v, double floor) {
+                                            const NodeRings& rings, std::uint32_t v, double floor,
+                                            std::size_t first = 0) {
+  std::size_t begin = rings.start[v], size = rings.start[v + 1] - begin;
+  double firstQ = size > first ? tetQuality(p, tets[rings.tets[begin + first]]) : 0;
+  if (size > first && firstQ <= floor) return std::nullopt;
   RingQuality r;
   double sum = 0;
-  for (std::size_t k = rings.start[v]; k < rings.start[v + 1]; ++k) {
-    double q = tetQuality(p, tets[rings.tets[k]]);
+  for (std::size_t k = 0; k < size; ++k) {
+    double q = k == first ? firstQ : tetQuality(p, tets[rings.tets[begin + k]]);
     if (q <= floor) return std::nullopt;
-    r.worst = std::min(r.worst, q);
+    if (q < r.worst) {
+      r.worst = q;
+      r.worstAt = k;
+    }
     sum += q;
   }
-  r.mean = sum / static_cast<double>(std::max<std::size_t>(1, rings.start[v + 1] - rings.start[v]));
+  r.mean = sum / static_cast<double>(std::max<std::size_t>(1, size));
   return r;
 }
 
@@ -338,7 +348,7 @@ std::size_t movePasses(std::vector<Vec3>& points, const std::vector<Tet>& tets, 
           candidate = *placed;
         }
         points[v] = candidate;
-        auto q = ringQualityAbove(points, tets, rings, v, best.worst);
+        auto q = ringQualityAbove(points, tets, rings, v, best.worst, best.worstAt);
         if (q && q->betterThan(best, keepMean)) {
           best = *q;
           bestPosition = points[v];
