@@ -194,6 +194,16 @@ TEST_CASE("table: above the hinted count, tets spanning the air where the stretc
   checkMesh(d, r);
 }
 
+TEST_CASE("a mesh that does not follow the model's boundary fails naming the design face, with a hint", "[mesh]") {
+  // The bed's 20 mm boards at a spacing of about 25: too few nodes across a
+  // board for its faces, which the analysis view meshes as plates instead.
+  auto d = test::designOf(test::example("bed"));
+  auto r = test::meshOf(d, 6476);
+  CHECK_FALSE(r.mesh);
+  CHECK_THAT(r.error, Catch::Contains("the mesh does not follow design face") && Catch::Contains(" near ("));
+  CHECK(r.hint == "try more nodes (--nodes 12952)");
+}
+
 TEST_CASE("a model too fine for the node count fails with a clear error and a hint", "[mesh]") {
   auto d = test::designOf(test::example("pins"));
   auto r = test::meshOf(d, 1000);
