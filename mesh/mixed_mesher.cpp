@@ -384,9 +384,9 @@ bool inDomain(const Cdt& cdt, const Point2& p, Cdt::Face_handle hint = {}) {
 
 // The triangulation of the fixed points, their segments and the free points
 // (info: fixed point index, then planar.points.size() + free index), its
-// faces marked. Throws CGAL's exception when segments cross, std::runtime_error
-// when two fixed points coincide.
-void triangulate(Cdt& cdt, const PlanarFace& planar, const std::vector<Point2>& free) {
+// faces marked; returns the free points' vertices. Throws CGAL's exception
+// when segments cross, std::runtime_error when two fixed points coincide.
+std::vector<Cdt::Vertex_handle> triangulate(Cdt& cdt, const PlanarFace& planar, const std::vector<Point2>& free) {
   cdt.clear();
   std::vector<Cdt::Vertex_handle> handles;
   for (std::size_t i = 0; i < planar.points.size(); ++i) {
@@ -395,11 +395,36 @@ void triangulate(Cdt& cdt, const PlanarFace& planar, const std::vector<Point2>& 
     handles.back()->info() = static_cast<std::uint32_t>(i);
   }
   for (auto [a, b] : planar.segments) cdt.insert_constraint(handles[a], handles[b]);
+  std::vector<Cdt::Vertex_handle> freeVertices;
   Cdt::Face_handle hint;
   for (std::size_t i = 0; i < free.size(); ++i) {
     Cdt::Vertex_handle v = cdt.insert(free[i], hint);
     v->info() = static_cast<std::uint32_t>(planar.points.size() + i);
+    freeVertices.push_back(v);
     hint = v->face();
+  }
+  markDomain(cdt, planar);
+  return freeVertices;
+}
+
+// Moves the free vertices to `targets` (one per vertex) and marks the faces
+// again. Each is taken out and put back in at its target: the triangulation
+// changes only around the free vertices, and a face's fixed points (most of
+// a remeshed face's) are not inserted again. A target on a vertex already
+// there leaves the free vertex where it was.
+void moveFreeVertices(Cdt& cdt, const PlanarFace& planar, std::vector<Cdt::Vertex_handle>& freeVertices,
+                      const std::vector<Point2>& targets) {
+  for (std::size_t i = 0; i < freeVertices.size(); ++i) {
+    Cdt::Vertex_handle& v = freeVertices[i];
+    if (v->point() == targets[i]) continue;
+    Point2 from = v->point();
+    Cdt::Face_handle hint = v->face()->neighbor(v->face()->index(v));  // not v's: it outlives the removal
+    std::size_t count = cdt.number_of_vertices();
+    cdt.remove(v);
+    v = cdt.insert(targets[i], hint);
+    // Back to its old place, which no other vertex took: one aiming there met this one.
+    if (cdt.number_of_vertices() != count) v = cdt.insert(from, v->face());
+    v->info() = static_cast<std::uint32_t>(planar.points.size() + i);
   }
   markDomain(cdt, planar);
 }
@@ -429,13 +454,13 @@ std::vector<Point2> latticeNodes(const Cdt& cdt, const PlanarFace& planar, const
   return nodes;
 }
 
-// One ODT sweep (thesis eq. 4.1 in the plane): each free node moves to the
-// area-weighted mean of the circumcentres of its triangles inside the face,
-// unless that leaves the face or comes too close to an edge.
-std::vector<Point2> odtSweep(const Cdt& cdt, const PlanarFace& planar, const SegmentGrid& grid, double h) {
+// One ODT sweep (thesis eq. 4.1 in the plane): where each free node moves,
+// the area-weighted mean of the circumcentres of its triangles inside the
+// face, unless that leaves the face or comes too close to an edge.
+std::vector<Point2> odtTargets(const Cdt& cdt, const std::vector<Cdt::Vertex_handle>& freeVertices,
+                               const SegmentGrid& grid, double h) {
   std::vector<Point2> moved;
-  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
-    if (v->info() < planar.points.size()) continue;
+  for (const Cdt::Vertex_handle& v : freeVertices) {
     double weight = 0, x = 0, y = 0;
     auto f = cdt.incident_faces(v), done = f;
     do {
@@ -524,12 +549,10 @@ void meshFace(const Geometry::Face& face, PlanarFace planar, const MixedMeshOpti
     mesh.points.push_back(c.point);
   }
   free.insert(free.end(), freed.begin(), freed.end());
-  triangulate(cdt, planar, free);
+  std::vector<Cdt::Vertex_handle> freeVertices = triangulate(cdt, planar, free);
   // Without free nodes (a remeshed face whose copies all stay) there is nothing to sweep.
-  for (int sweep = 0; sweep < options.iterations && !free.empty(); ++sweep) {
-    free = odtSweep(cdt, planar, grid, h);
-    triangulate(cdt, planar, free);
-  }
+  for (int sweep = 0; sweep < options.iterations && !free.empty(); ++sweep)
+    moveFreeVertices(cdt, planar, freeVertices, odtTargets(cdt, freeVertices, grid, h));
   std::unordered_map<std::uint32_t, std::uint32_t> freeNode;  // vertex info -> mesh node
   auto nodeOf = [&](const Cdt::Vertex_handle& v) {
     if (v->info() < planar.points.size()) return planar.nodes[v->info()];
