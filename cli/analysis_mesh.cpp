@@ -67,15 +67,24 @@ ViewGeometry viewGeometry(Evaluation& e) {
   return view;
 }
 
-// VTM of the view's solids at the mixed mesher's h; none without solids.
-mesh::SolidMesher solidMesher(const Evaluation& e, const ViewGeometry& view, const mesh::MixedMeshOptions& options) {
+// VTM of the view's solids at the mixed mesher's h, or their remesh from
+// their mesh in `previous`; none without solids.
+mesh::SolidMesher solidMesher(const Evaluation& e, const ViewGeometry& view, const mesh::MixedMeshOptions& options,
+                              const MeshedAnalysis* previous = nullptr) {
   if (!view.solids) return {};
-  return [&e, &view, options](double h) {
+  return [&e, &view, options, previous, pieces = analysisPieces(e)](double h, const mesh::TetMesh* from) {
     mesh::MeshOptions vtm;
     vtm.size = h;
     vtm.vtm.iterations = options.iterations;
     vtm.vtm.seed = options.seed;
-    return mesh::meshSolid(*view.solids, e.model, e.placement, vtm);
+    if (from && previous) {
+      mesh::AnalysisSolids solids{previous->pieces, pieces};
+      return mesh::remeshSolid(previous->model, previous->placement, *from, *view.solids, e.model, e.placement, vtm,
+                               {}, &solids);
+    }
+    mesh::RemeshResult full;
+    static_cast<mesh::MeshResult&>(full) = mesh::meshSolid(*view.solids, e.model, e.placement, vtm);
+    return full;
   };
 }
 
@@ -137,7 +146,7 @@ std::optional<std::string> omittedFromSolidView(const Evaluation& e) {
 }
 
 MeshedAnalysis meshAnalysisToRemesh(Evaluation& e, const mesh::MixedMeshOptions& options) {
-  MeshedAnalysis meshed{e.model, e.placement, {}, {}};
+  MeshedAnalysis meshed{e.model, e.placement, {}, analysisPieces(e), {}};
   if (!hasPlatesOrBeams(e)) {
     static_cast<mesh::MixedMeshResult&>(meshed.result) =
         failure("its analysis view has no plates or beams to remesh from",
@@ -156,7 +165,7 @@ MeshedAnalysis meshAnalysisToRemesh(Evaluation& e, const mesh::MixedMeshOptions&
 }
 
 MeshedAnalysis remeshAnalysis(Evaluation& e, const MeshedAnalysis& previous, const mesh::MixedMeshOptions& options) {
-  MeshedAnalysis meshed{e.model, e.placement, {}, {}};
+  MeshedAnalysis meshed{e.model, e.placement, {}, analysisPieces(e), {}};
   ViewGeometry view = viewGeometry(e);
   if (!view.geometry) {
     meshed.result.error = view.error;
@@ -164,7 +173,7 @@ MeshedAnalysis remeshAnalysis(Evaluation& e, const MeshedAnalysis& previous, con
   }
   meshed.result = mesh::remeshAnalysisView(previous.model, previous.placement, previous.geometry, previous.result,
                                            *view.geometry, e.model, e.placement, options,
-                                           solidMesher(e, view, options));
+                                           solidMesher(e, view, options, &previous));
   meshed.geometry = std::move(*view.geometry);
   return meshed;
 }

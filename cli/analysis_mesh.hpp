@@ -40,7 +40,8 @@ struct MeshedAnalysis {
   kernel::Model model;
   kernel::Placement placement;
   kernel::AnalysisGeometry geometry;
-  mesh::MixedRemeshResult result;  // result.mesh empty on failure, result.error says why
+  std::vector<kernel::AnalysisPiece> pieces;  // the view's features as built, for its solids' remesh
+  mesh::MixedRemeshResult result;             // result.mesh empty on failure, result.error says why
 };
 
 // meshAnalysis of an evaluation whose analysis view has plates or beams,
@@ -48,7 +49,7 @@ struct MeshedAnalysis {
 MeshedAnalysis meshAnalysisToRemesh(Evaluation& evaluation, const mesh::MixedMeshOptions& options);
 
 // The mesh of an evaluation's analysis view with plates or beams from
-// `previous` (mesh::remeshAnalysisView; its solids meshed from scratch),
+// `previous` (mesh::remeshAnalysisView, its solids by mesh::remeshSolid),
 // kept for the next remesh.
 MeshedAnalysis remeshAnalysis(Evaluation& evaluation, const MeshedAnalysis& previous,
                               const mesh::MixedMeshOptions& options);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "grammar/source.hpp"
+#include "kernel/analysis_shape.hpp"
 #include "kernel/model.hpp"
 #include "kernel/placement.hpp"
 
@@ -136,6 +137,11 @@ class PointQuery {
   // `tolerance` (model units, default 0): a point that close outside a
   // feature's extent still counts as in it.
   PointQuery(const Model& model, const Placement& placement, double tolerance = 0);
+  // Only the features of `solids` (an analysis view's solid pieces, in its
+  // analysis extents: the design's local box with the view's adjustments)
+  // own points; the others, plates and beams among them, none.
+  PointQuery(const Model& model, const Placement& placement, const std::vector<AnalysisPiece>& solids,
+             double tolerance = 0);
 
   // The features whose closed extent holds `p`, in declaration order.
   void owners(const Vec3& p, std::vector<FeatureId>& out) const;
@@ -149,9 +155,11 @@ class PointQuery {
     Rotation toLocal;  // the transpose of the feature's rotation
     Vec3 origin;
     Shape shape;
-    Vec3 size;  // box: width, length, height; cylinder: radius, radius, height
+    Box3 local;  // as kernel::localBox: a cylinder of radius local.max[0] over z in [min, max]
     Nature nature;
   };
+  // The features of `owning` (in declaration order) in their local boxes.
+  void index(const Model& model, const Placement& placement, const std::vector<std::pair<FeatureId, Box3>>& owning);
   bool holds(const LocalExtent& extent, const Vec3& p) const;
   const std::vector<std::uint32_t>& candidates(const Vec3& p) const;
 

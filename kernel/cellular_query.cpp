@@ -24,25 +24,42 @@ Rotation transposed(const Rotation& r) {
 
 PointQuery::PointQuery(const Model& model, const Placement& placement, double tolerance)
     : tolerance_(tolerance) {
-  std::vector<Box3> boxes;
+  std::vector<std::pair<FeatureId, Box3>> owning;
+  for (std::uint32_t i = 0; i < model.features.size(); ++i)
+    owning.emplace_back(FeatureId{i}, localBox(model.features[i]));
+  index(model, placement, owning);
+}
+
+PointQuery::PointQuery(const Model& model, const Placement& placement, const std::vector<AnalysisPiece>& solids,
+                       double tolerance)
+    : tolerance_(tolerance) {
+  std::vector<std::pair<FeatureId, Box3>> owning;
+  for (const AnalysisPiece& piece : solids)
+    if (piece.dimension == AnalysisPiece::Dimension::Solid) owning.emplace_back(piece.feature, piece.local);
+  index(model, placement, owning);
+}
+
+void PointQuery::index(const Model& model, const Placement& placement,
+                       const std::vector<std::pair<FeatureId, Box3>>& owning) {
+  // Every feature has an extent, so that FeatureId indexes them; only the
+  // owning ones enter the grid.
   for (std::size_t i = 0; i < model.features.size(); ++i) {
-    const Feature& feature = model.features[i];
     const Frame& frame = placement.frames.at(i);
-    auto extent = feature.extent();
-    Vec3 size = feature.shape() == Shape::Box
-                    ? extent
-                    : Vec3{feature.arg("radius"), feature.arg("radius"), extent[2]};
-    extents_.push_back({transposed(frame.rotation), frame.origin, feature.shape(), size,
-                        feature.nature()});
-    boxes.push_back(worldBox(feature, frame));
+    extents_.push_back({transposed(frame.rotation), frame.origin, model.features[i].shape(),
+                        localBox(model.features[i]), model.features[i].nature()});
+  }
+  std::vector<Box3> boxes;
+  for (const auto& [feature, local] : owning) {
+    extents_.at(feature.v).local = local;
+    boxes.push_back(worldBox(local, placement.frames.at(feature.v)));
   }
   if (boxes.empty()) return;
 
   Box3 all = boxes[0];
   for (const auto& box : boxes)
     for (int a = 0; a < 3; ++a) {
-      all.min[a] = std::min(all.min[a], box.min[a] - tolerance);
-      all.max[a] = std::max(all.max[a], box.max[a] + tolerance);
+      all.min[a] = std::min(all.min[a], box.min[a] - tolerance_);
+      all.max[a] = std::max(all.max[a], box.max[a] + tolerance_);
     }
   int perAxis = static_cast<int>(std::ceil(std::cbrt(boxes.size() / kFeaturesPerBin)));
   perAxis = std::clamp(perAxis, 1, kMaxBinsPerAxis);
@@ -57,16 +74,16 @@ PointQuery::PointQuery(const Model& model, const Placement& placement, double to
     return std::clamp(static_cast<int>(std::floor((v - gridMin_[a]) / binSize_[a])), 0,
                       bins_[a] - 1);
   };
-  for (std::uint32_t f = 0; f < boxes.size(); ++f) {
+  for (std::size_t k = 0; k < boxes.size(); ++k) {
     std::array<int, 3> lo, hi;
     for (int a = 0; a < 3; ++a) {
-      lo[a] = bin(boxes[f].min[a] - tolerance, a);
-      hi[a] = bin(boxes[f].max[a] + tolerance, a);
+      lo[a] = bin(boxes[k].min[a] - tolerance_, a);
+      hi[a] = bin(boxes[k].max[a] + tolerance_, a);
     }
     for (int x = lo[0]; x <= hi[0]; ++x)
       for (int y = lo[1]; y <= hi[1]; ++y)
         for (int z = lo[2]; z <= hi[2]; ++z)
-          grid_[(static_cast<std::size_t>(z) * bins_[1] + y) * bins_[0] + x].push_back(f);
+          grid_[(static_cast<std::size_t>(z) * bins_[1] + y) * bins_[0] + x].push_back(owning[k].first.v);
   }
 }
 
@@ -88,11 +105,12 @@ bool PointQuery::holds(const LocalExtent& e, const Vec3& p) const {
   for (int i = 0; i < 3; ++i)
     local[i] = e.toLocal[i][0] * d[0] + e.toLocal[i][1] * d[1] + e.toLocal[i][2] * d[2];
   double t = tolerance_;
-  if (local[2] < -t || local[2] > e.size[2] + t) return false;
+  const Box3& box = e.local;
+  if (local[2] < box.min[2] - t || local[2] > box.max[2] + t) return false;
   if (e.shape == Shape::Box)
-    return local[0] >= -t && local[0] <= e.size[0] + t && local[1] >= -t &&
-           local[1] <= e.size[1] + t;
-  double r = e.size[0] + t;
+    return local[0] >= box.min[0] - t && local[0] <= box.max[0] + t && local[1] >= box.min[1] - t &&
+           local[1] <= box.max[1] + t;
+  double r = box.max[0] + t;
   return local[0] * local[0] + local[1] * local[1] <= r * r;
 }
 

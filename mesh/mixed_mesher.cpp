@@ -620,10 +620,11 @@ std::optional<double> spacingOf(const Geometry& g, const MixedMeshOptions& optio
 
 // The mesh of `g` at element size h, each plate face starting from the
 // copies of its plate's `candidates` (indexed by feature; empty when
-// meshing from scratch), which `remesh` counts.
+// meshing from scratch) and the solids from `previousSolids` (null: from
+// scratch), which `remesh` counts.
 MixedMeshResult meshAtSpacing(const Geometry& g, const MixedMeshOptions& options, double h,
                               const SolidMesher& meshSolids, const std::vector<std::vector<Vec3>>& candidates,
-                              RemeshStats& remesh) {
+                              const TetMesh* previousSolids, RemeshStats& remesh) {
   MixedMeshResult result;
   auto fail = [&](std::string error, std::string hint = {}) {
     result.error = std::move(error);
@@ -640,8 +641,10 @@ MixedMeshResult meshAtSpacing(const Geometry& g, const MixedMeshOptions& options
   mesh.featureNames = g.featureNames;
   std::optional<TetMesh> solids;
   if (!g.solids.empty()) {
-    MeshResult tets = meshSolids(h);
+    RemeshResult tets = meshSolids(h, previousSolids);
     if (!tets.mesh) return fail("the solids of the analysis view could not be meshed: " + tets.error, tets.hint);
+    remesh.reused += tets.remesh.reused;
+    remesh.moved += tets.remesh.moved;
     solids = std::move(tets.mesh);
     mesh.points = solids->points;
     mesh.tets = solids->tets;
@@ -686,6 +689,7 @@ MixedMeshResult meshAtSpacing(const Geometry& g, const MixedMeshOptions& options
   }
   stats.triangleQMean = mesh.triangles.empty() ? 0 : qSum / static_cast<double>(mesh.triangles.size());
   result.mesh = std::move(mesh);
+  result.solids = std::move(solids);
   return result;
 }
 
@@ -754,7 +758,7 @@ MixedMeshResult meshAnalysisView(const Geometry& g, const MixedMeshOptions& opti
   auto h = spacingOf(g, options, static_cast<bool>(meshSolids), result);
   if (!h) return result;
   RemeshStats unused;
-  result = meshAtSpacing(g, options, *h, meshSolids, {}, unused);
+  result = meshAtSpacing(g, options, *h, meshSolids, {}, nullptr, unused);
   result.stats.seconds = secondsSince(started);
   return result;
 }
@@ -784,8 +788,9 @@ MixedRemeshResult remeshAnalysisView(const kernel::Model& previousModel, const k
   } else {
     auto maps = featureMaps(previousModel, previousPlacement, model, placement);
     auto candidates = mappedInteriorNodes(previous, maps, model.features.size());
-    static_cast<MixedMeshResult&>(result) = meshAtSpacing(g, options, previousSpacing, meshSolids, candidates,
-                                                          result.remesh);
+    const TetMesh* previousSolids = previous.solids ? &*previous.solids : nullptr;
+    static_cast<MixedMeshResult&>(result) =
+        meshAtSpacing(g, options, previousSpacing, meshSolids, candidates, previousSolids, result.remesh);
     if (result.mesh) result.remesh.fresh = result.mesh->points.size() - result.remesh.reused - result.remesh.moved;
   }
   result.remesh.seconds = result.stats.seconds = secondsSince(started);

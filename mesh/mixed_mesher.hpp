@@ -49,11 +49,15 @@ struct MixedMeshResult {
   // Per edge of the geometry: its nodes in order from its first vertex to its
   // last (a closed edge repeats its first node), shared by every face using it.
   std::vector<std::vector<std::uint32_t>> edgeNodes;
+  // The solids' tet mesh, whose nodes are the first of `mesh`: what their
+  // next remesh starts from. Empty without solids.
+  std::optional<TetMesh> solids;
 };
 
-// Meshes an analysis view's solids at element size h (model units): VTM,
-// meshSolid of kernel::solidsOf the analysis shape (cli::meshAnalysis).
-using SolidMesher = std::function<MeshResult(double spacing)>;
+// Meshes an analysis view's solids at element size h (model units), those of
+// kernel::solidsOf the analysis shape (cli::meshAnalysis): from `previous`,
+// their mesh before an edit, by remeshSolid, else by meshSolid.
+using SolidMesher = std::function<RemeshResult(double spacing, const TetMesh* previous)>;
 
 // Meshes the plates and beams of an analysis view, and with `meshSolids` its
 // solids first at the same h: the tet mesh's nodes come first, and every
@@ -66,9 +70,10 @@ MixedMeshResult meshAnalysisView(const kernel::AnalysisGeometry& geometry, const
                                  const SolidMesher& meshSolids = {});
 
 struct MixedRemeshResult : MixedMeshResult {
-  // reused: copied plate interior nodes kept fixed; moved: copied ones the
-  // ODT sweeps moved; fresh: the rest (every edge node, new interior nodes,
-  // the solids' nodes). As for solids, `unchanged` and `full` (RemeshStats).
+  // reused: copied plate interior nodes kept fixed, and the solids' reused
+  // nodes; moved: copied ones the ODT sweeps or VTM moved; fresh: the rest
+  // (every edge node, new interior nodes, the solids' new nodes). As for
+  // solids, `unchanged` and `full` (RemeshStats).
   RemeshStats remesh;
 };
 
@@ -83,9 +88,9 @@ struct MixedRemeshResult : MixedMeshResult {
 // copies within 1.5h of an edge or of a new node, the other copies stay
 // (reused). The same features and geometry give `previous` itself; a spacing
 // more than kDensityTolerance off the previous one meshes from scratch
-// (`remesh.full`), as for solids. Solids are meshed again from scratch by
-// `meshSolids`. Failures as meshAnalysisView's, and "the previous mesh has
-// no nodes".
+// (`remesh.full`), as for solids. The solids are remeshed from the previous
+// mesh's by `meshSolids`. Failures as meshAnalysisView's, and "the previous
+// mesh has no nodes".
 MixedRemeshResult remeshAnalysisView(const kernel::Model& previousModel, const kernel::Placement& previousPlacement,
                                      const kernel::AnalysisGeometry& previousGeometry, const MixedMeshResult& previous,
                                      const kernel::AnalysisGeometry& geometry, const kernel::Model& model,

@@ -51,9 +51,8 @@ constexpr std::size_t kHaloLayers = 1;
 // persistent-identical.
 class Correspondence {
  public:
-  Correspondence(const kernel::Model& before, const kernel::Placement& beforeAt, const kernel::Model& after,
-                 const kernel::Placement& afterAt, double tolerance)
-      : before_(before, beforeAt, tolerance), after_(after, afterAt, tolerance) {}
+  Correspondence(kernel::PointQuery before, kernel::PointQuery after)
+      : before_(std::move(before)), after_(std::move(after)) {}
 
   // For p = m.forward(q), where feature m covers p in the modified model
   // (among `ownersOfP`, ownersAfter(p)): m covers q in the original too,
@@ -541,9 +540,30 @@ std::size_t expandFreeSet(std::vector<Node>& nodes, const std::vector<Tet>& tets
   return count;
 }
 
+namespace {
+
+// Of the same features, the same solid pieces in the same extents.
+bool samePieces(const std::vector<kernel::AnalysisPiece>& a, const std::vector<kernel::AnalysisPiece>& b) {
+  auto same = [](const kernel::AnalysisPiece& p, const kernel::AnalysisPiece& q) {
+    return p.feature.v == q.feature.v && p.dimension == q.dimension && p.local.min == q.local.min &&
+           p.local.max == q.local.max;
+  };
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), same);
+}
+
+// The point query of the material a remesh copies nodes from or into.
+kernel::PointQuery materialOf(const kernel::Model& model, const kernel::Placement& placement,
+                              const std::vector<kernel::AnalysisPiece>* solids, double tolerance) {
+  return solids ? kernel::PointQuery(model, placement, *solids, tolerance)
+                : kernel::PointQuery(model, placement, tolerance);
+}
+
+}  // namespace
+
 RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Placement& previousPlacement,
                          const TetMesh& previous, const kernel::Solid& solid, const kernel::Model& model,
-                         const kernel::Placement& placement, const MeshOptions& options, const ProgressFn& progress) {
+                         const kernel::Placement& placement, const MeshOptions& options, const ProgressFn& progress,
+                         const AnalysisSolids* solids) {
   RemeshResult result;
   MeshStats& stats = result.stats;
   StageTimer timer(stats);
@@ -569,7 +589,8 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
     full.remesh.seconds = full.stats.seconds;
     return full;
   }
-  if (sameFeatures(previousModel, previousPlacement, model, placement)) {
+  if (sameFeatures(previousModel, previousPlacement, model, placement) &&
+      (!solids || samePieces(solids->before, solids->after))) {
     result.mesh = previous;
     result.quality = qualityOf(previous.points, previous.tets);
     result.remesh.unchanged = true;
@@ -584,9 +605,11 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   auto domain = domainStage(solid, model, placement, nodes, options, result, timer);
   if (!domain) return result;
 
-  Correspondence correspondence(previousModel, previousPlacement, model, placement, kTolerance * previousSpacing);
+  double tolerance = kTolerance * previousSpacing;
+  Correspondence correspondence(materialOf(previousModel, previousPlacement, solids ? &solids->before : nullptr, tolerance),
+                                materialOf(model, placement, solids ? &solids->after : nullptr, tolerance));
   auto maps = featureMaps(previousModel, previousPlacement, model, placement);
-  std::vector<CopiedNode> copies = copyNodes(previous, *domain, kTolerance * previousSpacing, correspondence, maps,
+  std::vector<CopiedNode> copies = copyNodes(previous, *domain, tolerance, correspondence, maps,
                                                model.features.size());
   std::vector<Node> all;
   std::vector<std::size_t> origin;

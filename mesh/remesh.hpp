@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "kernel/analysis_shape.hpp"
 #include "kernel/model.hpp"
 #include "kernel/placement.hpp"
 #include "kernel/solid.hpp"
@@ -48,14 +49,24 @@ struct RemeshResult : MeshResult {
 // volume) above which the model is meshed from scratch.
 inline constexpr double kDensityTolerance = 0.05;
 
-// The mesh of `solid` (the design of `model` placed by `placement`) from
-// `previous`, the mesh of `previousModel` placed by `previousPlacement`
-// (meshSolid's or remeshSolid's result). `options` as for meshSolid; new
-// nodes get the previous mesh's density. Failures as meshSolid's.
+// An analysis view's solid pieces before and after an edit (cli's
+// analysisPieces): a remesh of the view's solids (kernel::solidsOf) copies
+// nodes from and into these, in their analysis extents, and not into the
+// models' plates and beams.
+struct AnalysisSolids {
+  const std::vector<kernel::AnalysisPiece>& before;
+  const std::vector<kernel::AnalysisPiece>& after;
+};
+
+// The mesh of `solid` (the design of `model` placed by `placement`, or with
+// `solids` the solids of its analysis view) from `previous`, the mesh of
+// `previousModel` placed by `previousPlacement` (meshSolid's or
+// remeshSolid's result). `options` as for meshSolid; new nodes get the
+// previous mesh's density. Failures as meshSolid's.
 RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Placement& previousPlacement,
                          const TetMesh& previous, const kernel::Solid& solid, const kernel::Model& model,
                          const kernel::Placement& placement, const MeshOptions& options,
-                         const ProgressFn& progress = {});
+                         const ProgressFn& progress = {}, const AnalysisSolids* solids = nullptr);
 
 // Thesis 6.6: frees every fixed node that shares an edge of `tets` with a
 // free node, except corners and except a step between two boundary nodes

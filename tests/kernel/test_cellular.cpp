@@ -124,20 +124,39 @@ TEST_CASE("the point query gives owners and nature exactly", "[kernel]") {
   }
 }
 
+// A cylinder standing on a block's right face: its local z runs along world +x.
+constexpr const char* kCylinderOnRight =
+    "block a(width = 10, length = 10, height = 10);\n"
+    "cylinder c(radius = 2, height = 5);\n"
+    "attach c.bottom to a.right;\n"
+    "position c.axis to a.front = 5;\n"
+    "position c.axis to a.bottom = 5;\n";
+
 TEST_CASE("the point query follows rotated frames", "[kernel]") {
-  // The cylinder stands on the block's right face: its local z runs along world +x.
-  auto b = test::build(
-      "block a(width = 10, length = 10, height = 10);\n"
-      "cylinder c(radius = 2, height = 5);\n"
-      "attach c.bottom to a.right;\n"
-      "position c.axis to a.front = 5;\n"
-      "position c.axis to a.bottom = 5;\n");
+  auto b = test::build(kCylinderOnRight);
   REQUIRE(b.placed);
   PointQuery query(b.model, b.placement);
   CHECK(query.natureAt({14.9, 5, 5}) == Nature::Additive);
   CHECK(query.natureAt({12, 6.9, 5}) == Nature::Additive);
   CHECK_FALSE(query.natureAt({12, 7.1, 5}).has_value());
   CHECK_FALSE(query.natureAt({15.1, 5, 5}).has_value());
+}
+
+TEST_CASE("the point query of an analysis view's solids holds only them, in their analysis extents", "[kernel]") {
+  // The block stays a solid, lengthened 2 along its local z (an
+  // adjustment); the cylinder on its right face is a beam: it owns nothing.
+  auto b = test::build(kCylinderOnRight);
+  REQUIRE(b.placed);
+  std::vector<AnalysisPiece> pieces{{FeatureId{0}, AnalysisPiece::Dimension::Solid, {{0, 0, 0}, {10, 10, 12}}},
+                                    {FeatureId{1}, AnalysisPiece::Dimension::Edge, {{0, 0, 0}, {0, 0, 5}}}};
+  PointQuery query(b.model, b.placement, pieces);
+  std::vector<FeatureId> owners;
+  query.owners({5, 5, 11}, owners);
+  CHECK(owners == std::vector<FeatureId>{FeatureId{0}});
+  CHECK(query.natureAt({5, 5, 11}) == Nature::Additive);
+  CHECK_FALSE(query.natureAt({5, 5, 12.1}).has_value());
+  CHECK_FALSE(query.natureAt({12, 5, 5}).has_value());  // inside the cylinder
+  CHECK(PointQuery(b.model, b.placement).natureAt({12, 5, 5}) == Nature::Additive);
 }
 
 TEST_CASE("the point query agrees with the cellular model's volumes", "[kernel]") {

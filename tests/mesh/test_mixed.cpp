@@ -538,18 +538,19 @@ TEST_CASE("two plates crossing share the nodes of their crossing line", "[mesh][
   requireOrientedAlongFaces(g, *r.mesh);
 }
 
-TEST_CASE("the rib's plate meets the body's tets at nodes of the body's boundary", "[mesh][mixed]") {
-  // examples/rib.feat: the body stays a solid, the rib (x 0..100, y 30,
-  // z 20..45) becomes a plate standing on the body's top face (z = 20).
-  auto e = evaluationOf(test::example("rib"));
-  auto r = cli::meshAnalysis(e, cli::analysisMeshOptions(e, 3000, std::nullopt, 10, 1));
+namespace {
+
+// examples/rib.feat's analysis view: the body (100 × `length` × 20) stays a
+// solid, the rib (x 0..100, z 20..45) becomes a plate standing on the body's
+// top face along y = `ribY`. Its junction nodes are nodes of the body's
+// boundary on that line, from x = 0 to 100, and the body's tets fill it.
+void checkRibOnBody(const mesh::MixedMeshResult& r, double length, double ribY) {
   INFO(r.error);
   REQUIRE(r.mesh);
   const mesh::MixedMesh& m = *r.mesh;
   REQUIRE_FALSE(m.tets.empty());
   for (std::uint32_t f : m.tetFeature) REQUIRE(m.featureNames[f] == "body");
   for (std::uint32_t f : m.triangleFeature) REQUIRE(m.featureNames[f] == "rib");
-  CHECK(std::abs(static_cast<double>(m.points.size()) - 3000) < 300);
   // The faces of tets that only one tet has: the body's boundary.
   std::map<std::array<std::uint32_t, 3>, int> faces;
   for (const auto& t : m.tets)
@@ -563,7 +564,6 @@ TEST_CASE("the rib's plate meets the body's tets at nodes of the body's boundary
   std::set<std::uint32_t> boundary;
   for (const auto& [f, count] : faces)
     if (count == 1) boundary.insert(f.begin(), f.end());
-  // The rib's nodes on the body: on the line y = 30, z = 20, from x = 0 to 100.
   std::set<std::uint32_t> junction;
   for (const auto& t : m.triangles)
     for (std::uint32_t n : t)
@@ -571,7 +571,7 @@ TEST_CASE("the rib's plate meets the body's tets at nodes of the body's boundary
   CHECK(junction.size() > 10);
   for (std::uint32_t n : junction) {
     INFO("node " << n << " at x " << m.points[n][0]);
-    CHECK(std::abs(m.points[n][1] - 30) < 1e-9);
+    CHECK(std::abs(m.points[n][1] - ribY) < 1e-9);
     CHECK(boundary.count(n) == 1);
   }
   std::set<double> xs;
@@ -579,11 +579,54 @@ TEST_CASE("the rib's plate meets the body's tets at nodes of the body's boundary
   CHECK(*xs.begin() == Approx(0).margin(1e-9));
   CHECK(*xs.rbegin() == Approx(100).margin(1e-9));
   CHECK(closestPair(m.points, 0.1) > 1e-9);
-  double volume = 0;
-  for (const auto& t : m.tets) volume += mesh::signedVolume(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]);
-  CHECK(volume == Approx(100.0 * 60 * 20).epsilon(0.005));
+  double volume = 0, qMin = 1;
+  for (const auto& t : m.tets) {
+    const auto &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]], &d = m.points[t[3]];
+    volume += mesh::signedVolume(a, b, c, d);
+    qMin = std::min(qMin, mesh::volumeLengthRatio(a, b, c, d));
+  }
+  CHECK(volume == Approx(100.0 * length * 20).epsilon(0.005));
+  CHECK(qMin > 0.1);
   CHECK(r.stats.area == Approx(100.0 * 25).epsilon(1e-9));
   CHECK(r.stats.triangleQMin > 0.3);
+}
+
+}  // namespace
+
+TEST_CASE("the rib's plate meets the body's tets at nodes of the body's boundary", "[mesh][mixed]") {
+  auto e = evaluationOf(test::example("rib"));
+  auto r = cli::meshAnalysis(e, cli::analysisMeshOptions(e, 3000, std::nullopt, 10, 1));
+  REQUIRE(r.mesh);
+  CHECK(std::abs(static_cast<double>(r.mesh->points.size()) - 3000) < 300);
+  checkRibOnBody(r, 60, 30);
+}
+
+TEST_CASE("an edit of the rib's analysis view remeshes the body's tets from their previous mesh",
+          "[mesh][mixed][remesh]") {
+  // The body 10 longer: the rib's plane moves from y = 30 to y = 35.
+  auto before = evaluationOf(test::example("rib"));
+  auto options = cli::analysisMeshOptions(before, 3000, std::nullopt, 10, 1);
+  cli::MeshedAnalysis previous = cli::meshAnalysisToRemesh(before, options);
+  REQUIRE(previous.result.mesh);
+  REQUIRE(previous.result.solids);
+  std::string edited = test::example("rib");
+  auto at = edited.find("param l = 60;");
+  REQUIRE(at != std::string::npos);
+  edited.replace(at, 13, "param l = 70;");
+  auto after = evaluationOf(edited);
+  options.size = previous.result.stats.spacing;  // at the previous density, as the REPL remeshes
+  cli::MeshedAnalysis remeshed = cli::remeshAnalysis(after, previous, options);
+  checkRibOnBody(remeshed.result, 70, 35);
+  const mesh::RemeshStats& stats = remeshed.result.remesh;
+  CHECK_FALSE(stats.full);
+  // Most of the body's nodes are its previous ones, in place.
+  std::size_t bodyNodes = remeshed.result.solids->points.size();
+  CHECK(stats.reused > bodyNodes / 2);
+  std::set<std::array<double, 3>> old(previous.result.solids->points.begin(), previous.result.solids->points.end());
+  std::size_t inPlace = 0;
+  for (const auto& p : remeshed.result.solids->points) inPlace += old.count(p);
+  CHECK(inPlace > bodyNodes / 2);
+  CHECK(stats.reused + stats.moved + stats.fresh == remeshed.result.mesh->points.size());
 }
 
 TEST_CASE("the mixed mesher reports a solid mesh that fails or lacks the junction nodes", "[mesh][mixed]") {
@@ -591,8 +634,8 @@ TEST_CASE("the mixed mesher reports a solid mesh that fails or lacks the junctio
   Geometry g = geometryOf(e);
   REQUIRE(g.solids.size() == 1);
   SECTION("the solids' mesher fails") {
-    auto r = mesh::meshAnalysisView(g, sized(5), [](double) {
-      mesh::MeshResult failed;
+    auto r = mesh::meshAnalysisView(g, sized(5), [](double, const mesh::TetMesh*) {
+      mesh::RemeshResult failed;
       failed.error = "no luck";
       failed.hint = "try again";
       return failed;
@@ -602,8 +645,8 @@ TEST_CASE("the mixed mesher reports a solid mesh that fails or lacks the junctio
     CHECK(r.hint == "try again");
   }
   SECTION("its mesh has no node at a junction") {
-    auto r = mesh::meshAnalysisView(g, sized(5), [](double) {
-      mesh::MeshResult empty;
+    auto r = mesh::meshAnalysisView(g, sized(5), [](double, const mesh::TetMesh*) {
+      mesh::RemeshResult empty;
       empty.mesh = mesh::TetMesh{};
       return empty;
     });
