@@ -606,8 +606,9 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   if (!domain) return result;
 
   double tolerance = kTolerance * previousSpacing;
-  Correspondence correspondence(materialOf(previousModel, previousPlacement, solids ? &solids->before : nullptr, tolerance),
-                                materialOf(model, placement, solids ? &solids->after : nullptr, tolerance));
+  Correspondence correspondence(
+      materialOf(previousModel, previousPlacement, solids ? &solids->before : nullptr, tolerance),
+      materialOf(model, placement, solids ? &solids->after : nullptr, tolerance));
   auto maps = featureMaps(previousModel, previousPlacement, model, placement);
   std::vector<CopiedNode> copies = copyNodes(previous, *domain, tolerance, correspondence, maps,
                                                model.features.size());
