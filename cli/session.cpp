@@ -270,6 +270,26 @@ std::optional<std::string> writeKept(const Mesh& mesh, const std::optional<std::
   return mesh::writeMesh(mesh, *output, *mesh::meshFormatFor(*output));
 }
 
+// The options of the analysis view's other mesher, for an edit that moves
+// the view to it: the same spacing, iterations and seed.
+mesh::MixedMeshOptions mixedOptionsOf(const mesh::MeshOptions& vtm) {
+  mesh::MixedMeshOptions o;
+  o.size = vtm.size;  // unset for graded sizing: then the node count
+  o.nodes = vtm.vtm.nodes;
+  o.iterations = vtm.vtm.iterations;
+  o.seed = vtm.vtm.seed;
+  return o;
+}
+
+mesh::MeshOptions designOptionsOf(const mesh::MixedMeshOptions& mixed) {
+  mesh::MeshOptions o;
+  o.size = mixed.size;
+  o.vtm.nodes = mixed.nodes;
+  o.vtm.iterations = mixed.iterations;
+  o.vtm.seed = mixed.seed;
+  return o;
+}
+
 }  // namespace
 
 // The mesh of a result as the one kept, written to the kept output; an
@@ -291,7 +311,8 @@ EditOutcome Session::meshCurrent(const MeshRequest& request, const std::optional
   bool mixed = view == View::Analysis && hasPlatesOrBeams(current_);
   if (view == View::Analysis && !mixed)
     if (auto problem = omittedFromSolidView(current_)) return {false, *problem};
-  EditOutcome outcome = mixed ? meshMixedView(request, output) : meshDesignView(request, output);
+  EditOutcome outcome =
+      mixed ? meshMixedView(request, output) : meshDesignView(request, output, view == View::Analysis);
   if (!outcome.applied) return outcome;
   // The history's meshes were made with other options, or by another mesh.
   for (std::vector<State>* history : {&undo_, &redo_})
@@ -302,12 +323,13 @@ EditOutcome Session::meshCurrent(const MeshRequest& request, const std::optional
 // Edits remesh at the new mesh's density, as the thesis remeshes: a node
 // count asked for holds for this design, and an edit that changes the
 // volume (or area) by more than some 16 % would otherwise mesh from scratch.
-EditOutcome Session::meshDesignView(const MeshRequest& request, const std::optional<std::string>& output) {
+EditOutcome Session::meshDesignView(const MeshRequest& request, const std::optional<std::string>& output,
+                                    bool analysis) {
   auto options = meshOptions(request, current_.abstraction.settings);
   auto result = meshDesign(current_, options, nullptr);
   if (!result.mesh) return {false, failureMessage(result.error, result.hint)};
   if (!options.vtm.graded) options.size = result.stats.spacing;
-  mesh_ = KeptMesh{{}, options, {}, output, result.stats.seconds};  // keep() fills in the mesh
+  mesh_ = KeptMesh{{}, options, mixedOptionsOf(options), output, result.stats.seconds, analysis};  // keep() fills in the mesh
   std::string message = meshSummary(current_.source->path, result);
   if (auto problem = keep(result)) return {false, *problem};
   if (output) message += "wrote " + *output + "\n";
@@ -322,7 +344,7 @@ EditOutcome Session::meshMixedView(const MeshRequest& request, const std::option
   MeshedAnalysis meshed = meshAnalysisToRemesh(current_, options);
   if (!meshed.result.mesh) return {false, failureMessage(meshed.result.error, meshed.result.hint)};
   options.size = meshed.result.stats.spacing;  // edits remesh at this density, as meshDesignView's
-  mesh_ = KeptMesh{{}, {}, options, output, meshed.result.stats.seconds};  // keep() fills in the mesh
+  mesh_ = KeptMesh{{}, designOptionsOf(options), options, output, meshed.result.stats.seconds, true};  // keep() fills in the mesh
   std::string message = mixedMeshSummary(current_.source->path, meshed.result);
   if (auto problem = keep(std::move(meshed))) return {false, *problem};
   if (output) message += "wrote " + *output + "\n";
@@ -330,17 +352,23 @@ EditOutcome Session::meshMixedView(const MeshRequest& request, const std::option
 }
 
 EditOutcome Session::remeshCurrent() {
-  if (auto* analysis = std::get_if<std::shared_ptr<const MeshedAnalysis>>(&mesh_->from)) return remeshMixed(**analysis);
-  return remeshDesign(*std::get<std::shared_ptr<const MeshedDesign>>(mesh_->from));
+  auto* analysis = std::get_if<std::shared_ptr<const MeshedAnalysis>>(&mesh_->from);
+  auto* design = std::get_if<std::shared_ptr<const MeshedDesign>>(&mesh_->from);
+  if (mesh_->analysis && hasPlatesOrBeams(current_)) return remeshMixed(analysis ? analysis->get() : nullptr);
+  if (mesh_->analysis)
+    if (auto problem = omittedFromSolidView(current_)) return {false, "the remesh failed: " + *problem};
+  return remeshDesign(design ? design->get() : nullptr);
 }
 
-EditOutcome Session::remeshDesign(const MeshedDesign& previous) {
-  auto result = meshDesign(current_, mesh_->options, &previous);
+EditOutcome Session::remeshDesign(const MeshedDesign* previous) {
+  auto result = meshDesign(current_, mesh_->options, previous);
   if (!result.mesh) return {false, "the remesh failed: " + failureMessage(result.error, result.hint)};
   std::ostringstream message;
   message.precision(4);
   const mesh::QualityReport& q = result.quality;
-  message << remeshSummary(result.remesh) << "  " << result.mesh->points.size() << " nodes, " << result.mesh->tets.size()
+  if (previous) message << remeshSummary(result.remesh);
+  else message << "meshed from scratch (the analysis view has no plates or beams now) in " << result.stats.seconds << " s\n";
+  message << "  " << result.mesh->points.size() << " nodes, " << result.mesh->tets.size()
           << " tets, q min " << q.qMin << " mean " << q.qMean << "; a full mesh took " << mesh_->fullSeconds
           << " s\n";
   if (auto problem = keep(result)) return {false, *problem};
@@ -348,13 +376,16 @@ EditOutcome Session::remeshDesign(const MeshedDesign& previous) {
   return {true, message.str()};
 }
 
-EditOutcome Session::remeshMixed(const MeshedAnalysis& previous) {
-  MeshedAnalysis meshed = remeshAnalysis(current_, previous, mesh_->mixedOptions);
+EditOutcome Session::remeshMixed(const MeshedAnalysis* previous) {
+  MeshedAnalysis meshed = previous ? remeshAnalysis(current_, *previous, mesh_->mixedOptions)
+                                   : meshAnalysisToRemesh(current_, mesh_->mixedOptions);
   const mesh::MixedRemeshResult& r = meshed.result;
   if (!r.mesh) return {false, "the remesh failed: " + failureMessage(r.error, r.hint)};
   std::ostringstream message;
   message.precision(4);
-  message << remeshSummary(r.remesh) << "  " << r.mesh->points.size() << " nodes, " << r.mesh->tets.size()
+  if (previous) message << remeshSummary(r.remesh);
+  else message << "meshed from scratch (the analysis view has plates or beams now) in " << r.stats.seconds << " s\n";
+  message << "  " << r.mesh->points.size() << " nodes, " << r.mesh->tets.size()
           << " tets, " << r.mesh->triangles.size() << " triangles, " << r.mesh->segments.size()
           << " segments, triangle q min " << r.stats.triangleQMin << " mean " << r.stats.triangleQMean
           << "; a full mesh took " << mesh_->fullSeconds << " s\n";

@@ -71,10 +71,13 @@ class Session {
                                              const std::optional<std::string>& via,
                                              std::string& problem) const;
   std::string editedText() const;
-  EditOutcome meshDesignView(const MeshRequest& request, const std::optional<std::string>& output);
+  EditOutcome meshDesignView(const MeshRequest& request, const std::optional<std::string>& output, bool analysis);
   EditOutcome meshMixedView(const MeshRequest& request, const std::optional<std::string>& output);
-  EditOutcome remeshDesign(const MeshedDesign& previous);
-  EditOutcome remeshMixed(const MeshedAnalysis& previous);
+  // previous: the kept mesh to remesh from; null: from scratch, when an edit
+  // moved the analysis view to the other mesher (its last plate or beam
+  // became a solid, or a solid a plate).
+  EditOutcome remeshDesign(const MeshedDesign* previous);
+  EditOutcome remeshMixed(const MeshedAnalysis* previous);
   std::optional<std::string> keep(const mesh::RemeshResult& result);
   std::optional<std::string> keep(MeshedAnalysis meshed);
 
@@ -89,6 +92,7 @@ class Session {
     mesh::MixedMeshOptions mixedOptions;  // of an analysis view's
     std::optional<std::string> output;    // rewritten after every remesh
     double fullSeconds = 0;               // how long meshing from scratch took
+    bool analysis = false;                // of the analysis view: both options are set
   };
   // A state of the history: its edits, and the mesh kept when it was left,
   // which undo and redo remesh from: a state's own mesh comes back as it

@@ -263,6 +263,49 @@ TEST_CASE("an edit that changes the volume much remeshes at the kept mesh's dens
   CHECK_THAT(wider.message, Catch::StartsWith("remeshed: ") && Catch::Contains(" moved, "));
 }
 
+TEST_CASE("an edit that turns the analysis view's last plate into a solid, and back, meshes it by the other mesher",
+          "[remesh][repl][mixed]") {
+  // examples/rib.feat: the rib (6 / 25) is a plate under the ratio 0.3; 10 thick it is a solid.
+  test::TempDir dir("featc_remesh_repl_switch");
+  std::string script = dir.file("rib.feat"), out = dir.file("rib.vtu");
+  writeFile(script, readFile(std::string(FEATC_SOURCE_DIR) + "/examples/rib.feat"));
+  cli::Session session(std::make_shared<const SourceFile>(SourceFile{script, readFile(script)}));
+  REQUIRE(session.loaded());
+  cli::MeshRequest request;
+  request.nodes = 3000;
+  REQUIRE(session.meshCurrent(request, out, cli::View::Analysis).applied);
+  std::string plate = readFile(out);
+
+  REQUIRE(session.setDesign("rib_t", "10").applied);
+  auto solid = session.remeshCurrent();
+  REQUIRE(solid.applied);
+  CHECK_THAT(solid.message, Catch::StartsWith("meshed from scratch (the analysis view has no plates or beams now)") &&
+                                Catch::Contains(" tets, q min "));
+  CHECK(readFile(out) != plate);
+
+  REQUIRE(session.setDesign("rib_h", "30").applied);  // still a solid: the design's remesh
+  auto taller = session.remeshCurrent();
+  REQUIRE(taller.applied);
+  CHECK_THAT(taller.message, Catch::StartsWith("remeshed: ") && Catch::Contains(" moved, "));
+
+  REQUIRE(session.setDesign("rib_t", "7").applied);  // a plate again
+  auto back = session.remeshCurrent();
+  REQUIRE(back.applied);
+  CHECK_THAT(back.message, Catch::StartsWith("meshed from scratch (the analysis view has plates or beams now)") &&
+                               Catch::Contains(" triangles, "));
+
+  REQUIRE(session.setDesign("rib_h", "28").applied);  // and the mixed mesh remeshes
+  auto lower = session.remeshCurrent();
+  REQUIRE(lower.applied);
+  CHECK_THAT(lower.message, Catch::StartsWith("remeshed: ") && Catch::Contains(" triangles, "));
+
+  for (int i = 0; i < 4; ++i) {
+    REQUIRE(session.undo());
+    REQUIRE(session.remeshCurrent().applied);
+  }
+  CHECK(readFile(out) == plate);
+}
+
 TEST_CASE("the REPL meshes the bed's analysis view and remeshes its plates after an edit", "[remesh][repl][mixed]") {
   test::TempDir dir("featc_remesh_repl_mixed");
   std::string script = dir.file("bed.feat"), out = dir.file("bed.vtu");
