@@ -263,6 +263,19 @@ TEST_CASE("an edit that changes the volume much remeshes at the kept mesh's dens
   CHECK_THAT(wider.message, Catch::StartsWith("remeshed: ") && Catch::Contains(" moved, "));
 }
 
+namespace {
+
+// The session's analysis view meshed at `nodes` nodes into `out`: the file written.
+std::string meshAnalysisView(cli::Session& session, const std::string& out, std::size_t nodes) {
+  REQUIRE(session.loaded());
+  cli::MeshRequest request;
+  request.nodes = nodes;
+  REQUIRE(session.meshCurrent(request, out, cli::View::Analysis).applied);
+  return readFile(out);
+}
+
+}  // namespace
+
 TEST_CASE("an edit that turns the analysis view's last plate into a solid, and back, meshes it by the other mesher",
           "[remesh][repl][mixed]") {
   // examples/rib.feat: the rib (6 / 25) is a plate under the ratio 0.3; 10 thick it is a solid.
@@ -270,11 +283,7 @@ TEST_CASE("an edit that turns the analysis view's last plate into a solid, and b
   std::string script = dir.file("rib.feat"), out = dir.file("rib.vtu");
   writeFile(script, readFile(std::string(FEATC_SOURCE_DIR) + "/examples/rib.feat"));
   cli::Session session(std::make_shared<const SourceFile>(SourceFile{script, readFile(script)}));
-  REQUIRE(session.loaded());
-  cli::MeshRequest request;
-  request.nodes = 3000;
-  REQUIRE(session.meshCurrent(request, out, cli::View::Analysis).applied);
-  std::string plate = readFile(out);
+  std::string plate = meshAnalysisView(session, out, 3000);
 
   REQUIRE(session.setDesign("rib_t", "10").applied);
   auto solid = session.remeshCurrent();
@@ -303,6 +312,26 @@ TEST_CASE("an edit that turns the analysis view's last plate into a solid, and b
     REQUIRE(session.undo());
     REQUIRE(session.remeshCurrent().applied);
   }
+  CHECK(readFile(out) == plate);
+}
+
+TEST_CASE("an edit that leaves the analysis view solids with an omitted feature is refused, the last mesh kept",
+          "[remesh][repl][mixed]") {
+  // The rib's analysis view with a hole omitted: meshed by the mixed mesher
+  // while the rib is a plate; a solid rib leaves solids with an omission.
+  test::TempDir dir("featc_remesh_repl_omitted");
+  std::string text = readFile(std::string(FEATC_SOURCE_DIR) + "/examples/rib.feat");
+  text.replace(text.find("analysis {"), 10,
+               "hole bore(radius = 2, height = t);\nattach bore.top to body.top aligned;\n"
+               "position bore.axis to body.left = 20;\nposition bore.axis to body.front = 10;\n\nanalysis {\n  omit bore;");
+  std::string script = dir.file("rib.feat"), out = dir.file("rib.vtu");
+  writeFile(script, text);
+  cli::Session session(std::make_shared<const SourceFile>(SourceFile{script, readFile(script)}));
+  std::string plate = meshAnalysisView(session, out, 2000);
+  REQUIRE(session.setDesign("rib_t", "10").applied);
+  auto refused = session.remeshCurrent();
+  CHECK_FALSE(refused.applied);
+  CHECK_THAT(refused.message, Catch::StartsWith("the remesh failed: ") && Catch::Contains("feature 'bore'"));
   CHECK(readFile(out) == plate);
 }
 
