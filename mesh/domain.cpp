@@ -338,10 +338,11 @@ std::optional<BoundaryPoint> BoundaryPatch::closest(const Vec3& p) const {
   // than the best so far (by more than rounding) cannot be nearer, and the
   // one with the nearest box most likely is the nearest. Of equally near
   // triangles the first in triangles_ wins, as in a scan of all of them.
-  std::vector<double> lower(triangles_.size());
-  for (std::size_t k = 0; k < triangles_.size(); ++k) lower[k] = squaredDistanceToBox(p, boxes_[k]);
+  // The bound is cheap beside a projection and is taken twice rather than
+  // kept: a buffer would cost an allocation per search.
+  auto lower = [&](std::size_t k) { return squaredDistanceToBox(p, boxes_[k]); };
   auto consider = [&](std::size_t k) {
-    if (best && lower[k] > bestSquared * (1 + 1e-6) + 1e-12 * halfWidth_ * halfWidth_) return;
+    if (best && lower(k) > bestSquared * (1 + 1e-6) + 1e-12 * halfWidth_ * halfWidth_) return;
     K::Point_3 point = project(impl.triangles[triangles_[k]], q);
     double d = CGAL::squared_distance(q, point);
     if (!best || d < bestSquared || (d == bestSquared && k < bestAt)) {
@@ -350,8 +351,14 @@ std::optional<BoundaryPoint> BoundaryPatch::closest(const Vec3& p) const {
       best.emplace(point, triangles_[k]);
     }
   };
-  std::size_t nearest = static_cast<std::size_t>(std::min_element(lower.begin(), lower.end()) - lower.begin());
-  if (nearest < lower.size()) consider(nearest);
+  std::size_t nearest = 0;  // the first of the nearest boxes
+  double nearestLower = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < triangles_.size(); ++k)
+    if (double l = lower(k); l < nearestLower) {
+      nearest = k;
+      nearestLower = l;
+    }
+  if (!triangles_.empty()) consider(nearest);
   for (std::size_t k = 0; k < triangles_.size(); ++k)
     if (k != nearest) consider(k);
   // Every triangle outside the patch lies outside the box, so at least as
