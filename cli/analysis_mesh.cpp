@@ -4,6 +4,7 @@
 #include <sstream>
 #include <string>
 
+#include "cli/meshing.hpp"
 #include "kernel/analysis_geometry.hpp"
 #include "mesh/mesher.hpp"
 
@@ -82,9 +83,7 @@ mesh::SolidMesher solidMesher(const Evaluation& e, const ViewGeometry& view, con
       return mesh::remeshSolid(previous->model, previous->placement, *from, *view.solids, e.model, e.placement, vtm,
                                {}, &solids);
     }
-    mesh::RemeshResult full;
-    static_cast<mesh::MeshResult&>(full) = mesh::meshSolid(*view.solids, e.model, e.placement, vtm);
-    return full;
+    return fromScratch(mesh::meshSolid(*view.solids, e.model, e.placement, vtm));
   };
 }
 

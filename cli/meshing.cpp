@@ -83,9 +83,12 @@ mesh::RemeshResult meshDesign(Evaluation& evaluation, const mesh::MeshOptions& o
   if (previous)
     return mesh::remeshSolid(previous->model, previous->placement, previous->mesh, *design, evaluation.model,
                              evaluation.placement, options, progress);
+  return fromScratch(mesh::meshSolid(*design, evaluation.model, evaluation.placement, options, progress));
+}
+
+mesh::RemeshResult fromScratch(mesh::MeshResult meshed) {
   mesh::RemeshResult result;
-  static_cast<mesh::MeshResult&>(result) =
-      mesh::meshSolid(*design, evaluation.model, evaluation.placement, options, progress);
+  static_cast<mesh::MeshResult&>(result) = std::move(meshed);
   if (result.mesh) result.remesh.fresh = result.mesh->points.size();
   result.remesh.seconds = result.stats.seconds;
   return result;

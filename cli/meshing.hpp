@@ -45,6 +45,9 @@ struct MeshedDesign {
 mesh::RemeshResult meshDesign(Evaluation& evaluation, const mesh::MeshOptions& options,
                               const MeshedDesign* previous, const mesh::ProgressFn& progress = {});
 
+// A mesh made from scratch as a remesh's result: every node new.
+mesh::RemeshResult fromScratch(mesh::MeshResult meshed);
+
 // The mesh of a result that has one, kept for the next remesh.
 MeshedDesign keepMesh(const Evaluation& evaluation, const mesh::RemeshResult& result);
 
