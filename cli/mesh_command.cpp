@@ -247,7 +247,8 @@ std::string jsonDocument(const MeshArgs& m, const mesh::RemeshResult& r, const O
     const mesh::RemeshStats& s = r.remesh;
     j["remesh"] = {{"from", origin.name}, {"reused", s.reused},       {"moved", s.moved},
                    {"new", s.fresh},      {"unchanged", s.unchanged}, {"from_scratch", s.full},
-                   {"kept_elements", s.keptTets}, {"time_s", jsonNumber(s.seconds)}};
+                   {"kept_elements", s.keptTets}, {"active_samples", s.activeSamples},
+                   {"border_samples", s.borderSamples}, {"time_s", jsonNumber(s.seconds)}};
   }
   j["samples"] = {{"face", r.stats.faceSamples}, {"edge", r.stats.edgeSamples}, {"corners", r.stats.corners}};
   j["splits"] = r.stats.splits;

@@ -655,8 +655,8 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   // The expansion follows the Delaunay edges of the iteration's interior
   // step: its nodes have moved since by a fraction of an edge, and a
   // triangulation of their new places would cost as much as an iteration's.
-  local.afterIteration = [&](int iteration, std::vector<Node>& current, const std::vector<Tet>& delaunay) {
-    if (std::find(kExpansions.begin(), kExpansions.end(), iteration) == kExpansions.end()) return;
+  local.expansions.assign(kExpansions.begin(), kExpansions.end());
+  local.expand = [&](std::vector<Node>& current, const std::vector<Tet>& delaunay) {
     moved += expandFreeSet(current, delaunay);
     current.insert(current.end(), later[expanded].begin(), later[expanded].end());
     ++expanded;

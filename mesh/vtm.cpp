@@ -182,8 +182,12 @@ InteriorStep moveInterior(const Domain& domain, std::vector<Node>& nodes, bool k
     const K::Point_3 &a = c->vertex(0)->point(), &b = c->vertex(1)->point(), &cc = c->vertex(2)->point(),
                      &d = c->vertex(3)->point();
     double volume = std::abs(CGAL::volume(a, b, cc, d));
-    bool hasInterior = false;
-    for (int k = 0; k < 4; ++k) hasInterior = hasInterior || nodes[c->vertex(k)->info()].kind == NodeKind::Interior;
+    bool hasInterior = false, movesOne = false;
+    for (int k = 0; k < 4; ++k) {
+      const Node& n = nodes[c->vertex(k)->info()];
+      hasInterior = hasInterior || n.kind == NodeKind::Interior;
+      movesOne = movesOne || (n.kind == NodeKind::Interior && !n.fixed);
+    }
     if (hasInterior) {
       double q = std::abs(volumeLengthRatio(toVec(a), toVec(b), toVec(cc), toVec(d)));
       step.qMin = std::min(step.qMin, q);
@@ -192,7 +196,8 @@ InteriorStep moveInterior(const Domain& domain, std::vector<Node>& nodes, bool k
     }
     if (keepTets)
       step.delaunay.push_back({c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()});
-    if (!(volume > 0)) continue;
+    // Only free interior nodes move: a remesh's fixed ones need no sums.
+    if (!movesOne || !(volume > 0)) continue;
     Vec3 centre = toVec(CGAL::circumcenter(a, b, cc, d));
     for (int k = 0; k < 4; ++k) {
       std::uint32_t i = c->vertex(k)->info();
@@ -498,7 +503,9 @@ OptimisedNodes optimiseNodes(const Domain& domain, std::vector<Node> nodes, cons
     IterationStats stats;
     stats.iteration = iteration;
     stats.splits = boundaryPhase(domain, nodes, split, weights, local);
-    InteriorStep step = moveInterior(domain, nodes, static_cast<bool>(local.afterIteration));
+    bool expands = local.expand && std::find(local.expansions.begin(), local.expansions.end(), iteration) !=
+                                       local.expansions.end();
+    InteriorStep step = moveInterior(domain, nodes, expands);
     stats.nodes = nodes.size();
     stats.boundaryNodes = countBoundary(nodes);
     stats.qMin = step.cells ? step.qMin : 0;
@@ -507,7 +514,7 @@ OptimisedNodes optimiseNodes(const Domain& domain, std::vector<Node> nodes, cons
     result.splits += stats.splits;
     result.iterations.push_back(stats);
     if (progress) progress(stats);
-    if (local.afterIteration) local.afterIteration(iteration, nodes, step.delaunay);
+    if (expands) local.expand(nodes, step.delaunay);
   }
   boundaryPhase(domain, nodes, false, weights, local);
   projectBoundaryNodes(domain, nodes);

@@ -104,13 +104,15 @@ struct OptimisedNodes {
 };
 
 // Remeshing (thesis 6.5-6.6): which boundary samples pull (the active and
-// border-active ones; an empty mask: all), and a call after each iteration
-// that may free fixed nodes (the expansion of the free set). It is given the
-// Delaunay tets that the iteration's interior step built, of the nodes
-// before that step moved them.
+// border-active ones; an empty mask: all), and a call after each of the
+// iterations `expansions` lists that may free fixed nodes and add some (the
+// expansion of the free set). It is given the Delaunay tets that the
+// iteration's interior step built, of the nodes before that step moved them;
+// the other iterations keep no tets.
 struct LocalOptimisation {
   std::vector<bool> faceSamples, edgeSamples;  // per Domain::faceSamples() / edgeSamples()
-  std::function<void(int iteration, std::vector<Node>& nodes, const std::vector<Tet>& delaunay)> afterIteration;
+  std::vector<int> expansions;
+  std::function<void(std::vector<Node>& nodes, const std::vector<Tet>& delaunay)> expand;
 };
 
 // The optimisation loop: per iteration the boundary phase (face samples pull

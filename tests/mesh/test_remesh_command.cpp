@@ -89,6 +89,10 @@ TEST_CASE("meshing an edited script again remeshes from the cache beside the out
     CHECK_FALSE(edited["remesh"]["unchanged"].get<bool>());
     CHECK(edited["remesh"]["reused"].get<int>() > edited["nodes"].get<int>() / 2);
     CHECK(edited["remesh"]["kept_elements"].get<int>() > edited["elements"]["tetra"].get<int>() / 4);
+    // Only samples near the change pull: some, not all.
+    int pulling = edited["remesh"]["active_samples"].get<int>() + edited["remesh"]["border_samples"].get<int>();
+    CHECK(edited["remesh"]["active_samples"].get<int>() > 0);
+    CHECK(pulling < edited["samples"]["face"].get<int>() + edited["samples"]["edge"].get<int>());
     CHECK(volumeMatches(edited));
     CHECK(edited["quality"]["q_min"].get<double>() >= 0.1);
   }

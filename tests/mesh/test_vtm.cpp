@@ -304,7 +304,7 @@ TEST_CASE("nodes at the same place after the last boundary phase are kept once",
   CHECK(std::count_if(optimised.nodes.begin(), optimised.nodes.end(), [&](const Node& n) { return n.p == centre; }) == 1);
 }
 
-TEST_CASE("only the samples a local optimisation marks pull, and its hook runs after each iteration",
+TEST_CASE("only the samples a local optimisation marks pull, and its expansion runs after the iterations it names",
           "[mesh][remesh]") {
   Domain d = boxDomain(10, 20, 30, 2);
   VtmOptions o;
@@ -319,10 +319,11 @@ TEST_CASE("only the samples a local optimisation marks pull, and its hook runs a
   LocalOptimisation none;
   none.faceSamples.assign(d.faceSamples().size(), false);
   none.edgeSamples.assign(d.edgeSamples().size(), false);
-  std::vector<int> calls;
+  int calls = 0;
   bool tetsOfTheNodes = true;  // the interior step's Delaunay tets, over the nodes given
-  none.afterIteration = [&](int iteration, std::vector<Node>& current, const std::vector<Tet>& delaunay) {
-    calls.push_back(iteration);
+  none.expansions = {1, 3};
+  none.expand = [&](std::vector<Node>& current, const std::vector<Tet>& delaunay) {
+    ++calls;
     std::vector<bool> used(current.size(), false);
     for (const Tet& t : delaunay)
       for (std::uint32_t v : t) {
@@ -332,6 +333,6 @@ TEST_CASE("only the samples a local optimisation marks pull, and its hook runs a
     tetsOfTheNodes = tetsOfTheNodes && std::count(used.begin(), used.end(), true) == static_cast<long>(current.size());
   };
   CHECK(boundaryCount(optimiseNodes(d, nodes, o, {}, none).nodes) == 0);
-  CHECK(calls == std::vector<int>{1, 2, 3});
+  CHECK(calls == 2);
   CHECK(tetsOfTheNodes);
 }
