@@ -83,7 +83,7 @@ mesh::SolidMesher solidMesher(const Evaluation& e, const ViewGeometry& view, con
       return mesh::remeshSolid(previous->model, previous->placement, *from, *view.solids, e.model, e.placement, vtm,
                                {}, &solids);
     }
-    return fromScratch(mesh::meshSolid(*view.solids, e.model, e.placement, vtm));
+    return fromScratch<mesh::RemeshResult>(mesh::meshSolid(*view.solids, e.model, e.placement, vtm));
   };
 }
 
@@ -146,12 +146,6 @@ std::optional<std::string> omittedFromSolidView(const Evaluation& e) {
 
 MeshedAnalysis meshAnalysisToRemesh(Evaluation& e, const mesh::MixedMeshOptions& options) {
   MeshedAnalysis meshed{e.model, e.placement, {}, analysisPieces(e), {}};
-  if (!hasPlatesOrBeams(e)) {
-    static_cast<mesh::MixedMeshResult&>(meshed.result) =
-        failure("its analysis view has no plates or beams to remesh from",
-                "remesh from a script whose analysis view has plates or beams, or mesh from scratch");
-    return meshed;
-  }
   ViewGeometry view = viewGeometry(e);
   if (!view.geometry) {
     static_cast<mesh::MixedMeshResult&>(meshed.result) = failure(view.error);

@@ -122,19 +122,28 @@ int mixedMeshCommand(const MeshArgs& m, Evaluation& e, std::ostream& out, std::o
                                  "' has plates or beams"};
   auto options = analysisMeshOptions(e, m.request.nodes, m.request.size, m.request.iterations, m.request.seed);
   mesh::MixedRemeshResult result;
+  std::string whyFromScratch = "the node density changed";
   if (m.from) {
     // OLD's analysis view meshed from scratch with the same options, then
     // remeshed (mixed meshes have no cache yet).
     auto old = evaluateScript(readScriptArgument(*m.from), {.overrides = {}, .buildGeometry = true});
     err << formatDiagnostics(old.diagnostics);
     if (old.diagnostics.hasErrors()) return kExitScriptError;
-    auto previous = meshAnalysisToRemesh(old, options);
-    if (!previous.result.mesh) {
-      err << *m.from << ": error: " << previous.result.error << "\n";
-      if (!previous.result.hint.empty()) err << "  hint: " << previous.result.hint << "\n";
-      return kExitScriptError;
+    if (hasPlatesOrBeams(old)) {
+      auto previous = meshAnalysisToRemesh(old, options);
+      if (!previous.result.mesh) {
+        err << *m.from << ": error: " << previous.result.error << "\n";
+        if (!previous.result.hint.empty()) err << "  hint: " << previous.result.hint << "\n";
+        return kExitScriptError;
+      }
+      result = remeshAnalysis(e, previous, options).result;
+    } else {
+      // Solids alone give the plates and beams nothing to be copied from,
+      // as in the REPL after such an edit.
+      whyFromScratch = "the analysis view of '" + *m.from + "' has no plates or beams";
+      result = fromScratch<mesh::MixedRemeshResult>(meshAnalysis(e, options));
+      result.remesh.full = true;
     }
-    result = remeshAnalysis(e, previous, options).result;
   } else {
     static_cast<mesh::MixedMeshResult&>(result) = meshAnalysis(e, options);
   }
@@ -150,7 +159,7 @@ int mixedMeshCommand(const MeshArgs& m, Evaluation& e, std::ostream& out, std::o
   }
   std::ostringstream text;
   text << mixedMeshSummary(m.file, result);
-  if (m.from) text << remeshSummary(result.remesh) << "  from " << *m.from << "\n";
+  if (m.from) text << remeshSummary(result.remesh, whyFromScratch) << "  from " << *m.from << "\n";
   text << "wrote " << m.output << "\n";
   out << (m.json ? mixedJsonDocument(m, result) : text.str());
   return kExitOk;

@@ -83,15 +83,7 @@ mesh::RemeshResult meshDesign(Evaluation& evaluation, const mesh::MeshOptions& o
   if (previous)
     return mesh::remeshSolid(previous->model, previous->placement, previous->mesh, *design, evaluation.model,
                              evaluation.placement, options, progress);
-  return fromScratch(mesh::meshSolid(*design, evaluation.model, evaluation.placement, options, progress));
-}
-
-mesh::RemeshResult fromScratch(mesh::MeshResult meshed) {
-  mesh::RemeshResult result;
-  static_cast<mesh::MeshResult&>(result) = std::move(meshed);
-  if (result.mesh) result.remesh.fresh = result.mesh->points.size();
-  result.remesh.seconds = result.stats.seconds;
-  return result;
+  return fromScratch<mesh::RemeshResult>(mesh::meshSolid(*design, evaluation.model, evaluation.placement, options, progress));
 }
 
 MeshedDesign keepMesh(const Evaluation& evaluation, const mesh::RemeshResult& result) {
@@ -115,13 +107,13 @@ std::string meshSummary(const std::string& name, const mesh::MeshResult& r) {
   return out.str();
 }
 
-std::string remeshSummary(const mesh::RemeshStats& s) {
+std::string remeshSummary(const mesh::RemeshStats& s, std::string_view whyFromScratch) {
   std::ostringstream out;
   out.precision(4);
   if (s.unchanged) {
     out << "remeshed: nothing changed, all " << s.reused << " nodes reused";
   } else if (s.full) {
-    out << "meshed from scratch: the node density changed, " << s.fresh << " new nodes";
+    out << "meshed from scratch: " << whyFromScratch << ", " << s.fresh << " new nodes";
   } else {
     out << "remeshed: " << s.reused << " nodes reused, " << s.moved << " moved, " << s.fresh << " new";
     if (s.spliced) out << ", " << s.keptTets << " elements kept";

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "cli/pipeline.hpp"
@@ -45,8 +47,16 @@ struct MeshedDesign {
 mesh::RemeshResult meshDesign(Evaluation& evaluation, const mesh::MeshOptions& options,
                               const MeshedDesign* previous, const mesh::ProgressFn& progress = {});
 
-// A mesh made from scratch as a remesh's result: every node new.
-mesh::RemeshResult fromScratch(mesh::MeshResult meshed);
+// A mesh made from scratch as a remesh's result (a RemeshResult of a
+// MeshResult, a MixedRemeshResult of a MixedMeshResult): every node new.
+template <class Remeshed, class Meshed>
+Remeshed fromScratch(Meshed meshed) {
+  Remeshed result;
+  static_cast<Meshed&>(result) = std::move(meshed);
+  if (result.mesh) result.remesh.fresh = result.mesh->points.size();
+  result.remesh.seconds = result.stats.seconds;
+  return result;
+}
 
 // The mesh of a result that has one, kept for the next remesh.
 MeshedDesign keepMesh(const Evaluation& evaluation, const mesh::RemeshResult& result);
@@ -54,7 +64,8 @@ MeshedDesign keepMesh(const Evaluation& evaluation, const mesh::RemeshResult& re
 // "N nodes, M tets ... in T s", the volume and quality lines.
 std::string meshSummary(const std::string& name, const mesh::MeshResult& result);
 // "remeshed: R nodes reused, M moved, F new in T s" (or that nothing changed).
-std::string remeshSummary(const mesh::RemeshStats& stats);
+// `whyFromScratch` says why, when stats.full.
+std::string remeshSummary(const mesh::RemeshStats& stats, std::string_view whyFromScratch = "the node density changed");
 
 // The per-iteration progress line drawn on a terminal's standard error.
 void drawProgress(const mesh::IterationStats& stats);

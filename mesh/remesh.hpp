@@ -26,8 +26,9 @@ struct RemeshStats {
   std::size_t moved = 0;   // copied nodes freed, so moved by the optimisation
   std::size_t fresh = 0;   // new nodes (the newcells, splits; all of them when `full`)
   // The node density asked for differs from the previous mesh's by more than
-  // kDensityTolerance in spacing, or graded sizing is asked for: the model
-  // was meshed from scratch (meshSolid) and every node is new.
+  // kDensityTolerance in spacing, or graded sizing is asked for, or the
+  // previous mesh has nothing to copy from (a mixed mesh from solids only):
+  // the model was meshed from scratch and every node is new.
   bool full = false;
   // Nothing changed: the previous mesh itself, every node reused.
   bool unchanged = false;

@@ -177,9 +177,18 @@ TEST_CASE("featc mesh --view analysis --from OLD.feat remeshes the bed's plates"
 
   std::string solids = dir.file("solids.feat");
   writeFile(solids, "units mm;\nblock a(width = 10, length = 10, height = 10);\n");
-  Run noPlates = featcMesh({wider, "--view", "analysis", "--from", solids, "-o", out});
-  CHECK(noPlates.code == 1);
-  CHECK_THAT(noPlates.err, Catch::Contains("solids.feat: error: its analysis view has no plates or beams"));
+  // Solids give the plates nothing to be copied from: meshed from scratch, and said so.
+  json noPlates = meshJson({wider, "--view", "analysis", "--from", solids, "-o", out});
+  CHECK(noPlates["remesh"]["from_scratch"] == true);
+  CHECK(noPlates["remesh"]["reused"] == 0);
+  CHECK(noPlates["remesh"]["new"] == noPlates["nodes"]);
+  json scratch = meshJson({wider, "--view", "analysis", "-o", out});
+  CHECK(noPlates["nodes"] == scratch["nodes"]);
+  CHECK(noPlates["elements"] == scratch["elements"]);
+  Run plainNoPlates = featcMesh({wider, "--view", "analysis", "--from", solids, "-o", out});
+  CHECK(plainNoPlates.code == 0);
+  CHECK_THAT(plainNoPlates.out, Catch::Contains("meshed from scratch: the analysis view of '" + solids +
+                                                "' has no plates or beams, "));
 }
 
 TEST_CASE("the REPL remeshes after every edit once it has meshed", "[remesh][repl]") {
