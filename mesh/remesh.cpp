@@ -46,6 +46,12 @@ constexpr double kNeighbourhood = 1.25;
 // one-rings and their samples' nearest nodes are those of the whole mesh.
 constexpr std::size_t kSampleLayers = 3;
 constexpr std::size_t kHaloLayers = 1;
+// A new node this close (of h) to a copied one would crowd it: the copies
+// hold that layer already. Where a face moved outward by less than a
+// spacing, its copied boundary nodes lie just inside the new face, and the
+// thin newcell beside them, filled as well, gave the new face half as many
+// nodes again (docs/mesh.md, *New nodes beside copied ones*).
+constexpr double kFillClearance = 0.6;
 
 // Both models' point queries: where a feature's difference is
 // persistent-identical.
@@ -161,10 +167,12 @@ std::vector<CopiedNode> copyNodes(const TetMesh& previous, const Domain& domain,
 }
 
 // Thesis 6.5: the newcells (material in no feature's copycells) filled at
-// the previous density, one node per grid cell of that volume whose centre
-// lies there, at a random point of the cell.
+// the previous density: one random point per grid cell of that volume, kept
+// when it lies in a newcell (so that a newcell thinner than a cell gets its
+// share of nodes) and no node of `copied` lies within `clearance` of it.
 std::vector<Node> fillNewCells(const Domain& domain, const Correspondence& c, const std::vector<FeatureMap>& maps,
-                               std::size_t afterFeatures, double volumePerNode, std::uint32_t seed) {
+                               std::size_t afterFeatures, double volumePerNode, const NodeGrid& copied,
+                               double clearance, std::uint32_t seed) {
   std::vector<std::size_t> rankOf(afterFeatures, SIZE_MAX);
   for (std::size_t r = 0; r < maps.size(); ++r) rankOf[maps[r].after.v] = r;
   Box box = domain.box();
@@ -180,19 +188,12 @@ std::vector<Node> fillNewCells(const Domain& domain, const Correspondence& c, co
     for (std::size_t y = 0; y < n[1]; ++y)
       for (std::size_t x = 0; x < n[0]; ++x) {
         Vec3 corner{box.min[0] + x * size[0], box.min[1] + y * size[1], box.min[2] + z * size[2]};
-        Vec3 centre = corner + 0.5 * size;
-        // The point queries first: most cells lie in copycells, and the
+        Vec3 p{corner[0] + unit(random) * size[0], corner[1] + unit(random) * size[1],
+               corner[2] + unit(random) * size[2]};
+        // The point queries first: most points lie in copycells, and the
         // inside test costs more.
-        if (filledBefore(c, maps, rankOf, maps.size(), centre, owners) || !domain.inside(centre)) continue;
-        Vec3 p = centre;
-        for (int attempt = 0; attempt < 8; ++attempt) {
-          Vec3 q{corner[0] + unit(random) * size[0], corner[1] + unit(random) * size[1],
-                 corner[2] + unit(random) * size[2]};
-          if (domain.inside(q)) {
-            p = q;
-            break;
-          }
-        }
+        if (filledBefore(c, maps, rankOf, maps.size(), p, owners) || !domain.inside(p)) continue;
+        if (copied.any(p, clearance, [](std::uint32_t) { return true; })) continue;
         fresh.push_back({p, NodeKind::Interior, false, UINT32_MAX});
       }
   return fresh;
@@ -621,10 +622,11 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   std::vector<Node> added;
   placeCorners(*domain, previousSpacing, all, added);
   for (std::size_t k = 0; k < copies.size(); ++k) copies[k].node = all[k];
+  all.insert(all.end(), added.begin(), added.end());
   double volumePerNode = previousVolume / static_cast<double>(previous.points.size());
   std::vector<Node> fresh = fillNewCells(*domain, correspondence, maps, model.features.size(), volumePerNode,
+                                         NodeGrid(all, previousSpacing), kFillClearance * previousSpacing,
                                          options.vtm.seed);
-  all.insert(all.end(), added.begin(), added.end());
   all.insert(all.end(), fresh.begin(), fresh.end());
   timer.done("copy", copies.size(), "nodes copied");
 

@@ -140,6 +140,30 @@ TEST_CASE("an enlarged pin (tool1-ab) remeshes and passes every check", "[mesh][
   CHECK(r.remesh.spliced);
 }
 
+TEST_CASE("a face moved out by half a spacing keeps the full mesh's boundary density and quality",
+          "[mesh][remesh]") {
+  // The bracket's walls 10 -> 11.5 thick: the foot's top and the leg's back
+  // move out by 0.51 h. Their copied boundary nodes now lie just inside, and
+  // the thin newcells beside them are filled only away from them: filled
+  // throughout, the remesh had 31 % more boundary triangles than the full
+  // mesh and a q mean 0.021 below its.
+  std::string text = test::example("bracket");
+  auto a = test::designOf(text);
+  auto b = test::designOf(text.replace(text.find("param t = 10;"), 13, "param t = 11.5;"));
+  auto full = test::meshOf(a, 6000);
+  REQUIRE(full.mesh);
+  MeshOptions options;
+  options.size = full.stats.spacing;
+  auto r = remeshOf(a, *full.mesh, b, options);
+  test::checkMesh(b, r);
+  REQUIRE_FALSE(r.remesh.full);
+  auto fresh = meshSolid(b.solid, b.built.model, b.built.placement, options);
+  REQUIRE(fresh.mesh);
+  CHECK(r.mesh->boundaryTriangles.size() < 1.1 * fresh.mesh->boundaryTriangles.size());
+  CHECK(r.quality.qMean > fresh.quality.qMean - 0.01);
+  CHECK(r.mesh->points.size() > 0.85 * fresh.mesh->points.size());
+}
+
 TEST_CASE("another node density meshes from scratch", "[mesh][remesh]") {
   auto a = test::designOf(simpleAt(20));
   auto b = test::designOf(simpleAt(50));
