@@ -83,7 +83,8 @@ mesh::RemeshResult meshDesign(Evaluation& evaluation, const mesh::MeshOptions& o
   if (previous)
     return mesh::remeshSolid(previous->model, previous->placement, previous->mesh, *design, evaluation.model,
                              evaluation.placement, options, progress);
-  return fromScratch<mesh::RemeshResult>(mesh::meshSolid(*design, evaluation.model, evaluation.placement, options, progress));
+  return fromScratch<mesh::RemeshResult>(
+      mesh::meshSolid(*design, evaluation.model, evaluation.placement, options, progress));
 }
 
 MeshedDesign keepMesh(const Evaluation& evaluation, const mesh::RemeshResult& result) {
