@@ -13,7 +13,6 @@
 #include <cmath>
 #include <numeric>
 #include <optional>
-#include <random>
 #include <span>
 #include <unordered_map>
 
@@ -166,6 +165,20 @@ std::vector<CopiedNode> copyNodes(const TetMesh& previous, const Domain& domain,
   return copied;
 }
 
+// Three numbers in [0, 1) for grid cell `cell`: splitmix64 of the cell and
+// the seed. Every cell of the box draws its point before the queries tell
+// whether it lies in a newcell; a generator's draws cost as much as them.
+std::array<double, 3> cellFractions(std::uint64_t cell, std::uint32_t seed) {
+  std::uint64_t z = cell + (static_cast<std::uint64_t>(seed) + 1) * 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  z ^= z >> 31;
+  constexpr std::uint64_t kBits = (1ULL << 21) - 1;
+  constexpr double kScale = 1.0 / (1ULL << 21);
+  return {static_cast<double>(z >> 43) * kScale, static_cast<double>((z >> 22) & kBits) * kScale,
+          static_cast<double>((z >> 1) & kBits) * kScale};
+}
+
 // Thesis 6.5: the newcells (material in no feature's copycells) filled at
 // the previous density: one random point per grid cell of that volume, kept
 // when it lies in a newcell (so that a newcell thinner than a cell gets its
@@ -180,16 +193,13 @@ std::vector<Node> fillNewCells(const Domain& domain, const Correspondence& c, co
   std::array<std::size_t, 3> n{};
   for (int j = 0; j < 3; ++j) n[j] = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(box.size()[j] / cell)));
   Vec3 size{box.size()[0] / n[0], box.size()[1] / n[1], box.size()[2] / n[2]};
-  std::mt19937 random(seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<kernel::FeatureId> owners;
   std::vector<Node> fresh;
   for (std::size_t z = 0; z < n[2]; ++z)
     for (std::size_t y = 0; y < n[1]; ++y)
       for (std::size_t x = 0; x < n[0]; ++x) {
-        Vec3 corner{box.min[0] + x * size[0], box.min[1] + y * size[1], box.min[2] + z * size[2]};
-        Vec3 p{corner[0] + unit(random) * size[0], corner[1] + unit(random) * size[1],
-               corner[2] + unit(random) * size[2]};
+        auto [u, v, w] = cellFractions((z * n[1] + y) * n[0] + x, seed);
+        Vec3 p{box.min[0] + (x + u) * size[0], box.min[1] + (y + v) * size[1], box.min[2] + (z + w) * size[2]};
         // The point queries first: most points lie in copycells, and the
         // inside test costs more.
         if (filledBefore(c, maps, rankOf, maps.size(), p, owners) || !domain.inside(p)) continue;
