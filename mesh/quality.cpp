@@ -10,7 +10,10 @@ namespace featc::mesh {
 
 // The six edges are summed in place, the corners never copied: the
 // improvement asks for it millions of times.
-double volumeLengthRatio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+namespace {
+
+// volumeLengthRatio of the tet whose signed volume is `volume`.
+double ratioOfVolume(double volume, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   auto squared = [](const Vec3& p, const Vec3& q) {
     Vec3 e = q - p;
     return dot(e, e);
@@ -18,7 +21,13 @@ double volumeLengthRatio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3
   double sum = squared(a, b) + squared(a, c) + squared(a, d) + squared(b, c) + squared(b, d) + squared(c, d);
   double lrms = std::sqrt(sum / 6.0);
   if (lrms == 0) return 0;
-  return 6.0 * std::numbers::sqrt2 * signedVolume(a, b, c, d) / (lrms * lrms * lrms);
+  return 6.0 * std::numbers::sqrt2 * volume / (lrms * lrms * lrms);
+}
+
+}  // namespace
+
+double volumeLengthRatio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  return ratioOfVolume(signedVolume(a, b, c, d), a, b, c, d);
 }
 
 namespace {
@@ -57,16 +66,23 @@ constexpr int kDihedralBins = 18;  // of 10°
 
 int binOfDihedral(double degrees) { return std::clamp(static_cast<int>(degrees / 10), 0, kDihedralBins - 1); }
 
-// binOfDihedral(dihedralOfCosine(cosine)) without an arc cosine: the bin is
-// the number of bin edges (10°, 20°, ... 170°) whose cosine is at most this
-// one. Within 1e-9 of an edge's cosine (some 3e-7°) the angle decides, so
-// that the bins are those of the angles to the last bit.
-int binOfCosine(double cosine) {
-  static const std::array<double, kDihedralBins - 1> edges = [] {
-    std::array<double, kDihedralBins - 1> e{};
+// The cosines of the bin edges (10°, 20°, ... 170°), rising.
+using BinEdges = std::array<double, kDihedralBins - 1>;
+const BinEdges& binEdges() {
+  static const BinEdges edges = [] {
+    BinEdges e{};
     for (int k = 1; k < kDihedralBins; ++k) e[k - 1] = -std::cos(10.0 * k * std::numbers::pi / 180.0);
     return e;
   }();
+  return edges;
+}
+
+// binOfDihedral(dihedralOfCosine(cosine)) without an arc cosine: the bin is
+// the number of bin edges whose cosine is at most this one. Within 1e-9 of
+// an edge's cosine (some 3e-7°) the angle decides, so that the bins are
+// those of the angles to the last bit.
+int binOfCosineByEdges(double cosine) {
+  const BinEdges& edges = binEdges();
   // Counted without branches: a binary search mispredicted most of its
   // steps, on cosines that come in no order.
   int bin = 0;
@@ -74,6 +90,27 @@ int binOfCosine(double cosine) {
   bool nearEdge = (bin < kDihedralBins - 1 && edges[bin] - cosine < 1e-9) || (bin > 0 && cosine - edges[bin - 1] < 1e-9);
   if (nearEdge) return binOfDihedral(dihedralOfCosine(cosine));
   return bin;
+}
+
+// binOfCosineByEdges looked up: [-1, 1] in equal slices, each holding its
+// cosines' bin, or -1 where an edge lies within a slice of it (so that a
+// slice index one off by rounding still holds the same bin). The report
+// asks for two bins per element.
+constexpr int kCosineSlices = 4096;
+int binOfCosine(double cosine) {
+  static const std::array<int, kCosineSlices> slices = [] {
+    std::array<int, kCosineSlices> bins{};
+    double width = 2.0 / kCosineSlices;
+    for (int s = 0; s < kCosineSlices; ++s) {
+      double lo = -1 + s * width, hi = lo + width;
+      bool edgeNear = false;
+      for (double edge : binEdges()) edgeNear = edgeNear || (edge >= lo - width && edge <= hi + width);
+      bins[s] = edgeNear ? -1 : binOfCosineByEdges(lo + 0.5 * width);
+    }
+    return bins;
+  }();
+  int s = std::clamp(static_cast<int>((cosine + 1) * (kCosineSlices / 2)), 0, kCosineSlices - 1);
+  return slices[s] >= 0 ? slices[s] : binOfCosineByEdges(cosine);
 }
 
 }  // namespace
@@ -107,10 +144,11 @@ QualityReport qualityOf(const std::vector<Vec3>& points, const std::vector<Tet>&
   double sum = 0;
   for (const Tet& t : tets) {
     const Vec3 &a = points[t[0]], &b = points[t[1]], &c = points[t[2]], &d = points[t[3]];
-    double value = volumeLengthRatio(a, b, c, d);
+    double volume = signedVolume(a, b, c, d);
+    double value = ratioOfVolume(volume, a, b, c, d);
     q.push_back(value);
     sum += value;
-    r.volume += signedVolume(a, b, c, d);
+    r.volume += volume;
     if (value < 0.1) ++r.below01;
     int bin = std::clamp(static_cast<int>(value * 20), 0, 19);
     ++r.qHistogram[bin];
