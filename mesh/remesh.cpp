@@ -505,7 +505,7 @@ ReusedConnectivity reusedConnectivity(const TetMesh& previous, const std::vector
       for (std::uint32_t v : previous.tets[o])
         for (auto [origin, node] : copiesOf(v)) changed[node] = true;
   r.layers = [&nodes, changed = std::move(changed), spacing](std::size_t layers) {
-    return layersFrom(nodes, changed, NodeGrid(nodes, spacing), spacing, layers);
+    return layersFrom(nodes, changed, NodeGrid(nodes, kNeighbourhood * spacing), spacing, layers);
   };
   return r;
 }
@@ -640,7 +640,7 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   all.insert(all.end(), fresh.begin(), fresh.end());
   timer.done("copy", copies.size(), "nodes copied");
 
-  NodeGrid grid(all, previousSpacing);
+  NodeGrid grid(all, kNeighbourhood * previousSpacing);
   std::size_t moved = std::count_if(all.begin(), all.begin() + static_cast<long>(origin.size()),
                                     [](const Node& n) { return !n.fixed; });
   NearestNodes nearest(*domain, grid);
