@@ -45,10 +45,12 @@ constexpr double kMaxArcAngle = std::numbers::pi / 4;
 // copied when it lands farther than kCopyClearance from the face's edges
 // (nearer, the fresh edge nodes may crowd it); a copy stays fixed unless it
 // lies within kFreeRadius of an edge or of a new node, where the ODT sweeps
-// must be free to even out the spacing; new lattice nodes keep
-// kFillClearance from every copy.
+// must be free to even out the spacing (within 1.5h the band between the
+// edge nodes and the fixed copies was too narrow for them: the remeshes'
+// worst triangle 0.077 below the full meshes' on average, 0.013 within 2h;
+// docs/mesh.md); new lattice nodes keep kFillClearance from every copy.
 constexpr double kCopyClearance = 1.0;
-constexpr double kFreeRadius = 1.5;
+constexpr double kFreeRadius = 2.0;
 constexpr double kFillClearance = 0.7;
 
 struct FaceInfo {

@@ -805,6 +805,28 @@ TEST_CASE("remeshing the bed after W changes keeps most plate nodes and still co
   requireOrientedAlongFaces(gw, m);
 }
 
+TEST_CASE("an edit of the table's legs remeshes its top with a worst triangle near the full mesh's",
+          "[mesh][mixed][remesh]") {
+  // The legs' radius 2 -> 2.1 leaves the top in place, but every edge is
+  // discretised afresh and the copies near the edges are freed. Within
+  // 1.5h only, the band between the edge nodes and the fixed copies was too
+  // narrow for the sweeps: triangle q min 0.579 against the full mesh's 0.745.
+  std::string text = test::example("table");
+  auto e = evaluationOf(text);
+  Geometry g = geometryOf(e);
+  auto options = cli::analysisMeshOptions(e, std::nullopt, std::nullopt, 10, 1);
+  auto r = meshed(g, options);
+  auto thicker = evaluationOf(text.replace(text.find("param r = 2;"), 12, "param r = 2.1;"));
+  Geometry gt = geometryOf(thicker);
+  auto rr = mesh::remeshAnalysisView(e.model, e.placement, g, r, gt, thicker.model, thicker.placement, options);
+  INFO(rr.error);
+  REQUIRE(rr.mesh);
+  REQUIRE_FALSE(rr.remesh.full);
+  CHECK(rr.remesh.reused > rr.mesh->points.size() / 2);
+  auto full = meshed(gt, options);
+  CHECK(rr.stats.triangleQMin > full.stats.triangleQMin - 0.06);
+}
+
 TEST_CASE("remeshing the analysis view at another density meshes from scratch; an empty previous mesh fails",
           "[mesh][mixed][remesh]") {
   auto e = evaluationOf(test::example("bed"));
