@@ -8,11 +8,11 @@
 
 namespace featc::mesh {
 
-// The six edges are summed in place, the corners never copied: the
-// improvement asks for it millions of times.
 namespace {
 
-// volumeLengthRatio of the tet whose signed volume is `volume`.
+// volumeLengthRatio of the tet whose signed volume is `volume`. The six
+// edges are summed in place, the corners never copied: the improvement asks
+// for it millions of times.
 double ratioOfVolume(double volume, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   auto squared = [](const Vec3& p, const Vec3& q) {
     Vec3 e = q - p;

@@ -640,7 +640,7 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   all.insert(all.end(), fresh.begin(), fresh.end());
   timer.done("copy", copies.size(), "nodes copied");
 
-  NodeGrid grid(all, kNeighbourhood * previousSpacing);
+  NodeGrid grid(all, kNeighbourhood * previousSpacing);  // cells of a neighbour's step, as most queries reach
   std::size_t moved = std::count_if(all.begin(), all.begin() + static_cast<long>(origin.size()),
                                     [](const Node& n) { return !n.fixed; });
   NearestNodes nearest(*domain, grid);
