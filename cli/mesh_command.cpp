@@ -122,7 +122,7 @@ int mixedMeshCommand(const MeshArgs& m, Evaluation& e, std::ostream& out, std::o
                                  "' has plates or beams"};
   auto options = analysisMeshOptions(e, m.request.nodes, m.request.size, m.request.iterations, m.request.seed);
   mesh::MixedRemeshResult result;
-  std::string whyFromScratch = "the node density changed";
+  std::string whyFromScratch(kDensityChanged);
   if (m.from) {
     // OLD's analysis view meshed from scratch with the same options, then
     // remeshed (mixed meshes have no cache yet).

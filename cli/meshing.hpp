@@ -63,9 +63,11 @@ MeshedDesign keepMesh(const Evaluation& evaluation, const mesh::RemeshResult& re
 
 // "N nodes, M tets ... in T s", the volume and quality lines.
 std::string meshSummary(const std::string& name, const mesh::MeshResult& result);
+// Why a remesh meshed from scratch, unless another reason is given.
+inline constexpr std::string_view kDensityChanged = "the node density changed";
 // "remeshed: R nodes reused, M moved, F new in T s" (or that nothing changed).
 // `whyFromScratch` says why, when stats.full.
-std::string remeshSummary(const mesh::RemeshStats& stats, std::string_view whyFromScratch = "the node density changed");
+std::string remeshSummary(const mesh::RemeshStats& stats, std::string_view whyFromScratch = kDensityChanged);
 
 // The per-iteration progress line drawn on a terminal's standard error.
 void drawProgress(const mesh::IterationStats& stats);

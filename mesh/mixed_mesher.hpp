@@ -85,7 +85,7 @@ struct MixedRemeshResult : MixedMeshResult {
 // (mesh/feature_map.hpp), that land inside the face farther than h from its
 // edges are copied; the rest of the face is filled on the jittered lattice;
 // the edges are discretised afresh; the ODT sweeps move the new nodes and the
-// copies within 1.5h of an edge or of a new node, the other copies stay
+// copies within 2h of an edge or of a new node, the other copies stay
 // (reused). The same features and geometry give `previous` itself; a spacing
 // more than kDensityTolerance off the previous one meshes from scratch
 // (`remesh.full`), as for solids. The solids are remeshed from the previous
