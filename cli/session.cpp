@@ -368,8 +368,9 @@ EditOutcome Session::remeshDesign(const MeshedDesign* previous) {
   const mesh::QualityReport& q = result.quality;
   if (previous) message << remeshSummary(result.remesh);
   else message << "meshed from scratch (the analysis view has no plates or beams now) in " << result.stats.seconds << " s\n";
+  if (!previous || result.remesh.full) mesh_->fullSeconds = result.stats.seconds;
   message << "  " << result.mesh->points.size() << " nodes, " << result.mesh->tets.size()
-          << " tets, q min " << q.qMin << " mean " << q.qMean << "; a full mesh took " << mesh_->fullSeconds
+          << " tets, q min " << q.qMin << " mean " << q.qMean << "; the last full mesh took " << mesh_->fullSeconds
           << " s\n";
   if (auto problem = keep(result)) return {false, *problem};
   if (mesh_->output) message << "wrote " << *mesh_->output << "\n";
@@ -385,10 +386,11 @@ EditOutcome Session::remeshMixed(const MeshedAnalysis* previous) {
   message.precision(4);
   if (previous) message << remeshSummary(r.remesh);
   else message << "meshed from scratch (the analysis view has plates or beams now) in " << r.stats.seconds << " s\n";
+  if (!previous || r.remesh.full) mesh_->fullSeconds = r.stats.seconds;
   message << "  " << r.mesh->points.size() << " nodes, " << r.mesh->tets.size()
           << " tets, " << r.mesh->triangles.size() << " triangles, " << r.mesh->segments.size()
           << " segments, triangle q min " << r.stats.triangleQMin << " mean " << r.stats.triangleQMean
-          << "; a full mesh took " << mesh_->fullSeconds << " s\n";
+          << "; the last full mesh took " << mesh_->fullSeconds << " s\n";
   if (auto problem = keep(std::move(meshed))) return {false, *problem};
   if (mesh_->output) message << "wrote " << *mesh_->output << "\n";
   return {true, message.str()};

@@ -91,7 +91,7 @@ class Session {
     mesh::MeshOptions options;            // of a design mesh
     mesh::MixedMeshOptions mixedOptions;  // of an analysis view's
     std::optional<std::string> output;    // rewritten after every remesh
-    double fullSeconds = 0;               // how long meshing from scratch took
+    double fullSeconds = 0;               // how long the last mesh from scratch took
     bool analysis = false;                // of the analysis view: both options are set
   };
   // A state of the history: its edits, and the mesh kept when it was left,

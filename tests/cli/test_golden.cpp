@@ -111,7 +111,7 @@ TEST_CASE("featc repl remeshes after an edit, driven through standard input", "[
   CHECK(out.code == 0);
   INFO(out.text);
   CHECK_THAT(out.text, Catch::StartsWith("examples/rib.feat: ") && Catch::Contains("rib_h = 20\nremeshed: ") &&
-                           Catch::Contains("undone\nremeshed: ") && Catch::Contains("a full mesh took "));
+                           Catch::Contains("undone\nremeshed: ") && Catch::Contains("the last full mesh took "));
 }
 
 TEST_CASE("featc repl reads its commands from standard input", "[cli][golden]") {

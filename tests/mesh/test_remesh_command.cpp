@@ -213,7 +213,7 @@ TEST_CASE("the REPL remeshes after every edit once it has meshed", "[remesh][rep
   std::size_t remeshes = 0;
   for (auto at = after.find("remeshed: "); at != std::string::npos; at = after.find("remeshed: ", at + 1)) ++remeshes;
   CHECK(remeshes == 2);
-  CHECK_THAT(after, Catch::Contains("nodes reused, ") && Catch::Contains("a full mesh took "));
+  CHECK_THAT(after, Catch::Contains("nodes reused, ") && Catch::Contains("the last full mesh took "));
   CHECK(std::filesystem::exists(out));
   CHECK_THAT(err.str(), Catch::Contains("unknown mesh format of 'rib.stl'"));
   CHECK_THAT(err.str(), Catch::Contains("--nodes takes an integer"));
@@ -287,6 +287,14 @@ std::string meshAnalysisView(cli::Session& session, const std::string& out, std:
   return readFile(out);
 }
 
+// The number that follows `phrase` in `message` (a time in seconds).
+std::string secondsAfter(const std::string& message, const std::string& phrase) {
+  auto at = message.find(phrase);
+  REQUIRE(at != std::string::npos);
+  at += phrase.size();
+  return message.substr(at, message.find(' ', at) - at);
+}
+
 }  // namespace
 
 TEST_CASE("an edit that turns the analysis view's last plate into a solid, and back, meshes it by the other mesher",
@@ -304,17 +312,22 @@ TEST_CASE("an edit that turns the analysis view's last plate into a solid, and b
   CHECK_THAT(solid.message, Catch::StartsWith("meshed from scratch (the analysis view has no plates or beams now)") &&
                                 Catch::Contains(" tets, q min "));
   CHECK(readFile(out) != plate);
+  // The mesh from scratch is the one later remeshes compare with.
+  std::string scratch = secondsAfter(solid.message, "plates or beams now) in ");
+  CHECK(secondsAfter(solid.message, "the last full mesh took ") == scratch);
 
   REQUIRE(session.setDesign("rib_h", "30").applied);  // still a solid: the design's remesh
   auto taller = session.remeshCurrent();
   REQUIRE(taller.applied);
   CHECK_THAT(taller.message, Catch::StartsWith("remeshed: ") && Catch::Contains(" moved, "));
+  CHECK(secondsAfter(taller.message, "the last full mesh took ") == scratch);
 
   REQUIRE(session.setDesign("rib_t", "7").applied);  // a plate again
   auto back = session.remeshCurrent();
   REQUIRE(back.applied);
   CHECK_THAT(back.message, Catch::StartsWith("meshed from scratch (the analysis view has plates or beams now)") &&
                                Catch::Contains(" triangles, "));
+  CHECK(secondsAfter(back.message, "the last full mesh took ") == secondsAfter(back.message, "plates or beams now) in "));
 
   REQUIRE(session.setDesign("rib_h", "28").applied);  // and the mixed mesh remeshes
   auto lower = session.remeshCurrent();
@@ -363,7 +376,7 @@ TEST_CASE("the REPL meshes the bed's analysis view and remeshes its plates after
   auto wider = session.remeshCurrent();
   REQUIRE(wider.applied);
   CHECK_THAT(wider.message, Catch::StartsWith("remeshed: ") && Catch::Contains(" moved, ") &&
-                                Catch::Contains(" triangles, ") && Catch::Contains("a full mesh took "));
+                                Catch::Contains(" triangles, ") && Catch::Contains("the last full mesh took "));
   CHECK(readFile(out) != original);
 
   REQUIRE(session.undo());
