@@ -157,6 +157,18 @@ MeshedAnalysis meshAnalysisToRemesh(Evaluation& e, const mesh::MixedMeshOptions&
   return meshed;
 }
 
+MeshedAnalysis keepAnalysisMesh(Evaluation& e, mesh::MixedMeshResult result) {
+  MeshedAnalysis meshed{e.model, e.placement, {}, analysisPieces(e), {}};
+  ViewGeometry view = viewGeometry(e);
+  if (!view.geometry) {
+    meshed.result.error = view.error;
+    return meshed;
+  }
+  static_cast<mesh::MixedMeshResult&>(meshed.result) = std::move(result);
+  meshed.geometry = std::move(*view.geometry);
+  return meshed;
+}
+
 MeshedAnalysis remeshAnalysis(Evaluation& e, const MeshedAnalysis& previous, const mesh::MixedMeshOptions& options) {
   MeshedAnalysis meshed{e.model, e.placement, {}, analysisPieces(e), {}};
   ViewGeometry view = viewGeometry(e);

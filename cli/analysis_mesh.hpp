@@ -48,6 +48,11 @@ struct MeshedAnalysis {
 // kept with its model and geometry for remeshAnalysis.
 MeshedAnalysis meshAnalysisToRemesh(Evaluation& evaluation, const mesh::MixedMeshOptions& options);
 
+// A mixed mesh made earlier of this evaluation's analysis view (a cache's),
+// kept with its model and geometry as meshAnalysisToRemesh keeps its own;
+// result.mesh is empty, result.error says why, when the geometry cannot be built.
+MeshedAnalysis keepAnalysisMesh(Evaluation& evaluation, mesh::MixedMeshResult result);
+
 // The mesh of an evaluation's analysis view with plates or beams from
 // `previous` (mesh::remeshAnalysisView, its solids by mesh::remeshSolid),
 // kept for the next remesh.

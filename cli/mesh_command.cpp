@@ -93,78 +93,6 @@ nlohmann::ordered_json jsonHeader(const MeshArgs& m, std::size_t nodes) {
   return j;
 }
 
-std::string mixedJsonDocument(const MeshArgs& m, const mesh::MixedRemeshResult& r) {
-  const mesh::MixedMesh& mm = *r.mesh;
-  const mesh::MixedMeshStats& s = r.stats;
-  auto j = jsonHeader(m, mm.points.size());
-  j["elements"] = {{"tetra", mm.tets.size()}, {"triangle", mm.triangles.size()}, {"segment", mm.segments.size()}};
-  j["spacing"] = jsonNumber(s.spacing);
-  j["time_s"] = jsonNumber(s.seconds);
-  j["area"] = jsonNumber(s.area);
-  j["model_area"] = jsonNumber(s.modelArea);
-  j["length"] = jsonNumber(s.length);
-  j["model_length"] = jsonNumber(s.modelLength);
-  j["junction_edges"] = s.junctionEdges;
-  j["quality"] = {{"triangle_q_min", jsonNumber(s.triangleQMin)}, {"triangle_q_mean", jsonNumber(s.triangleQMean)}};
-  if (m.from) {
-    const mesh::RemeshStats& rs = r.remesh;
-    j["remesh"] = {{"from", *m.from}, {"reused", rs.reused},       {"moved", rs.moved},
-                   {"new", rs.fresh},  {"unchanged", rs.unchanged}, {"from_scratch", rs.full},
-                   {"time_s", jsonNumber(rs.seconds)}};
-  }
-  return j.dump(2) + "\n";
-}
-
-int mixedMeshCommand(const MeshArgs& m, Evaluation& e, std::ostream& out, std::ostream& err) {
-  if (m.request.graded) throw UsageError{"--graded applies to tet meshes; the analysis view of '" + m.file +
-                                 "' has plates or beams"};
-  if (m.report) throw UsageError{"--report plots tet quality; the analysis view of '" + m.file +
-                                 "' has plates or beams"};
-  auto options = analysisMeshOptions(e, m.request.nodes, m.request.size, m.request.iterations, m.request.seed);
-  mesh::MixedRemeshResult result;
-  std::string whyFromScratch(kDensityChanged);
-  if (m.from) {
-    // OLD's analysis view meshed from scratch with the same options, then
-    // remeshed (mixed meshes have no cache yet).
-    auto old = evaluateScript(readScriptArgument(*m.from), {.overrides = {}, .buildGeometry = true});
-    err << formatDiagnostics(old.diagnostics);
-    if (old.diagnostics.hasErrors()) return kExitScriptError;
-    if (hasPlatesOrBeams(old)) {
-      auto previous = meshAnalysisToRemesh(old, options);
-      if (!previous.result.mesh) {
-        err << *m.from << ": error: " << previous.result.error << "\n";
-        if (!previous.result.hint.empty()) err << "  hint: " << previous.result.hint << "\n";
-        return kExitScriptError;
-      }
-      result = remeshAnalysis(e, previous, options).result;
-    } else {
-      // Solids alone give the plates and beams nothing to be copied from,
-      // as in the REPL after such an edit.
-      whyFromScratch = "the analysis view of '" + *m.from + "' has no plates or beams";
-      result = fromScratch<mesh::MixedRemeshResult>(meshAnalysis(e, options));
-      result.remesh.full = true;
-    }
-  } else {
-    static_cast<mesh::MixedMeshResult&>(result) = meshAnalysis(e, options);
-  }
-  err << formatDiagnostics(e.diagnostics);
-  if (!result.mesh) {
-    err << m.file << ": error: " << result.error << "\n";
-    if (!result.hint.empty()) err << "  hint: " << result.hint << "\n";
-    return kExitScriptError;
-  }
-  if (auto problem = mesh::writeMesh(*result.mesh, m.output, *mesh::meshFormatFor(m.output))) {
-    err << "featc: " << *problem << "\n";
-    return kExitScriptError;
-  }
-  std::ostringstream text;
-  text << mixedMeshSummary(m.file, result);
-  if (m.from) text << remeshSummary(result.remesh, whyFromScratch) << "  from " << *m.from << "\n";
-  text << "wrote " << m.output << "\n";
-  out << (m.json ? mixedJsonDocument(m, result) : text.str());
-  return kExitOk;
-}
-
 // What a cached mesh must have been made with to be remeshed from: the
 // view, the kind of sizing, the seed and the iterations (another seed or
 // iteration count asks for another mesh; the node density itself may
@@ -203,12 +131,18 @@ std::optional<mesh::MeshCache> usableCache(const MeshArgs& m, std::ostream& err)
   return std::move(cache);
 }
 
+// The cache is a convenience: failing to write it is only a warning.
+void writeCache(const mesh::MeshCache& cache, const MeshArgs& m, std::ostream& err) {
+  if (auto problem = mesh::writeMeshCache(cache, mesh::meshCachePath(m.output)))
+    err << "featc: warning: " << *problem << " (the next run meshes from scratch)\n";
+}
+
 // The cached script's model and placement, to remesh from.
 std::optional<MeshedDesign> cachedDesign(mesh::MeshCache cache) {
   auto source = std::make_shared<const SourceFile>(SourceFile{cache.sourcePath, std::move(cache.sourceText)});
   auto e = evaluateScript(source, {.overrides = {}, .buildGeometry = false});
   if (e.diagnostics.hasErrors() || !e.placed) return std::nullopt;
-  return MeshedDesign{std::move(e.model), std::move(e.placement), std::move(cache.mesh)};
+  return MeshedDesign{std::move(e.model), std::move(e.placement), std::get<mesh::TetMesh>(std::move(cache.mesh))};
 }
 
 // --from OLD.feat: OLD's mesh from the cache when it was made from OLD's
@@ -219,8 +153,9 @@ Origin originFromScript(const MeshArgs& m, const mesh::MeshOptions& options, std
   err << formatDiagnostics(old.diagnostics);
   if (old.diagnostics.hasErrors()) return Origin::failure();
   auto cache = usableCache(m, err);
-  if (cache && cache->sourceText == old.source->text)
-    return {MeshedDesign{std::move(old.model), std::move(old.placement), std::move(cache->mesh)}, *m.from};
+  auto* tets = cache ? std::get_if<mesh::TetMesh>(&cache->mesh) : nullptr;
+  if (tets && cache->sourceText == old.source->text)
+    return {MeshedDesign{std::move(old.model), std::move(old.placement), std::move(*tets)}, *m.from};
   auto result = meshDesign(old, options, nullptr);
   if (!result.mesh) {
     err << *m.from << ": error: " << result.error << "\n";
@@ -234,8 +169,111 @@ Origin originOf(const MeshArgs& m, const mesh::MeshOptions& options, std::ostrea
   if (m.full) return {};
   if (m.from) return originFromScript(m, options, err);
   auto cache = usableCache(m, err);
-  if (!cache || cache->sourcePath != m.file) return {};
+  if (!cache || cache->sourcePath != m.file || !std::holds_alternative<mesh::TetMesh>(cache->mesh)) return {};
   return {cachedDesign(std::move(*cache)), mesh::meshCachePath(m.output)};
+}
+
+std::string mixedJsonDocument(const MeshArgs& m, const mesh::MixedRemeshResult& r,
+                              const std::optional<std::string>& from) {
+  const mesh::MixedMesh& mm = *r.mesh;
+  const mesh::MixedMeshStats& s = r.stats;
+  auto j = jsonHeader(m, mm.points.size());
+  j["elements"] = {{"tetra", mm.tets.size()}, {"triangle", mm.triangles.size()}, {"segment", mm.segments.size()}};
+  j["spacing"] = jsonNumber(s.spacing);
+  j["time_s"] = jsonNumber(s.seconds);
+  j["area"] = jsonNumber(s.area);
+  j["model_area"] = jsonNumber(s.modelArea);
+  j["length"] = jsonNumber(s.length);
+  j["model_length"] = jsonNumber(s.modelLength);
+  j["junction_edges"] = s.junctionEdges;
+  j["quality"] = {{"triangle_q_min", jsonNumber(s.triangleQMin)}, {"triangle_q_mean", jsonNumber(s.triangleQMean)}};
+  if (from) {
+    const mesh::RemeshStats& rs = r.remesh;
+    j["remesh"] = {{"from", *from}, {"reused", rs.reused},       {"moved", rs.moved},
+                   {"new", rs.fresh},  {"unchanged", rs.unchanged}, {"from_scratch", rs.full},
+                   {"time_s", jsonNumber(rs.seconds)}};
+  }
+  return j.dump(2) + "\n";
+}
+
+// The cache's mixed mesh, when it holds one made from the text of `script`
+// (an evaluation with its geometry), kept with that script's model.
+std::optional<MeshedAnalysis> cachedAnalysis(std::optional<mesh::MeshCache> cache, Evaluation& script) {
+  auto* mixed = cache ? std::get_if<mesh::MixedMeshResult>(&cache->mesh) : nullptr;
+  if (!mixed || cache->sourceText != script.source->text) return std::nullopt;
+  MeshedAnalysis kept = keepAnalysisMesh(script, std::move(*mixed));
+  if (!kept.result.mesh) return std::nullopt;
+  return kept;
+}
+
+// The cache's mixed mesh when it was made from this script (`file`), kept
+// with the model of the script's text then.
+std::optional<MeshedAnalysis> cachedAnalysisOfFile(const MeshArgs& m, std::ostream& err) {
+  auto cache = usableCache(m, err);
+  if (!cache || cache->sourcePath != m.file || !std::holds_alternative<mesh::MixedMeshResult>(cache->mesh))
+    return std::nullopt;
+  auto source = std::make_shared<const SourceFile>(SourceFile{cache->sourcePath, cache->sourceText});
+  auto cached = evaluateScript(source, {.overrides = {}, .buildGeometry = true});
+  if (cached.diagnostics.hasErrors() || !cached.placed) return std::nullopt;
+  return cachedAnalysis(std::move(cache), cached);
+}
+
+// A mixed mesh: a remesh from OLD's (--from: the cache's when it was made
+// from OLD's exact text, else OLD meshed from scratch first) or from the
+// cache's when it was made from this script, else from scratch. The cache
+// is written after the mesh, as for tet meshes.
+int mixedMeshCommand(const MeshArgs& m, Evaluation& e, std::ostream& out, std::ostream& err) {
+  if (m.request.graded) throw UsageError{"--graded applies to tet meshes; the analysis view of '" + m.file +
+                                 "' has plates or beams"};
+  if (m.report) throw UsageError{"--report plots tet quality; the analysis view of '" + m.file +
+                                 "' has plates or beams"};
+  auto options = analysisMeshOptions(e, m.request.nodes, m.request.size, m.request.iterations, m.request.seed);
+  mesh::MixedRemeshResult result;
+  std::string whyFromScratch(kDensityChanged);
+  std::optional<std::string> from;  // what the mesh was remeshed from
+  if (m.from) {
+    from = *m.from;
+    auto old = evaluateScript(readScriptArgument(*m.from), {.overrides = {}, .buildGeometry = true});
+    err << formatDiagnostics(old.diagnostics);
+    if (old.diagnostics.hasErrors()) return kExitScriptError;
+    if (hasPlatesOrBeams(old)) {
+      auto previous = cachedAnalysis(usableCache(m, err), old);
+      if (!previous) previous = meshAnalysisToRemesh(old, options);
+      if (!previous->result.mesh) {
+        err << *m.from << ": error: " << previous->result.error << "\n";
+        if (!previous->result.hint.empty()) err << "  hint: " << previous->result.hint << "\n";
+        return kExitScriptError;
+      }
+      result = remeshAnalysis(e, *previous, options).result;
+    } else {
+      // Solids alone give the plates and beams nothing to be copied from,
+      // as in the REPL after such an edit.
+      whyFromScratch = "the analysis view of '" + *m.from + "' has no plates or beams";
+      result = fromScratch<mesh::MixedRemeshResult>(meshAnalysis(e, options));
+      result.remesh.full = true;
+    }
+  } else if (auto previous = m.full ? std::nullopt : cachedAnalysisOfFile(m, err)) {
+    from = mesh::meshCachePath(m.output);
+    result = remeshAnalysis(e, *previous, options).result;
+  } else {
+    static_cast<mesh::MixedMeshResult&>(result) = meshAnalysis(e, options);
+  }
+  if (!result.mesh) {
+    err << m.file << ": error: " << result.error << "\n";
+    if (!result.hint.empty()) err << "  hint: " << result.hint << "\n";
+    return kExitScriptError;
+  }
+  if (auto problem = mesh::writeMesh(*result.mesh, m.output, *mesh::meshFormatFor(m.output))) {
+    err << "featc: " << *problem << "\n";
+    return kExitScriptError;
+  }
+  writeCache({m.file, e.source->text, cacheSettings(m), static_cast<const mesh::MixedMeshResult&>(result)}, m, err);
+  std::ostringstream text;
+  text << mixedMeshSummary(m.file, result);
+  if (from) text << remeshSummary(result.remesh, whyFromScratch) << "  from " << *from << "\n";
+  text << "wrote " << m.output << "\n";
+  out << (m.json ? mixedJsonDocument(m, result, from) : text.str());
+  return kExitOk;
 }
 
 std::string jsonDocument(const MeshArgs& m, const mesh::RemeshResult& r, const Origin& origin) {
@@ -283,8 +321,7 @@ std::string jsonDocument(const MeshArgs& m, const mesh::RemeshResult& r, const O
   return j.dump(2) + "\n";
 }
 
-// The outputs of a mesh: the mesh file, the report, then the cache; the
-// cache is a convenience, so failing to write it is only a warning.
+// The outputs of a mesh: the mesh file, the report, then the cache.
 bool writeOutputs(const MeshArgs& m, const Evaluation& e, const mesh::RemeshResult& result, std::ostream& err) {
   if (auto problem = mesh::writeMesh(*result.mesh, m.output, *mesh::meshFormatFor(m.output))) {
     err << "featc: " << *problem << "\n";
@@ -296,17 +333,17 @@ bool writeOutputs(const MeshArgs& m, const Evaluation& e, const mesh::RemeshResu
       return false;
     }
   }
-  mesh::MeshCache cache{m.file, e.source->text, cacheSettings(m), *result.mesh};
-  if (auto problem = mesh::writeMeshCache(cache, mesh::meshCachePath(m.output)))
-    err << "featc: warning: " << *problem << " (the next run meshes from scratch)\n";
+  writeCache({m.file, e.source->text, cacheSettings(m), *result.mesh}, m, err);
   return true;
 }
 
 int meshCommand(const MeshArgs& m, std::ostream& out, std::ostream& err) {
   auto e = evaluateScript(readScriptArgument(m.file), {.overrides = {}, .buildGeometry = true});
+  bool mixed = !e.diagnostics.hasErrors() && m.view == View::Analysis && hasPlatesOrBeams(e);
+  if (mixed) viewShape(e, View::Analysis);  // its warnings are the script's: reported with them, once
   err << formatDiagnostics(e.diagnostics);
   if (e.diagnostics.hasErrors()) return kExitScriptError;
-  if (m.view == View::Analysis && hasPlatesOrBeams(e)) return mixedMeshCommand(m, e, out, err);
+  if (mixed) return mixedMeshCommand(m, e, out, err);
   if (m.view == View::Analysis) refuseOmitted(e);
   auto options = meshOptions(m.request, e.abstraction.settings);
   Origin origin = originOf(m, options, err);

@@ -1,5 +1,6 @@
 #include "mesh/cache.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -13,7 +14,7 @@ namespace featc::mesh {
 namespace {
 
 // Bumped whenever the layout below changes: an older cache is then ignored.
-constexpr char kMagic[] = "featc-mesh-cache 1\n";
+constexpr char kMagic[] = "featc-mesh-cache 2\n";
 
 template <typename T>
 void put(std::ostream& out, const T& value) {
@@ -82,12 +83,12 @@ class Reader {
   std::istream& in_;
 };
 
-void writeCache(const MeshCache& cache, std::ostream& out) {
-  out.write(kMagic, sizeof kMagic - 1);
-  putString(out, cache.sourcePath);
-  putString(out, cache.sourceText);
-  putString(out, cache.settings);
-  const TetMesh& m = cache.mesh;
+void putNames(std::ostream& out, const std::vector<std::string>& names) {
+  put<std::uint64_t>(out, names.size());
+  for (const auto& name : names) putString(out, name);
+}
+
+void putTetMesh(std::ostream& out, const TetMesh& m) {
   putVector(out, m.points);
   putVector(out, m.nodeKind);
   std::vector<std::uint8_t> fixed(m.nodeFixed.begin(), m.nodeFixed.end());
@@ -97,9 +98,42 @@ void writeCache(const MeshCache& cache, std::ostream& out) {
   putVector(out, m.tetFeature);
   putVector(out, m.boundaryTriangles);
   putVector(out, m.triangleFace);
-  put<std::uint64_t>(out, m.featureNames.size());
-  for (const auto& name : m.featureNames) putString(out, name);
+  putNames(out, m.featureNames);
   put<std::uint32_t>(out, m.faceCount);
+}
+
+void putMixed(std::ostream& out, const MixedMeshResult& r) {
+  const MixedMesh& m = *r.mesh;
+  putVector(out, m.points);
+  putVector(out, m.tets);
+  putVector(out, m.tetFeature);
+  putVector(out, m.triangles);
+  putVector(out, m.triangleFeature);
+  putVector(out, m.segments);
+  putVector(out, m.segmentFeature);
+  putNames(out, m.featureNames);
+  put(out, r.stats);
+  put<std::uint64_t>(out, r.edgeNodes.size());
+  for (const auto& nodes : r.edgeNodes) putVector(out, nodes);
+  put<std::uint8_t>(out, r.solids ? 1 : 0);
+  if (r.solids) putTetMesh(out, *r.solids);
+}
+
+// What the cache holds, after its settings.
+enum class Kind : std::uint8_t { Tets = 0, Mixed = 1 };
+
+void writeCache(const MeshCache& cache, std::ostream& out) {
+  out.write(kMagic, sizeof kMagic - 1);
+  putString(out, cache.sourcePath);
+  putString(out, cache.sourceText);
+  putString(out, cache.settings);
+  if (const auto* tets = std::get_if<TetMesh>(&cache.mesh)) {
+    put(out, Kind::Tets);
+    putTetMesh(out, *tets);
+  } else {
+    put(out, Kind::Mixed);
+    putMixed(out, std::get<MixedMeshResult>(cache.mesh));
+  }
 }
 
 template <std::size_t N>
@@ -107,6 +141,75 @@ void checkIndices(const std::vector<std::array<std::uint32_t, N>>& elements, std
   for (const auto& e : elements)
     for (std::uint32_t v : e)
       if (v >= points) throw Damaged("an element names a node that does not exist");
+}
+
+std::vector<std::string> getNames(Reader& r) {
+  std::vector<std::string> names(r.count(sizeof(std::uint64_t)));
+  for (auto& name : names) name = r.getString();
+  return names;
+}
+
+template <class Elements, class Tags>
+void checkTagged(const Elements& elements, const Tags& tags, std::size_t points) {
+  if (elements.size() != tags.size()) throw Damaged("its arrays disagree in length");
+  checkIndices(elements, points);
+}
+
+TetMesh getTetMesh(Reader& r) {
+  TetMesh m;
+  m.points = r.getVector<Vec3>();
+  m.nodeKind = r.getVector<NodeKind>();
+  auto fixed = r.getVector<std::uint8_t>();
+  m.nodeFixed.assign(fixed.begin(), fixed.end());
+  m.nodeEntity = r.getVector<std::uint32_t>();
+  m.tets = r.getVector<Tet>();
+  m.tetFeature = r.getVector<std::uint32_t>();
+  m.boundaryTriangles = r.getVector<Triangle>();
+  m.triangleFace = r.getVector<std::uint32_t>();
+  m.featureNames = getNames(r);
+  m.faceCount = r.get<std::uint32_t>();
+  std::size_t n = m.points.size();
+  if (m.nodeKind.size() != n || m.nodeFixed.size() != n || m.nodeEntity.size() != n)
+    throw Damaged("its arrays disagree in length");
+  for (NodeKind kind : m.nodeKind)
+    if (static_cast<std::uint8_t>(kind) > static_cast<std::uint8_t>(NodeKind::Corner))
+      throw Damaged("a node has an unknown kind");
+  checkTagged(m.tets, m.tetFeature, n);
+  checkTagged(m.boundaryTriangles, m.triangleFace, n);
+  return m;
+}
+
+MixedMeshResult getMixed(Reader& r) {
+  MixedMesh m;
+  m.points = r.getVector<Vec3>();
+  m.tets = r.getVector<Tet>();
+  m.tetFeature = r.getVector<std::uint32_t>();
+  m.triangles = r.getVector<Triangle>();
+  m.triangleFeature = r.getVector<std::uint32_t>();
+  m.segments = r.getVector<Segment>();
+  m.segmentFeature = r.getVector<std::uint32_t>();
+  m.featureNames = getNames(r);
+  std::size_t n = m.points.size();
+  checkTagged(m.tets, m.tetFeature, n);
+  checkTagged(m.triangles, m.triangleFeature, n);
+  checkTagged(m.segments, m.segmentFeature, n);
+  MixedMeshResult result;
+  result.stats = r.get<MixedMeshStats>();
+  if (!(result.stats.spacing > 0) || !std::isfinite(result.stats.spacing))
+    throw Damaged("its element size is not a positive number");
+  result.edgeNodes.resize(r.count(sizeof(std::uint64_t)));
+  for (auto& nodes : result.edgeNodes) {
+    nodes = r.getVector<std::uint32_t>();
+    for (std::uint32_t v : nodes)
+      if (v >= n) throw Damaged("an edge names a node that does not exist");
+  }
+  if (r.get<std::uint8_t>() != 0) {
+    result.solids = getTetMesh(r);
+    // The solids' nodes are the first of the mixed mesh's.
+    if (result.solids->points.size() > n) throw Damaged("its solids have more nodes than the mesh");
+  }
+  result.mesh = std::move(m);
+  return result;
 }
 
 MeshCache readCache(std::istream& in) {
@@ -119,28 +222,11 @@ MeshCache readCache(std::istream& in) {
   cache.sourcePath = r.getString();
   cache.sourceText = r.getString();
   cache.settings = r.getString();
-  TetMesh& m = cache.mesh;
-  m.points = r.getVector<Vec3>();
-  m.nodeKind = r.getVector<NodeKind>();
-  auto fixed = r.getVector<std::uint8_t>();
-  m.nodeFixed.assign(fixed.begin(), fixed.end());
-  m.nodeEntity = r.getVector<std::uint32_t>();
-  m.tets = r.getVector<Tet>();
-  m.tetFeature = r.getVector<std::uint32_t>();
-  m.boundaryTriangles = r.getVector<Triangle>();
-  m.triangleFace = r.getVector<std::uint32_t>();
-  m.featureNames.resize(r.count(sizeof(std::uint64_t)));
-  for (auto& name : m.featureNames) name = r.getString();
-  m.faceCount = r.get<std::uint32_t>();
-  std::size_t n = m.points.size();
-  if (m.nodeKind.size() != n || m.nodeFixed.size() != n || m.nodeEntity.size() != n ||
-      m.tetFeature.size() != m.tets.size() || m.triangleFace.size() != m.boundaryTriangles.size())
-    throw Damaged("its arrays disagree in length");
-  for (NodeKind kind : m.nodeKind)
-    if (static_cast<std::uint8_t>(kind) > static_cast<std::uint8_t>(NodeKind::Corner))
-      throw Damaged("a node has an unknown kind");
-  checkIndices(m.tets, n);
-  checkIndices(m.boundaryTriangles, n);
+  switch (r.get<Kind>()) {
+    case Kind::Tets: cache.mesh = getTetMesh(r); break;
+    case Kind::Mixed: cache.mesh = getMixed(r); break;
+    default: throw Damaged("it holds an unknown kind of mesh");
+  }
   if (in.peek() != std::char_traits<char>::eof()) throw Damaged("it has bytes past its end");
   return cache;
 }

@@ -101,7 +101,7 @@ TEST_CASE("meshing an edited script again remeshes from the cache beside the out
     CHECK_FALSE(full.contains("remesh"));
   }
   SECTION("a damaged cache is a warning, and the script is meshed from scratch") {
-    writeFile(mesh::meshCachePath(out), "featc-mesh-cache 1\n\x01");
+    writeFile(mesh::meshCachePath(out), "featc-mesh-cache 2\n\x01");
     Run r = featcMesh({script, "--nodes", "2000", "-o", out, "--json"});
     CHECK(r.code == 0);
     CHECK_THAT(r.err, Catch::Contains("warning: the mesh cache") && Catch::Contains("meshing from scratch"));
@@ -182,13 +182,100 @@ TEST_CASE("featc mesh --view analysis --from OLD.feat remeshes the bed's plates"
   CHECK(noPlates["remesh"]["from_scratch"] == true);
   CHECK(noPlates["remesh"]["reused"] == 0);
   CHECK(noPlates["remesh"]["new"] == noPlates["nodes"]);
-  json scratch = meshJson({wider, "--view", "analysis", "-o", out});
+  json scratch = meshJson({wider, "--view", "analysis", "--full", "-o", out});
   CHECK(noPlates["nodes"] == scratch["nodes"]);
   CHECK(noPlates["elements"] == scratch["elements"]);
   Run plainNoPlates = featcMesh({wider, "--view", "analysis", "--from", solids, "-o", out});
   CHECK(plainNoPlates.code == 0);
   CHECK_THAT(plainNoPlates.out, Catch::Contains("meshed from scratch: the analysis view of '" + solids +
                                                 "' has no plates or beams, "));
+}
+
+// examples/bed.feat with the width `W`.
+std::string bedScript(const std::string& width) {
+  std::string text = readFile(std::string(FEATC_SOURCE_DIR) + "/examples/bed.feat");
+  auto at = text.find("param W  = 900;");
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, 15, "param W  = " + width + ";");
+}
+
+TEST_CASE("meshing an edited script's analysis view again remeshes its plates from the cache", "[remesh][cli][mixed]") {
+  test::TempDir dir("featc_remesh_mixed_cache");
+  std::string script = dir.file("bed.feat"), original = dir.file("original.feat"), out = dir.file("bed.vtu");
+  writeFile(script, bedScript("900"));
+  writeFile(original, bedScript("900"));
+  json first = meshJson({script, "--view", "analysis", "-o", out});
+  CHECK_FALSE(first.contains("remesh"));
+  REQUIRE(std::filesystem::exists(mesh::meshCachePath(out)));
+
+  SECTION("an unchanged script gives the cached mesh itself") {
+    std::string before = readFile(out);
+    json again = meshJson({script, "--view", "analysis", "-o", out});
+    REQUIRE(again.contains("remesh"));
+    CHECK(again["remesh"]["unchanged"] == true);
+    CHECK(again["remesh"]["reused"] == first["nodes"]);
+    CHECK(again["quality"] == first["quality"]);
+    CHECK(readFile(out) == before);
+  }
+  SECTION("a wider bed is remeshed from the cache as from the original script") {
+    writeFile(script, bedScript("920"));
+    json edited = meshJson({script, "--view", "analysis", "-o", out});
+    const json& r = edited["remesh"];
+    CHECK(r["from"] == mesh::meshCachePath(out));
+    CHECK(r["unchanged"] == false);
+    CHECK(r["from_scratch"] == false);
+    CHECK(r["reused"].get<std::size_t>() > edited["nodes"].get<std::size_t>() / 2);
+    std::string cached = readFile(out);
+    std::string fromOriginal = dir.file("from_original.vtu");
+    json same = meshJson({script, "--view", "analysis", "--from", original, "-o", fromOriginal});
+    CHECK(same["remesh"]["reused"] == r["reused"]);
+    CHECK(readFile(fromOriginal) == cached);
+
+    // The cache now holds the wider bed's mesh: --from the wider script uses it.
+    writeFile(original, bedScript("920"));
+    json fromCache = meshJson({script, "--view", "analysis", "--from", original, "-o", out});
+    CHECK(fromCache["remesh"]["unchanged"] == true);
+    CHECK(readFile(out) == cached);
+  }
+  SECTION("--full meshes from scratch") {
+    writeFile(script, bedScript("920"));
+    CHECK_FALSE(meshJson({script, "--view", "analysis", "--full", "-o", out}).contains("remesh"));
+  }
+}
+
+TEST_CASE("a cache of a tet mesh is not used for a mixed mesh, nor one of a mixed mesh for tets", "[remesh][cli][mixed]") {
+  // examples/rib.feat: a rib 6 thick is a plate of the analysis view, 10 thick a solid.
+  test::TempDir dir("featc_remesh_cache_kind");
+  std::string script = dir.file("rib.feat"), out = dir.file("rib.vtu");
+  std::string text = readFile(std::string(FEATC_SOURCE_DIR) + "/examples/rib.feat");
+  auto withRib = [&text](const std::string& thickness) {
+    std::string edited = text;
+    auto at = edited.find("param rib_t = 6;");
+    REQUIRE(at != std::string::npos);
+    return edited.replace(at, 16, "param rib_t = " + thickness + ";");
+  };
+  writeFile(script, withRib("6"));
+  REQUIRE(meshJson({script, "--view", "analysis", "--nodes", "3000", "-o", out})["elements"]["triangle"] > 0);
+  writeFile(script, withRib("10"));
+  json solid = meshJson({script, "--view", "analysis", "--nodes", "3000", "-o", out});
+  CHECK(solid.contains("model_volume"));  // a tet mesh's document
+  CHECK_FALSE(solid.contains("remesh"));
+  writeFile(script, withRib("7"));
+  json plate = meshJson({script, "--view", "analysis", "--nodes", "3000", "-o", out});
+  CHECK(plate.contains("model_area"));  // a mixed mesh's document
+  CHECK_FALSE(plate.contains("remesh"));
+}
+
+TEST_CASE("the analysis view's warnings are reported once", "[cli][mixed]") {
+  // examples/table.feat: the lamp stands on the top's mid-surface, a gap the view cannot close.
+  test::TempDir dir("featc_mixed_warnings");
+  Run r = featcMesh({std::string(FEATC_SOURCE_DIR) + "/examples/table.feat", "--view", "analysis", "--nodes", "3000",
+                     "-o", dir.file("table.vtu")});
+  REQUIRE(r.code == 0);
+  const std::string warning = "the analysis view cannot keep this constraint";
+  auto first = r.err.find(warning);
+  REQUIRE(first != std::string::npos);
+  CHECK(r.err.find(warning, first + 1) == std::string::npos);
 }
 
 TEST_CASE("the REPL remeshes after every edit once it has meshed", "[remesh][repl]") {
