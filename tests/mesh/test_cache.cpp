@@ -68,6 +68,14 @@ void writeBytes(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;
 }
 
+// `cache` written to `path` and read back.
+MeshCache roundTrip(const MeshCache& cache, const std::string& path) {
+  REQUIRE_FALSE(writeMeshCache(cache, path));
+  auto read = readMeshCache(path);
+  REQUIRE(std::holds_alternative<MeshCache>(read));
+  return std::get<MeshCache>(std::move(read));
+}
+
 std::string errorOf(const std::variant<MeshCache, std::string>& read) {
   REQUIRE(std::holds_alternative<std::string>(read));
   return std::get<std::string>(read);
@@ -79,10 +87,7 @@ TEST_CASE("a mesh cache reads back what was written", "[cache]") {
   test::TempDir dir("featc_cache");
   std::string path = dir.file("out.msh.featc-cache");
   MeshCache written = twoTets();
-  REQUIRE_FALSE(writeMeshCache(written, path));
-  auto read = readMeshCache(path);
-  REQUIRE(std::holds_alternative<MeshCache>(read));
-  const MeshCache& c = std::get<MeshCache>(read);
+  MeshCache c = roundTrip(written, path);
   CHECK(c.sourcePath == written.sourcePath);
   CHECK(c.sourceText == written.sourceText);
   CHECK(c.settings == written.settings);
@@ -104,10 +109,7 @@ TEST_CASE("a mixed mesh cache reads back the mesh and what its remesh needs", "[
   test::TempDir dir("featc_cache");
   std::string path = dir.file("bed.vtu.featc-cache");
   MeshCache written = mixed();
-  REQUIRE_FALSE(writeMeshCache(written, path));
-  auto read = readMeshCache(path);
-  REQUIRE(std::holds_alternative<MeshCache>(read));
-  const MeshCache& c = std::get<MeshCache>(read);
+  MeshCache c = roundTrip(written, path);
   REQUIRE(std::holds_alternative<MixedMeshResult>(c.mesh));
   const MixedMeshResult &r = std::get<MixedMeshResult>(c.mesh), &w = std::get<MixedMeshResult>(written.mesh);
   REQUIRE(r.mesh);
@@ -130,10 +132,7 @@ TEST_CASE("a mixed mesh cache reads back the mesh and what its remesh needs", "[
 
   MixedMeshResult withoutSolids = w;
   withoutSolids.solids.reset();
-  REQUIRE_FALSE(writeMeshCache({"bed.feat", "", "", withoutSolids}, path));
-  auto plain = readMeshCache(path);
-  REQUIRE(std::holds_alternative<MeshCache>(plain));
-  CHECK_FALSE(std::get<MixedMeshResult>(std::get<MeshCache>(plain).mesh).solids);
+  CHECK_FALSE(std::get<MixedMeshResult>(roundTrip({"bed.feat", "", "", withoutSolids}, path).mesh).solids);
 }
 
 TEST_CASE("the cache path sits beside the output", "[cache]") {
