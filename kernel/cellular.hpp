@@ -149,6 +149,13 @@ class PointQuery {
   std::optional<Nature> natureAt(const Vec3& p) const;
   // natureAt(p) from owners(p), without searching again.
   std::optional<Nature> natureOf(const std::vector<FeatureId>& owners) const;
+  // The feature whose material p is: the last-declared additive owner (a
+  // subtractive owner does not decide: an earlier feature holds the material
+  // around its cut), else the additive feature p lies closest outside of,
+  // the later of equals (a point on the material's boundary): the rule by
+  // which the design's booleans decide overlaps (LANGUAGE.md section 3), for
+  // a mesh element's feature. FeatureId{0} when no feature is additive.
+  FeatureId materialFeature(const Vec3& p) const;
 
  private:
   struct LocalExtent {
@@ -160,10 +167,14 @@ class PointQuery {
   };
   // The features of `owning` (in declaration order) in their local boxes.
   void index(const Model& model, const Placement& placement, const std::vector<std::pair<FeatureId, Box3>>& owning);
+  static Vec3 localPoint(const LocalExtent& extent, const Vec3& p);
   bool holds(const LocalExtent& extent, const Vec3& p) const;
+  // How far p lies outside the extent (0 or less: inside), model units.
+  static double outside(const LocalExtent& extent, const Vec3& p);
   const std::vector<std::uint32_t>& candidates(const Vec3& p) const;
 
   std::vector<LocalExtent> extents_;  // indexed by FeatureId
+  std::vector<std::uint32_t> owning_;  // the features that own points, in declaration order
   double tolerance_ = 0;
   // A uniform grid over the features' world boxes; each bin lists, in
   // declaration order, the features whose box meets it.

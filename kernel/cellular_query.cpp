@@ -2,6 +2,7 @@
 // uniform grid over the world boxes so a point tests only the features near it.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "kernel/cellular.hpp"
 
@@ -51,6 +52,7 @@ void PointQuery::index(const Model& model, const Placement& placement,
   std::vector<Box3> boxes;
   for (const auto& [feature, local] : owning) {
     extents_.at(feature.v).local = local;
+    owning_.push_back(feature.v);
     boxes.push_back(worldBox(local, placement.frames.at(feature.v)));
   }
   if (boxes.empty()) return;
@@ -99,11 +101,16 @@ const std::vector<std::uint32_t>& PointQuery::candidates(const Vec3& p) const {
   return grid_[(static_cast<std::size_t>(at[2]) * bins_[1] + at[1]) * bins_[0] + at[0]];
 }
 
-bool PointQuery::holds(const LocalExtent& e, const Vec3& p) const {
+Vec3 PointQuery::localPoint(const LocalExtent& e, const Vec3& p) {
   Vec3 d{p[0] - e.origin[0], p[1] - e.origin[1], p[2] - e.origin[2]};
   Vec3 local;
   for (int i = 0; i < 3; ++i)
     local[i] = e.toLocal[i][0] * d[0] + e.toLocal[i][1] * d[1] + e.toLocal[i][2] * d[2];
+  return local;
+}
+
+bool PointQuery::holds(const LocalExtent& e, const Vec3& p) const {
+  Vec3 local = localPoint(e, p);
   double t = tolerance_;
   const Box3& box = e.local;
   if (local[2] < box.min[2] - t || local[2] > box.max[2] + t) return false;
@@ -112,6 +119,14 @@ bool PointQuery::holds(const LocalExtent& e, const Vec3& p) const {
            local[1] <= box.max[1] + t;
   double r = box.max[0] + t;
   return local[0] * local[0] + local[1] * local[1] <= r * r;
+}
+
+double PointQuery::outside(const LocalExtent& e, const Vec3& p) {
+  Vec3 local = localPoint(e, p);
+  const Box3& box = e.local;
+  double height = std::max(box.min[2] - local[2], local[2] - box.max[2]);
+  if (e.shape == Shape::Cylinder) return std::max(std::hypot(local[0], local[1]) - box.max[0], height);
+  return std::max({box.min[0] - local[0], local[0] - box.max[0], box.min[1] - local[1], local[1] - box.max[1], height});
 }
 
 void PointQuery::owners(const Vec3& p, std::vector<FeatureId>& out) const {
@@ -123,6 +138,22 @@ void PointQuery::owners(const Vec3& p, std::vector<FeatureId>& out) const {
 std::optional<Nature> PointQuery::natureOf(const std::vector<FeatureId>& owners) const {
   if (owners.empty()) return std::nullopt;
   return extents_[owners.back().v].nature;
+}
+
+FeatureId PointQuery::materialFeature(const Vec3& p) const {
+  const auto& near = candidates(p);
+  for (auto f = near.rbegin(); f != near.rend(); ++f)
+    if (extents_[*f].nature == Nature::Additive && holds(extents_[*f], p)) return FeatureId{*f};
+  FeatureId closest{0};
+  double closestDistance = std::numeric_limits<double>::infinity();
+  for (auto f = owning_.rbegin(); f != owning_.rend(); ++f) {
+    double d = outside(extents_[*f], p);
+    if (extents_[*f].nature == Nature::Additive && d < closestDistance) {
+      closestDistance = d;
+      closest = FeatureId{*f};
+    }
+  }
+  return closest;
 }
 
 std::optional<Nature> PointQuery::natureAt(const Vec3& p) const {

@@ -6,7 +6,6 @@ add_library(featc_mesh STATIC
   domain.cpp
   extract.cpp
   feature_map.cpp
-  features.cpp
   improve.cpp
   mesher.cpp
   mixed_mesher.cpp

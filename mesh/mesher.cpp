@@ -11,8 +11,8 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "kernel/cellular.hpp"
 #include "mesh/domain.hpp"
-#include "mesh/features.hpp"
 #include "mesh/morton.hpp"
 #include "mesh/node_grid.hpp"
 #include "mesh/splice.hpp"
@@ -293,12 +293,19 @@ std::uint32_t faceOfTriangle(BoundarySearch& search, const TetMesh& mesh, const 
 }
 
 // Per tet its feature, per boundary triangle (mesh.boundaryTriangles) its design face.
+// Which feature's material a point is (kernel::PointQuery::materialFeature).
+// Boundary points carry the rounding of the boundary's triangulation: a
+// point a millionth of a spacing outside a feature lies on it.
+kernel::PointQuery materialQuery(const kernel::Model& model, const kernel::Placement& placement, double spacing) {
+  return kernel::PointQuery(model, placement, 1e-6 * spacing);
+}
+
 void assignAttributes(const Domain& domain, const kernel::Model& model, const kernel::Placement& placement,
                       double spacing, TetMesh& mesh) {
-  FeatureLocator locator(model, placement);
+  kernel::PointQuery material = materialQuery(model, placement, spacing);
   for (const Tet& t : mesh.tets) {
     Vec3 c = 0.25 * (mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]] + mesh.points[t[3]]);
-    mesh.tetFeature.push_back(locator.featureAt(c));
+    mesh.tetFeature.push_back(material.materialFeature(c).v);
   }
   for (const auto& f : model.features) mesh.featureNames.push_back(f.name);
   BoundarySearch search(domain, spacing);
@@ -379,8 +386,8 @@ std::optional<Domain> domainStage(const kernel::Solid& solid, const kernel::Mode
   if (!boundary.boundary) return fail(result, boundary.error, ""), std::nullopt;
   timer.done("boundary", boundary.boundary->triangles.size(), "triangles");
   std::string hint;
-  FeatureLocator locator(model, placement);
-  auto featureAt = [&](const Vec3& p) { return model.features.at(locator.featureAt(p)).name; };
+  kernel::PointQuery material = materialQuery(model, placement, stats.spacing);
+  auto featureAt = [&](const Vec3& p) { return model.feature(material.materialFeature(p)).name; };
   if (auto problem = cuspCorner(*boundary.boundary, options, featureAt, hint))
     return fail(result, *problem, hint), std::nullopt;
   if (auto problem = tooFine(*boundary.boundary, stats.spacing, stats.modelVolume, nodes, featureAt, hint))

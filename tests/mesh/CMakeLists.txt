@@ -13,5 +13,4 @@ featc_add_test_suite(featc_mesh_tests
     test_remesh.cpp
     test_remesh_command.cpp
     test_splice.cpp
-    test_features.cpp
   LIBS featc_mesh featc_cli nlohmann_json::nlohmann_json)
