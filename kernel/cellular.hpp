@@ -164,6 +164,10 @@ class PointQuery {
     Shape shape;
     Box3 local;  // as kernel::localBox: a cylinder of radius local.max[0] over z in [min, max]
     Nature nature;
+    // The world box, widened by twice the tolerance (more than a rotated
+    // box's margins need): a point beyond it is not held, with no rotation.
+    // Empty for a feature that owns no points.
+    Box3 world;
   };
   // The features of `owning` (in declaration order) in their local boxes.
   void index(const Model& model, const Placement& placement, const std::vector<std::pair<FeatureId, Box3>>& owning);
@@ -178,7 +182,10 @@ class PointQuery {
   double tolerance_ = 0;
   // A uniform grid over the features' world boxes; each bin lists, in
   // declaration order, the features whose box meets it.
-  Vec3 gridMin_{0, 0, 0}, binSize_{1, 1, 1};
+  // Bins are found by multiplying (a division per axis cost a mesh's
+  // attributes a sixth of their time), the same way for the features' boxes
+  // as for the points asked about.
+  Vec3 gridMin_{0, 0, 0}, binsPerUnit_{1, 1, 1};
   std::array<int, 3> bins_{1, 1, 1};
   std::vector<std::vector<std::uint32_t>> grid_;
   std::vector<std::uint32_t> none_;

@@ -47,13 +47,19 @@ void PointQuery::index(const Model& model, const Placement& placement,
   for (std::size_t i = 0; i < model.features.size(); ++i) {
     const Frame& frame = placement.frames.at(i);
     extents_.push_back({transposed(frame.rotation), frame.origin, model.features[i].shape(),
-                        localBox(model.features[i]), model.features[i].nature()});
+                        localBox(model.features[i]), model.features[i].nature(), {{1, 1, 1}, {0, 0, 0}}});
   }
   std::vector<Box3> boxes;
   for (const auto& [feature, local] : owning) {
-    extents_.at(feature.v).local = local;
+    LocalExtent& extent = extents_.at(feature.v);
+    extent.local = local;
     owning_.push_back(feature.v);
     boxes.push_back(worldBox(local, placement.frames.at(feature.v)));
+    extent.world = boxes.back();
+    for (int a = 0; a < 3; ++a) {
+      extent.world.min[a] -= 2 * tolerance_;
+      extent.world.max[a] += 2 * tolerance_;
+    }
   }
   if (boxes.empty()) return;
 
@@ -69,11 +75,11 @@ void PointQuery::index(const Model& model, const Placement& placement,
   for (int a = 0; a < 3; ++a) {
     double span = all.max[a] - all.min[a];
     bins_[a] = span > 0 ? perAxis : 1;
-    binSize_[a] = span > 0 ? span / bins_[a] : 1;
+    binsPerUnit_[a] = span > 0 ? bins_[a] / span : 1;
   }
   grid_.resize(static_cast<std::size_t>(bins_[0]) * bins_[1] * bins_[2]);
   auto bin = [&](double v, int a) {
-    return std::clamp(static_cast<int>(std::floor((v - gridMin_[a]) / binSize_[a])), 0,
+    return std::clamp(static_cast<int>(std::floor((v - gridMin_[a]) * binsPerUnit_[a])), 0,
                       bins_[a] - 1);
   };
   for (std::size_t k = 0; k < boxes.size(); ++k) {
@@ -93,7 +99,7 @@ const std::vector<std::uint32_t>& PointQuery::candidates(const Vec3& p) const {
   if (grid_.empty()) return none_;
   std::array<int, 3> at;
   for (int a = 0; a < 3; ++a) {
-    double cell = std::floor((p[a] - gridMin_[a]) / binSize_[a]);
+    double cell = std::floor((p[a] - gridMin_[a]) * binsPerUnit_[a]);
     // A point on the far side of the grid's last bin still belongs to it.
     if (cell < 0 || cell > bins_[a]) return none_;
     at[a] = std::min(static_cast<int>(cell), bins_[a] - 1);
@@ -110,6 +116,8 @@ Vec3 PointQuery::localPoint(const LocalExtent& e, const Vec3& p) {
 }
 
 bool PointQuery::holds(const LocalExtent& e, const Vec3& p) const {
+  for (int a = 0; a < 3; ++a)
+    if (p[a] < e.world.min[a] || p[a] > e.world.max[a]) return false;
   Vec3 local = localPoint(e, p);
   double t = tolerance_;
   const Box3& box = e.local;
@@ -140,9 +148,10 @@ std::optional<Nature> PointQuery::natureOf(const std::vector<FeatureId>& owners)
   return extents_[owners.back().v].nature;
 }
 
+// Without the grid: a mesh asks this of every element, and a model's few
+// features are each rejected by their world box faster than a bin is found.
 FeatureId PointQuery::materialFeature(const Vec3& p) const {
-  const auto& near = candidates(p);
-  for (auto f = near.rbegin(); f != near.rend(); ++f)
+  for (auto f = owning_.rbegin(); f != owning_.rend(); ++f)
     if (extents_[*f].nature == Nature::Additive && holds(extents_[*f], p)) return FeatureId{*f};
   FeatureId closest{0};
   double closestDistance = std::numeric_limits<double>::infinity();
