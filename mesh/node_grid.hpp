@@ -133,6 +133,18 @@ class NodeGrid {
     });
   }
 
+  // The cell of node i, and how many cells there are: for what a caller
+  // keeps per cell.
+  std::size_t cellOf(std::uint32_t i) const { return grid_.index(grid_.at(nodes_[i].p)); }
+  std::size_t cellCount() const { return grid_.count(); }
+
+  // Whether a cell a query within r of p visits satisfies `test` (given
+  // the cell's index).
+  template <class Test>
+  bool anyCellAround(const Vec3& p, double r, Test test) const {
+    return forCellsAround(p, r, test);
+  }
+
   // Whether a node within r of p satisfies `test` (stops at the first).
   template <class Test>
   bool any(const Vec3& p, double r, Test test) const {

@@ -392,19 +392,29 @@ std::vector<std::size_t> layersFrom(const std::vector<Node>& nodes, const std::v
                                     const NodeGrid& grid, double spacing, std::size_t layers) {
   std::vector<std::size_t> layer(nodes.size(), SIZE_MAX);
   std::vector<std::uint32_t> front;
+  // Per grid cell, its nodes in no layer yet: a front node whose search
+  // would visit no cell with any has nothing left to reach and is not
+  // searched (most of a large start set lies inside it).
+  std::vector<std::uint32_t> open(grid.cellCount(), 0);
   for (std::uint32_t i = 0; i < nodes.size(); ++i)
     if (start[i]) {
       layer[i] = 0;
       front.push_back(i);
+    } else {
+      ++open[grid.cellOf(i)];
     }
+  double reach = kNeighbourhood * spacing;
   for (std::size_t l = 1; l <= layers && !front.empty(); ++l) {
     std::vector<std::uint32_t> next;
-    for (std::uint32_t a : front)
-      grid.within(nodes[a].p, kNeighbourhood * spacing, [&](std::uint32_t b) {
+    for (std::uint32_t a : front) {
+      if (!grid.anyCellAround(nodes[a].p, reach, [&open](std::size_t c) { return open[c] > 0; })) continue;
+      grid.within(nodes[a].p, reach, [&](std::uint32_t b) {
         if (layer[b] != SIZE_MAX) return;
         layer[b] = l;
+        --open[grid.cellOf(b)];
         next.push_back(b);
       });
+    }
     front = std::move(next);
   }
   return layer;
