@@ -87,6 +87,29 @@ mesh::SolidMesher solidMesher(const Evaluation& e, const ViewGeometry& view, con
   };
 }
 
+// An evaluation's analysis view kept with the mesh `mesher` makes of its
+// geometry (given the view): what a remesh starts from. result.mesh is
+// empty, result.error says why, when the geometry cannot be built.
+template <class Mesher>
+MeshedAnalysis keptWithGeometry(Evaluation& e, Mesher mesher) {
+  MeshedAnalysis meshed{e.model, e.placement, {}, analysisPieces(e), {}};
+  ViewGeometry view = viewGeometry(e);
+  if (!view.geometry) {
+    meshed.result.error = view.error;
+    return meshed;
+  }
+  meshed.result = mesher(view);
+  meshed.geometry = std::move(*view.geometry);
+  return meshed;
+}
+
+// A mesh that no remesh made, as MeshedAnalysis holds it (no remesh counts).
+mesh::MixedRemeshResult withoutRemesh(mesh::MixedMeshResult result) {
+  mesh::MixedRemeshResult held;
+  static_cast<mesh::MixedMeshResult&>(held) = std::move(result);
+  return held;
+}
+
 }  // namespace
 
 bool hasPlatesOrBeams(const Evaluation& e) {
@@ -145,42 +168,21 @@ std::optional<std::string> omittedFromSolidView(const Evaluation& e) {
 }
 
 MeshedAnalysis meshAnalysisToRemesh(Evaluation& e, const mesh::MixedMeshOptions& options) {
-  MeshedAnalysis meshed{e.model, e.placement, {}, analysisPieces(e), {}};
-  ViewGeometry view = viewGeometry(e);
-  if (!view.geometry) {
-    static_cast<mesh::MixedMeshResult&>(meshed.result) = failure(view.error);
-    return meshed;
-  }
-  static_cast<mesh::MixedMeshResult&>(meshed.result) =
-      mesh::meshAnalysisView(*view.geometry, options, solidMesher(e, view, options));
-  meshed.geometry = std::move(*view.geometry);
-  return meshed;
+  return keptWithGeometry(e, [&](const ViewGeometry& view) {
+    return withoutRemesh(mesh::meshAnalysisView(*view.geometry, options, solidMesher(e, view, options)));
+  });
 }
 
 MeshedAnalysis keepAnalysisMesh(Evaluation& e, mesh::MixedMeshResult result) {
-  MeshedAnalysis meshed{e.model, e.placement, {}, analysisPieces(e), {}};
-  ViewGeometry view = viewGeometry(e);
-  if (!view.geometry) {
-    meshed.result.error = view.error;
-    return meshed;
-  }
-  static_cast<mesh::MixedMeshResult&>(meshed.result) = std::move(result);
-  meshed.geometry = std::move(*view.geometry);
-  return meshed;
+  return keptWithGeometry(e, [&](const ViewGeometry&) { return withoutRemesh(std::move(result)); });
 }
 
 MeshedAnalysis remeshAnalysis(Evaluation& e, const MeshedAnalysis& previous, const mesh::MixedMeshOptions& options) {
-  MeshedAnalysis meshed{e.model, e.placement, {}, analysisPieces(e), {}};
-  ViewGeometry view = viewGeometry(e);
-  if (!view.geometry) {
-    meshed.result.error = view.error;
-    return meshed;
-  }
-  meshed.result = mesh::remeshAnalysisView(previous.model, previous.placement, previous.geometry, previous.result,
-                                           *view.geometry, e.model, e.placement, options,
-                                           solidMesher(e, view, options, &previous));
-  meshed.geometry = std::move(*view.geometry);
-  return meshed;
+  return keptWithGeometry(e, [&](const ViewGeometry& view) {
+    return mesh::remeshAnalysisView(previous.model, previous.placement, previous.geometry, previous.result,
+                                    *view.geometry, e.model, e.placement, options,
+                                    solidMesher(e, view, options, &previous));
+  });
 }
 
 }  // namespace featc::cli

@@ -93,6 +93,12 @@ nlohmann::ordered_json jsonHeader(const MeshArgs& m, std::size_t nodes) {
   return j;
 }
 
+// "FILE: error: ERROR", and the hint when there is one.
+void reportFailure(const std::string& file, const std::string& error, const std::string& hint, std::ostream& err) {
+  err << file << ": error: " << error << "\n";
+  if (!hint.empty()) err << "  hint: " << hint << "\n";
+}
+
 // What a cached mesh must have been made with to be remeshed from: the
 // view, the kind of sizing, the seed and the iterations (another seed or
 // iteration count asks for another mesh; the node density itself may
@@ -158,8 +164,7 @@ Origin originFromScript(const MeshArgs& m, const mesh::MeshOptions& options, std
     return {MeshedDesign{std::move(old.model), std::move(old.placement), std::move(*tets)}, *m.from};
   auto result = meshDesign(old, options, nullptr);
   if (!result.mesh) {
-    err << *m.from << ": error: " << result.error << "\n";
-    if (!result.hint.empty()) err << "  hint: " << result.hint << "\n";
+    reportFailure(*m.from, result.error, result.hint, err);
     return Origin::failure();
   }
   return {keepMesh(old, result), *m.from};
@@ -206,12 +211,14 @@ std::optional<MeshedAnalysis> cachedAnalysis(std::optional<mesh::MeshCache> cach
   return kept;
 }
 
-// The cache's mixed mesh when it was made from this script (`file`), kept
-// with the model of the script's text then.
-std::optional<MeshedAnalysis> cachedAnalysisOfFile(const MeshArgs& m, std::ostream& err) {
+// The cache's mixed mesh when it was made from this script (`file`, now
+// evaluated as `e`), kept with the model of the script's text then: `e`'s
+// own when the text is unchanged.
+std::optional<MeshedAnalysis> cachedAnalysisOfFile(const MeshArgs& m, Evaluation& e, std::ostream& err) {
   auto cache = usableCache(m, err);
   if (!cache || cache->sourcePath != m.file || !std::holds_alternative<mesh::MixedMeshResult>(cache->mesh))
     return std::nullopt;
+  if (cache->sourceText == e.source->text) return cachedAnalysis(std::move(cache), e);
   auto source = std::make_shared<const SourceFile>(SourceFile{cache->sourcePath, cache->sourceText});
   auto cached = evaluateScript(source, {.overrides = {}, .buildGeometry = true});
   if (cached.diagnostics.hasErrors() || !cached.placed) return std::nullopt;
@@ -240,8 +247,7 @@ int mixedMeshCommand(const MeshArgs& m, Evaluation& e, std::ostream& out, std::o
       auto previous = cachedAnalysis(usableCache(m, err), old);
       if (!previous) previous = meshAnalysisToRemesh(old, options);
       if (!previous->result.mesh) {
-        err << *m.from << ": error: " << previous->result.error << "\n";
-        if (!previous->result.hint.empty()) err << "  hint: " << previous->result.hint << "\n";
+        reportFailure(*m.from, previous->result.error, previous->result.hint, err);
         return kExitScriptError;
       }
       result = remeshAnalysis(e, *previous, options).result;
@@ -252,15 +258,14 @@ int mixedMeshCommand(const MeshArgs& m, Evaluation& e, std::ostream& out, std::o
       result = fromScratch<mesh::MixedRemeshResult>(meshAnalysis(e, options));
       result.remesh.full = true;
     }
-  } else if (auto previous = m.full ? std::nullopt : cachedAnalysisOfFile(m, err)) {
+  } else if (auto previous = m.full ? std::nullopt : cachedAnalysisOfFile(m, e, err)) {
     from = mesh::meshCachePath(m.output);
     result = remeshAnalysis(e, *previous, options).result;
   } else {
     static_cast<mesh::MixedMeshResult&>(result) = meshAnalysis(e, options);
   }
   if (!result.mesh) {
-    err << m.file << ": error: " << result.error << "\n";
-    if (!result.hint.empty()) err << "  hint: " << result.hint << "\n";
+    reportFailure(m.file, result.error, result.hint, err);
     return kExitScriptError;
   }
   if (auto problem = mesh::writeMesh(*result.mesh, m.output, *mesh::meshFormatFor(m.output))) {
@@ -353,8 +358,7 @@ int meshCommand(const MeshArgs& m, std::ostream& out, std::ostream& err) {
                            terminal ? mesh::ProgressFn(drawProgress) : mesh::ProgressFn());
   if (terminal) std::fputs("\n", stderr);
   if (!result.mesh) {
-    err << m.file << ": error: " << result.error << "\n";
-    if (!result.hint.empty()) err << "  hint: " << result.hint << "\n";
+    reportFailure(m.file, result.error, result.hint, err);
     return kExitScriptError;
   }
   if (!writeOutputs(m, e, result, err)) return kExitScriptError;

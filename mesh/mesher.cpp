@@ -292,7 +292,6 @@ std::uint32_t faceOfTriangle(BoundarySearch& search, const TetMesh& mesh, const 
   return search.closest(centroidOf(mesh.points, f)).face;
 }
 
-// Per tet its feature, per boundary triangle (mesh.boundaryTriangles) its design face.
 // Which feature's material a point is (kernel::PointQuery::materialFeature).
 // Boundary points carry the rounding of the boundary's triangulation: a
 // point a millionth of a spacing outside a feature lies on it.
@@ -300,6 +299,7 @@ kernel::PointQuery materialQuery(const kernel::Model& model, const kernel::Place
   return kernel::PointQuery(model, placement, 1e-6 * spacing);
 }
 
+// Per tet its feature, per boundary triangle (mesh.boundaryTriangles) its design face.
 void assignAttributes(const Domain& domain, const kernel::Model& model, const kernel::Placement& placement,
                       double spacing, TetMesh& mesh) {
   kernel::PointQuery material = materialQuery(model, placement, spacing);
