@@ -99,16 +99,6 @@ void reportFailure(const std::string& file, const std::string& error, const std:
   if (!hint.empty()) err << "  hint: " << hint << "\n";
 }
 
-// What a cached mesh must have been made with to be remeshed from: the
-// view, the kind of sizing, the seed and the iterations (another seed or
-// iteration count asks for another mesh; the node density itself may
-// change, which remeshSolid handles).
-std::string cacheSettings(const MeshArgs& m) {
-  return std::string("view=") + (m.view == View::Design ? "design" : "analysis") +
-         " graded=" + (m.request.graded ? "1" : "0") + " seed=" + std::to_string(m.request.seed) +
-         " iterations=" + std::to_string(m.request.iterations);
-}
-
 // Where a remesh starts, and what to call it in reports.
 struct Origin {
   std::optional<MeshedDesign> design;  // none: mesh from scratch
@@ -133,7 +123,7 @@ std::optional<mesh::MeshCache> usableCache(const MeshArgs& m, std::ostream& err)
     return std::nullopt;
   }
   auto& cache = std::get<mesh::MeshCache>(read);
-  if (cache.settings != cacheSettings(m)) return std::nullopt;
+  if (cache.settings != cacheSettings(m.view, m.request)) return std::nullopt;
   return std::move(cache);
 }
 
@@ -272,7 +262,7 @@ int mixedMeshCommand(const MeshArgs& m, Evaluation& e, std::ostream& out, std::o
     err << "featc: " << *problem << "\n";
     return kExitScriptError;
   }
-  writeCache({m.file, e.source->text, cacheSettings(m), static_cast<const mesh::MixedMeshResult&>(result)}, m, err);
+  writeCache({m.file, e.source->text, cacheSettings(m.view, m.request), static_cast<const mesh::MixedMeshResult&>(result)}, m, err);
   std::ostringstream text;
   text << mixedMeshSummary(m.file, result);
   if (from) text << remeshSummary(result.remesh, whyFromScratch) << "  from " << *from << "\n";
@@ -338,7 +328,7 @@ bool writeOutputs(const MeshArgs& m, const Evaluation& e, const mesh::RemeshResu
       return false;
     }
   }
-  writeCache({m.file, e.source->text, cacheSettings(m), *result.mesh}, m, err);
+  writeCache({m.file, e.source->text, cacheSettings(m.view, m.request), *result.mesh}, m, err);
   return true;
 }
 

@@ -55,6 +55,12 @@ bool readMeshFlag(const std::vector<std::string>& args, std::size_t& i, MeshRequ
   return true;
 }
 
+std::string cacheSettings(View view, const MeshRequest& request) {
+  return std::string("view=") + (view == View::Design ? "design" : "analysis") +
+         " graded=" + (request.graded ? "1" : "0") + " seed=" + std::to_string(request.seed) +
+         " iterations=" + std::to_string(request.iterations);
+}
+
 mesh::MeshOptions meshOptions(const MeshRequest& request, const views::AnalysisSettings& settings) {
   mesh::MeshOptions o;
   o.vtm.iterations = request.iterations;

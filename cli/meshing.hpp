@@ -34,6 +34,13 @@ bool readMeshFlag(const std::vector<std::string>& args, std::size_t& i, MeshRequ
 
 mesh::MeshOptions meshOptions(const MeshRequest& request, const views::AnalysisSettings& settings);
 
+// What a cached mesh must have been made with to be remeshed from: the
+// view, the kind of sizing, the seed and the iterations (another seed or
+// iteration count asks for another mesh; the node density itself may
+// change, which remeshSolid handles). `featc mesh` and the REPL's `mesh -o`
+// write caches with it.
+std::string cacheSettings(View view, const MeshRequest& request);
+
 // A mesh with the model it was made from: what a remesh starts from.
 struct MeshedDesign {
   kernel::Model model;

@@ -264,12 +264,6 @@ std::string failureMessage(const std::string& error, const std::string& hint) {
   return error + (hint.empty() ? "" : "\n  hint: " + hint);
 }
 
-template <class Mesh>
-std::optional<std::string> writeKept(const Mesh& mesh, const std::optional<std::string>& output) {
-  if (!output) return std::nullopt;
-  return mesh::writeMesh(mesh, *output, *mesh::meshFormatFor(*output));
-}
-
 // The options of the analysis view's other mesher, for an edit that moves
 // the view to it: the same spacing, iterations and seed.
 mesh::MixedMeshOptions mixedOptionsOf(const mesh::MeshOptions& vtm) {
@@ -292,17 +286,31 @@ mesh::MeshOptions designOptionsOf(const mesh::MixedMeshOptions& mixed) {
 
 }  // namespace
 
-// The mesh of a result as the one kept, written to the kept output; an
-// error message when writing failed.
-std::optional<std::string> Session::keep(const mesh::RemeshResult& result) {
+std::optional<std::string> Session::keep(const mesh::RemeshResult& result, std::string& report) {
   mesh_->from = std::make_shared<const MeshedDesign>(keepMesh(current_, result));
-  return writeKept(*result.mesh, mesh_->output);
+  if (!mesh_->output) return std::nullopt;
+  return writeKept(*result.mesh, *result.mesh, report);
 }
 
-std::optional<std::string> Session::keep(MeshedAnalysis meshed) {
+std::optional<std::string> Session::keep(MeshedAnalysis meshed, std::string& report) {
   auto kept = std::make_shared<const MeshedAnalysis>(std::move(meshed));
   mesh_->from = kept;
-  return writeKept(*kept->result.mesh, mesh_->output);
+  if (!mesh_->output) return std::nullopt;
+  return writeKept(*kept->result.mesh, static_cast<const mesh::MixedMeshResult&>(kept->result), report);
+}
+
+// Beside the mesh, the cache that `featc mesh` of the same output remeshes
+// from, as after `featc mesh` itself: of the session's script with its
+// edits. Failing to write it is a warning, as there.
+template <class Mesh>
+std::optional<std::string> Session::writeKept(const Mesh& mesh, mesh::CachedMesh cached, std::string& report) const {
+  const std::string& output = *mesh_->output;
+  if (auto problem = mesh::writeMesh(mesh, output, *mesh::meshFormatFor(output))) return problem;
+  report += "wrote " + output + "\n";
+  mesh::MeshCache cache{source_->path, editedText(), mesh_->cacheSettings, std::move(cached)};
+  if (auto problem = mesh::writeMeshCache(cache, mesh::meshCachePath(output)))
+    report += "warning: " + *problem + " (the next featc mesh of " + output + " meshes from scratch)\n";
+  return std::nullopt;
 }
 
 EditOutcome Session::meshCurrent(const MeshRequest& request, const std::optional<std::string>& output, View view) {
@@ -329,10 +337,11 @@ EditOutcome Session::meshDesignView(const MeshRequest& request, const std::optio
   auto result = meshDesign(current_, options, nullptr);
   if (!result.mesh) return {false, failureMessage(result.error, result.hint)};
   if (!options.vtm.graded) options.size = result.stats.spacing;
-  mesh_ = KeptMesh{{}, options, mixedOptionsOf(options), output, result.stats.seconds, analysis};  // keep() fills in the mesh
+  View view = analysis ? View::Analysis : View::Design;
+  mesh_ = KeptMesh{{}, options, mixedOptionsOf(options), output, cacheSettings(view, request), result.stats.seconds,
+                   analysis};  // keep() fills in the mesh
   std::string message = meshSummary(current_.source->path, result);
-  if (auto problem = keep(result)) return {false, *problem};
-  if (output) message += "wrote " + *output + "\n";
+  if (auto problem = keep(result, message)) return {false, *problem};
   return {true, message};
 }
 
@@ -344,10 +353,10 @@ EditOutcome Session::meshMixedView(const MeshRequest& request, const std::option
   MeshedAnalysis meshed = meshAnalysisToRemesh(current_, options);
   if (!meshed.result.mesh) return {false, failureMessage(meshed.result.error, meshed.result.hint)};
   options.size = meshed.result.stats.spacing;  // edits remesh at this density, as meshDesignView's
-  mesh_ = KeptMesh{{}, designOptionsOf(options), options, output, meshed.result.stats.seconds, true};  // keep() fills in the mesh
+  mesh_ = KeptMesh{{}, designOptionsOf(options), options, output, cacheSettings(View::Analysis, request),
+                   meshed.result.stats.seconds, true};  // keep() fills in the mesh
   std::string message = mixedMeshSummary(current_.source->path, meshed.result);
-  if (auto problem = keep(std::move(meshed))) return {false, *problem};
-  if (output) message += "wrote " + *output + "\n";
+  if (auto problem = keep(std::move(meshed), message)) return {false, *problem};
   return {true, message};
 }
 
@@ -372,9 +381,9 @@ EditOutcome Session::remeshDesign(const MeshedDesign* previous) {
   message << "  " << result.mesh->points.size() << " nodes, " << result.mesh->tets.size()
           << " tets, q min " << q.qMin << " mean " << q.qMean << "; the last full mesh took " << mesh_->fullSeconds
           << " s\n";
-  if (auto problem = keep(result)) return {false, *problem};
-  if (mesh_->output) message << "wrote " << *mesh_->output << "\n";
-  return {true, message.str()};
+  std::string report = message.str();
+  if (auto problem = keep(result, report)) return {false, *problem};
+  return {true, report};
 }
 
 EditOutcome Session::remeshMixed(const MeshedAnalysis* previous) {
@@ -391,9 +400,9 @@ EditOutcome Session::remeshMixed(const MeshedAnalysis* previous) {
           << " tets, " << r.mesh->triangles.size() << " triangles, " << r.mesh->segments.size()
           << " segments, triangle q min " << r.stats.triangleQMin << " mean " << r.stats.triangleQMean
           << "; the last full mesh took " << mesh_->fullSeconds << " s\n";
-  if (auto problem = keep(std::move(meshed))) return {false, *problem};
-  if (mesh_->output) message << "wrote " << *mesh_->output << "\n";
-  return {true, message.str()};
+  std::string report = message.str();
+  if (auto problem = keep(std::move(meshed), report)) return {false, *problem};
+  return {true, report};
 }
 
 }  // namespace featc::cli

@@ -13,6 +13,7 @@
 #include "cli/analysis_mesh.hpp"
 #include "cli/meshing.hpp"
 #include "cli/pipeline.hpp"
+#include "mesh/cache.hpp"
 
 namespace featc::cli {
 
@@ -78,8 +79,13 @@ class Session {
   // became a solid, or a solid a plate).
   EditOutcome remeshDesign(const MeshedDesign* previous);
   EditOutcome remeshMixed(const MeshedAnalysis* previous);
-  std::optional<std::string> keep(const mesh::RemeshResult& result);
-  std::optional<std::string> keep(MeshedAnalysis meshed);
+  // Keep a result's mesh as the one to remesh from, and write it to the
+  // kept output: an error when it could not be written, else "wrote OUT"
+  // added to `report`.
+  std::optional<std::string> keep(const mesh::RemeshResult& result, std::string& report);
+  std::optional<std::string> keep(MeshedAnalysis meshed, std::string& report);
+  template <class Mesh>
+  std::optional<std::string> writeKept(const Mesh& mesh, mesh::CachedMesh cached, std::string& report) const;
 
   // What a remesh starts from: a mesh of the design (VTM) or of an analysis
   // view with plates or beams (the mixed mesher), with the model it was
@@ -90,7 +96,8 @@ class Session {
     Remeshable from;
     mesh::MeshOptions options;            // of a design mesh
     mesh::MixedMeshOptions mixedOptions;  // of an analysis view's
-    std::optional<std::string> output;    // rewritten after every remesh
+    std::optional<std::string> output;    // rewritten after every remesh, with its cache
+    std::string cacheSettings;            // the cache's: those of `featc mesh` with the same flags
     double fullSeconds = 0;               // how long the last mesh from scratch took
     bool analysis = false;                // of the analysis view: both options are set
   };

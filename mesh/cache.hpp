@@ -14,14 +14,16 @@
 
 namespace featc::mesh {
 
+// A tet mesh (the design, or an analysis view of solids), or an analysis
+// view's mixed mesh with what remeshAnalysisView needs of it: the mesh, its
+// stats, its edges' nodes and its solids' tet mesh (no error or hint).
+using CachedMesh = std::variant<TetMesh, MixedMeshResult>;
+
 struct MeshCache {
   std::string sourcePath;  // the script as it was named
   std::string sourceText;  // its text when it was meshed
   std::string settings;    // what must match to remesh (view, sizing), opaque here
-  // A tet mesh (the design, or an analysis view of solids), or an analysis
-  // view's mixed mesh with what remeshAnalysisView needs of it: the mesh, its
-  // stats, its edges' nodes and its solids' tet mesh (no error or hint).
-  std::variant<TetMesh, MixedMeshResult> mesh;
+  CachedMesh mesh;
 };
 
 // The cache file kept for an output path.

@@ -448,6 +448,58 @@ TEST_CASE("an edit that leaves the analysis view solids with an omitted feature 
   CHECK(readFile(out) == plate);
 }
 
+TEST_CASE("the REPL's mesh -o keeps the cache that featc mesh of the same output remeshes from", "[remesh][repl]") {
+  test::TempDir dir("featc_remesh_repl_cache");
+  std::string script = dir.file("rib.feat"), out = dir.file("rib.msh");
+  writeFile(script, ribScript("27"));
+  cli::Session session(std::make_shared<const SourceFile>(SourceFile{script, readFile(script)}));
+  REQUIRE(session.loaded());
+  cli::MeshRequest request;
+  request.nodes = 2000;
+  REQUIRE(session.meshCurrent(request, out).applied);
+  REQUIRE(std::filesystem::exists(mesh::meshCachePath(out)));
+  REQUIRE(session.setDesign("rib_h", "20").applied);
+  REQUIRE(session.remeshCurrent().applied);
+  std::string edited = readFile(out);
+
+  SECTION("the cache holds the edited script: saved, it is unchanged") {
+    REQUIRE_FALSE(session.save(std::nullopt));
+    json again = meshJson({script, "--nodes", "2000", "-o", out});
+    REQUIRE(again.contains("remesh"));
+    CHECK(again["remesh"]["from"] == mesh::meshCachePath(out));
+    CHECK(again["remesh"]["unchanged"] == true);
+    CHECK(readFile(out) == edited);
+  }
+  SECTION("unsaved, the script on disk is remeshed from the edited one") {
+    json back = meshJson({script, "--nodes", "2000", "-o", out});
+    REQUIRE(back.contains("remesh"));
+    CHECK(back["remesh"]["unchanged"] == false);
+    CHECK(back["remesh"]["reused"].get<int>() > back["nodes"].get<int>() / 2);
+    CHECK(volumeMatches(back));
+  }
+  SECTION("a cache that cannot be written is a warning; the mesh is written") {
+    std::filesystem::remove(mesh::meshCachePath(out));
+    std::filesystem::create_directories(mesh::meshCachePath(out) + "/in_the_way");
+    REQUIRE(session.setDesign("rib_h", "25").applied);
+    auto remeshed = session.remeshCurrent();
+    REQUIRE(remeshed.applied);
+    CHECK_THAT(remeshed.message, Catch::Contains("wrote " + out + "\nwarning: ") &&
+                                     Catch::Contains("(the next featc mesh of " + out + " meshes from scratch)"));
+    CHECK(readFile(out) != edited);
+  }
+}
+
+TEST_CASE("featc mesh warns when it cannot write the cache, and writes the mesh", "[remesh][cli]") {
+  test::TempDir dir("featc_remesh_cache_blocked");
+  std::string script = dir.file("rib.feat"), out = dir.file("rib.msh");
+  writeFile(script, ribScript("27"));
+  std::filesystem::create_directories(mesh::meshCachePath(out) + "/in_the_way");
+  Run r = featcMesh({script, "--nodes", "2000", "-o", out});
+  CHECK(r.code == 0);
+  CHECK_THAT(r.err, Catch::Contains("featc: warning: ") && Catch::Contains("(the next run meshes from scratch)"));
+  CHECK(std::filesystem::file_size(out) > 0);
+}
+
 TEST_CASE("the REPL meshes the bed's analysis view and remeshes its plates after an edit", "[remesh][repl][mixed]") {
   test::TempDir dir("featc_remesh_repl_mixed");
   std::string script = dir.file("bed.feat"), out = dir.file("bed.vtu");
@@ -470,6 +522,10 @@ TEST_CASE("the REPL meshes the bed's analysis view and remeshes its plates after
   auto undone = session.remeshCurrent();
   REQUIRE(undone.applied);
   CHECK_THAT(undone.message, Catch::StartsWith("remeshed: nothing changed, all "));
+  CHECK(readFile(out) == original);
+  // The session left the cache of its mixed mesh beside the output.
+  json again = meshJson({script, "--view", "analysis", "-o", out});
+  CHECK(again["remesh"]["unchanged"] == true);
   CHECK(readFile(out) == original);
 
   SECTION("graded sizing is for tet meshes") {
