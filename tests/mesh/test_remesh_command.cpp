@@ -306,16 +306,27 @@ TEST_CASE("the REPL remeshes after every edit once it has meshed", "[remesh][rep
   CHECK_THAT(err.str(), Catch::Contains("--nodes takes an integer"));
 }
 
-TEST_CASE("undo and redo bring back each state's mesh as it was, and a saved session goes on remeshing",
-          "[remesh][repl]") {
-  test::TempDir dir("featc_remesh_undo");
-  std::string script = dir.file("rib.feat"), out = dir.file("rib.msh");
+namespace {
+
+// The rib (27 from the front) written to `script`, loaded into a session
+// and meshed at 2,000 nodes into `out`.
+cli::Session meshedRib(const std::string& script, const std::string& out) {
   writeFile(script, ribScript("27"));
   cli::Session session(std::make_shared<const SourceFile>(SourceFile{script, readFile(script)}));
   REQUIRE(session.loaded());
   cli::MeshRequest request;
   request.nodes = 2000;
   REQUIRE(session.meshCurrent(request, out).applied);
+  return session;
+}
+
+}  // namespace
+
+TEST_CASE("undo and redo bring back each state's mesh as it was, and a saved session goes on remeshing",
+          "[remesh][repl]") {
+  test::TempDir dir("featc_remesh_undo");
+  std::string script = dir.file("rib.feat"), out = dir.file("rib.msh");
+  cli::Session session = meshedRib(script, out);
   std::string original = readFile(out);
 
   REQUIRE(session.setDesign("rib_h", "20").applied);
@@ -451,12 +462,7 @@ TEST_CASE("an edit that leaves the analysis view solids with an omitted feature 
 TEST_CASE("the REPL's mesh -o keeps the cache that featc mesh of the same output remeshes from", "[remesh][repl]") {
   test::TempDir dir("featc_remesh_repl_cache");
   std::string script = dir.file("rib.feat"), out = dir.file("rib.msh");
-  writeFile(script, ribScript("27"));
-  cli::Session session(std::make_shared<const SourceFile>(SourceFile{script, readFile(script)}));
-  REQUIRE(session.loaded());
-  cli::MeshRequest request;
-  request.nodes = 2000;
-  REQUIRE(session.meshCurrent(request, out).applied);
+  cli::Session session = meshedRib(script, out);
   REQUIRE(std::filesystem::exists(mesh::meshCachePath(out)));
   REQUIRE(session.setDesign("rib_h", "20").applied);
   REQUIRE(session.remeshCurrent().applied);
