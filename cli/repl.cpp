@@ -1,8 +1,11 @@
 #include "cli/repl.hpp"
 
+#include <unistd.h>
+
 #include <readline/history.h>
 #include <readline/readline.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
@@ -90,6 +93,16 @@ class LineReader {
 class Repl {
  public:
   Repl(Session& session, std::ostream& out) : session_(session), out_(out) {}
+
+  // On a terminal VTM's iterations are drawn on one line of standard error
+  // while a mesh or remesh runs, as featc mesh draws them; the line is
+  // ended when the command is done.
+  void drawProgressOnTerminal() {
+    session_.setProgress([this](const mesh::IterationStats& stats) {
+      drawProgress(stats);
+      progressDrawn_ = true;
+    });
+  }
 
   // False when the command ends the session.
   bool execute(const std::string& line) {
@@ -223,6 +236,7 @@ class Repl {
       throw CommandError{e.message};
     }
     EditOutcome outcome = session_.meshCurrent(request, output, view);
+    endProgressLine();
     if (!outcome.applied) throw CommandError{outcome.message};
     out_ << outcome.message;
   }
@@ -231,14 +245,21 @@ class Repl {
   void remeshAfterEdit() {
     if (!session_.hasMesh()) return;
     EditOutcome outcome = session_.remeshCurrent();
+    endProgressLine();
     if (!outcome.applied) throw CommandError{outcome.message};
     out_ << outcome.message;
+  }
+
+  void endProgressLine() {
+    if (progressDrawn_) std::fputs("\n", stderr);
+    progressDrawn_ = false;
   }
 
   void help(const std::string&, const std::vector<std::string>&) { out_ << kHelp; }
 
   Session& session_;
   std::ostream& out_;
+  bool progressDrawn_ = false;
 };
 
 }  // namespace
@@ -257,6 +278,7 @@ int runRepl(const std::string& path, std::istream& in, std::ostream& out, std::o
   if (interactive) out << "featc repl on " << path << " ('help' lists the commands)\n";
 
   Repl repl(session, out);
+  if (interactive && ::isatty(STDERR_FILENO)) repl.drawProgressOnTerminal();
   LineReader reader(in, interactive);
   bool failed = false;
   for (std::string line; reader.next(line); out.flush()) {

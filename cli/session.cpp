@@ -254,6 +254,7 @@ std::optional<std::string> Session::save(const std::optional<std::string>& path)
   // kept mesh is the mesh of the same design, so edits go on remeshing it.
   Session reloaded(std::make_shared<const SourceFile>(SourceFile{source_->path, text}));
   reloaded.mesh_ = std::move(mesh_);
+  reloaded.progress_ = std::move(progress_);
   *this = std::move(reloaded);
   return std::nullopt;
 }
@@ -334,7 +335,7 @@ EditOutcome Session::meshCurrent(const MeshRequest& request, const std::optional
 EditOutcome Session::meshDesignView(const MeshRequest& request, const std::optional<std::string>& output,
                                     bool analysis) {
   auto options = meshOptions(request, current_.abstraction.settings);
-  auto result = meshDesign(current_, options, nullptr);
+  auto result = meshDesign(current_, options, nullptr, progress_);
   if (!result.mesh) return {false, failureMessage(result.error, result.hint)};
   if (!options.vtm.graded) options.size = result.stats.spacing;
   View view = analysis ? View::Analysis : View::Design;
@@ -370,7 +371,7 @@ EditOutcome Session::remeshCurrent() {
 }
 
 EditOutcome Session::remeshDesign(const MeshedDesign* previous) {
-  auto result = meshDesign(current_, mesh_->options, previous);
+  auto result = meshDesign(current_, mesh_->options, previous, progress_);
   if (!result.mesh) return {false, "the remesh failed: " + failureMessage(result.error, result.hint)};
   std::ostringstream message;
   message.precision(4);

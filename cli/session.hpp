@@ -59,6 +59,10 @@ class Session {
   EditOutcome meshCurrent(const MeshRequest& request, const std::optional<std::string>& output,
                           View view = View::Design);
   bool hasMesh() const { return mesh_.has_value(); }
+  // Called after every iteration of VTM's loop while the design (or an
+  // analysis view of solids) is meshed or remeshed; the mixed mesher reports
+  // none.
+  void setProgress(mesh::ProgressFn progress) { progress_ = std::move(progress); }
   // Remeshes the kept mesh to the current design; on failure the kept mesh
   // stays, and remains what the next remesh starts from.
   EditOutcome remeshCurrent();
@@ -118,6 +122,7 @@ class Session {
   Edits edits_;
   std::vector<State> undo_, redo_;
   std::optional<KeptMesh> mesh_;
+  mesh::ProgressFn progress_;
 };
 
 }  // namespace featc::cli

@@ -357,6 +357,33 @@ TEST_CASE("undo and redo bring back each state's mesh as it was, and a saved ses
   CHECK_THAT(afterSave.message, Catch::Contains(" moved, "));
 }
 
+TEST_CASE("the session reports each VTM iteration of a mesh and of the remeshes after edits", "[remesh][repl]") {
+  test::TempDir dir("featc_remesh_progress");
+  std::string script = dir.file("rib.feat");
+  writeFile(script, ribScript("27"));
+  cli::Session session(std::make_shared<const SourceFile>(SourceFile{script, readFile(script)}));
+  REQUIRE(session.loaded());
+  std::vector<int> iterations;
+  session.setProgress([&](const mesh::IterationStats& s) { iterations.push_back(s.iteration); });
+  cli::MeshRequest request;
+  request.nodes = 2000;
+  request.iterations = 6;
+  REQUIRE(session.meshCurrent(request, std::nullopt).applied);
+  CHECK(iterations == std::vector<int>{1, 2, 3, 4, 5, 6});
+
+  iterations.clear();
+  REQUIRE(session.setDesign("rib_h", "20").applied);
+  REQUIRE(session.remeshCurrent().applied);
+  CHECK(iterations == std::vector<int>{1, 2, 3, 4, 5, 6});  // the local optimisation's
+
+  // Saving over the script keeps the session's progress report with its mesh.
+  iterations.clear();
+  REQUIRE_FALSE(session.save(std::nullopt));
+  REQUIRE(session.setDesign("rib_h", "25").applied);
+  REQUIRE(session.remeshCurrent().applied);
+  CHECK(iterations.size() == 6);
+}
+
 TEST_CASE("an edit that changes the volume much remeshes at the kept mesh's density", "[remesh][repl]") {
   test::TempDir dir("featc_remesh_density");
   std::string script = dir.file("rib.feat");
