@@ -308,12 +308,17 @@ TEST_CASE("the REPL remeshes after every edit once it has meshed", "[remesh][rep
 
 namespace {
 
-// The rib (27 from the front) written to `script`, loaded into a session
-// and meshed at 2,000 nodes into `out`.
-cli::Session meshedRib(const std::string& script, const std::string& out) {
+// A session over the rib (27 from the front), written to `script`.
+cli::Session ribSession(const std::string& script) {
   writeFile(script, ribScript("27"));
   cli::Session session(std::make_shared<const SourceFile>(SourceFile{script, readFile(script)}));
   REQUIRE(session.loaded());
+  return session;
+}
+
+// The same, meshed at 2,000 nodes into `out`.
+cli::Session meshedRib(const std::string& script, const std::string& out) {
+  cli::Session session = ribSession(script);
   cli::MeshRequest request;
   request.nodes = 2000;
   REQUIRE(session.meshCurrent(request, out).applied);
@@ -360,9 +365,7 @@ TEST_CASE("undo and redo bring back each state's mesh as it was, and a saved ses
 TEST_CASE("the session reports each VTM iteration of a mesh and of the remeshes after edits", "[remesh][repl]") {
   test::TempDir dir("featc_remesh_progress");
   std::string script = dir.file("rib.feat");
-  writeFile(script, ribScript("27"));
-  cli::Session session(std::make_shared<const SourceFile>(SourceFile{script, readFile(script)}));
-  REQUIRE(session.loaded());
+  cli::Session session = ribSession(script);
   std::vector<int> iterations;
   session.setProgress([&](const mesh::IterationStats& s) { iterations.push_back(s.iteration); });
   cli::MeshRequest request;
@@ -387,9 +390,7 @@ TEST_CASE("the session reports each VTM iteration of a mesh and of the remeshes 
 TEST_CASE("an edit that changes the volume much remeshes at the kept mesh's density", "[remesh][repl]") {
   test::TempDir dir("featc_remesh_density");
   std::string script = dir.file("rib.feat");
-  writeFile(script, ribScript("27"));
-  cli::Session session(std::make_shared<const SourceFile>(SourceFile{script, readFile(script)}));
-  REQUIRE(session.loaded());
+  cli::Session session = ribSession(script);
   cli::MeshRequest request;
   request.nodes = 2000;
   REQUIRE(session.meshCurrent(request, std::nullopt).applied);
