@@ -83,7 +83,7 @@ mesh::SolidMesher solidMesher(const Evaluation& e, const ViewGeometry& view, con
       return mesh::remeshSolid(previous->model, previous->placement, *from, *view.solids, e.model, e.placement, vtm,
                                {}, &solids);
     }
-    return fromScratch<mesh::RemeshResult>(mesh::meshSolid(*view.solids, e.model, e.placement, vtm));
+    return mesh::fromScratch<mesh::RemeshResult>(mesh::meshSolid(*view.solids, e.model, e.placement, vtm));
   };
 }
 

@@ -187,6 +187,7 @@ std::string mixedJsonDocument(const MeshArgs& m, const mesh::MixedRemeshResult& 
     j["remesh"] = {{"from", *from}, {"reused", rs.reused},       {"moved", rs.moved},
                    {"new", rs.fresh},  {"unchanged", rs.unchanged}, {"from_scratch", rs.full},
                    {"time_s", jsonNumber(rs.seconds)}};
+    if (rs.full) j["remesh"]["why_from_scratch"] = rs.whyFull;
   }
   return j.dump(2) + "\n";
 }
@@ -226,7 +227,6 @@ int mixedMeshCommand(const MeshArgs& m, Evaluation& e, std::ostream& out, std::o
                                  "' has plates or beams"};
   auto options = analysisMeshOptions(e, m.request.nodes, m.request.size, m.request.iterations, m.request.seed);
   mesh::MixedRemeshResult result;
-  std::string whyFromScratch(kDensityChanged);
   std::optional<std::string> from;  // what the mesh was remeshed from
   if (m.from) {
     from = *m.from;
@@ -244,9 +244,8 @@ int mixedMeshCommand(const MeshArgs& m, Evaluation& e, std::ostream& out, std::o
     } else {
       // Solids alone give the plates and beams nothing to be copied from,
       // as in the REPL after such an edit.
-      whyFromScratch = "the analysis view of '" + *m.from + "' has no plates or beams";
-      result = fromScratch<mesh::MixedRemeshResult>(meshAnalysis(e, options));
-      result.remesh.full = true;
+      result = mesh::fromScratch<mesh::MixedRemeshResult>(
+          meshAnalysis(e, options), "the analysis view of '" + *m.from + "' has no plates or beams");
     }
   } else if (auto previous = m.full ? std::nullopt : cachedAnalysisOfFile(m, e, err)) {
     from = mesh::meshCachePath(m.output);
@@ -265,7 +264,7 @@ int mixedMeshCommand(const MeshArgs& m, Evaluation& e, std::ostream& out, std::o
   writeCache({m.file, e.source->text, cacheSettings(m.view, m.request), static_cast<const mesh::MixedMeshResult&>(result)}, m, err);
   std::ostringstream text;
   text << mixedMeshSummary(m.file, result);
-  if (from) text << remeshSummary(result.remesh, whyFromScratch) << "  from " << *from << "\n";
+  if (from) text << remeshSummary(result.remesh) << "  from " << *from << "\n";
   text << "wrote " << m.output << "\n";
   out << (m.json ? mixedJsonDocument(m, result, from) : text.str());
   return kExitOk;
@@ -291,6 +290,7 @@ std::string jsonDocument(const MeshArgs& m, const mesh::RemeshResult& r, const O
                    {"new", s.fresh},      {"unchanged", s.unchanged}, {"from_scratch", s.full},
                    {"kept_elements", s.keptTets}, {"active_samples", s.activeSamples},
                    {"border_samples", s.borderSamples}, {"time_s", jsonNumber(s.seconds)}};
+    if (s.full) j["remesh"]["why_from_scratch"] = s.whyFull;
   }
   j["samples"] = {{"face", r.stats.faceSamples}, {"edge", r.stats.edgeSamples}, {"corners", r.stats.corners}};
   j["splits"] = r.stats.splits;

@@ -89,7 +89,7 @@ mesh::RemeshResult meshDesign(Evaluation& evaluation, const mesh::MeshOptions& o
   if (previous)
     return mesh::remeshSolid(previous->model, previous->placement, previous->mesh, *design, evaluation.model,
                              evaluation.placement, options, progress);
-  return fromScratch<mesh::RemeshResult>(
+  return mesh::fromScratch<mesh::RemeshResult>(
       mesh::meshSolid(*design, evaluation.model, evaluation.placement, options, progress));
 }
 
@@ -114,13 +114,13 @@ std::string meshSummary(const std::string& name, const mesh::MeshResult& r) {
   return out.str();
 }
 
-std::string remeshSummary(const mesh::RemeshStats& s, std::string_view whyFromScratch) {
+std::string remeshSummary(const mesh::RemeshStats& s) {
   std::ostringstream out;
   out.precision(4);
   if (s.unchanged) {
     out << "remeshed: nothing changed, all " << s.reused << " nodes reused";
   } else if (s.full) {
-    out << "meshed from scratch: " << whyFromScratch << ", " << s.fresh << " new nodes";
+    out << "meshed from scratch: " << s.whyFull << ", " << s.fresh << " new nodes";
   } else {
     out << "remeshed: " << s.reused << " nodes reused, " << s.moved << " moved, " << s.fresh << " new";
     if (s.spliced) out << ", " << s.keptTets << " elements kept";

@@ -54,27 +54,14 @@ struct MeshedDesign {
 mesh::RemeshResult meshDesign(Evaluation& evaluation, const mesh::MeshOptions& options,
                               const MeshedDesign* previous, const mesh::ProgressFn& progress = {});
 
-// A mesh made from scratch as a remesh's result (a RemeshResult of a
-// MeshResult, a MixedRemeshResult of a MixedMeshResult): every node new.
-template <class Remeshed, class Meshed>
-Remeshed fromScratch(Meshed meshed) {
-  Remeshed result;
-  static_cast<Meshed&>(result) = std::move(meshed);
-  if (result.mesh) result.remesh.fresh = result.mesh->points.size();
-  result.remesh.seconds = result.stats.seconds;
-  return result;
-}
-
 // The mesh of a result that has one, kept for the next remesh.
 MeshedDesign keepMesh(const Evaluation& evaluation, const mesh::RemeshResult& result);
 
 // "N nodes, M tets ... in T s", the volume and quality lines.
 std::string meshSummary(const std::string& name, const mesh::MeshResult& result);
-// Why a remesh meshed from scratch, unless another reason is given.
-inline constexpr std::string_view kDensityChanged = "the node density changed";
-// "remeshed: R nodes reused, M moved, F new in T s" (or that nothing changed).
-// `whyFromScratch` says why, when stats.full.
-std::string remeshSummary(const mesh::RemeshStats& stats, std::string_view whyFromScratch = kDensityChanged);
+// "remeshed: R nodes reused, M moved, F new in T s", that nothing changed,
+// or "meshed from scratch: WHY" (stats.full).
+std::string remeshSummary(const mesh::RemeshStats& stats);
 
 // The per-iteration progress line drawn on a terminal's standard error.
 void drawProgress(const mesh::IterationStats& stats);

@@ -780,9 +780,7 @@ MixedRemeshResult remeshAnalysisView(const kernel::Model& previousModel, const k
   double previousSpacing = previous.stats.spacing;
   if (!(previousSpacing > 0) || std::abs(*h / previousSpacing - 1) > kDensityTolerance) {
     // Another density changes every node: a mesh from scratch.
-    static_cast<MixedMeshResult&>(result) = meshAnalysisView(g, options, meshSolids);
-    result.remesh.full = true;
-    if (result.mesh) result.remesh.fresh = result.mesh->points.size();
+    result = fromScratch<MixedRemeshResult>(meshAnalysisView(g, options, meshSolids), "the node density changed");
   } else if (sameFeatures(previousModel, previousPlacement, model, placement) && sameGeometry(previousGeometry, g)) {
     static_cast<MixedMeshResult&>(result) = previous;
     result.remesh.unchanged = true;
@@ -794,6 +792,8 @@ MixedRemeshResult remeshAnalysisView(const kernel::Model& previousModel, const k
     static_cast<MixedMeshResult&>(result) =
         meshAtSpacing(g, options, previousSpacing, meshSolids, candidates, previousSolids, result.remesh);
     if (result.mesh) result.remesh.fresh = result.mesh->points.size() - result.remesh.reused - result.remesh.moved;
+    else result = fromScratch<MixedRemeshResult>(meshAnalysisView(g, options, meshSolids),
+                                                 "the remesh failed: " + result.error);
   }
   result.remesh.seconds = result.stats.seconds = secondsSince(started);
   return result;

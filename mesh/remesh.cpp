@@ -600,16 +600,13 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   double previousVolume = meshVolume(previous);
   double previousSpacing = nodeSpacing(previousVolume, previous.points.size());
   double asked = options.size ? *options.size : nodeSpacing(stats.modelVolume, *target);
-  if (options.vtm.graded || std::abs(asked / previousSpacing - 1) > kDensityTolerance) {
-    // Another density (or graded sizing, which copying does not follow):
-    // every node changes, so this is a mesh from scratch.
-    RemeshResult full;
-    static_cast<MeshResult&>(full) = meshSolid(solid, model, placement, options, progress);
-    full.remesh.full = true;
-    if (full.mesh) full.remesh.fresh = full.mesh->points.size();
-    full.remesh.seconds = full.stats.seconds;
-    return full;
-  }
+  // Another density (or graded sizing, which copying does not follow):
+  // every node changes, so this is a mesh from scratch.
+  auto meshFromScratch = [&](std::string why) {
+    return fromScratch<RemeshResult>(meshSolid(solid, model, placement, options, progress), std::move(why));
+  };
+  if (options.vtm.graded) return meshFromScratch("graded sizing was asked for");
+  if (std::abs(asked / previousSpacing - 1) > kDensityTolerance) return meshFromScratch("the node density changed");
   if (sameFeatures(previousModel, previousPlacement, model, placement) &&
       (!solids || samePieces(solids->before, solids->after))) {
     result.mesh = previous;
@@ -701,14 +698,20 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   result.remesh.moved = moved;
   ReusedConnectivity reused = reusedConnectivity(previous, copies, optimised.nodes, previousSpacing);
   timer.done("reuse", reused.previous.tets.size(), "previous tets");
-  if (finishSplicedStages(*domain, optimised, reused, model, placement, options, result, timer)) {
-    // Extraction may leave a node out of every element: take it from the
-    // new ones first, then from the moved ones.
-    std::size_t count = result.mesh->points.size();
-    result.remesh.reused = std::min(result.remesh.reused, count);
-    result.remesh.moved = std::min(result.remesh.moved, count - result.remesh.reused);
-    result.remesh.fresh = count - result.remesh.reused - result.remesh.moved;
+  if (!finishSplicedStages(*domain, optimised, reused, model, placement, options, result, timer)) {
+    // The copied and new nodes could not be meshed (a face that moved in by
+    // less than a spacing has lost the boundary nodes it had): the mesher
+    // from scratch may still mesh the model.
+    RemeshResult full = meshFromScratch("the remesh failed: " + result.error);
+    full.remesh.seconds += timer.total();
+    return full;
   }
+  // Extraction may leave a node out of every element: take it from the
+  // new ones first, then from the moved ones.
+  std::size_t count = result.mesh->points.size();
+  result.remesh.reused = std::min(result.remesh.reused, count);
+  result.remesh.moved = std::min(result.remesh.moved, count - result.remesh.reused);
+  result.remesh.fresh = count - result.remesh.reused - result.remesh.moved;
   result.remesh.seconds = stats.seconds = timer.total();
   return result;
 }

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "kernel/analysis_shape.hpp"
@@ -27,9 +28,11 @@ struct RemeshStats {
   std::size_t fresh = 0;   // new nodes (the newcells, splits; all of them when `full`)
   // The node density asked for differs from the previous mesh's by more than
   // kDensityTolerance in spacing, or graded sizing is asked for, or the
-  // previous mesh has nothing to copy from (a mixed mesh from solids only):
-  // the model was meshed from scratch and every node is new.
+  // previous mesh has nothing to copy from (a mixed mesh from solids only),
+  // or the copied nodes could not be meshed: the model was meshed from
+  // scratch and every node is new. `whyFull` says which.
   bool full = false;
+  std::string whyFull;
   // Nothing changed: the previous mesh itself, every node reused.
   bool unchanged = false;
   std::size_t activeSamples = 0, borderSamples = 0;  // boundary samples that pulled
@@ -44,6 +47,20 @@ struct RemeshStats {
 struct RemeshResult : MeshResult {
   RemeshStats remesh;
 };
+
+// A mesh made from scratch as a remesh's result (a RemeshResult of a
+// MeshResult, a MixedRemeshResult of a MixedMeshResult): every node new.
+// With `whyFull` it stands in for a remesh that did not copy (RemeshStats::full).
+template <class Remeshed, class Meshed>
+Remeshed fromScratch(Meshed meshed, std::string whyFull = {}) {
+  Remeshed result;
+  static_cast<Meshed&>(result) = std::move(meshed);
+  if (result.mesh) result.remesh.fresh = result.mesh->points.size();
+  result.remesh.full = !whyFull.empty();
+  result.remesh.whyFull = std::move(whyFull);
+  result.remesh.seconds = result.stats.seconds;
+  return result;
+}
 
 // Relative change of the node spacing (the previous mesh's against the one
 // `options` asks for: options.size, else options.vtm.nodes over the modified
@@ -63,7 +80,9 @@ struct AnalysisSolids {
 // `solids` the solids of its analysis view) from `previous`, the mesh of
 // `previousModel` placed by `previousPlacement` (meshSolid's or
 // remeshSolid's result). `options` as for meshSolid; new nodes get the
-// previous mesh's density. Failures as meshSolid's.
+// previous mesh's density. When the copied and new nodes cannot be meshed
+// (the boundary check fails on them), the model is meshed from scratch:
+// failures are meshSolid's.
 RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Placement& previousPlacement,
                          const TetMesh& previous, const kernel::Solid& solid, const kernel::Model& model,
                          const kernel::Placement& placement, const MeshOptions& options,

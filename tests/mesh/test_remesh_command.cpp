@@ -11,6 +11,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/mesh_command.hpp"
+#include "cli/meshing.hpp"
 #include "cli/repl.hpp"
 #include "cli/session.hpp"
 #include "mesh/cache.hpp"
@@ -119,6 +120,41 @@ TEST_CASE("meshing an edited script again remeshes from the cache beside the out
     json longer = meshJson({script, "--nodes", "2000", "--seed", "7", "--iterations", "12", "-o", out});
     CHECK_FALSE(longer.contains("remesh"));
   }
+}
+
+TEST_CASE("a remesh whose nodes cannot be meshed is meshed from scratch instead", "[remesh][cli]") {
+  // The bed's design at 12,000 nodes: its boards are some 1.6 spacings
+  // thick, and thinning them from 20 to 18 cuts away the copied boundary
+  // nodes of every board face that moved in, which the new faces then lack.
+  test::TempDir dir("featc_remesh_fallback");
+  std::string script = dir.file("bed.feat"), out = dir.file("bed.msh"), full = dir.file("full.msh");
+  std::string bed = readFile(std::string(FEATC_SOURCE_DIR) + "/examples/bed.feat");
+  writeFile(script, bed);
+  json first = meshJson({script, "--nodes", "12000", "-o", out});
+  std::string size = std::to_string(first["spacing"].get<double>());
+  auto at = bed.find("param t  = 20;");
+  REQUIRE(at != std::string::npos);
+  writeFile(script, bed.replace(at, 14, "param t  = 18;"));
+
+  json thinner = meshJson({script, "--size", size, "-o", out});
+  REQUIRE(thinner["remesh"]["from_scratch"] == true);
+  CHECK_THAT(thinner["remesh"]["why_from_scratch"].get<std::string>(),
+             Catch::StartsWith("the remesh failed: the mesh does not follow design face"));
+  CHECK(thinner["remesh"]["new"] == thinner["nodes"]);
+  CHECK(volumeMatches(thinner));
+  CHECK(thinner["quality"]["q_min"].get<double>() >= 0.1);
+  // The mesh from scratch is the one --full makes.
+  meshJson({script, "--size", size, "--full", "-o", full});
+  CHECK(readFile(out) == readFile(full));
+}
+
+TEST_CASE("a mesh from scratch in place of a remesh says why", "[remesh][cli]") {
+  mesh::RemeshStats stats;
+  stats.full = true;
+  stats.whyFull = "the node density changed";
+  stats.fresh = 5;
+  stats.seconds = 1.5;
+  CHECK(cli::remeshSummary(stats) == "meshed from scratch: the node density changed, 5 new nodes in 1.5 s\n");
 }
 
 TEST_CASE("featc mesh --from OLD.feat remeshes from OLD's mesh", "[remesh][cli]") {
