@@ -827,6 +827,47 @@ TEST_CASE("an edit of the table's legs remeshes its top with a worst triangle ne
   CHECK(rr.stats.triangleQMin > full.stats.triangleQMin - 0.06);
 }
 
+namespace {
+
+// VTM of an evaluation's analysis solids from scratch at the mixed mesher's
+// h; a remesh from a previous mesh of them fails.
+mesh::SolidMesher solidsFromScratchOnly(cli::Evaluation& e) {
+  auto solids = kernel::solidsOf(*cli::viewShape(e, cli::View::Analysis));
+  REQUIRE(solids);
+  return [&e, solids = *solids](double h, const mesh::TetMesh* previous) {
+    mesh::RemeshResult r;
+    if (previous) {
+      r.error = "no luck";
+      return r;
+    }
+    mesh::MeshOptions options;
+    options.size = h;
+    return mesh::fromScratch<mesh::RemeshResult>(mesh::meshSolid(solids, e.model, e.placement, options));
+  };
+}
+
+}  // namespace
+
+TEST_CASE("a remesh of the analysis view whose solids cannot be remeshed is meshed from scratch",
+          "[mesh][mixed][remesh]") {
+  auto before = evaluationOf(test::example("rib"));
+  std::string edited = test::example("rib");
+  auto at = edited.find("param l = 60;");
+  REQUIRE(at != std::string::npos);
+  auto after = evaluationOf(edited.replace(at, 13, "param l = 70;"));
+  Geometry g = geometryOf(before), longer = geometryOf(after);
+  auto previous = mesh::meshAnalysisView(g, sized(5), solidsFromScratchOnly(before));
+  REQUIRE(previous.solids);
+  auto rr = mesh::remeshAnalysisView(before.model, before.placement, g, previous, longer, after.model, after.placement,
+                                     sized(5), solidsFromScratchOnly(after));
+  INFO(rr.error);
+  REQUIRE(rr.mesh);
+  CHECK(rr.remesh.full);
+  CHECK(rr.remesh.whyFull == "the remesh failed: the solids of the analysis view could not be meshed: no luck");
+  CHECK(rr.remesh.fresh == rr.mesh->points.size());
+  CHECK(rr.mesh->points == mesh::meshAnalysisView(longer, sized(5), solidsFromScratchOnly(after)).mesh->points);
+}
+
 TEST_CASE("remeshing the analysis view at another density meshes from scratch; an empty previous mesh fails",
           "[mesh][mixed][remesh]") {
   auto e = evaluationOf(test::example("bed"));
