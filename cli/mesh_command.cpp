@@ -261,7 +261,9 @@ int mixedMeshCommand(const MeshArgs& m, Evaluation& e, std::ostream& out, std::o
     err << "featc: " << *problem << "\n";
     return kExitScriptError;
   }
-  writeCache({m.file, e.source->text, cacheSettings(m.view, m.request), static_cast<const mesh::MixedMeshResult&>(result)}, m, err);
+  writeCache({m.file, e.source->text, cacheSettings(m.view, m.request),
+              static_cast<const mesh::MixedMeshResult&>(result)},
+             m, err);
   std::ostringstream text;
   text << mixedMeshSummary(m.file, result);
   if (from) text << remeshSummary(result.remesh) << "  from " << *from << "\n";
