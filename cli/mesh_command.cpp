@@ -168,6 +168,18 @@ Origin originOf(const MeshArgs& m, const mesh::MeshOptions& options, std::ostrea
   return {cachedDesign(std::move(*cache)), mesh::meshCachePath(m.output)};
 }
 
+// The --json document's "remesh": what the mesh was remeshed from and how;
+// `detail` (a tet mesh's kept elements and pulling samples) goes before the time.
+nlohmann::ordered_json remeshJson(const std::string& from, const mesh::RemeshStats& s,
+                                  const nlohmann::ordered_json& detail = nlohmann::ordered_json::object()) {
+  nlohmann::ordered_json j = {{"from", from},           {"reused", s.reused},       {"moved", s.moved},
+                              {"new", s.fresh},         {"unchanged", s.unchanged}, {"from_scratch", s.full}};
+  for (const auto& [key, value] : detail.items()) j[key] = value;
+  j["time_s"] = jsonNumber(s.seconds);
+  if (s.full) j["why_from_scratch"] = s.whyFull;
+  return j;
+}
+
 std::string mixedJsonDocument(const MeshArgs& m, const mesh::MixedRemeshResult& r,
                               const std::optional<std::string>& from) {
   const mesh::MixedMesh& mm = *r.mesh;
@@ -182,13 +194,7 @@ std::string mixedJsonDocument(const MeshArgs& m, const mesh::MixedRemeshResult& 
   j["model_length"] = jsonNumber(s.modelLength);
   j["junction_edges"] = s.junctionEdges;
   j["quality"] = {{"triangle_q_min", jsonNumber(s.triangleQMin)}, {"triangle_q_mean", jsonNumber(s.triangleQMean)}};
-  if (from) {
-    const mesh::RemeshStats& rs = r.remesh;
-    j["remesh"] = {{"from", *from}, {"reused", rs.reused},       {"moved", rs.moved},
-                   {"new", rs.fresh},  {"unchanged", rs.unchanged}, {"from_scratch", rs.full},
-                   {"time_s", jsonNumber(rs.seconds)}};
-    if (rs.full) j["remesh"]["why_from_scratch"] = rs.whyFull;
-  }
+  if (from) j["remesh"] = remeshJson(*from, r.remesh);
   return j.dump(2) + "\n";
 }
 
@@ -288,11 +294,10 @@ std::string jsonDocument(const MeshArgs& m, const mesh::RemeshResult& r, const O
                   {"q_histogram", q.qHistogram},         {"dihedral_histogram", q.dihedralHistogram}};
   if (origin.design) {
     const mesh::RemeshStats& s = r.remesh;
-    j["remesh"] = {{"from", origin.name}, {"reused", s.reused},       {"moved", s.moved},
-                   {"new", s.fresh},      {"unchanged", s.unchanged}, {"from_scratch", s.full},
-                   {"kept_elements", s.keptTets}, {"active_samples", s.activeSamples},
-                   {"border_samples", s.borderSamples}, {"time_s", jsonNumber(s.seconds)}};
-    if (s.full) j["remesh"]["why_from_scratch"] = s.whyFull;
+    j["remesh"] = remeshJson(origin.name, s,
+                             {{"kept_elements", s.keptTets},
+                              {"active_samples", s.activeSamples},
+                              {"border_samples", s.borderSamples}});
   }
   j["samples"] = {{"face", r.stats.faceSamples}, {"edge", r.stats.edgeSamples}, {"corners", r.stats.corners}};
   j["splits"] = r.stats.splits;

@@ -778,9 +778,12 @@ MixedRemeshResult remeshAnalysisView(const kernel::Model& previousModel, const k
   auto h = spacingOf(g, options, static_cast<bool>(meshSolids), result);
   if (!h) return result;
   double previousSpacing = previous.stats.spacing;
+  auto meshFromScratch = [&](std::string why) {
+    return fromScratch<MixedRemeshResult>(meshAnalysisView(g, options, meshSolids), std::move(why));
+  };
   if (!(previousSpacing > 0) || std::abs(*h / previousSpacing - 1) > kDensityTolerance) {
     // Another density changes every node: a mesh from scratch.
-    result = fromScratch<MixedRemeshResult>(meshAnalysisView(g, options, meshSolids), "the node density changed");
+    result = meshFromScratch("the node density changed");
   } else if (sameFeatures(previousModel, previousPlacement, model, placement) && sameGeometry(previousGeometry, g)) {
     static_cast<MixedMeshResult&>(result) = previous;
     result.remesh.unchanged = true;
@@ -791,9 +794,12 @@ MixedRemeshResult remeshAnalysisView(const kernel::Model& previousModel, const k
     const TetMesh* previousSolids = previous.solids ? &*previous.solids : nullptr;
     static_cast<MixedMeshResult&>(result) =
         meshAtSpacing(g, options, previousSpacing, meshSolids, candidates, previousSolids, result.remesh);
-    if (result.mesh) result.remesh.fresh = result.mesh->points.size() - result.remesh.reused - result.remesh.moved;
-    else result = fromScratch<MixedRemeshResult>(meshAnalysisView(g, options, meshSolids),
-                                                 "the remesh failed: " + result.error);
+    if (result.mesh) {
+      result.remesh.fresh = result.mesh->points.size() - result.remesh.reused - result.remesh.moved;
+    } else {
+      // Nodes the remesh could not mesh: the mesher from scratch may still mesh the view.
+      result = meshFromScratch("the remesh failed: " + result.error);
+    }
   }
   result.remesh.seconds = result.stats.seconds = secondsSince(started);
   return result;

@@ -600,11 +600,11 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   double previousVolume = meshVolume(previous);
   double previousSpacing = nodeSpacing(previousVolume, previous.points.size());
   double asked = options.size ? *options.size : nodeSpacing(stats.modelVolume, *target);
-  // Another density (or graded sizing, which copying does not follow):
-  // every node changes, so this is a mesh from scratch.
   auto meshFromScratch = [&](std::string why) {
     return fromScratch<RemeshResult>(meshSolid(solid, model, placement, options, progress), std::move(why));
   };
+  // Another density (or graded sizing, which copying does not follow):
+  // every node changes, so this is a mesh from scratch.
   if (options.vtm.graded) return meshFromScratch("graded sizing was asked for");
   if (std::abs(asked / previousSpacing - 1) > kDensityTolerance) return meshFromScratch("the node density changed");
   if (sameFeatures(previousModel, previousPlacement, model, placement) &&
