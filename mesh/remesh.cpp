@@ -51,6 +51,15 @@ constexpr std::size_t kHaloLayers = 1;
 // thin newcell beside them, filled as well, gave the new face half as many
 // nodes again (docs/mesh.md, *New nodes beside copied ones*).
 constexpr double kFillClearance = 0.6;
+// A seed on a bare face takes a copy off the boundary this close (of h):
+// the boundary node of a face that moved out by less than that.
+constexpr double kSnap = 0.6;
+// How far (of the count) a remesh's nodes may miss a mesh from scratch's
+// count before matchNodeCount corrects them.
+constexpr double kCountTolerance = 0.01;
+// A node matchNodeCount adds lies half a spacing inside a boundary node, and
+// no nearer than this (of h) to any other.
+constexpr double kAddClearance = 0.4;
 
 // Both models' point queries: where a feature's difference is
 // persistent-identical.
@@ -165,14 +174,19 @@ std::vector<CopiedNode> copyNodes(const TetMesh& previous, const Domain& domain,
   return copied;
 }
 
-// Three numbers in [0, 1) for grid cell `cell`: splitmix64 of the cell and
+// Splitmix64 of i and the seed: random bits that need no generator's state.
+std::uint64_t scrambled(std::uint64_t i, std::uint32_t seed) {
+  std::uint64_t z = i + (static_cast<std::uint64_t>(seed) + 1) * 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+// Three numbers in [0, 1) for grid cell `cell`, scrambled from the cell and
 // the seed. Every cell of the box draws its point before the queries tell
 // whether it lies in a newcell; a generator's draws cost as much as them.
 std::array<double, 3> cellFractions(std::uint64_t cell, std::uint32_t seed) {
-  std::uint64_t z = cell + (static_cast<std::uint64_t>(seed) + 1) * 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  z ^= z >> 31;
+  std::uint64_t z = scrambled(cell, seed);
   constexpr std::uint64_t kBits = (1ULL << 21) - 1;
   constexpr double kScale = 1.0 / (1ULL << 21);
   return {static_cast<double>(z >> 43) * kScale, static_cast<double>((z >> 22) & kBits) * kScale,
@@ -295,6 +309,13 @@ std::vector<bool> besideOtherOrigin(const Domain& domain, double spacing, const 
   return beside;
 }
 
+// The face and edge samples (indices into the domain's) where a change left
+// the modified model's boundary without copied nodes of its own.
+struct BareSamples {
+  std::vector<std::uint32_t> edge, face;
+  std::vector<std::uint32_t> offBoundary;  // the copied boundary nodes no longer on the boundary
+};
+
 // Thesis 6.5: the copied nodes that need attention, freed.
 //  - next to a copied node of another origin (a face between copies), when
 //    the step between them stays inside the model;
@@ -308,10 +329,12 @@ std::vector<bool> besideOtherOrigin(const Domain& domain, double spacing, const 
 //    before, and the previous mesh merely placed an interior node nearest;
 //  - near a model corner no copy supplied (`added`, after the copies).
 // Copied boundary nodes that stay fixed get the modified model's face or
-// curve as their entity. Returns the number of nodes freed.
-std::size_t freeCopiedNodes(const Domain& domain, double spacing, std::vector<Node>& nodes,
-                            const std::vector<std::size_t>& origin, std::size_t added, const NodeGrid& grid,
-                            const NearestNodes& nearest) {
+// curve as their entity. The samples whose nearest node is a copy, with no
+// copy still on their face or curve within a neighbour's step, go into
+// `bare`.
+void freeCopiedNodes(const Domain& domain, double spacing, std::vector<Node>& nodes,
+                     const std::vector<std::size_t>& origin, std::size_t added, const NodeGrid& grid,
+                     const NearestNodes& nearest, BareSamples& bare) {
   std::size_t copied = origin.size();
   std::vector<bool> freed = besideOtherOrigin(domain, spacing, nodes, origin, grid);
   std::vector<bool> offBoundary(copied, false);
@@ -338,30 +361,173 @@ std::size_t freeCopiedNodes(const Domain& domain, double spacing, std::vector<No
     auto onFace = [&s](const Node& n) {
       return n.kind == NodeKind::Edge || n.kind == NodeKind::Corner || (n.kind == NodeKind::Face && n.entity == s.entity);
     };
-    if (i < copied && !isBoundary(nodes[i].kind) && !copiedNear(s.p, onFace)) freed[i] = true;
+    if (i >= copied || (!offBoundary[i] && onFace(nodes[i])) || copiedNear(s.p, onFace)) continue;
+    bare.face.push_back(static_cast<std::uint32_t>(k));
+    if (!isBoundary(nodes[i].kind)) freed[i] = true;
   }
   for (std::size_t k = 0; k < nearest.edge.size(); ++k) {
     const Sample& s = domain.edgeSamples()[k];
     std::uint32_t i = nearest.edge[k];
     if (i >= copied || nodes[i].kind == NodeKind::Corner) continue;
-    if (onCurve(nodes[i], s.entity)) nodes[i].entity = s.entity;
-    else if (!copiedNear(s.p, [&](const Node& n) { return onCurve(n, s.entity); })) freed[i] = true;
+    if (onCurve(nodes[i], s.entity)) {
+      nodes[i].entity = s.entity;
+    } else if (!copiedNear(s.p, [&](const Node& n) { return onCurve(n, s.entity); })) {
+      freed[i] = true;
+      bare.edge.push_back(static_cast<std::uint32_t>(k));
+    }
   }
   for (std::uint32_t a = 0; a < copied; ++a)
-    if (offBoundary[a]) freed[a] = true;
+    if (offBoundary[a]) {
+      freed[a] = true;
+      bare.offBoundary.push_back(a);
+    }
   for (std::uint32_t a = 0; a < copied; ++a)
     if (nodes[a].kind == NodeKind::Edge && nodes[a].entity == UINT32_MAX) freed[a] = true;
   for (std::size_t c = copied; c < copied + added; ++c)
     grid.within(nodes[c].p, spacing, [&](std::uint32_t a) {
       if (a < copied) freed[a] = true;
     });
-  std::size_t count = 0;
   for (std::uint32_t a = 0; a < copied; ++a)
-    if (freed[a] && nodes[a].fixed && nodes[a].kind != NodeKind::Corner) {
-      nodes[a].fixed = false;
-      ++count;
+    if (freed[a] && nodes[a].kind != NodeKind::Corner) nodes[a].fixed = false;
+}
+
+// Seeds for the boundary that a change left bare, as a mesh from scratch
+// seeds its boundary (distributeNodes). A face that moved in by less than a
+// spacing lost its copied boundary nodes, and pulling the interior layer
+// onto it left its wall a layer short; a face (or curve) that moved out by
+// less than a spacing left its boundary nodes just inside it, within
+// `snap`. So first each bare curve sample not within `radius` of a seed
+// takes the nearest copied boundary node within `snap` onto the curve; then
+// the copied boundary nodes off the boundary by at most `snap`, with a bare
+// face sample within `radius`, go onto the boundary; then the bare face
+// samples not within `radius` of any of these become new free nodes
+// (greedy Poisson-disk seeds, in the samples' order). The nodes taken are
+// freed and listed in `taken`; returns the new ones.
+std::vector<Node> seedBareBoundary(const Domain& domain, double radius, double snap, std::vector<Node>& nodes,
+                                   std::size_t copied, const NodeGrid& grid, const BareSamples& bare,
+                                   std::vector<std::uint32_t>& taken) {
+  Buckets cells = bucketsOver(domain.box(), radius);
+  using PointsByCell = std::unordered_map<std::size_t, std::vector<Vec3>>;  // only the cells near the bare boundary
+  auto near = [&](const PointsByCell& points, const Vec3& p, double r) {
+    bool found = false;
+    cells.around(p, [&](std::size_t b) {
+      auto cell = points.find(b);
+      if (cell == points.end()) return;
+      for (const Vec3& q : cell->second) found = found || distance(p, q) < r;
+    });
+    return found;
+  };
+  PointsByCell seeds, bareFace;
+  auto addSeed = [&](const Vec3& p) { seeds[cells.index(cells.at(p))].push_back(p); };
+  auto take = [&](std::uint32_t j, const Vec3& at) {
+    nodes[j].p = at;
+    nodes[j].fixed = false;
+    taken.push_back(j);
+    addSeed(at);
+  };
+  std::vector<bool> takenAlready(copied, false);
+  for (std::uint32_t k : bare.edge) {
+    const Sample& s = domain.edgeSamples()[k];
+    if (near(seeds, s.p, radius)) continue;
+    std::optional<std::uint32_t> nearest;
+    double nearestDistance = snap;
+    grid.within(s.p, snap, [&](std::uint32_t j) {
+      if (j >= copied || takenAlready[j] || !isBoundary(nodes[j].kind) || nodes[j].kind == NodeKind::Corner) return;
+      double d = distance(nodes[j].p, s.p);
+      if (d > nearestDistance) return;
+      nearest = j;
+      nearestDistance = d;
+    });
+    if (nearest) {
+      takenAlready[*nearest] = true;
+      take(*nearest, domain.closestOnCurve(s.entity, nodes[*nearest].p));
     }
-  return count;
+  }
+  for (std::uint32_t k : bare.face) {
+    const Vec3& p = domain.faceSamples()[k].p;
+    bareFace[cells.index(cells.at(p))].push_back(p);
+  }
+  for (std::uint32_t j : bare.offBoundary) {
+    if (takenAlready[j]) continue;
+    BoundaryPoint b = domain.closestBoundaryPoint(nodes[j].p);
+    if (b.distance > snap || !near(bareFace, b.point, radius) || near(seeds, b.point, 0.5 * radius)) continue;
+    take(j, b.point);
+  }
+  std::vector<Node> fresh;
+  for (std::uint32_t k : bare.face) {
+    const Sample& s = domain.faceSamples()[k];
+    if (near(seeds, s.p, radius)) continue;
+    fresh.push_back({s.p, NodeKind::Interior, false, UINT32_MAX});
+    addSeed(s.p);
+  }
+  return fresh;
+}
+
+// The seeds of a bare boundary give a face that moved in the boundary layer
+// it lost, while its wall keeps the interior layers it had: too many nodes
+// for the thinner wall. A face that moved out gets its old boundary layer
+// back, but not the nodes of the volume it gained. Where the node count
+// misses `target`, a mesh from scratch's, by more than kCountTolerance, this
+// drops the interior copies nearest the new seeds, or adds nodes half a
+// spacing inside the copies the seeds took, until it matches. Keeps `origin`
+// (of the first nodes, the copies) in step.
+void matchNodeCount(const Domain& domain, double spacing, std::size_t target, std::vector<Node>& nodes,
+                    std::vector<std::size_t>& origin, std::size_t firstSeed, const std::vector<std::uint32_t>& taken,
+                    std::uint32_t seed) {
+  double tolerance = kCountTolerance * static_cast<double>(target);
+  double miss = static_cast<double>(nodes.size()) - static_cast<double>(target);
+  if (std::abs(miss) <= tolerance) return;
+  NodeGrid grid(nodes, spacing);
+  std::size_t copied = origin.size();
+  if (miss > 0) {
+    std::vector<std::pair<double, std::uint32_t>> beside;  // (distance to the nearest seed, copy)
+    std::vector<double> closest(copied, std::numeric_limits<double>::infinity());
+    for (std::size_t k = firstSeed; k < nodes.size(); ++k)
+      grid.within(nodes[k].p, spacing, [&](std::uint32_t j) {
+        if (j < copied && nodes[j].kind == NodeKind::Interior)
+          closest[j] = std::min(closest[j], distance(nodes[j].p, nodes[k].p));
+      });
+    for (std::uint32_t j = 0; j < copied; ++j)
+      if (std::isfinite(closest[j])) beside.push_back({closest[j], j});
+    std::sort(beside.begin(), beside.end());
+    beside.resize(std::min(beside.size(), static_cast<std::size_t>(miss)));
+    std::vector<bool> drop(nodes.size(), false);
+    for (auto [d, j] : beside) drop[j] = true;
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      if (drop[i]) continue;
+      if (i < copied) origin[kept] = origin[i];
+      nodes[kept++] = nodes[i];
+    }
+    nodes.resize(kept);
+    origin.resize(copied - beside.size());
+    return;
+  }
+  std::vector<std::uint32_t> order(taken);
+  std::sort(order.begin(), order.end(), [seed](std::uint32_t a, std::uint32_t b) {
+    return scrambled(a, seed) < scrambled(b, seed);
+  });
+  Buckets cells = bucketsOver(domain.box(), spacing);
+  std::unordered_map<std::size_t, std::vector<Vec3>> added;  // by cell
+  std::vector<Node> fresh;
+  auto clear = [&](const Vec3& p) {
+    bool free = !grid.any(p, kAddClearance * spacing, [](std::uint32_t) { return true; });
+    cells.around(p, [&](std::size_t b) {
+      auto cell = added.find(b);
+      if (cell != added.end())
+        for (const Vec3& q : cell->second) free = free && distance(p, q) >= kAddClearance * spacing;
+    });
+    return free;
+  };
+  for (std::uint32_t j : order) {
+    if (static_cast<double>(fresh.size()) >= -miss) break;
+    BoundaryPoint b = domain.closestBoundaryPoint(nodes[j].p);
+    Vec3 p = nodes[j].p - 0.5 * spacing * b.normal;
+    if (!domain.inside(p) || !clear(p)) continue;
+    added[cells.index(cells.at(p))].push_back(p);
+    fresh.push_back({p, NodeKind::Interior, false, UINT32_MAX});
+  }
+  nodes.insert(nodes.end(), fresh.begin(), fresh.end());
 }
 
 // The corners of the modified model: a copied corner at one stays (fixed);
@@ -526,6 +692,15 @@ double meshVolume(const TetMesh& mesh) {
   return v;
 }
 
+double boundaryArea(const TetMesh& mesh) {
+  double a = 0;
+  for (const Triangle& t : mesh.boundaryTriangles) {
+    const Vec3& p = mesh.points[t[0]];
+    a += 0.5 * norm(cross(mesh.points[t[1]] - p, mesh.points[t[2]] - p));
+  }
+  return a;
+}
+
 }  // namespace
 
 // A step to a free node frees a fixed one at once unless both are boundary
@@ -623,6 +798,12 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   auto domain = domainStage(solid, model, placement, nodes, options, result, timer);
   if (!domain) return result;
 
+  // The boundary's spacing follows the walls' thickness as well (a thin
+  // wall's faces hold most of its nodes): copies would keep the previous one.
+  double previousSurface = surfaceSpacing(previousVolume, boundaryArea(previous), previous.points.size());
+  if (std::abs(surfaceSpacing(*domain, nodes) / previousSurface - 1) > kDensityTolerance)
+    return meshFromScratch("the boundary's node spacing changed (walls changed thickness)");
+
   double tolerance = kTolerance * previousSpacing;
   Correspondence correspondence(
       materialOf(previousModel, previousPlacement, solids ? &solids->before : nullptr, tolerance),
@@ -647,15 +828,27 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   all.insert(all.end(), fresh.begin(), fresh.end());
   timer.done("copy", copies.size(), "nodes copied");
 
-  NodeGrid grid(all, kNeighbourhood * previousSpacing);  // cells of a neighbour's step, as most queries reach
+  std::optional<NodeGrid> grid;
+  grid.emplace(all, kNeighbourhood * previousSpacing);  // cells of a neighbour's step, as most queries reach
+  NearestNodes nearest(*domain, *grid);
+  BareSamples bare;
+  freeCopiedNodes(*domain, previousSpacing, all, origin, added.size(), *grid, nearest, bare);
+  std::vector<std::uint32_t> taken;
+  std::vector<Node> seeds = seedBareBoundary(*domain, boundarySeedRadius(*domain, nodes), kSnap * previousSpacing,
+                                             all, origin.size(), *grid, bare, taken);
+  if (!taken.empty() || !seeds.empty()) {
+    std::size_t firstSeed = all.size();
+    all.insert(all.end(), seeds.begin(), seeds.end());
+    matchNodeCount(*domain, previousSpacing, nodes, all, origin, firstSeed, taken, options.vtm.seed);
+    grid.emplace(all, kNeighbourhood * previousSpacing);
+    nearest = NearestNodes(*domain, *grid);
+  }
   std::size_t moved = std::count_if(all.begin(), all.begin() + static_cast<long>(origin.size()),
                                     [](const Node& n) { return !n.fixed; });
-  NearestNodes nearest(*domain, grid);
-  moved += freeCopiedNodes(*domain, previousSpacing, all, origin, added.size(), grid, nearest);
   std::size_t expansions = kExpansions.size();
   std::vector<bool> isFree;
   for (const Node& n : all) isFree.push_back(!n.fixed);
-  auto layer = layersFrom(all, isFree, grid, previousSpacing, expansions + kHaloLayers);
+  auto layer = layersFrom(all, isFree, *grid, previousSpacing, expansions + kHaloLayers);
   LocalOptimisation local;
   local.faceSamples = pullingSamples(nearest.face, layer, result.remesh);
   local.edgeSamples = pullingSamples(nearest.edge, layer, result.remesh);

@@ -287,27 +287,6 @@ double spacingOf(const Domain& domain, const VtmOptions& options) {
 constexpr double kSeedRadius = 0.85;  // seed radius over the surface spacing
 constexpr double kSeedDepth = 0.8;    // interior start depth over the seed radius
 
-// The spacing a of a uniform mesh of `nodes` nodes that counts its boundary:
-// interior nodes take the volume per node of nodeSpacing (c·a³), a boundary
-// node half of it plus its share of the surface (√3/2·a²): solves
-//   nodes = V / (c·a³) + A / (√3·a²)
-// (A the boundary area). Without the surface term a thin plate gets the
-// spacing of a solid and its surface too many nodes: sample pulls then
-// capture nearly every node of a plate two spacings thick.
-double surfaceSpacing(const Domain& domain, std::size_t nodes) {
-  double area = 0;
-  for (const Sample& s : domain.faceSamples()) area += s.measure;
-  double volume = domain.controlVolume(), c = 5.5 / (6.0 * std::numbers::sqrt2);
-  auto count = [&](double a) { return volume / (c * a * a * a) + area / (std::sqrt(3.0) * a * a); };
-  double lo = nodeSpacing(volume, nodes), hi = 2 * lo;
-  while (count(hi) > static_cast<double>(nodes)) hi *= 2;
-  for (int i = 0; i < 60; ++i) {
-    double mid = 0.5 * (lo + hi);
-    (count(mid) > static_cast<double>(nodes) ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
-
 // Greedy Poisson-disk selection of boundary samples, edges first, then faces
 // (in their Morton order): no two seeds closer than `radius`, and every
 // sample within `radius` of a seed.
@@ -409,6 +388,28 @@ std::size_t nodesForSpacing(double volume, double spacing) {
   return static_cast<std::size_t>(std::llround(6.0 * std::numbers::sqrt2 * volume / (5.5 * spacing * spacing * spacing)));
 }
 
+double surfaceSpacing(double volume, double area, std::size_t nodes) {
+  double c = 5.5 / (6.0 * std::numbers::sqrt2);
+  auto count = [&](double a) { return volume / (c * a * a * a) + area / (std::sqrt(3.0) * a * a); };
+  double lo = nodeSpacing(volume, nodes), hi = 2 * lo;
+  while (count(hi) > static_cast<double>(nodes)) hi *= 2;
+  for (int i = 0; i < 60; ++i) {
+    double mid = 0.5 * (lo + hi);
+    (count(mid) > static_cast<double>(nodes) ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+double surfaceSpacing(const Domain& domain, std::size_t nodes) {
+  double area = 0;
+  for (const Sample& s : domain.faceSamples()) area += s.measure;
+  return surfaceSpacing(domain.controlVolume(), area, nodes);
+}
+
+double boundarySeedRadius(const Domain& domain, std::size_t freeNodes) {
+  return kSeedRadius * surfaceSpacing(domain, freeNodes);
+}
+
 std::vector<Node> distributeNodes(const Domain& domain, const VtmOptions& options) {
   std::vector<Node> nodes;
   for (const Vec3& c : domain.corners()) nodes.push_back({c, NodeKind::Corner, true, UINT32_MAX});
@@ -416,7 +417,7 @@ std::vector<Node> distributeNodes(const Domain& domain, const VtmOptions& option
   std::size_t free = options.nodes - nodes.size();
   double depth = 0;  // interior nodes start at least this far from the boundary
   if (!options.graded) {
-    double radius = kSeedRadius * surfaceSpacing(domain, free);
+    double radius = boundarySeedRadius(domain, free);
     for (const Vec3& p : surfaceSeeds(domain, radius)) {
       if (nodes.size() >= options.nodes) break;
       nodes.push_back({p, NodeKind::Interior, false, UINT32_MAX});

@@ -78,6 +78,22 @@ double nodeSpacing(double volume, std::size_t nodes);
 // The inverse: nodes for spacing h.
 std::size_t nodesForSpacing(double volume, double spacing);
 
+// The spacing a of a uniform mesh of `nodes` nodes that counts its boundary:
+// interior nodes take the volume per node of nodeSpacing (c·a³), a boundary
+// node half of it plus its share of the surface (√3/2·a²): solves
+//   nodes = V / (c·a³) + A / (√3·a²)
+// (A the boundary area). Without the surface term a thin plate gets the
+// spacing of a solid and its surface too many nodes: sample pulls then
+// capture nearly every node of a plate two spacings thick.
+double surfaceSpacing(double volume, double area, std::size_t nodes);
+// The same for the domain's boundary and control volume.
+double surfaceSpacing(const Domain& domain, std::size_t nodes);
+
+// The radius of the greedy Poisson-disk seeds that distributeNodes puts on
+// the boundary of a mesh of `freeNodes` free nodes (the remesher seeds the
+// faces that a change left bare with the same).
+double boundarySeedRadius(const Domain& domain, std::size_t freeNodes);
+
 // The corners as fixed nodes, then options.nodes minus that many free nodes.
 // Uniform sizing: first seeds on the boundary (boundary samples no two closer
 // than 0.85 times the spacing a mesh of that many nodes has when its boundary

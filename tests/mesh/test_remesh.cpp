@@ -164,6 +164,53 @@ TEST_CASE("a face moved out by half a spacing keeps the full mesh's boundary den
   CHECK(r.mesh->points.size() > 0.85 * fresh.mesh->points.size());
 }
 
+TEST_CASE("a hole enlarged by a tenth of a spacing keeps the full mesh's node count and quality",
+          "[mesh][remesh]") {
+  // The pins' holes 3 -> 3.3 in radius: their walls move into the material
+  // by 0.11 h, which cuts away the copied boundary nodes they had. Pulling
+  // the next layer onto the walls left the remesh 3 % short of the full
+  // mesh's nodes and its q mean 0.015 below; the walls are seeded now, and
+  // the interior copies beside the seeds dropped to the full mesh's count.
+  std::string text = test::example("pins");
+  auto a = test::designOf(text);
+  auto b = test::designOf(text.replace(text.find("param rh = 3;"), 13, "param rh = 3.3;"));
+  auto full = test::meshOf(a, 12000);
+  REQUIRE(full.mesh);
+  MeshOptions options;
+  options.size = full.stats.spacing;
+  auto r = remeshOf(a, *full.mesh, b, options);
+  test::checkMesh(b, r);
+  REQUIRE_FALSE(r.remesh.full);
+  auto fresh = meshSolid(b.solid, b.built.model, b.built.placement, options);
+  REQUIRE(fresh.mesh);
+  double nodes = static_cast<double>(r.mesh->points.size()), freshNodes = static_cast<double>(fresh.mesh->points.size());
+  CHECK(std::abs(nodes / freshNodes - 1) < 0.01);
+  CHECK(r.quality.qMean > fresh.quality.qMean - 0.01);
+}
+
+TEST_CASE("a wall thinned by a large share is meshed from scratch: its boundary spacing changed",
+          "[mesh][remesh]") {
+  // A plate 2.7 spacings thick thinned by 40 %: at the same spacing its
+  // faces hold a larger share of its nodes, 5.5 % farther apart, while the
+  // copies keep the previous spacing. Thinned by 10 % it is remeshed.
+  auto plate = [](const std::string& thickness) {
+    return test::designOf("units mm;\nblock plate(width = 100, length = 100, height = " + thickness + ");\n");
+  };
+  auto a = plate("10");
+  auto full = test::meshOf(a, 3000);
+  REQUIRE(full.mesh);
+  MeshOptions options;
+  options.size = full.stats.spacing;
+  auto thinner = remeshOf(a, *full.mesh, plate("6"), options);
+  REQUIRE(thinner.mesh);
+  CHECK(thinner.remesh.full);
+  CHECK(thinner.remesh.whyFull == "the boundary's node spacing changed (walls changed thickness)");
+  auto slightly = remeshOf(a, *full.mesh, plate("9"), options);
+  REQUIRE(slightly.mesh);
+  CHECK_FALSE(slightly.remesh.full);
+  CHECK(slightly.remesh.reused > 0);
+}
+
 TEST_CASE("another node density meshes from scratch", "[mesh][remesh]") {
   auto a = test::designOf(simpleAt(20));
   auto b = test::designOf(simpleAt(50));

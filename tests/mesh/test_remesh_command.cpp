@@ -123,9 +123,11 @@ TEST_CASE("meshing an edited script again remeshes from the cache beside the out
 }
 
 TEST_CASE("a remesh whose nodes cannot be meshed is meshed from scratch instead", "[remesh][cli]") {
-  // The bed's design at 12,000 nodes: its boards are some 1.6 spacings
-  // thick, and thinning them from 20 to 18 cuts away the copied boundary
-  // nodes of every board face that moved in, which the new faces then lack.
+  // The bed's design at 12,000 nodes: its boards are about one spacing
+  // thick. Thickening them from 20 to 21 moves the rails and the foot as
+  // well, and the copied and new nodes of the remesh fail the boundary check
+  // near a board face. (Thinning them to 18 failed so too until the remesh
+  // seeded the faces that moved in.)
   test::TempDir dir("featc_remesh_fallback");
   std::string script = dir.file("bed.feat"), out = dir.file("bed.msh"), full = dir.file("full.msh");
   std::string bed = readFile(std::string(FEATC_SOURCE_DIR) + "/examples/bed.feat");
@@ -134,15 +136,15 @@ TEST_CASE("a remesh whose nodes cannot be meshed is meshed from scratch instead"
   std::string size = std::to_string(first["spacing"].get<double>());
   auto at = bed.find("param t  = 20;");
   REQUIRE(at != std::string::npos);
-  writeFile(script, bed.replace(at, 14, "param t  = 18;"));
+  writeFile(script, bed.replace(at, 14, "param t  = 21;"));
 
-  json thinner = meshJson({script, "--size", size, "-o", out});
-  REQUIRE(thinner["remesh"]["from_scratch"] == true);
-  CHECK_THAT(thinner["remesh"]["why_from_scratch"].get<std::string>(),
+  json thicker = meshJson({script, "--size", size, "-o", out});
+  REQUIRE(thicker["remesh"]["from_scratch"] == true);
+  CHECK_THAT(thicker["remesh"]["why_from_scratch"].get<std::string>(),
              Catch::StartsWith("the remesh failed: the mesh does not follow design face"));
-  CHECK(thinner["remesh"]["new"] == thinner["nodes"]);
-  CHECK(volumeMatches(thinner));
-  CHECK(thinner["quality"]["q_min"].get<double>() >= 0.1);
+  CHECK(thicker["remesh"]["new"] == thicker["nodes"]);
+  CHECK(volumeMatches(thicker));
+  CHECK(thicker["quality"]["q_min"].get<double>() >= 0.1);
   // The mesh from scratch is the one --full makes.
   meshJson({script, "--size", size, "--full", "-o", full});
   CHECK(readFile(out) == readFile(full));
