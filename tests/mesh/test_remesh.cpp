@@ -140,6 +140,29 @@ TEST_CASE("an enlarged pin (tool1-ab) remeshes and passes every check", "[mesh][
   CHECK(r.remesh.spliced);
 }
 
+// An example with `from` in its text replaced by `to`, remeshed from the
+// original's full mesh of `nodes` nodes (checked as a full mesh is), and
+// meshed from scratch at the same spacing.
+struct EditAtSpacing {
+  RemeshResult remesh;
+  MeshResult fresh;
+};
+EditAtSpacing editAtSpacing(const std::string& example, const std::string& from, const std::string& to,
+                            std::size_t nodes) {
+  std::string text = test::example(example);
+  auto a = test::designOf(text);
+  auto b = test::designOf(text.replace(text.find(from), from.size(), to));
+  auto full = test::meshOf(a, nodes);
+  REQUIRE(full.mesh);
+  MeshOptions options;
+  options.size = full.stats.spacing;
+  EditAtSpacing edit{remeshOf(a, *full.mesh, b, options), meshSolid(b.solid, b.built.model, b.built.placement, options)};
+  test::checkMesh(b, edit.remesh);
+  REQUIRE_FALSE(edit.remesh.remesh.full);
+  REQUIRE(edit.fresh.mesh);
+  return edit;
+}
+
 TEST_CASE("a face moved out by half a spacing keeps the full mesh's boundary density and quality",
           "[mesh][remesh]") {
   // The bracket's walls 10 -> 11.5 thick: the foot's top and the leg's back
@@ -147,18 +170,7 @@ TEST_CASE("a face moved out by half a spacing keeps the full mesh's boundary den
   // the thin newcells beside them are filled only away from them: filled
   // throughout, the remesh had 31 % more boundary triangles than the full
   // mesh and a q mean 0.021 below its.
-  std::string text = test::example("bracket");
-  auto a = test::designOf(text);
-  auto b = test::designOf(text.replace(text.find("param t = 10;"), 13, "param t = 11.5;"));
-  auto full = test::meshOf(a, 6000);
-  REQUIRE(full.mesh);
-  MeshOptions options;
-  options.size = full.stats.spacing;
-  auto r = remeshOf(a, *full.mesh, b, options);
-  test::checkMesh(b, r);
-  REQUIRE_FALSE(r.remesh.full);
-  auto fresh = meshSolid(b.solid, b.built.model, b.built.placement, options);
-  REQUIRE(fresh.mesh);
+  auto [r, fresh] = editAtSpacing("bracket", "param t = 10;", "param t = 11.5;", 6000);
   CHECK(r.mesh->boundaryTriangles.size() < 1.1 * fresh.mesh->boundaryTriangles.size());
   CHECK(r.quality.qMean > fresh.quality.qMean - 0.01);
   CHECK(r.mesh->points.size() > 0.85 * fresh.mesh->points.size());
@@ -171,20 +183,9 @@ TEST_CASE("a hole enlarged by a tenth of a spacing keeps the full mesh's node co
   // the next layer onto the walls left the remesh 3 % short of the full
   // mesh's nodes and its q mean 0.015 below; the walls are seeded now, and
   // the interior copies beside the seeds dropped to the full mesh's count.
-  std::string text = test::example("pins");
-  auto a = test::designOf(text);
-  auto b = test::designOf(text.replace(text.find("param rh = 3;"), 13, "param rh = 3.3;"));
-  auto full = test::meshOf(a, 12000);
-  REQUIRE(full.mesh);
-  MeshOptions options;
-  options.size = full.stats.spacing;
-  auto r = remeshOf(a, *full.mesh, b, options);
-  test::checkMesh(b, r);
-  REQUIRE_FALSE(r.remesh.full);
-  auto fresh = meshSolid(b.solid, b.built.model, b.built.placement, options);
-  REQUIRE(fresh.mesh);
-  double nodes = static_cast<double>(r.mesh->points.size()), freshNodes = static_cast<double>(fresh.mesh->points.size());
-  CHECK(std::abs(nodes / freshNodes - 1) < 0.01);
+  auto [r, fresh] = editAtSpacing("pins", "param rh = 3;", "param rh = 3.3;", 12000);
+  double nodes = static_cast<double>(r.mesh->points.size());
+  CHECK(std::abs(nodes / static_cast<double>(fresh.mesh->points.size()) - 1) < 0.01);
   CHECK(r.quality.qMean > fresh.quality.qMean - 0.01);
 }
 
