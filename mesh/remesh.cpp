@@ -57,6 +57,13 @@ constexpr double kSnap = 0.6;
 // How far (of the count) a remesh's nodes may miss a mesh from scratch's
 // count before matchNodeCount corrects them.
 constexpr double kCountTolerance = 0.01;
+// When fewer than this share of the nodes lie beyond the free set's
+// expansions (in neighbour steps), the local optimisation is a whole one
+// from a worse start: the bed's boards 20 -> 18, 22 or 25 thick (0.1 %,
+// 5 % and 2 % beyond) remeshed 0.011, 0.001 and 0.038 below the full mesh's
+// q mean, in 1.1-1.2 times its time. The table's top 3 -> 2.7 (18 %
+// beyond) remeshes in 0.8 times it.
+constexpr double kLeastBeyond = 0.1;
 // A node matchNodeCount adds lies half a spacing inside a boundary node, and
 // no nearer than this (of h) to any other.
 constexpr double kAddClearance = 0.4;
@@ -849,6 +856,10 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   std::vector<bool> isFree;
   for (const Node& n : all) isFree.push_back(!n.fixed);
   auto layer = layersFrom(all, isFree, *grid, previousSpacing, expansions + kHaloLayers);
+  std::size_t beyond = static_cast<std::size_t>(
+      std::count_if(layer.begin(), layer.end(), [expansions](std::size_t l) { return l > expansions; }));
+  if (static_cast<double>(beyond) < kLeastBeyond * static_cast<double>(all.size()))
+    return meshFromScratch("the change reaches nearly every node");
   LocalOptimisation local;
   local.faceSamples = pullingSamples(nearest.face, layer, result.remesh);
   local.edgeSamples = pullingSamples(nearest.edge, layer, result.remesh);

@@ -189,27 +189,45 @@ TEST_CASE("a hole enlarged by a tenth of a spacing keeps the full mesh's node co
   CHECK(r.quality.qMean > fresh.quality.qMean - 0.01);
 }
 
+// A plate 100 x 100 of this thickness.
+test::Design plate(const std::string& thickness) {
+  return test::designOf("units mm;\nblock plate(width = 100, length = 100, height = " + thickness + ");\n");
+}
+
 TEST_CASE("a wall thinned by a large share is meshed from scratch: its boundary spacing changed",
           "[mesh][remesh]") {
-  // A plate 2.7 spacings thick thinned by 40 %: at the same spacing its
-  // faces hold a larger share of its nodes, 5.5 % farther apart, while the
+  // A plate 5.6 spacings thick thinned by 60 %: at the same spacing its
+  // faces hold a larger share of its nodes, 6 % farther apart, while the
   // copies keep the previous spacing. Thinned by 10 % it is remeshed.
-  auto plate = [](const std::string& thickness) {
-    return test::designOf("units mm;\nblock plate(width = 100, length = 100, height = " + thickness + ");\n");
-  };
+  auto a = plate("30");
+  auto full = test::meshOf(a, 3000);
+  REQUIRE(full.mesh);
+  MeshOptions options;
+  options.size = full.stats.spacing;
+  auto thinner = remeshOf(a, *full.mesh, plate("12"), options);
+  REQUIRE(thinner.mesh);
+  CHECK(thinner.remesh.full);
+  CHECK(thinner.remesh.whyFull == "the boundary's node spacing changed (walls changed thickness)");
+  auto slightly = remeshOf(a, *full.mesh, plate("27"), options);
+  REQUIRE(slightly.mesh);
+  CHECK_FALSE(slightly.remesh.full);
+  CHECK(slightly.remesh.reused > 0);
+}
+
+TEST_CASE("a change that reaches nearly every node is meshed from scratch", "[mesh][remesh]") {
+  // A plate 2.7 spacings thick thinned by 10 %: its top face moves, and the
+  // free set's two expansions cover the whole plate.
   auto a = plate("10");
   auto full = test::meshOf(a, 3000);
   REQUIRE(full.mesh);
   MeshOptions options;
   options.size = full.stats.spacing;
-  auto thinner = remeshOf(a, *full.mesh, plate("6"), options);
-  REQUIRE(thinner.mesh);
-  CHECK(thinner.remesh.full);
-  CHECK(thinner.remesh.whyFull == "the boundary's node spacing changed (walls changed thickness)");
-  auto slightly = remeshOf(a, *full.mesh, plate("9"), options);
-  REQUIRE(slightly.mesh);
-  CHECK_FALSE(slightly.remesh.full);
-  CHECK(slightly.remesh.reused > 0);
+  auto b = plate("9");
+  auto r = remeshOf(a, *full.mesh, b, options);
+  REQUIRE(r.mesh);
+  CHECK(r.remesh.full);
+  CHECK(r.remesh.whyFull == "the change reaches nearly every node");
+  CHECK(r.mesh->fingerprint() == meshSolid(b.solid, b.built.model, b.built.placement, options).mesh->fingerprint());
 }
 
 TEST_CASE("another node density meshes from scratch", "[mesh][remesh]") {
