@@ -61,7 +61,7 @@ constexpr double kCountTolerance = 0.01;
 // expansions (in neighbour steps), the local optimisation is a whole one
 // from a worse start: the bed's boards 20 -> 18, 22 or 25 thick (0.1 %,
 // 5 % and 2 % beyond) remeshed 0.011, 0.001 and 0.038 below the full mesh's
-// q mean, in 1.1-1.2 times its time. The table's top 3 -> 2.7 (18 %
+// q mean, in about 1.1 times its time. The table's top 3 -> 2.7 (18 %
 // beyond) remeshes in 0.8 times it.
 constexpr double kLeastBeyond = 0.1;
 // A node matchNodeCount adds lies half a spacing inside a boundary node, and
