@@ -67,6 +67,8 @@ constexpr double kLeastBeyond = 0.1;
 // A node matchNodeCount adds lies half a spacing inside a boundary node, and
 // no nearer than this (of h) to any other.
 constexpr double kAddClearance = 0.4;
+// The index of a node matchNodeCount dropped.
+constexpr std::uint32_t kDropped = UINT32_MAX;
 
 // Both models' point queries: where a feature's difference is
 // persistent-identical.
@@ -290,6 +292,35 @@ struct NearestNodes {
     grid.forNearest(domain.faceSamples(), {}, [&](const Sample&, std::uint32_t i) { face.push_back(i); });
     grid.forNearest(domain.edgeSamples(), {}, [&](const Sample&, std::uint32_t i) { edge.push_back(i); });
   }
+
+  // The same after the nodes changed (`grid` is over them): those from
+  // `firstNew` on are new, the `taken` ones moved, and `newIndex` maps each
+  // node before to its index now (kDropped: gone). A sample keeps its nearest
+  // node unless that node moved or went, or a changed node lies as near:
+  // the answers of a search for every sample, at the cost of the changed
+  // region's (a search for every sample took 0.03 s at 100,000 nodes).
+  void follow(const Domain& domain, const NodeGrid& grid, const std::vector<Node>& nodes,
+              const std::vector<std::uint32_t>& newIndex, std::size_t firstNew,
+              const std::vector<std::uint32_t>& taken, double spacing) {
+    std::vector<bool> changed(nodes.size(), false);
+    for (std::uint32_t j : taken) changed[newIndex[j]] = true;
+    for (std::size_t i = firstNew; i < nodes.size(); ++i) changed[i] = true;
+    std::vector<Node> changedNodes;
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+      if (changed[i]) changedNodes.push_back(nodes[i]);
+    NodeGrid near(changedNodes, 2 * spacing, domain.box());  // a query within a spacing visits 8 cells
+    auto update = [&](const std::vector<Sample>& samples, std::vector<std::uint32_t>& nearest) {
+      for (std::size_t k = 0; k < samples.size(); ++k) {
+        const Vec3& p = samples[k].p;
+        std::uint32_t i = newIndex[nearest[k]];
+        bool kept = i != kDropped && !changed[i] &&
+                    !near.any(p, distance(nodes[i].p, p), [](std::uint32_t) { return true; });
+        nearest[k] = kept ? i : i == kDropped ? grid.nearest(p) : grid.nearest(p, i);
+      }
+    };
+    update(domain.faceSamples(), face);
+    update(domain.edgeSamples(), edge);
+  }
 };
 
 // The copied nodes next to a copied node of another origin (a face between
@@ -477,13 +508,17 @@ std::vector<Node> seedBareBoundary(const Domain& domain, double radius, double s
 // misses `target`, a mesh from scratch's, by more than kCountTolerance, this
 // drops the interior copies nearest the new seeds, or adds nodes half a
 // spacing inside the copies the seeds took, until it matches. Keeps `origin`
-// (of the first nodes, the copies) in step.
-void matchNodeCount(const Domain& domain, double spacing, std::size_t target, std::vector<Node>& nodes,
-                    std::vector<std::size_t>& origin, std::size_t firstSeed, const std::vector<std::uint32_t>& taken,
-                    std::uint32_t seed) {
+// (of the first nodes, the copies) in step; returns each node's index after
+// (kDropped: dropped).
+std::vector<std::uint32_t> matchNodeCount(const Domain& domain, double spacing, std::size_t target,
+                                          std::vector<Node>& nodes, std::vector<std::size_t>& origin,
+                                          std::size_t firstSeed, const std::vector<std::uint32_t>& taken,
+                                          std::uint32_t seed) {
+  std::vector<std::uint32_t> newIndex(nodes.size());
+  std::iota(newIndex.begin(), newIndex.end(), 0);
   double tolerance = kCountTolerance * static_cast<double>(target);
   double miss = static_cast<double>(nodes.size()) - static_cast<double>(target);
-  if (std::abs(miss) <= tolerance) return;
+  if (std::abs(miss) <= tolerance) return newIndex;
   NodeGrid grid(nodes, spacing);
   std::size_t copied = origin.size();
   if (miss > 0) {
@@ -500,15 +535,19 @@ void matchNodeCount(const Domain& domain, double spacing, std::size_t target, st
     beside.resize(std::min(beside.size(), static_cast<std::size_t>(miss)));
     std::vector<bool> drop(nodes.size(), false);
     for (auto [d, j] : beside) drop[j] = true;
-    std::size_t kept = 0;
+    std::uint32_t kept = 0;
     for (std::size_t i = 0; i < nodes.size(); ++i) {
-      if (drop[i]) continue;
+      if (drop[i]) {
+        newIndex[i] = kDropped;
+        continue;
+      }
       if (i < copied) origin[kept] = origin[i];
+      newIndex[i] = kept;
       nodes[kept++] = nodes[i];
     }
     nodes.resize(kept);
     origin.resize(copied - beside.size());
-    return;
+    return newIndex;
   }
   std::vector<std::uint32_t> order(taken);
   std::sort(order.begin(), order.end(), [seed](std::uint32_t a, std::uint32_t b) {
@@ -535,6 +574,7 @@ void matchNodeCount(const Domain& domain, double spacing, std::size_t target, st
     fresh.push_back({p, NodeKind::Interior, false, UINT32_MAX});
   }
   nodes.insert(nodes.end(), fresh.begin(), fresh.end());
+  return newIndex;
 }
 
 // The corners of the modified model: a copied corner at one stays (fixed);
@@ -846,9 +886,10 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   if (!taken.empty() || !seeds.empty()) {
     std::size_t firstSeed = all.size();
     all.insert(all.end(), seeds.begin(), seeds.end());
-    matchNodeCount(*domain, previousSpacing, nodes, all, origin, firstSeed, taken, options.vtm.seed);
+    auto newIndex = matchNodeCount(*domain, previousSpacing, nodes, all, origin, firstSeed, taken, options.vtm.seed);
+    std::size_t dropped = static_cast<std::size_t>(std::count(newIndex.begin(), newIndex.end(), kDropped));
     grid.emplace(all, kNeighbourhood * previousSpacing);
-    nearest = NearestNodes(*domain, *grid);
+    nearest.follow(*domain, *grid, all, newIndex, firstSeed - dropped, taken, previousSpacing);
   }
   std::size_t moved = std::count_if(all.begin(), all.begin() + static_cast<long>(origin.size()),
                                     [](const Node& n) { return !n.fixed; });
