@@ -297,8 +297,8 @@ struct NearestNodes {
   // `firstNew` on are new, the `taken` ones moved, and `newIndex` maps each
   // node before to its index now (kDropped: gone). A sample keeps its nearest
   // node unless that node moved or went, or a changed node lies as near:
-  // the answers of a search for every sample, at the cost of the changed
-  // region's (a search for every sample took 0.03 s at 100,000 nodes).
+  // the answers of a new search for every sample, which cost 0.012 s more
+  // in simple's free stage at 100,000 nodes (0.059 s against 0.047 s).
   void follow(const Domain& domain, const NodeGrid& grid, const std::vector<Node>& nodes,
               const std::vector<std::uint32_t>& newIndex, std::size_t firstNew,
               const std::vector<std::uint32_t>& taken, double spacing) {
