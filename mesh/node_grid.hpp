@@ -10,6 +10,7 @@
 #include <limits>
 #include <optional>
 #include <span>
+#include <unordered_map>
 #include <vector>
 
 #include "mesh/types.hpp"
@@ -49,6 +50,29 @@ inline Buckets bucketsOver(const Box& box, double cell) {
   for (int j = 0; j < 3; ++j) b.n[j] = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(box.size()[j] / cell)));
   return b;
 }
+
+// A growing set of points, by the buckets of a grid over a box: only the
+// buckets that hold points are stored (a layer along the boundary of a large
+// box holds few). Asked about radii up to the bucket size.
+class SparsePoints {
+ public:
+  SparsePoints(const Box& box, double cell) : grid_(bucketsOver(box, cell)) {}
+  void add(const Vec3& p) { buckets_[grid_.index(grid_.at(p))].push_back(p); }
+  // Whether a point of the set lies closer than r to p.
+  bool anyCloser(const Vec3& p, double r) const {
+    bool found = false;
+    grid_.around(p, [&](std::size_t b) {
+      auto bucket = buckets_.find(b);
+      if (bucket == buckets_.end()) return;
+      for (const Vec3& q : bucket->second) found = found || distance(p, q) < r;
+    });
+    return found;
+  }
+
+ private:
+  Buckets grid_;
+  std::unordered_map<std::size_t, std::vector<Vec3>> buckets_;
+};
 
 // The nodes in a uniform grid of cells about the node spacing, for nearest
 // node and radius queries: exact, and much cheaper than CGAL's

@@ -351,7 +351,9 @@ std::vector<bool> besideOtherOrigin(const Domain& domain, double spacing, const 
 // the modified model's boundary without copied nodes of its own.
 struct BareSamples {
   std::vector<std::uint32_t> edge, face;
-  std::vector<std::uint32_t> offBoundary;  // the copied boundary nodes no longer on the boundary
+  // The copied boundary nodes no longer on the boundary, with the boundary
+  // point closest to each.
+  std::vector<std::pair<std::uint32_t, BoundaryPoint>> offBoundary;
 };
 
 // Thesis 6.5: the copied nodes that need attention, freed.
@@ -369,7 +371,7 @@ struct BareSamples {
 // Copied boundary nodes that stay fixed get the modified model's face or
 // curve as their entity. The samples whose nearest node is a copy, with no
 // copy still on their face or curve within a neighbour's step, go into
-// `bare`.
+// `bare`, and so do the copied boundary nodes no longer on the boundary.
 void freeCopiedNodes(const Domain& domain, double spacing, std::vector<Node>& nodes,
                      const std::vector<std::size_t>& origin, std::size_t added, const NodeGrid& grid,
                      const NearestNodes& nearest, BareSamples& bare) {
@@ -382,6 +384,7 @@ void freeCopiedNodes(const Domain& domain, double spacing, std::vector<Node>& no
     if (n.kind == NodeKind::Face || n.kind == NodeKind::Edge) {
       BoundaryPoint b = search.closest(n.p);
       offBoundary[a] = b.distance > kTolerance * spacing;
+      if (offBoundary[a]) bare.offBoundary.push_back({a, b});
       n.entity = n.kind == NodeKind::Face ? b.face : UINT32_MAX;
     }
   }
@@ -414,11 +417,7 @@ void freeCopiedNodes(const Domain& domain, double spacing, std::vector<Node>& no
       bare.edge.push_back(static_cast<std::uint32_t>(k));
     }
   }
-  for (std::uint32_t a = 0; a < copied; ++a)
-    if (offBoundary[a]) {
-      freed[a] = true;
-      bare.offBoundary.push_back(a);
-    }
+  for (const auto& [a, b] : bare.offBoundary) freed[a] = true;
   for (std::uint32_t a = 0; a < copied; ++a)
     if (nodes[a].kind == NodeKind::Edge && nodes[a].entity == UINT32_MAX) freed[a] = true;
   for (std::size_t c = copied; c < copied + added; ++c)
@@ -444,29 +443,17 @@ void freeCopiedNodes(const Domain& domain, double spacing, std::vector<Node>& no
 std::vector<Node> seedBareBoundary(const Domain& domain, double radius, double snap, std::vector<Node>& nodes,
                                    std::size_t copied, const NodeGrid& grid, const BareSamples& bare,
                                    std::vector<std::uint32_t>& taken) {
-  Buckets cells = bucketsOver(domain.box(), radius);
-  using PointsByCell = std::unordered_map<std::size_t, std::vector<Vec3>>;  // only the cells near the bare boundary
-  auto near = [&](const PointsByCell& points, const Vec3& p, double r) {
-    bool found = false;
-    cells.around(p, [&](std::size_t b) {
-      auto cell = points.find(b);
-      if (cell == points.end()) return;
-      for (const Vec3& q : cell->second) found = found || distance(p, q) < r;
-    });
-    return found;
-  };
-  PointsByCell seeds, bareFace;
-  auto addSeed = [&](const Vec3& p) { seeds[cells.index(cells.at(p))].push_back(p); };
+  SparsePoints seeds(domain.box(), radius), bareFace(domain.box(), radius);
   auto take = [&](std::uint32_t j, const Vec3& at) {
     nodes[j].p = at;
     nodes[j].fixed = false;
     taken.push_back(j);
-    addSeed(at);
+    seeds.add(at);
   };
   std::vector<bool> takenAlready(copied, false);
   for (std::uint32_t k : bare.edge) {
     const Sample& s = domain.edgeSamples()[k];
-    if (near(seeds, s.p, radius)) continue;
+    if (seeds.anyCloser(s.p, radius)) continue;
     std::optional<std::uint32_t> nearest;
     double nearestDistance = snap;
     grid.within(s.p, snap, [&](std::uint32_t j) {
@@ -481,22 +468,19 @@ std::vector<Node> seedBareBoundary(const Domain& domain, double radius, double s
       take(*nearest, domain.closestOnCurve(s.entity, nodes[*nearest].p));
     }
   }
-  for (std::uint32_t k : bare.face) {
-    const Vec3& p = domain.faceSamples()[k].p;
-    bareFace[cells.index(cells.at(p))].push_back(p);
-  }
-  for (std::uint32_t j : bare.offBoundary) {
-    if (takenAlready[j]) continue;
-    BoundaryPoint b = domain.closestBoundaryPoint(nodes[j].p);
-    if (b.distance > snap || !near(bareFace, b.point, radius) || near(seeds, b.point, 0.5 * radius)) continue;
+  for (std::uint32_t k : bare.face) bareFace.add(domain.faceSamples()[k].p);
+  for (const auto& [j, b] : bare.offBoundary) {
+    if (takenAlready[j] || b.distance > snap || !bareFace.anyCloser(b.point, radius) ||
+        seeds.anyCloser(b.point, 0.5 * radius))
+      continue;
     take(j, b.point);
   }
   std::vector<Node> fresh;
   for (std::uint32_t k : bare.face) {
     const Sample& s = domain.faceSamples()[k];
-    if (near(seeds, s.p, radius)) continue;
+    if (seeds.anyCloser(s.p, radius)) continue;
     fresh.push_back({s.p, NodeKind::Interior, false, UINT32_MAX});
-    addSeed(s.p);
+    seeds.add(s.p);
   }
   return fresh;
 }
@@ -553,24 +537,17 @@ std::vector<std::uint32_t> matchNodeCount(const Domain& domain, double spacing, 
   std::sort(order.begin(), order.end(), [seed](std::uint32_t a, std::uint32_t b) {
     return scrambled(a, seed) < scrambled(b, seed);
   });
-  Buckets cells = bucketsOver(domain.box(), spacing);
-  std::unordered_map<std::size_t, std::vector<Vec3>> added;  // by cell
+  double clearance = kAddClearance * spacing;
+  SparsePoints added(domain.box(), spacing);
   std::vector<Node> fresh;
-  auto clear = [&](const Vec3& p) {
-    bool free = !grid.any(p, kAddClearance * spacing, [](std::uint32_t) { return true; });
-    cells.around(p, [&](std::size_t b) {
-      auto cell = added.find(b);
-      if (cell != added.end())
-        for (const Vec3& q : cell->second) free = free && distance(p, q) >= kAddClearance * spacing;
-    });
-    return free;
-  };
   for (std::uint32_t j : order) {
     if (static_cast<double>(fresh.size()) >= -miss) break;
     BoundaryPoint b = domain.closestBoundaryPoint(nodes[j].p);
     Vec3 p = nodes[j].p - 0.5 * spacing * b.normal;
-    if (!domain.inside(p) || !clear(p)) continue;
-    added[cells.index(cells.at(p))].push_back(p);
+    if (!domain.inside(p) || grid.any(p, clearance, [](std::uint32_t) { return true; }) ||
+        added.anyCloser(p, clearance))
+      continue;
+    added.add(p);
     fresh.push_back({p, NodeKind::Interior, false, UINT32_MAX});
   }
   nodes.insert(nodes.end(), fresh.begin(), fresh.end());

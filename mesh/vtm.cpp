@@ -291,18 +291,11 @@ constexpr double kSeedDepth = 0.8;    // interior start depth over the seed radi
 // (in their Morton order): no two seeds closer than `radius`, and every
 // sample within `radius` of a seed.
 std::vector<Vec3> surfaceSeeds(const Domain& domain, double radius) {
-  Buckets grid = bucketsOver(domain.box(), radius);
-  std::unordered_map<std::size_t, std::vector<Vec3>> members;  // only the cells near the boundary
+  SparsePoints placed(domain.box(), radius);
   std::vector<Vec3> seeds;
   auto consider = [&](const Vec3& p) {
-    bool clear = true;
-    grid.around(p, [&](std::size_t b) {
-      auto cell = members.find(b);
-      if (cell == members.end()) return;
-      for (const Vec3& q : cell->second) clear = clear && distance(p, q) >= radius;
-    });
-    if (!clear) return;
-    members[grid.index(grid.at(p))].push_back(p);
+    if (placed.anyCloser(p, radius)) return;
+    placed.add(p);
     seeds.push_back(p);
   };
   for (const Sample& s : domain.edgeSamples()) consider(s.p);
