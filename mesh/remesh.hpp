@@ -27,8 +27,9 @@ struct RemeshStats {
   std::size_t moved = 0;   // copied nodes freed, so moved by the optimisation
   std::size_t fresh = 0;   // new nodes (the newcells, splits; all of them when `full`)
   // The node density asked for differs from the previous mesh's by more than
-  // kDensityTolerance in spacing, or graded sizing is asked for, or the
-  // previous mesh has nothing to copy from (a mixed mesh from solids only),
+  // kDensityTolerance in spacing (or the boundary's spacing does), or graded
+  // sizing is asked for, or the previous mesh has nothing to copy from (a
+  // mixed mesh from solids only), or the change reaches nearly every node,
   // or the copied nodes could not be meshed: the model was meshed from
   // scratch and every node is new. `whyFull` says which.
   bool full = false;
