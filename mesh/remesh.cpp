@@ -799,8 +799,12 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   double previousVolume = meshVolume(previous);
   double previousSpacing = nodeSpacing(previousVolume, previous.points.size());
   double asked = options.size ? *options.size : nodeSpacing(stats.modelVolume, *target);
+  // Its time includes what the remesh spent before it gave up.
   auto meshFromScratch = [&](std::string why) {
-    return fromScratch<RemeshResult>(meshSolid(solid, model, placement, options, progress), std::move(why));
+    double spent = timer.total();
+    auto full = fromScratch<RemeshResult>(meshSolid(solid, model, placement, options, progress), std::move(why));
+    full.remesh.seconds += spent;
+    return full;
   };
   // Another density (or graded sizing, which copying does not follow):
   // every node changes, so this is a mesh from scratch.
@@ -924,9 +928,7 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
     // The copied and new nodes could not be meshed (a face that moved in by
     // less than a spacing has lost the boundary nodes it had): the mesher
     // from scratch may still mesh the model.
-    RemeshResult full = meshFromScratch("the remesh failed: " + result.error);
-    full.remesh.seconds += timer.total();
-    return full;
+    return meshFromScratch("the remesh failed: " + result.error);
   }
   // Extraction may leave a node out of every element: take it from the
   // new ones first, then from the moved ones.
