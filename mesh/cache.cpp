@@ -14,7 +14,7 @@ namespace featc::mesh {
 namespace {
 
 // Bumped whenever the layout below changes: an older cache is then ignored.
-constexpr char kMagic[] = "featc-mesh-cache 2\n";
+constexpr char kMagic[] = "featc-mesh-cache 3\n";
 
 template <typename T>
 void put(std::ostream& out, const T& value) {
@@ -100,6 +100,7 @@ void putTetMesh(std::ostream& out, const TetMesh& m) {
   putVector(out, m.triangleFace);
   putNames(out, m.featureNames);
   put<std::uint32_t>(out, m.faceCount);
+  put<double>(out, m.spacing);
 }
 
 void putMixed(std::ostream& out, const MixedMeshResult& r) {
@@ -168,6 +169,8 @@ TetMesh getTetMesh(Reader& r) {
   m.triangleFace = r.getVector<std::uint32_t>();
   m.featureNames = getNames(r);
   m.faceCount = r.get<std::uint32_t>();
+  m.spacing = r.get<double>();
+  if (!(m.spacing > 0) || !std::isfinite(m.spacing)) throw Damaged("its node spacing is not a positive number");
   std::size_t n = m.points.size();
   if (m.nodeKind.size() != n || m.nodeFixed.size() != n || m.nodeEntity.size() != n)
     throw Damaged("its arrays disagree in length");

@@ -459,6 +459,7 @@ void improve(const Domain& domain, TetMesh& mesh, std::vector<Tet>& tets, const 
 void finishMesh(const Domain& domain, const kernel::Model& model, const kernel::Placement& placement,
                 TetMesh mesh, MeshResult& result, StageTimer& timer) {
   assignAttributes(domain, model, placement, result.stats.spacing, mesh);
+  mesh.spacing = result.stats.spacing;
   result.quality = qualityOf(mesh.points, mesh.tets);
   timer.done("attributes", mesh.boundaryTriangles.size(), "boundary triangles");
   result.mesh = std::move(mesh);

@@ -58,6 +58,9 @@ struct TetMesh {
   std::vector<std::uint32_t> triangleFace;   // per boundary triangle: design face id
   std::vector<std::string> featureNames;     // indexed by feature
   std::uint32_t faceCount = 0;               // design faces
+  // The node spacing h it was meshed at: a remesh keeps its previous mesh's,
+  // so that a chain of edits keeps the density asked for at first.
+  double spacing = 0;
 
   // Hash of the points' bits and the connectivity: same seed, same value.
   std::uint64_t fingerprint() const;

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 #include <optional>
 #include <span>
@@ -64,8 +65,9 @@ constexpr double kCountTolerance = 0.01;
 // q mean, in about 1.1 times its time. The table's top 3 -> 2.7 (18 %
 // beyond) remeshes in 0.8 times it.
 constexpr double kLeastBeyond = 0.1;
-// A node matchNodeCount adds lies half a spacing inside a boundary node, and
-// no nearer than this (of h) to any other.
+// A node matchNodeCount adds lies half a spacing from a free node (inside,
+// from a boundary node the seeds took), and no nearer than this (of h) to
+// any other.
 constexpr double kAddClearance = 0.4;
 // The index of a node matchNodeCount dropped.
 constexpr std::uint32_t kDropped = UINT32_MAX;
@@ -200,6 +202,14 @@ std::array<double, 3> cellFractions(std::uint64_t cell, std::uint32_t seed) {
   constexpr double kScale = 1.0 / (1ULL << 21);
   return {static_cast<double>(z >> 43) * kScale, static_cast<double>((z >> 22) & kBits) * kScale,
           static_cast<double>((z >> 1) & kBits) * kScale};
+}
+
+// A unit vector drawn from a hash of i and `seed`.
+Vec3 randomDirection(std::uint64_t i, std::uint32_t seed) {
+  std::array<double, 3> f = cellFractions(i, seed);
+  double z = 2 * f[0] - 1, angle = 2 * std::numbers::pi * f[1];
+  double r = std::sqrt(1 - z * z);
+  return {r * std::cos(angle), r * std::sin(angle), z};
 }
 
 // Thesis 6.5: the newcells (material in no feature's copycells) filled at
@@ -488,12 +498,14 @@ std::vector<Node> seedBareBoundary(const Domain& domain, double radius, double s
 // The seeds of a bare boundary give a face that moved in the boundary layer
 // it lost, while its wall keeps the interior layers it had: too many nodes
 // for the thinner wall. A face that moved out gets its old boundary layer
-// back, but not the nodes of the volume it gained. Where the node count
-// misses `target`, a mesh from scratch's, by more than kCountTolerance, this
-// drops the interior copies nearest the new seeds, or adds nodes half a
-// spacing inside the copies the seeds took, until it matches. Keeps `origin`
-// (of the first nodes, the copies) in step; returns each node's index after
-// (kDropped: dropped).
+// back, but not the nodes of the volume it gained; nor does the layer of a
+// newcell within kFillClearance of the copies. Where the node count misses
+// `target`, a mesh from scratch's, by more than kCountTolerance, this drops
+// the interior copies nearest the new seeds, or adds nodes half a spacing
+// inside the copies the seeds took, then half a spacing from other free
+// nodes (where no node lies within kAddClearance: the gaps), until it
+// matches. Keeps `origin` (of the first nodes, the copies) in step; returns
+// each node's index after (kDropped: dropped).
 std::vector<std::uint32_t> matchNodeCount(const Domain& domain, double spacing, std::size_t target,
                                           std::vector<Node>& nodes, std::vector<std::size_t>& origin,
                                           std::size_t firstSeed, const std::vector<std::uint32_t>& taken,
@@ -533,23 +545,30 @@ std::vector<std::uint32_t> matchNodeCount(const Domain& domain, double spacing, 
     origin.resize(copied - beside.size());
     return newIndex;
   }
-  std::vector<std::uint32_t> order(taken);
-  std::sort(order.begin(), order.end(), [seed](std::uint32_t a, std::uint32_t b) {
-    return scrambled(a, seed) < scrambled(b, seed);
-  });
+  auto inScrambledOrder = [seed](std::vector<std::uint32_t> v) {
+    std::sort(v.begin(), v.end(), [seed](std::uint32_t a, std::uint32_t b) {
+      return scrambled(a, seed) < scrambled(b, seed);
+    });
+    return v;
+  };
+  std::vector<bool> isTaken(nodes.size(), false);
+  for (std::uint32_t j : taken) isTaken[j] = true;
+  std::vector<std::uint32_t> otherFree;
+  for (std::uint32_t j = 0; j < nodes.size(); ++j)
+    if (!nodes[j].fixed && !isTaken[j]) otherFree.push_back(j);
   double clearance = kAddClearance * spacing;
   SparsePoints added(domain.box(), spacing);
   std::vector<Node> fresh;
-  for (std::uint32_t j : order) {
-    if (static_cast<double>(fresh.size()) >= -miss) break;
-    BoundaryPoint b = domain.closestBoundaryPoint(nodes[j].p);
-    Vec3 p = nodes[j].p - 0.5 * spacing * b.normal;
-    if (!domain.inside(p) || grid.any(p, clearance, [](std::uint32_t) { return true; }) ||
-        added.anyCloser(p, clearance))
-      continue;
+  auto tryAdd = [&](const Vec3& p) {
+    if (static_cast<double>(fresh.size()) >= -miss || !domain.inside(p) ||
+        grid.any(p, clearance, [](std::uint32_t) { return true; }) || added.anyCloser(p, clearance))
+      return;
     added.add(p);
     fresh.push_back({p, NodeKind::Interior, false, UINT32_MAX});
-  }
+  };
+  for (std::uint32_t j : inScrambledOrder(taken))
+    tryAdd(nodes[j].p - 0.5 * spacing * domain.closestBoundaryPoint(nodes[j].p).normal);
+  for (std::uint32_t j : inScrambledOrder(otherFree)) tryAdd(nodes[j].p + 0.5 * spacing * randomDirection(j, seed));
   nodes.insert(nodes.end(), fresh.begin(), fresh.end());
   return newIndex;
 }
@@ -793,11 +812,15 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   };
   if (solid.isEmpty()) return fail("the design has no material to mesh");
   if (previous.tets.empty()) return fail("the previous mesh has no elements");
+  if (!(previous.spacing > 0)) return fail("the previous mesh has no node spacing");
   stats.modelVolume = solid.volume();
   auto target = nodeTarget(options, result);
   if (!target) return result;
   double previousVolume = meshVolume(previous);
-  double previousSpacing = nodeSpacing(previousVolume, previous.points.size());
+  // The spacing the previous mesh was made at, not the one its node count
+  // gives: each remesh's count may miss by kCountTolerance, and a chain of
+  // edits would add up the misses.
+  double previousSpacing = previous.spacing;
   double asked = options.size ? *options.size : nodeSpacing(stats.modelVolume, *target);
   // Its time includes what the remesh spent before it gave up.
   auto meshFromScratch = [&](std::string why) {
@@ -849,7 +872,7 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   placeCorners(*domain, previousSpacing, all, added);
   for (std::size_t k = 0; k < copies.size(); ++k) copies[k].node = all[k];
   all.insert(all.end(), added.begin(), added.end());
-  double volumePerNode = previousVolume / static_cast<double>(previous.points.size());
+  double volumePerNode = stats.modelVolume / static_cast<double>(nodes);
   std::vector<Node> fresh = fillNewCells(*domain, correspondence, maps, model.features.size(), volumePerNode,
                                          NodeGrid(all, previousSpacing), kFillClearance * previousSpacing,
                                          options.vtm.seed);
@@ -864,11 +887,11 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   std::vector<std::uint32_t> taken;
   std::vector<Node> seeds = seedBareBoundary(*domain, boundarySeedRadius(*domain, nodes), kSnap * previousSpacing,
                                              all, origin.size(), *grid, bare, taken);
-  if (!taken.empty() || !seeds.empty()) {
-    std::size_t firstSeed = all.size();
-    all.insert(all.end(), seeds.begin(), seeds.end());
-    auto newIndex = matchNodeCount(*domain, previousSpacing, nodes, all, origin, firstSeed, taken, options.vtm.seed);
-    std::size_t dropped = static_cast<std::size_t>(std::count(newIndex.begin(), newIndex.end(), kDropped));
+  std::size_t firstSeed = all.size();
+  all.insert(all.end(), seeds.begin(), seeds.end());
+  auto newIndex = matchNodeCount(*domain, previousSpacing, nodes, all, origin, firstSeed, taken, options.vtm.seed);
+  std::size_t dropped = static_cast<std::size_t>(std::count(newIndex.begin(), newIndex.end(), kDropped));
+  if (!taken.empty() || dropped > 0 || all.size() != firstSeed) {
     grid.emplace(all, kNeighbourhood * previousSpacing);
     nearest.follow(*domain, *grid, all, newIndex, firstSeed - dropped, taken, previousSpacing);
   }

@@ -28,6 +28,7 @@ TetMesh twoTetMesh() {
   m.triangleFace = {4};
   m.featureNames = {"a", "b"};
   m.faceCount = 6;
+  m.spacing = 0.75;
   return m;
 }
 
@@ -102,6 +103,7 @@ TEST_CASE("a mesh cache reads back what was written", "[cache]") {
   CHECK(m.triangleFace == w.triangleFace);
   CHECK(m.featureNames == w.featureNames);
   CHECK(m.faceCount == 6);
+  CHECK(m.spacing == 0.75);
   CHECK_FALSE(std::filesystem::exists(path + ".tmp-" + std::to_string(::getpid())));
 }
 
@@ -166,9 +168,15 @@ TEST_CASE("a missing, foreign or damaged mesh cache is refused with a reason", "
   REQUIRE_FALSE(writeMeshCache(badLength, path));
   CHECK_THAT(errorOf(readMeshCache(path)), Catch::Contains("disagree in length"));
 
+  // A remesh keeps the previous mesh's spacing: it must be one.
+  MeshCache noSpacing = twoTets();
+  std::get<TetMesh>(noSpacing.mesh).spacing = 0;
+  REQUIRE_FALSE(writeMeshCache(noSpacing, path));
+  CHECK_THAT(errorOf(readMeshCache(path)), Catch::Contains("node spacing is not a positive number"));
+
   // A count that claims more elements than the file holds.
   std::string huge = good;
-  std::size_t countAt = sizeof("featc-mesh-cache 2\n") - 1;
+  std::size_t countAt = sizeof("featc-mesh-cache 3\n") - 1;
   huge.replace(countAt, 8, std::string(8, '\x7f'));
   writeBytes(path, huge);
   CHECK_THAT(errorOf(readMeshCache(path)), Catch::Contains("exceeds the file"));

@@ -230,6 +230,43 @@ TEST_CASE("a change that reaches nearly every node is meshed from scratch", "[me
   CHECK(r.mesh->fingerprint() == meshSolid(b.solid, b.built.model, b.built.placement, options).mesh->fingerprint());
 }
 
+TEST_CASE("a chain of edits, each remeshed from the last, keeps the density asked for at first",
+          "[mesh][remesh]") {
+  // The bracket's leg shortened from 70 to 50 and grown back, 4 at a time,
+  // at 6,000 nodes: each growth fills a newcell only 0.6h away from the
+  // copies. When each remesh took the spacing its previous mesh's node
+  // count gave, the misses added up: 4 % fewer nodes than the full mesh at
+  // the end, and a spacing 1.2 % above the one asked for.
+  std::string text = test::example("bracket");
+  auto legOf = [&text](int b) {
+    std::string edited = text;
+    std::string from = "param b = 70;";
+    return test::designOf(edited.replace(edited.find(from), from.size(), "param b = " + std::to_string(b) + ";"));
+  };
+  auto before = legOf(70);
+  auto first = test::meshOf(before, 6000);
+  REQUIRE(first.mesh);
+  MeshOptions options;
+  options.size = first.stats.spacing;
+  MeshResult last = first;
+  for (int b : {66, 62, 58, 54, 50, 54, 58, 62, 66, 70}) {
+    auto after = legOf(b);
+    auto r = remeshOf(before, *last.mesh, after, options);
+    INFO("b = " << b << ": " << r.error);
+    REQUIRE(r.mesh);
+    REQUIRE_FALSE(r.remesh.full);
+    CHECK(r.stats.spacing == first.stats.spacing);
+    last = r;
+    before = std::move(after);
+  }
+  test::checkMesh(before, last);
+  auto fresh = meshSolid(before.solid, before.built.model, before.built.placement, options);
+  REQUIRE(fresh.mesh);
+  double nodes = static_cast<double>(last.mesh->points.size());
+  CHECK(std::abs(nodes / static_cast<double>(fresh.mesh->points.size()) - 1) < 0.015);
+  CHECK(last.quality.qMean > fresh.quality.qMean - 0.01);
+}
+
 TEST_CASE("another node density meshes from scratch", "[mesh][remesh]") {
   auto a = test::designOf(simpleAt(20));
   auto b = test::designOf(simpleAt(50));
@@ -245,7 +282,7 @@ TEST_CASE("another node density meshes from scratch", "[mesh][remesh]") {
   CHECK(r.mesh->fingerprint() == test::meshOf(b, 3000).mesh->fingerprint());
 }
 
-TEST_CASE("remeshing fails clearly without a previous mesh or without material", "[mesh][remesh]") {
+TEST_CASE("remeshing fails clearly without a previous mesh, its spacing or material", "[mesh][remesh]") {
   auto a = test::designOf(simpleAt(20));
   auto b = test::designOf(simpleAt(50));
   TetMesh empty;
@@ -263,6 +300,12 @@ TEST_CASE("remeshing fails clearly without a previous mesh or without material",
   auto none = remeshOf(a, *full.mesh, cut);
   CHECK_FALSE(none.mesh);
   CHECK(none.error == "the design has no material to mesh");
+
+  TetMesh unsized = *full.mesh;
+  unsized.spacing = 0;
+  auto noSpacing = remeshOf(a, unsized, b);
+  CHECK_FALSE(noSpacing.mesh);
+  CHECK(noSpacing.error == "the previous mesh has no node spacing");
 
   MeshOptions bad;
   bad.size = -1;

@@ -123,16 +123,17 @@ TEST_CASE("meshing an edited script again remeshes from the cache beside the out
 }
 
 TEST_CASE("a remesh whose nodes cannot be meshed is meshed from scratch instead", "[remesh][cli]") {
-  // The bed's design at 12,000 nodes: its boards are about one spacing
+  // The bed's design at 11,000 nodes: its boards are about one spacing
   // thick. Thickening them from 20 to 21 moves the rails and the foot as
   // well, and the copied and new nodes of the remesh fail the boundary check
   // near a board face. (Thinning them to 18 failed so too until the remesh
-  // seeded the faces that moved in.)
+  // seeded the faces that moved in; at 12,000 nodes 21 remeshes since the
+  // count is matched after every fill.)
   test::TempDir dir("featc_remesh_fallback");
   std::string script = dir.file("bed.feat"), out = dir.file("bed.msh"), full = dir.file("full.msh");
   std::string bed = readFile(std::string(FEATC_SOURCE_DIR) + "/examples/bed.feat");
   writeFile(script, bed);
-  json first = meshJson({script, "--nodes", "12000", "-o", out});
+  json first = meshJson({script, "--nodes", "11000", "-o", out});
   std::string size = std::to_string(first["spacing"].get<double>());
   auto at = bed.find("param t  = 20;");
   REQUIRE(at != std::string::npos);
