@@ -204,9 +204,10 @@ std::array<double, 3> cellFractions(std::uint64_t cell, std::uint32_t seed) {
           static_cast<double>((z >> 1) & kBits) * kScale};
 }
 
-// A unit vector drawn from a hash of i and `seed`.
+// A unit vector drawn from a hash of i and `seed`: of `scrambled(i, seed)`
+// hashed again, as that orders the nodes it is drawn for.
 Vec3 randomDirection(std::uint64_t i, std::uint32_t seed) {
-  std::array<double, 3> f = cellFractions(i, seed);
+  std::array<double, 3> f = cellFractions(scrambled(i, seed), seed);
   double z = 2 * f[0] - 1, angle = 2 * std::numbers::pi * f[1];
   double r = std::sqrt(1 - z * z);
   return {r * std::cos(angle), r * std::sin(angle), z};
