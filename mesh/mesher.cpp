@@ -593,20 +593,25 @@ MeshResult meshSolid(const kernel::Solid& solid, const kernel::Model& model, con
   stats.spacing = options.size ? *options.size : nodeSpacing(stats.modelVolume, *nodes);
   auto domain = domainStage(solid, model, placement, *nodes, options, result, timer);
   if (!domain) return result;
-
-  VtmOptions vtm = options.vtm;
-  vtm.nodes = *nodes;
-  std::vector<Node> initial = distributeNodes(*domain, vtm);
-  timer.done("distribute", initial.size(), "nodes");
-
-  OptimisedNodes optimised = optimiseNodes(*domain, std::move(initial), vtm, progress);
-  stats.iterations = optimised.iterations;
-  stats.splits = optimised.splits;
-  timer.done("optimise", optimised.nodes.size(), "nodes");
-
-  finishStages(*domain, optimised, model, placement, options, result, timer);
+  meshOnDomain(*domain, *nodes, model, placement, options, progress, result, timer);
   stats.seconds = timer.total();
   return result;
+}
+
+void meshOnDomain(const Domain& domain, std::size_t nodes, const kernel::Model& model,
+                  const kernel::Placement& placement, const MeshOptions& options, const ProgressFn& progress,
+                  MeshResult& result, StageTimer& timer) {
+  VtmOptions vtm = options.vtm;
+  vtm.nodes = nodes;
+  std::vector<Node> initial = distributeNodes(domain, vtm);
+  timer.done("distribute", initial.size(), "nodes");
+
+  OptimisedNodes optimised = optimiseNodes(domain, std::move(initial), vtm, progress);
+  result.stats.iterations = optimised.iterations;
+  result.stats.splits = optimised.splits;
+  timer.done("optimise", optimised.nodes.size(), "nodes");
+
+  finishStages(domain, optimised, model, placement, options, result, timer);
 }
 
 }  // namespace featc::mesh

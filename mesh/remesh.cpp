@@ -849,12 +849,30 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   std::size_t nodes = nodesForSpacing(stats.modelVolume, previousSpacing);
   auto domain = domainStage(solid, model, placement, nodes, options, result, timer);
   if (!domain) return result;
+  // From here a mesh from scratch at the spacing the domain was built at (a
+  // remesh at the kept spacing, as the REPL's and the cache's are) is
+  // meshSolid's on this domain: it is not built again.
+  MeshStats afterDomain = stats;
+  double domainSeconds = timer.total();
+  auto meshFromScratchOnDomain = [&](std::string why) {
+    if (!options.size || *options.size != previousSpacing) return meshFromScratch(std::move(why));
+    double spent = timer.total();
+    MeshResult full;
+    full.stats = afterDomain;
+    StageTimer rest(full.stats);
+    meshOnDomain(*domain, nodes, model, placement, options, progress, full, rest);
+    double after = rest.total();
+    full.stats.seconds = domainSeconds + after;
+    auto fresh = fromScratch<RemeshResult>(std::move(full), std::move(why));
+    fresh.remesh.seconds = spent + after;
+    return fresh;
+  };
 
   // The boundary's spacing follows the walls' thickness as well (a thin
   // wall's faces hold most of its nodes): copies would keep the previous one.
   double previousSurface = surfaceSpacing(previousVolume, boundaryArea(previous), previous.points.size());
   if (std::abs(surfaceSpacing(*domain, nodes) / previousSurface - 1) > kDensityTolerance)
-    return meshFromScratch("the boundary's node spacing changed (walls changed thickness)");
+    return meshFromScratchOnDomain("the boundary's node spacing changed (walls changed thickness)");
 
   double tolerance = kTolerance * previousSpacing;
   Correspondence correspondence(
@@ -905,7 +923,7 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   std::size_t beyond = static_cast<std::size_t>(
       std::count_if(layer.begin(), layer.end(), [expansions](std::size_t l) { return l > expansions; }));
   if (static_cast<double>(beyond) < kLeastBeyond * static_cast<double>(all.size()))
-    return meshFromScratch("the change reaches nearly every node");
+    return meshFromScratchOnDomain("the change reaches nearly every node");
   LocalOptimisation local;
   local.faceSamples = pullingSamples(nearest.face, layer, result.remesh);
   local.edgeSamples = pullingSamples(nearest.edge, layer, result.remesh);
@@ -952,7 +970,7 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
     // The copied and new nodes could not be meshed (a face that moved in by
     // less than a spacing has lost the boundary nodes it had): the mesher
     // from scratch may still mesh the model.
-    return meshFromScratch("the remesh failed: " + result.error);
+    return meshFromScratchOnDomain("the remesh failed: " + result.error);
   }
   // Extraction may leave a node out of every element: take it from the
   // new ones first, then from the moved ones.

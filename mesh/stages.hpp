@@ -49,6 +49,13 @@ std::optional<Domain> domainStage(const kernel::Solid& solid, const kernel::Mode
                                   const kernel::Placement& placement, std::size_t nodes, const MeshOptions& options,
                                   MeshResult& result, StageTimer& timer);
 
+// meshSolid after its domain stage: distribution, optimisation and
+// finishStages on `domain`, built by domainStage for `nodes` nodes at
+// result.stats.spacing.
+void meshOnDomain(const Domain& domain, std::size_t nodes, const kernel::Model& model,
+                  const kernel::Placement& placement, const MeshOptions& options, const ProgressFn& progress,
+                  MeshResult& result, StageTimer& timer);
+
 // Extraction, boundary check, improvement, attributes and quality of the
 // optimised nodes into result.mesh and result.quality; false with
 // result.error set on failure.

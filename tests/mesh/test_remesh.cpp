@@ -208,6 +208,9 @@ TEST_CASE("a wall thinned by a large share is meshed from scratch: its boundary 
   REQUIRE(thinner.mesh);
   CHECK(thinner.remesh.full);
   CHECK(thinner.remesh.whyFull == "the boundary's node spacing changed (walls changed thickness)");
+  auto b = plate("12");
+  CHECK(thinner.mesh->fingerprint() ==
+        meshSolid(b.solid, b.built.model, b.built.placement, options).mesh->fingerprint());
   auto slightly = remeshOf(a, *full.mesh, plate("27"), options);
   REQUIRE(slightly.mesh);
   CHECK_FALSE(slightly.remesh.full);
