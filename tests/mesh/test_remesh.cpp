@@ -140,6 +140,13 @@ TEST_CASE("an enlarged pin (tool1-ab) remeshes and passes every check", "[mesh][
   CHECK(r.remesh.spliced);
 }
 
+// `text` with `from` replaced by `to`.
+std::string edited(std::string text, const std::string& from, const std::string& to) {
+  auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
 // An example with `from` in its text replaced by `to`, remeshed from the
 // original's full mesh of `nodes` nodes (checked as a full mesh is), and
 // meshed from scratch at the same spacing.
@@ -151,7 +158,7 @@ EditAtSpacing editAtSpacing(const std::string& example, const std::string& from,
                             std::size_t nodes) {
   std::string text = test::example(example);
   auto a = test::designOf(text);
-  auto b = test::designOf(text.replace(text.find(from), from.size(), to));
+  auto b = test::designOf(edited(text, from, to));
   auto full = test::meshOf(a, nodes);
   REQUIRE(full.mesh);
   MeshOptions options;
@@ -204,11 +211,11 @@ TEST_CASE("a wall thinned by a large share is meshed from scratch: its boundary 
   REQUIRE(full.mesh);
   MeshOptions options;
   options.size = full.stats.spacing;
-  auto thinner = remeshOf(a, *full.mesh, plate("12"), options);
+  auto b = plate("12");
+  auto thinner = remeshOf(a, *full.mesh, b, options);
   REQUIRE(thinner.mesh);
   CHECK(thinner.remesh.full);
   CHECK(thinner.remesh.whyFull == "the boundary's node spacing changed (walls changed thickness)");
-  auto b = plate("12");
   CHECK(thinner.mesh->fingerprint() ==
         meshSolid(b.solid, b.built.model, b.built.placement, options).mesh->fingerprint());
   auto slightly = remeshOf(a, *full.mesh, plate("27"), options);
@@ -242,9 +249,7 @@ TEST_CASE("a chain of edits, each remeshed from the last, keeps the density aske
   // the end, and a spacing 1.2 % above the one asked for.
   std::string text = test::example("bracket");
   auto legOf = [&text](int b) {
-    std::string edited = text;
-    std::string from = "param b = 70;";
-    return test::designOf(edited.replace(edited.find(from), from.size(), "param b = " + std::to_string(b) + ";"));
+    return test::designOf(edited(text, "param b = 70;", "param b = " + std::to_string(b) + ";"));
   };
   auto before = legOf(70);
   auto first = test::meshOf(before, 6000);
