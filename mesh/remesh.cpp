@@ -380,13 +380,18 @@ struct BareSamples {
 //    before, and the previous mesh merely placed an interior node nearest;
 //  - near a model corner no copy supplied (`added`, after the copies).
 // Copied boundary nodes that stay fixed get the modified model's face or
-// curve as their entity. The samples whose nearest node is a copy, with no
-// copy still on their face or curve within a neighbour's step, go into
-// `bare`, and so do the copied boundary nodes no longer on the boundary.
+// curve as their entity. The samples whose nearest node is a copy or a
+// newcell's fill node (after the added corners), with no copy still on
+// their face or curve within a neighbour's step, go into `bare`, and so do
+// the copied boundary nodes no longer on the boundary: the newcells'
+// boundary is seeded as a mesh from scratch's is (filled alone, a face or
+// edge took the fill nodes nearest it from both sides: the rib's junction
+// 33 % denser than a full mesh's after its body grew by 3 spacings).
 void freeCopiedNodes(const Domain& domain, double spacing, std::vector<Node>& nodes,
                      const std::vector<std::size_t>& origin, std::size_t added, const NodeGrid& grid,
                      const NearestNodes& nearest, BareSamples& bare) {
   std::size_t copied = origin.size();
+  auto addedCorner = [&](std::uint32_t i) { return i >= copied && i < copied + added; };
   std::vector<bool> freed = besideOtherOrigin(domain, spacing, nodes, origin, grid);
   std::vector<bool> offBoundary(copied, false);
   BoundarySearch search(domain, spacing);  // consecutive boundary nodes mostly lie close
@@ -413,18 +418,18 @@ void freeCopiedNodes(const Domain& domain, double spacing, std::vector<Node>& no
     auto onFace = [&s](const Node& n) {
       return n.kind == NodeKind::Edge || n.kind == NodeKind::Corner || (n.kind == NodeKind::Face && n.entity == s.entity);
     };
-    if (i >= copied || (!offBoundary[i] && onFace(nodes[i])) || copiedNear(s.p, onFace)) continue;
+    if (addedCorner(i) || (i < copied && !offBoundary[i] && onFace(nodes[i])) || copiedNear(s.p, onFace)) continue;
     bare.face.push_back(static_cast<std::uint32_t>(k));
-    if (!isBoundary(nodes[i].kind)) freed[i] = true;
+    if (i < copied && !isBoundary(nodes[i].kind)) freed[i] = true;
   }
   for (std::size_t k = 0; k < nearest.edge.size(); ++k) {
     const Sample& s = domain.edgeSamples()[k];
     std::uint32_t i = nearest.edge[k];
-    if (i >= copied || nodes[i].kind == NodeKind::Corner) continue;
-    if (onCurve(nodes[i], s.entity)) {
+    if (addedCorner(i) || nodes[i].kind == NodeKind::Corner) continue;
+    if (i < copied && onCurve(nodes[i], s.entity)) {
       nodes[i].entity = s.entity;
     } else if (!copiedNear(s.p, [&](const Node& n) { return onCurve(n, s.entity); })) {
-      freed[i] = true;
+      if (i < copied) freed[i] = true;
       bare.edge.push_back(static_cast<std::uint32_t>(k));
     }
   }
@@ -445,7 +450,8 @@ void freeCopiedNodes(const Domain& domain, double spacing, std::vector<Node>& no
 // onto it left its wall a layer short; a face (or curve) that moved out by
 // less than a spacing left its boundary nodes just inside it, within
 // `snap`. So first each bare curve sample not within `radius` of a seed
-// takes the nearest copied boundary node within `snap` onto the curve; then
+// takes the nearest copied boundary node within `snap` onto the curve, or
+// else becomes a new free node (curves first, as distributeNodes seeds); then
 // the copied boundary nodes off the boundary by at most `snap`, with a bare
 // face sample within `radius`, go onto the boundary; then the bare face
 // samples not within `radius` of any of these become new free nodes
@@ -462,6 +468,7 @@ std::vector<Node> seedBareBoundary(const Domain& domain, double radius, double s
     seeds.add(at);
   };
   std::vector<bool> takenAlready(copied, false);
+  std::vector<Node> fresh;
   for (std::uint32_t k : bare.edge) {
     const Sample& s = domain.edgeSamples()[k];
     if (seeds.anyCloser(s.p, radius)) continue;
@@ -477,6 +484,9 @@ std::vector<Node> seedBareBoundary(const Domain& domain, double radius, double s
     if (nearest) {
       takenAlready[*nearest] = true;
       take(*nearest, domain.closestOnCurve(s.entity, nodes[*nearest].p));
+    } else {
+      fresh.push_back({s.p, NodeKind::Interior, false, UINT32_MAX});
+      seeds.add(s.p);
     }
   }
   for (std::uint32_t k : bare.face) bareFace.add(domain.faceSamples()[k].p);
@@ -486,7 +496,6 @@ std::vector<Node> seedBareBoundary(const Domain& domain, double radius, double s
       continue;
     take(j, b.point);
   }
-  std::vector<Node> fresh;
   for (std::uint32_t k : bare.face) {
     const Sample& s = domain.faceSamples()[k];
     if (seeds.anyCloser(s.p, radius)) continue;
@@ -496,64 +505,91 @@ std::vector<Node> seedBareBoundary(const Domain& domain, double radius, double s
   return fresh;
 }
 
+// Where the nodes after the copies begin: the fill of the newcells, then
+// the seeds of the bare boundary.
+struct NodeRanges {
+  std::size_t firstFill = 0, firstSeed = 0;
+};
+
+// The nodes that matchNodeCount drops: the newcells' fill nodes within
+// `seedDepth` of a seed or a taken node, as a mesh from scratch starts its
+// interior nodes behind its boundary seeds; then, while the count is above
+// `target` by more than kCountTolerance, the interior copies nearest the
+// seeds (a wall that thinned keeps the interior layers it had beside its
+// new boundary layer).
+std::vector<bool> crowdedNodes(double spacing, std::size_t target, const std::vector<Node>& nodes,
+                               std::size_t copied, const NodeRanges& ranges, double seedDepth,
+                               const std::vector<std::uint32_t>& taken) {
+  std::vector<bool> drop(nodes.size(), false);
+  NodeGrid grid(nodes, spacing);
+  auto dropFillNear = [&](const Vec3& p) {
+    grid.within(p, seedDepth, [&](std::uint32_t j) {
+      if (j >= ranges.firstFill && j < ranges.firstSeed) drop[j] = true;
+    });
+  };
+  for (std::size_t k = ranges.firstSeed; k < nodes.size(); ++k) dropFillNear(nodes[k].p);
+  for (std::uint32_t j : taken) dropFillNear(nodes[j].p);
+  double kept = static_cast<double>(nodes.size()) - static_cast<double>(std::count(drop.begin(), drop.end(), true));
+  double excess = kept - static_cast<double>(target);
+  if (excess <= kCountTolerance * static_cast<double>(target)) return drop;
+  std::vector<std::pair<double, std::uint32_t>> beside;  // (distance to the nearest seed, copy)
+  std::vector<double> closest(copied, std::numeric_limits<double>::infinity());
+  for (std::size_t k = ranges.firstSeed; k < nodes.size(); ++k)
+    grid.within(nodes[k].p, spacing, [&](std::uint32_t j) {
+      if (j < copied && nodes[j].kind == NodeKind::Interior)
+        closest[j] = std::min(closest[j], distance(nodes[j].p, nodes[k].p));
+    });
+  for (std::uint32_t j = 0; j < copied; ++j)
+    if (std::isfinite(closest[j])) beside.push_back({closest[j], j});
+  std::sort(beside.begin(), beside.end());
+  beside.resize(std::min(beside.size(), static_cast<std::size_t>(excess)));
+  for (auto [d, j] : beside) drop[j] = true;
+  return drop;
+}
+
 // The seeds of a bare boundary give a face that moved in the boundary layer
 // it lost, while its wall keeps the interior layers it had: too many nodes
 // for the thinner wall. A face that moved out gets its old boundary layer
 // back, but not the nodes of the volume it gained; nor does the layer of a
-// newcell within kFillClearance of the copies. Where the node count misses
-// `target`, a mesh from scratch's, by more than kCountTolerance, this drops
-// the interior copies nearest the new seeds, or adds nodes half a spacing
-// inside the copies the seeds took, then half a spacing from other free
-// nodes (where no node lies within kAddClearance: the gaps), until it
-// matches. Keeps `origin` (of the first nodes, the copies) in step; returns
-// each node's index after (kDropped: dropped).
+// newcell within kFillClearance of the copies. This drops crowdedNodes;
+// then where the node count is below `target`, a mesh from scratch's, by
+// more than kCountTolerance, it adds nodes half a spacing inside the copies
+// the seeds took, then half a spacing from other free nodes (where no node
+// lies within kAddClearance: the gaps), until it matches. Keeps `origin`
+// (of the first nodes, the copies) in step; returns each node's index after
+// (kDropped: dropped).
 std::vector<std::uint32_t> matchNodeCount(const Domain& domain, double spacing, std::size_t target,
                                           std::vector<Node>& nodes, std::vector<std::size_t>& origin,
-                                          std::size_t firstSeed, const std::vector<std::uint32_t>& taken,
-                                          std::uint32_t seed) {
-  std::vector<std::uint32_t> newIndex(nodes.size());
-  std::iota(newIndex.begin(), newIndex.end(), 0);
-  double tolerance = kCountTolerance * static_cast<double>(target);
-  double miss = static_cast<double>(nodes.size()) - static_cast<double>(target);
-  if (std::abs(miss) <= tolerance) return newIndex;
-  NodeGrid grid(nodes, spacing);
+                                          const NodeRanges& ranges, double seedDepth,
+                                          const std::vector<std::uint32_t>& taken, std::uint32_t seed) {
   std::size_t copied = origin.size();
-  if (miss > 0) {
-    std::vector<std::pair<double, std::uint32_t>> beside;  // (distance to the nearest seed, copy)
-    std::vector<double> closest(copied, std::numeric_limits<double>::infinity());
-    for (std::size_t k = firstSeed; k < nodes.size(); ++k)
-      grid.within(nodes[k].p, spacing, [&](std::uint32_t j) {
-        if (j < copied && nodes[j].kind == NodeKind::Interior)
-          closest[j] = std::min(closest[j], distance(nodes[j].p, nodes[k].p));
-      });
-    for (std::uint32_t j = 0; j < copied; ++j)
-      if (std::isfinite(closest[j])) beside.push_back({closest[j], j});
-    std::sort(beside.begin(), beside.end());
-    beside.resize(std::min(beside.size(), static_cast<std::size_t>(miss)));
-    std::vector<bool> drop(nodes.size(), false);
-    for (auto [d, j] : beside) drop[j] = true;
-    std::uint32_t kept = 0;
-    for (std::size_t i = 0; i < nodes.size(); ++i) {
-      if (drop[i]) {
-        newIndex[i] = kDropped;
-        continue;
-      }
-      if (i < copied) origin[kept] = origin[i];
-      newIndex[i] = kept;
-      nodes[kept++] = nodes[i];
+  std::vector<bool> drop = crowdedNodes(spacing, target, nodes, copied, ranges, seedDepth, taken);
+  std::vector<std::uint32_t> newIndex(nodes.size());
+  std::uint32_t kept = 0, keptCopies = 0;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    if (drop[i]) {
+      newIndex[i] = kDropped;
+      continue;
     }
-    nodes.resize(kept);
-    origin.resize(copied - beside.size());
-    return newIndex;
+    if (i < copied) origin[keptCopies++] = origin[i];
+    newIndex[i] = kept;
+    nodes[kept++] = nodes[i];
   }
+  nodes.resize(kept);
+  origin.resize(keptCopies);
+  double miss = static_cast<double>(nodes.size()) - static_cast<double>(target);
+  if (-miss <= kCountTolerance * static_cast<double>(target)) return newIndex;
+  NodeGrid grid(nodes, spacing);
   auto inScrambledOrder = [seed](std::vector<std::uint32_t> v) {
     std::sort(v.begin(), v.end(), [seed](std::uint32_t a, std::uint32_t b) {
       return scrambled(a, seed) < scrambled(b, seed);
     });
     return v;
   };
+  std::vector<std::uint32_t> takenNow;
+  for (std::uint32_t j : taken) takenNow.push_back(newIndex[j]);
   std::vector<bool> isTaken(nodes.size(), false);
-  for (std::uint32_t j : taken) isTaken[j] = true;
+  for (std::uint32_t j : takenNow) isTaken[j] = true;
   std::vector<std::uint32_t> otherFree;
   for (std::uint32_t j = 0; j < nodes.size(); ++j)
     if (!nodes[j].fixed && !isTaken[j]) otherFree.push_back(j);
@@ -567,7 +603,7 @@ std::vector<std::uint32_t> matchNodeCount(const Domain& domain, double spacing, 
     added.add(p);
     fresh.push_back({p, NodeKind::Interior, false, UINT32_MAX});
   };
-  for (std::uint32_t j : inScrambledOrder(taken))
+  for (std::uint32_t j : inScrambledOrder(takenNow))
     tryAdd(nodes[j].p - 0.5 * spacing * domain.closestBoundaryPoint(nodes[j].p).normal);
   for (std::uint32_t j : inScrambledOrder(otherFree)) tryAdd(nodes[j].p + 0.5 * spacing * randomDirection(j, seed));
   nodes.insert(nodes.end(), fresh.begin(), fresh.end());
@@ -904,11 +940,14 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   BareSamples bare;
   freeCopiedNodes(*domain, previousSpacing, all, origin, added.size(), *grid, nearest, bare);
   std::vector<std::uint32_t> taken;
-  std::vector<Node> seeds = seedBareBoundary(*domain, boundarySeedRadius(*domain, nodes), kSnap * previousSpacing,
-                                             all, origin.size(), *grid, bare, taken);
+  double seedRadius = boundarySeedRadius(*domain, nodes);
+  std::vector<Node> seeds =
+      seedBareBoundary(*domain, seedRadius, kSnap * previousSpacing, all, origin.size(), *grid, bare, taken);
   std::size_t firstSeed = all.size();
   all.insert(all.end(), seeds.begin(), seeds.end());
-  auto newIndex = matchNodeCount(*domain, previousSpacing, nodes, all, origin, firstSeed, taken, options.vtm.seed);
+  auto newIndex = matchNodeCount(*domain, previousSpacing, nodes, all, origin,
+                                 {origin.size() + added.size(), firstSeed}, kSeedDepth * seedRadius, taken,
+                                 options.vtm.seed);
   std::size_t dropped = static_cast<std::size_t>(std::count(newIndex.begin(), newIndex.end(), kDropped));
   if (!taken.empty() || dropped > 0 || all.size() != firstSeed) {
     grid.emplace(all, kNeighbourhood * previousSpacing);

@@ -285,7 +285,6 @@ double spacingOf(const Domain& domain, const VtmOptions& options) {
 // interior node nearer, and the seeds rather than random interior nodes
 // become the boundary nodes.
 constexpr double kSeedRadius = 0.85;  // seed radius over the surface spacing
-constexpr double kSeedDepth = 0.8;    // interior start depth over the seed radius
 
 // Greedy Poisson-disk selection of boundary samples, edges first, then faces
 // (in their Morton order): no two seeds closer than `radius`, and every

@@ -93,6 +93,9 @@ double surfaceSpacing(const Domain& domain, std::size_t nodes);
 // the boundary of a mesh of `freeNodes` free nodes (the remesher seeds the
 // faces that a change left bare with the same).
 double boundarySeedRadius(const Domain& domain, std::size_t freeNodes);
+// Interior nodes start this deep (of the seed radius) behind the boundary
+// seeds, so that the seeds rather than interior nodes become boundary nodes.
+constexpr double kSeedDepth = 0.8;
 
 // The corners as fixed nodes, then options.nodes minus that many free nodes.
 // Uniform sizing: first seeds on the boundary (boundary samples no two closer

@@ -629,6 +629,43 @@ TEST_CASE("an edit of the rib's analysis view remeshes the body's tets from thei
   CHECK(stats.reused + stats.moved + stats.fresh == remeshed.result.mesh->points.size());
 }
 
+// The rib's junction nodes: the plate's nodes on the body's top at z.
+std::size_t junctionNodes(const mesh::MixedMesh& m, double z) {
+  std::set<std::uint32_t> junction;
+  for (const auto& t : m.triangles)
+    for (std::uint32_t n : t)
+      if (std::abs(m.points[n][2] - z) < 1e-9) junction.insert(n);
+  return junction.size();
+}
+
+TEST_CASE("a rib whose body grows by three spacings keeps the full mesh's junction spacing and triangle quality",
+          "[mesh][mixed][remesh]") {
+  // The body 20 -> 30 high: its top and the rib's junction move up by 3.1 h
+  // into a newcell. Filled without seeds, its faces and edges took the
+  // nodes nearest them from both sides: 48 junction nodes against the full
+  // mesh's 36, triangle q min 0.61 against 0.74 and mean 0.9609 against
+  // 0.9698 (6,000 nodes). They are seeded now as a mesh from scratch seeds
+  // its boundary, and the fill keeps the seeds' depth.
+  auto before = evaluationOf(test::example("rib"));
+  auto options = cli::analysisMeshOptions(before, 6000, std::nullopt, 10, 1);
+  cli::MeshedAnalysis previous = cli::meshAnalysisToRemesh(before, options);
+  REQUIRE(previous.result.mesh);
+  std::string edited = test::example("rib");
+  edited.replace(edited.find("param t = 20;"), 13, "param t = 30;");
+  auto after = evaluationOf(edited);
+  options.size = previous.result.stats.spacing;
+  cli::MeshedAnalysis remeshed = cli::remeshAnalysis(after, previous, options);
+  INFO(remeshed.result.error);
+  REQUIRE(remeshed.result.mesh);
+  REQUIRE_FALSE(remeshed.result.remesh.full);
+  auto full = cli::meshAnalysis(after, options);
+  REQUIRE(full.mesh);
+  double junction = static_cast<double>(junctionNodes(*remeshed.result.mesh, 30));
+  CHECK(junction < 1.1 * static_cast<double>(junctionNodes(*full.mesh, 30)));
+  CHECK(remeshed.result.stats.triangleQMin > full.stats.triangleQMin - 0.05);
+  CHECK(remeshed.result.stats.triangleQMean > full.stats.triangleQMean - 0.003);
+}
+
 TEST_CASE("the mixed mesher reports a solid mesh that fails or lacks the junction nodes", "[mesh][mixed]") {
   auto e = evaluationOf(test::example("rib"));
   Geometry g = geometryOf(e);
