@@ -601,21 +601,39 @@ TEST_CASE("the rib's plate meets the body's tets at nodes of the body's boundary
   checkRibOnBody(r, 60, 30);
 }
 
+namespace {
+
+// The rib's analysis view meshed at `nodes`, and its script with `from`
+// replaced by `to` remeshed from it at its spacing, as the REPL remeshes.
+struct RibEdit {
+  cli::MeshedAnalysis previous, remeshed;
+  std::string edited;  // the script after the edit
+  mesh::MixedMeshOptions options;
+};
+
+RibEdit ribEdited(std::size_t nodes, const std::string& from, const std::string& to) {
+  RibEdit r;
+  auto before = evaluationOf(test::example("rib"));
+  r.options = cli::analysisMeshOptions(before, nodes, std::nullopt, 10, 1);
+  r.previous = cli::meshAnalysisToRemesh(before, r.options);
+  REQUIRE(r.previous.result.mesh);
+  REQUIRE(r.previous.result.solids);
+  r.edited = test::example("rib");
+  auto at = r.edited.find(from);
+  REQUIRE(at != std::string::npos);
+  r.edited.replace(at, from.size(), to);
+  auto after = evaluationOf(r.edited);
+  r.options.size = r.previous.result.stats.spacing;
+  r.remeshed = cli::remeshAnalysis(after, r.previous, r.options);
+  return r;
+}
+
+}  // namespace
+
 TEST_CASE("an edit of the rib's analysis view remeshes the body's tets from their previous mesh",
           "[mesh][mixed][remesh]") {
   // The body 10 longer: the rib's plane moves from y = 30 to y = 35.
-  auto before = evaluationOf(test::example("rib"));
-  auto options = cli::analysisMeshOptions(before, 3000, std::nullopt, 10, 1);
-  cli::MeshedAnalysis previous = cli::meshAnalysisToRemesh(before, options);
-  REQUIRE(previous.result.mesh);
-  REQUIRE(previous.result.solids);
-  std::string edited = test::example("rib");
-  auto at = edited.find("param l = 60;");
-  REQUIRE(at != std::string::npos);
-  edited.replace(at, 13, "param l = 70;");
-  auto after = evaluationOf(edited);
-  options.size = previous.result.stats.spacing;  // at the previous density, as the REPL remeshes
-  cli::MeshedAnalysis remeshed = cli::remeshAnalysis(after, previous, options);
+  auto [previous, remeshed, edited, options] = ribEdited(3000, "param l = 60;", "param l = 70;");
   checkRibOnBody(remeshed.result, 70, 35);
   const mesh::RemeshStats& stats = remeshed.result.remesh;
   CHECK_FALSE(stats.full);
@@ -646,18 +664,11 @@ TEST_CASE("a rib whose body grows by three spacings keeps the full mesh's juncti
   // mesh's 36, triangle q min 0.61 against 0.74 and mean 0.9609 against
   // 0.9698 (6,000 nodes). They are seeded now as a mesh from scratch seeds
   // its boundary, and the fill keeps the seeds' depth.
-  auto before = evaluationOf(test::example("rib"));
-  auto options = cli::analysisMeshOptions(before, 6000, std::nullopt, 10, 1);
-  cli::MeshedAnalysis previous = cli::meshAnalysisToRemesh(before, options);
-  REQUIRE(previous.result.mesh);
-  std::string edited = test::example("rib");
-  edited.replace(edited.find("param t = 20;"), 13, "param t = 30;");
-  auto after = evaluationOf(edited);
-  options.size = previous.result.stats.spacing;
-  cli::MeshedAnalysis remeshed = cli::remeshAnalysis(after, previous, options);
+  auto [previous, remeshed, edited, options] = ribEdited(6000, "param t = 20;", "param t = 30;");
   INFO(remeshed.result.error);
   REQUIRE(remeshed.result.mesh);
   REQUIRE_FALSE(remeshed.result.remesh.full);
+  auto after = evaluationOf(edited);
   auto full = cli::meshAnalysis(after, options);
   REQUIRE(full.mesh);
   double junction = static_cast<double>(junctionNodes(*remeshed.result.mesh, 30));
