@@ -147,16 +147,15 @@ std::string edited(std::string text, const std::string& from, const std::string&
   return text.replace(at, from.size(), to);
 }
 
-// An example with `from` in its text replaced by `to`, remeshed from the
+// A script with `from` in its text replaced by `to`, remeshed from the
 // original's full mesh of `nodes` nodes (checked as a full mesh is), and
 // meshed from scratch at the same spacing.
 struct EditAtSpacing {
   RemeshResult remesh;
   MeshResult fresh;
 };
-EditAtSpacing editAtSpacing(const std::string& example, const std::string& from, const std::string& to,
+EditAtSpacing editAtSpacing(const std::string& text, const std::string& from, const std::string& to,
                             std::size_t nodes) {
-  std::string text = test::example(example);
   auto a = test::designOf(text);
   auto b = test::designOf(edited(text, from, to));
   auto full = test::meshOf(a, nodes);
@@ -177,7 +176,7 @@ TEST_CASE("a face moved out by half a spacing keeps the full mesh's boundary den
   // the thin newcells beside them are filled only away from them: filled
   // throughout, the remesh had 31 % more boundary triangles than the full
   // mesh and a q mean 0.021 below its.
-  auto [r, fresh] = editAtSpacing("bracket", "param t = 10;", "param t = 11.5;", 6000);
+  auto [r, fresh] = editAtSpacing(test::example("bracket"), "param t = 10;", "param t = 11.5;", 6000);
   CHECK(r.mesh->boundaryTriangles.size() < 1.1 * fresh.mesh->boundaryTriangles.size());
   CHECK(r.quality.qMean > fresh.quality.qMean - 0.01);
   CHECK(r.mesh->points.size() > 0.85 * fresh.mesh->points.size());
@@ -190,10 +189,24 @@ TEST_CASE("a hole enlarged by a tenth of a spacing keeps the full mesh's node co
   // the next layer onto the walls left the remesh 3 % short of the full
   // mesh's nodes and its q mean 0.015 below; the walls are seeded now, and
   // the interior copies beside the seeds dropped to the full mesh's count.
-  auto [r, fresh] = editAtSpacing("pins", "param rh = 3;", "param rh = 3.3;", 12000);
+  auto [r, fresh] = editAtSpacing(test::example("pins"), "param rh = 3;", "param rh = 3.3;", 12000);
   double nodes = static_cast<double>(r.mesh->points.size());
   CHECK(std::abs(nodes / static_cast<double>(fresh.mesh->points.size()) - 1) < 0.01);
   CHECK(r.quality.qMean > fresh.quality.qMean - 0.01);
+}
+
+TEST_CASE("a block grown by three spacings gets its new top at the full mesh's density", "[mesh][remesh]") {
+  // 20 -> 30 high at 4,000 nodes (h = 3.59): the top 10 is a newcell. Its
+  // faces were left to the fill, whose nearest nodes the samples pulled
+  // onto them: the new top face had 636 nodes against the full mesh's 553.
+  // They are seeded now, as a mesh from scratch seeds its boundary.
+  auto [r, fresh] = editAtSpacing("units mm;\nparam t = 20;\nblock body(width = 100, length = 60, height = t);\n",
+                                  "param t = 20;", "param t = 30;", 4000);
+  auto onTop = [](const TetMesh& m) {
+    return std::count_if(m.points.begin(), m.points.end(), [](const Vec3& p) { return std::abs(p[2] - 30) < 1e-9; });
+  };
+  CHECK(static_cast<double>(onTop(*r.mesh)) < 1.08 * static_cast<double>(onTop(*fresh.mesh)));
+  CHECK(r.quality.qMean > fresh.quality.qMean - 0.005);
 }
 
 // A plate 100 x 100 of this thickness.
