@@ -512,23 +512,22 @@ struct NodeRanges {
 };
 
 // The nodes that matchNodeCount drops: the newcells' fill nodes within
-// `seedDepth` of a seed or a taken node, as a mesh from scratch starts its
-// interior nodes behind its boundary seeds; then, while the count is above
+// `seedDepth` of a new seed, as a mesh from scratch starts its interior
+// nodes behind its boundary seeds (not of a node the seeds took: the thin
+// newcell beside a face that moved out keeps its fill, which the count
+// would otherwise replace at random: the table's legs 2 -> 2.5 in radius
+// then remeshed with q min 0.139 against the full mesh's 0.200); then, while the count is above
 // `target` by more than kCountTolerance, the interior copies nearest the
 // seeds (a wall that thinned keeps the interior layers it had beside its
 // new boundary layer).
 std::vector<bool> crowdedNodes(double spacing, std::size_t target, const std::vector<Node>& nodes,
-                               std::size_t copied, const NodeRanges& ranges, double seedDepth,
-                               const std::vector<std::uint32_t>& taken) {
+                               std::size_t copied, const NodeRanges& ranges, double seedDepth) {
   std::vector<bool> drop(nodes.size(), false);
   NodeGrid grid(nodes, spacing);
-  auto dropFillNear = [&](const Vec3& p) {
-    grid.within(p, seedDepth, [&](std::uint32_t j) {
+  for (std::size_t k = ranges.firstSeed; k < nodes.size(); ++k)
+    grid.within(nodes[k].p, seedDepth, [&](std::uint32_t j) {
       if (j >= ranges.firstFill && j < ranges.firstSeed) drop[j] = true;
     });
-  };
-  for (std::size_t k = ranges.firstSeed; k < nodes.size(); ++k) dropFillNear(nodes[k].p);
-  for (std::uint32_t j : taken) dropFillNear(nodes[j].p);
   double kept = static_cast<double>(nodes.size()) - static_cast<double>(std::count(drop.begin(), drop.end(), true));
   double excess = kept - static_cast<double>(target);
   if (excess <= kCountTolerance * static_cast<double>(target)) return drop;
@@ -563,7 +562,7 @@ std::vector<std::uint32_t> matchNodeCount(const Domain& domain, double spacing, 
                                           const NodeRanges& ranges, double seedDepth,
                                           const std::vector<std::uint32_t>& taken, std::uint32_t seed) {
   std::size_t copied = origin.size();
-  std::vector<bool> drop = crowdedNodes(spacing, target, nodes, copied, ranges, seedDepth, taken);
+  std::vector<bool> drop = crowdedNodes(spacing, target, nodes, copied, ranges, seedDepth);
   std::vector<std::uint32_t> newIndex(nodes.size());
   std::uint32_t kept = 0, keptCopies = 0;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
