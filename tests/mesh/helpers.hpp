@@ -2,6 +2,8 @@
 // mesh must pass (positive volumes, corners as nodes, model edges covered).
 #pragma once
 
+#include <catch2/catch.hpp>
+
 #include <algorithm>
 #include <fstream>
 #include <set>
@@ -33,6 +35,13 @@ inline std::string example(const std::string& name) {
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+// `text` with `from` replaced by `to`; `from` must be in it.
+inline std::string edited(std::string text, const std::string& from, const std::string& to) {
+  auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
 }
 
 // The thesis's `simple`: a 100×60×20 block with a 30×20×15 block on top.

@@ -544,6 +544,15 @@ namespace {
 // solid, the rib (x 0..100, z 20..45) becomes a plate standing on the body's
 // top face along y = `ribY`. Its junction nodes are nodes of the body's
 // boundary on that line, from x = 0 to 100, and the body's tets fill it.
+// The rib's junction nodes: the plate's nodes on the body's top at z.
+std::set<std::uint32_t> junctionNodes(const mesh::MixedMesh& m, double z) {
+  std::set<std::uint32_t> junction;
+  for (const auto& t : m.triangles)
+    for (std::uint32_t n : t)
+      if (std::abs(m.points[n][2] - z) < 1e-9) junction.insert(n);
+  return junction;
+}
+
 void checkRibOnBody(const mesh::MixedMeshResult& r, double length, double ribY) {
   INFO(r.error);
   REQUIRE(r.mesh);
@@ -564,10 +573,7 @@ void checkRibOnBody(const mesh::MixedMeshResult& r, double length, double ribY) 
   std::set<std::uint32_t> boundary;
   for (const auto& [f, count] : faces)
     if (count == 1) boundary.insert(f.begin(), f.end());
-  std::set<std::uint32_t> junction;
-  for (const auto& t : m.triangles)
-    for (std::uint32_t n : t)
-      if (std::abs(m.points[n][2] - 20) < 1e-9) junction.insert(n);
+  std::set<std::uint32_t> junction = junctionNodes(m, 20);
   CHECK(junction.size() > 10);
   for (std::uint32_t n : junction) {
     INFO("node " << n << " at x " << m.points[n][0]);
@@ -618,10 +624,7 @@ RibEdit ribEdited(std::size_t nodes, const std::string& from, const std::string&
   r.previous = cli::meshAnalysisToRemesh(before, r.options);
   REQUIRE(r.previous.result.mesh);
   REQUIRE(r.previous.result.solids);
-  r.edited = test::example("rib");
-  auto at = r.edited.find(from);
-  REQUIRE(at != std::string::npos);
-  r.edited.replace(at, from.size(), to);
+  r.edited = test::edited(test::example("rib"), from, to);
   auto after = evaluationOf(r.edited);
   r.options.size = r.previous.result.stats.spacing;
   r.remeshed = cli::remeshAnalysis(after, r.previous, r.options);
@@ -647,15 +650,6 @@ TEST_CASE("an edit of the rib's analysis view remeshes the body's tets from thei
   CHECK(stats.reused + stats.moved + stats.fresh == remeshed.result.mesh->points.size());
 }
 
-// The rib's junction nodes: the plate's nodes on the body's top at z.
-std::size_t junctionNodes(const mesh::MixedMesh& m, double z) {
-  std::set<std::uint32_t> junction;
-  for (const auto& t : m.triangles)
-    for (std::uint32_t n : t)
-      if (std::abs(m.points[n][2] - z) < 1e-9) junction.insert(n);
-  return junction.size();
-}
-
 TEST_CASE("a rib whose body grows by three spacings keeps the full mesh's junction spacing and triangle quality",
           "[mesh][mixed][remesh]") {
   // The body 20 -> 30 high: its top and the rib's junction move up by 3.1 h
@@ -671,8 +665,8 @@ TEST_CASE("a rib whose body grows by three spacings keeps the full mesh's juncti
   auto after = evaluationOf(edited);
   auto full = cli::meshAnalysis(after, options);
   REQUIRE(full.mesh);
-  double junction = static_cast<double>(junctionNodes(*remeshed.result.mesh, 30));
-  CHECK(junction < 1.1 * static_cast<double>(junctionNodes(*full.mesh, 30)));
+  double junction = static_cast<double>(junctionNodes(*remeshed.result.mesh, 30).size());
+  CHECK(junction < 1.1 * static_cast<double>(junctionNodes(*full.mesh, 30).size()));
   CHECK(remeshed.result.stats.triangleQMin > full.stats.triangleQMin - 0.05);
   CHECK(remeshed.result.stats.triangleQMean > full.stats.triangleQMean - 0.003);
 }

@@ -140,13 +140,6 @@ TEST_CASE("an enlarged pin (tool1-ab) remeshes and passes every check", "[mesh][
   CHECK(r.remesh.spliced);
 }
 
-// `text` with `from` replaced by `to`.
-std::string edited(std::string text, const std::string& from, const std::string& to) {
-  auto at = text.find(from);
-  REQUIRE(at != std::string::npos);
-  return text.replace(at, from.size(), to);
-}
-
 // A script with `from` in its text replaced by `to`, remeshed from the
 // original's full mesh of `nodes` nodes (checked as a full mesh is), and
 // meshed from scratch at the same spacing.
@@ -157,7 +150,7 @@ struct EditAtSpacing {
 EditAtSpacing editAtSpacing(const std::string& text, const std::string& from, const std::string& to,
                             std::size_t nodes) {
   auto a = test::designOf(text);
-  auto b = test::designOf(edited(text, from, to));
+  auto b = test::designOf(test::edited(text, from, to));
   auto full = test::meshOf(a, nodes);
   REQUIRE(full.mesh);
   MeshOptions options;
@@ -262,7 +255,7 @@ TEST_CASE("a chain of edits, each remeshed from the last, keeps the density aske
   // the end, and a spacing 1.2 % above the one asked for.
   std::string text = test::example("bracket");
   auto legOf = [&text](int b) {
-    return test::designOf(edited(text, "param b = 70;", "param b = " + std::to_string(b) + ";"));
+    return test::designOf(test::edited(text, "param b = 70;", "param b = " + std::to_string(b) + ";"));
   };
   auto before = legOf(70);
   auto first = test::meshOf(before, 6000);
