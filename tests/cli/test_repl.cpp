@@ -9,6 +9,7 @@
 #include "cli/repl.hpp"
 #include "cli/session.hpp"
 #include "tests/support/temp_dir.hpp"
+#include "tests/support/text.hpp"
 
 using namespace featc;
 namespace fs = std::filesystem;
@@ -152,15 +153,10 @@ TEST_CASE("save writes the edits into the script, keeping comments and layout",
   REQUIRE(t.err.empty());
   std::string after = readFile(path);
   std::string expected = before;
-  auto replace = [&](const std::string& from, const std::string& to) {
-    auto at = expected.find(from);
-    REQUIRE(at != std::string::npos);
-    expected.replace(at, from.size(), to);
-  };
-  replace("param t  = 20;     # board thickness", "param t  = 25;     # board thickness");
-  replace("param W  = 900;    # outer width", "param W  = 1025;    # outer width");
-  replace("block head(width = W, length = t, height = H);",
-          "block head(width = W, length = t, height = H + 50);");
+  expected = test::edited(expected, "param t  = 20;     # board thickness", "param t  = 25;     # board thickness");
+  expected = test::edited(expected, "param W  = 900;    # outer width", "param W  = 1025;    # outer width");
+  expected = test::edited(expected, "block head(width = W, length = t, height = H);",
+                          "block head(width = W, length = t, height = H + 50);");
   CHECK(after == expected);
   for (const auto& name : test::processScratch().entries())
     CHECK(name.find(".tmp") == std::string::npos);

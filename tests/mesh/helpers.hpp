@@ -14,6 +14,7 @@
 #include "kernel/solid.hpp"
 #include "mesh/mesher.hpp"
 #include "tests/support/script.hpp"
+#include "tests/support/text.hpp"
 
 namespace featc::test {
 
@@ -35,13 +36,6 @@ inline std::string example(const std::string& name) {
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
-}
-
-// `text` with `from` replaced by `to`; `from` must be in it.
-inline std::string edited(std::string text, const std::string& from, const std::string& to) {
-  auto at = text.find(from);
-  REQUIRE(at != std::string::npos);
-  return text.replace(at, from.size(), to);
 }
 
 // The thesis's `simple`: a 100×60×20 block with a 30×20×15 block on top.

@@ -783,11 +783,7 @@ namespace {
 
 // The bed with its width W replaced.
 std::string bedOfWidth(int width) {
-  std::string text = test::example("bed");
-  std::string from = "param W  = 900;";
-  auto at = text.find(from);
-  REQUIRE(at != std::string::npos);
-  return text.replace(at, from.size(), "param W  = " + std::to_string(width) + ";");
+  return test::edited(test::example("bed"), "param W  = 900;", "param W  = " + std::to_string(width) + ";");
 }
 
 }  // namespace
@@ -858,7 +854,7 @@ TEST_CASE("an edit of the table's legs remeshes its top with a worst triangle ne
   Geometry g = geometryOf(e);
   auto options = cli::analysisMeshOptions(e, std::nullopt, std::nullopt, 10, 1);
   auto r = meshed(g, options);
-  auto thicker = evaluationOf(text.replace(text.find("param r = 2;"), 12, "param r = 2.1;"));
+  auto thicker = evaluationOf(test::edited(text, "param r = 2;", "param r = 2.1;"));
   Geometry gt = geometryOf(thicker);
   auto rr = mesh::remeshAnalysisView(e.model, e.placement, g, r, gt, thicker.model, thicker.placement, options);
   INFO(rr.error);
@@ -893,10 +889,7 @@ mesh::SolidMesher solidsFromScratchOnly(cli::Evaluation& e) {
 TEST_CASE("a remesh of the analysis view whose solids cannot be remeshed is meshed from scratch",
           "[mesh][mixed][remesh]") {
   auto before = evaluationOf(test::example("rib"));
-  std::string edited = test::example("rib");
-  auto at = edited.find("param l = 60;");
-  REQUIRE(at != std::string::npos);
-  auto after = evaluationOf(edited.replace(at, 13, "param l = 70;"));
+  auto after = evaluationOf(test::edited(test::example("rib"), "param l = 60;", "param l = 70;"));
   Geometry g = geometryOf(before), longer = geometryOf(after);
   auto previous = mesh::meshAnalysisView(g, sized(5), solidsFromScratchOnly(before));
   REQUIRE(previous.solids);

@@ -16,6 +16,7 @@
 #include "cli/session.hpp"
 #include "mesh/cache.hpp"
 #include "tests/support/temp_dir.hpp"
+#include "tests/support/text.hpp"
 
 using namespace featc;
 using nlohmann::json;
@@ -52,11 +53,9 @@ void writeFile(const std::string& path, const std::string& text) { std::ofstream
 
 // examples/rib.feat with the rib `front_offset` from the body's front.
 std::string ribScript(const std::string& frontOffset) {
-  std::string text = readFile(std::string(FEATC_SOURCE_DIR) + "/examples/rib.feat");
-  const std::string placed = "position rib.front to body.front = (l - rib_t) / 2;";
-  auto at = text.find(placed);
-  REQUIRE(at != std::string::npos);
-  return text.replace(at, placed.size(), "position rib.front to body.front = " + frontOffset + ";");
+  return test::edited(readFile(std::string(FEATC_SOURCE_DIR) + "/examples/rib.feat"),
+                      "position rib.front to body.front = (l - rib_t) / 2;",
+                      "position rib.front to body.front = " + frontOffset + ";");
 }
 
 bool volumeMatches(const json& j) {
@@ -135,9 +134,7 @@ TEST_CASE("a remesh whose nodes cannot be meshed is meshed from scratch instead"
   writeFile(script, bed);
   json first = meshJson({script, "--nodes", "11000", "-o", out});
   std::string size = std::to_string(first["spacing"].get<double>());
-  auto at = bed.find("param t  = 20;");
-  REQUIRE(at != std::string::npos);
-  writeFile(script, bed.replace(at, 14, "param t  = 21;"));
+  writeFile(script, test::edited(bed, "param t  = 20;", "param t  = 21;"));
 
   json thicker = meshJson({script, "--size", size, "-o", out});
   REQUIRE(thicker["remesh"]["from_scratch"] == true);
@@ -197,10 +194,8 @@ TEST_CASE("featc mesh --view analysis --from OLD.feat remeshes the bed's plates"
   CHECK(same["remesh"]["reused"] == same["nodes"]);
   CHECK(same["remesh"]["new"] == 0);
 
-  std::string wider = dir.file("wider.feat"), text = readFile(bed);
-  auto at = text.find("param W  = 900;");
-  REQUIRE(at != std::string::npos);
-  writeFile(wider, text.replace(at, 15, "param W  = 920;"));
+  std::string wider = dir.file("wider.feat");
+  writeFile(wider, test::edited(readFile(bed), "param W  = 900;", "param W  = 920;"));
   json edited = meshJson({wider, "--view", "analysis", "--from", bed, "-o", out});
   const json& r = edited["remesh"];
   CHECK(r["from"] == bed);
@@ -232,10 +227,8 @@ TEST_CASE("featc mesh --view analysis --from OLD.feat remeshes the bed's plates"
 
 // examples/bed.feat with the width `W`.
 std::string bedScript(const std::string& width) {
-  std::string text = readFile(std::string(FEATC_SOURCE_DIR) + "/examples/bed.feat");
-  auto at = text.find("param W  = 900;");
-  REQUIRE(at != std::string::npos);
-  return text.replace(at, 15, "param W  = " + width + ";");
+  return test::edited(readFile(std::string(FEATC_SOURCE_DIR) + "/examples/bed.feat"), "param W  = 900;",
+                      "param W  = " + width + ";");
 }
 
 TEST_CASE("meshing an edited script's analysis view again remeshes its plates from the cache", "[remesh][cli][mixed]") {
@@ -288,10 +281,7 @@ TEST_CASE("a cache of a tet mesh is not used for a mixed mesh, nor one of a mixe
   std::string script = dir.file("rib.feat"), out = dir.file("rib.vtu");
   std::string text = readFile(std::string(FEATC_SOURCE_DIR) + "/examples/rib.feat");
   auto withRib = [&text](const std::string& thickness) {
-    std::string edited = text;
-    auto at = edited.find("param rib_t = 6;");
-    REQUIRE(at != std::string::npos);
-    return edited.replace(at, 16, "param rib_t = " + thickness + ";");
+    return test::edited(text, "param rib_t = 6;", "param rib_t = " + thickness + ";");
   };
   writeFile(script, withRib("6"));
   REQUIRE(meshJson({script, "--view", "analysis", "--nodes", "3000", "-o", out})["elements"]["triangle"] > 0);
@@ -512,9 +502,9 @@ TEST_CASE("an edit that leaves the analysis view solids with an omitted feature 
   // while the rib is a plate; a solid rib leaves solids with an omission.
   test::TempDir dir("featc_remesh_repl_omitted");
   std::string text = readFile(std::string(FEATC_SOURCE_DIR) + "/examples/rib.feat");
-  text.replace(text.find("analysis {"), 10,
-               "hole bore(radius = 2, height = t);\nattach bore.top to body.top aligned;\n"
-               "position bore.axis to body.left = 20;\nposition bore.axis to body.front = 10;\n\nanalysis {\n  omit bore;");
+  text = test::edited(text, "analysis {",
+                      "hole bore(radius = 2, height = t);\nattach bore.top to body.top aligned;\n"
+                      "position bore.axis to body.left = 20;\nposition bore.axis to body.front = 10;\n\nanalysis {\n  omit bore;");
   std::string script = dir.file("rib.feat"), out = dir.file("rib.vtu");
   writeFile(script, text);
   cli::Session session(std::make_shared<const SourceFile>(SourceFile{script, readFile(script)}));
