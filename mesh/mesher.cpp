@@ -20,6 +20,13 @@
 
 namespace featc::mesh {
 
+std::string number(double value) {
+  std::ostringstream out;
+  out.precision(3);
+  out << value;
+  return out.str();
+}
+
 namespace {
 
 constexpr double kHoleSegments = 6;   // nodes per turn of a hole
@@ -29,13 +36,6 @@ constexpr std::size_t kMaxNodes = 100000000;
 constexpr double kCrackProbe = 0.2;
 // Rounds of peelFaultyBoundaryTets: each uncovers one layer of tets.
 constexpr int kPeelRounds = 4;
-
-std::string number(double value) {
-  std::ostringstream out;
-  out.precision(3);
-  out << value;
-  return out.str();
-}
 
 std::string pointText(const Vec3& p) {
   return "(" + number(p[0]) + ", " + number(p[1]) + ", " + number(p[2]) + ")";

@@ -65,6 +65,10 @@ constexpr double kCountTolerance = 0.01;
 // q mean, in about 1.1 times its time. The table's top 3 -> 2.7 (18 %
 // beyond) remeshes in 0.8 times it.
 constexpr double kLeastBeyond = 0.1;
+// A remesh whose worst element has a lower volume-length ratio than this is
+// meshed from scratch instead (issue 6 asks a remesh for its full mesh's
+// worst element or above 0.1; full meshes of our models stay above 0.1).
+constexpr double kLeastWorstQuality = 0.1;
 // A node matchNodeCount adds lies half a spacing from a free node (inside,
 // from a boundary node the seeds took), and no nearer than this (of h) to
 // any other.
@@ -609,6 +613,30 @@ std::vector<std::uint32_t> matchNodeCount(const Domain& domain, double spacing, 
   return newIndex;
 }
 
+// A copied boundary node within kTolerance of the modified model's boundary
+// goes onto it, as a mesh from scratch projects its boundary nodes: a face
+// node to its closest boundary point, an edge node to the closest point of
+// the model edge whose sample lies nearest. Left where they were, the copies
+// of a face that moved by less than kTolerance lay that far inside it, beside
+// the seeds and free nodes projected onto it: the bed's boards 20 -> 21 thick
+// at 12,000 nodes remeshed with 2,671 tets below q 0.1.
+void snapCopiesOntoBoundary(const Domain& domain, double spacing, std::vector<Node>& copied) {
+  double tolerance = kTolerance * spacing;
+  std::vector<Node> edgeSamples;
+  for (const Sample& s : domain.edgeSamples()) edgeSamples.push_back({s.p, NodeKind::Edge, false, s.entity});
+  NodeGrid nearCurves(edgeSamples, spacing);
+  BoundarySearch search(domain, spacing);  // consecutive copies mostly lie close
+  for (Node& n : copied) {
+    if (n.kind == NodeKind::Face) {
+      BoundaryPoint b = search.closest(n.p);
+      if (b.distance <= tolerance) n.p = b.point;
+    } else if (n.kind == NodeKind::Edge && !edgeSamples.empty()) {
+      Vec3 onCurve = domain.closestOnCurve(edgeSamples[nearCurves.nearest(n.p)].entity, n.p);
+      if (distance(onCurve, n.p) <= tolerance) n.p = onCurve;
+    }
+  }
+}
+
 // The corners of the modified model: a copied corner at one stays (fixed);
 // copied corners that are none any more are freed; the corners no copy
 // supplies are added (fixed) after the copies.
@@ -780,6 +808,22 @@ double boundaryArea(const TetMesh& mesh) {
   return a;
 }
 
+// The node count matchNodeCount aims at: a mesh from scratch's at the
+// spacing, unless the previous mesh fell short of its own volume's by more
+// than kCountTolerance. A mesh from scratch fills boards thinner than about
+// a spacing with their boundary seeds and little else, so its count
+// depends on the boards, and then the previous mesh's density is the
+// target (thesis 6.5): aiming at the volume's count added nodes squeezed
+// between the seeds of the bed's boards 0.98 spacings thick (docs/mesh.md,
+// *Thin boards' count*). Otherwise the volume's count: each remesh's count
+// may miss by kCountTolerance, and a chain of edits would add up the misses.
+std::size_t countTarget(double volume, double previousVolume, std::size_t previousNodes, double spacing) {
+  std::size_t forVolume = nodesForSpacing(volume, spacing);
+  double previousShare = static_cast<double>(previousNodes) / static_cast<double>(nodesForSpacing(previousVolume, spacing));
+  if (previousShare >= 1 - kCountTolerance) return forVolume;
+  return static_cast<std::size_t>(std::llround(previousShare * static_cast<double>(forVolume)));
+}
+
 }  // namespace
 
 // A step to a free node frees a fixed one at once unless both are boundary
@@ -923,6 +967,7 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
     origin.push_back(c.origin);
   }
   std::vector<Node> added;
+  snapCopiesOntoBoundary(*domain, previousSpacing, all);
   placeCorners(*domain, previousSpacing, all, added);
   for (std::size_t k = 0; k < copies.size(); ++k) copies[k].node = all[k];
   all.insert(all.end(), added.begin(), added.end());
@@ -944,7 +989,9 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
       seedBareBoundary(*domain, seedRadius, kSnap * previousSpacing, all, origin.size(), *grid, bare, taken);
   std::size_t firstSeed = all.size();
   all.insert(all.end(), seeds.begin(), seeds.end());
-  auto newIndex = matchNodeCount(*domain, previousSpacing, nodes, all, origin,
+  auto newIndex = matchNodeCount(*domain, previousSpacing,
+                                 countTarget(stats.modelVolume, previousVolume, previous.points.size(), previousSpacing),
+                                 all, origin,
                                  {origin.size() + added.size(), firstSeed}, kSeedDepth * seedRadius, taken,
                                  options.vtm.seed);
   std::size_t dropped = static_cast<std::size_t>(std::count(newIndex.begin(), newIndex.end(), kDropped));
@@ -1009,6 +1056,10 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
     // less than a spacing has lost the boundary nodes it had): the mesher
     // from scratch may still mesh the model.
     return meshFromScratchOnDomain("the remesh failed: " + result.error);
+  }
+  if (result.quality.qMin < kLeastWorstQuality) {
+    return meshFromScratchOnDomain("the remesh's worst element has q " + number(result.quality.qMin) + ", below " +
+                                   number(kLeastWorstQuality));
   }
   // Extraction may leave a node out of every element: take it from the
   // new ones first, then from the moved ones.

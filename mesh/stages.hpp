@@ -37,6 +37,9 @@ class StageTimer {
   Clock::time_point start_ = Clock::now(), last_ = start_;
 };
 
+// A value for a message, to three significant digits.
+std::string number(double value);
+
 // The node count `options` asks for over result.stats.modelVolume; empty
 // with result.error set when it is not a valid one.
 std::optional<std::size_t> nodeTarget(const MeshOptions& options, MeshResult& result);

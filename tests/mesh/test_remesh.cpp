@@ -202,6 +202,31 @@ TEST_CASE("a block grown by three spacings gets its new top at the full mesh's d
   CHECK(r.quality.qMean > fresh.quality.qMean - 0.005);
 }
 
+TEST_CASE("the bed's rails and base, moved, keep the previous mesh's node count where its boards are thinner "
+          "than a spacing",
+          "[mesh][remesh]") {
+  // At 12,000 nodes (h = 20.35) the boards are 0.98 h thick, and a mesh from
+  // scratch fills them with their boundary seeds: 11,230 nodes. The rails and
+  // base 15 lower leave the volume as it was. Aiming at the volume's count,
+  // the remesh added 314 nodes between the seeds: 11,635 nodes against the
+  // full mesh's 11,291, and a q mean 0.0145 below its.
+  auto [r, fresh] = editAtSpacing(test::example("bed"), "param z0 = 150;", "param z0 = 135;", 12000);
+  double nodes = static_cast<double>(r.mesh->points.size());
+  CHECK(std::abs(nodes / static_cast<double>(fresh.mesh->points.size()) - 1) < 0.01);
+  CHECK(r.quality.qMean > fresh.quality.qMean - 0.01);
+}
+
+TEST_CASE("boards thickened by a twentieth of a spacing remesh without slivers", "[mesh][remesh]") {
+  // The bed's boards 20 -> 21 at 12,000 nodes (h = 20.35): the faces that
+  // moved by 1 (0.049 h) kept their copies, within kTolerance of the new
+  // faces, 1 inside them, beside seeds and free nodes projected onto them.
+  // That remesh had 2,671 tets below q 0.1 (q min 0.0001); the copies now go
+  // onto the boundary.
+  auto [r, fresh] = editAtSpacing(test::example("bed"), "param t  = 20;", "param t  = 21;", 12000);
+  CHECK(r.quality.qMin > 0.25);
+  CHECK(r.quality.qMean > fresh.quality.qMean - 0.01);
+}
+
 // A plate 100 x 100 of this thickness.
 test::Design plate(const std::string& thickness) {
   return test::designOf("units mm;\nblock plate(width = 100, length = 100, height = " + thickness + ");\n");

@@ -121,28 +121,37 @@ TEST_CASE("meshing an edited script again remeshes from the cache beside the out
   }
 }
 
-TEST_CASE("a remesh whose nodes cannot be meshed is meshed from scratch instead", "[remesh][cli]") {
-  // The bed's design at 11,000 nodes: its boards are about one spacing
-  // thick. Thickening them from 20 to 21 moves the rails and the foot as
-  // well, and the copied and new nodes of the remesh fail the boundary check
-  // near a board face. (Thinning them to 18 failed so too until the remesh
-  // seeded the faces that moved in; at 12,000 nodes 21 remeshes since the
-  // count is matched after every fill.)
+TEST_CASE("a remesh whose worst element is below q 0.1 is meshed from scratch instead", "[remesh][cli]") {
+  // A cache whose mesh has one tet turned inside out, far from the edit (a
+  // damaged cache, as a reader could not tell): the remesh keeps that tet,
+  // and its worst element sends it to the mesher from scratch. (The bed's
+  // boards 20 -> 21 thick at 12,000 nodes remeshed with tets below q 0.0002
+  // until the copies near a face that moved went onto it.)
   test::TempDir dir("featc_remesh_fallback");
-  std::string script = dir.file("bed.feat"), out = dir.file("bed.msh"), full = dir.file("full.msh");
-  std::string bed = readFile(std::string(FEATC_SOURCE_DIR) + "/examples/bed.feat");
-  writeFile(script, bed);
-  json first = meshJson({script, "--nodes", "11000", "-o", out});
+  std::string script = dir.file("simple.feat"), out = dir.file("simple.msh"), full = dir.file("full.msh");
+  std::string simple = readFile(std::string(FEATC_SOURCE_DIR) + "/examples/remesh/simple_a.feat");
+  writeFile(script, simple);
+  json first = meshJson({script, "--nodes", "3000", "-o", out});
   std::string size = std::to_string(first["spacing"].get<double>());
-  writeFile(script, test::edited(bed, "param t  = 20;", "param t  = 21;"));
+  auto cached = mesh::readMeshCache(mesh::meshCachePath(out));
+  REQUIRE(std::holds_alternative<mesh::MeshCache>(cached));
+  auto& cache = std::get<mesh::MeshCache>(cached);
+  auto& previous = std::get<mesh::TetMesh>(cache.mesh);
+  // The top block moves from x = 20 to 50 on the base (100 x 60 x 20).
+  auto fromChange = [&previous](const mesh::Tet& t) { return mesh::distance(previous.points[t[0]], {50, 25, 20}); };
+  auto farthest = std::max_element(previous.tets.begin(), previous.tets.end(),
+                                   [&](const mesh::Tet& a, const mesh::Tet& b) { return fromChange(a) < fromChange(b); });
+  std::swap((*farthest)[0], (*farthest)[1]);
+  REQUIRE_FALSE(mesh::writeMeshCache(cache, mesh::meshCachePath(out)));
+  writeFile(script, readFile(std::string(FEATC_SOURCE_DIR) + "/examples/remesh/simple_b.feat"));
 
-  json thicker = meshJson({script, "--size", size, "-o", out});
-  REQUIRE(thicker["remesh"]["from_scratch"] == true);
-  CHECK_THAT(thicker["remesh"]["why_from_scratch"].get<std::string>(),
-             Catch::StartsWith("the remesh failed: the mesh does not follow design face"));
-  CHECK(thicker["remesh"]["new"] == thicker["nodes"]);
-  CHECK(volumeMatches(thicker));
-  CHECK(thicker["quality"]["q_min"].get<double>() >= 0.1);
+  json edited = meshJson({script, "--size", size, "-o", out});
+  REQUIRE(edited["remesh"]["from_scratch"] == true);
+  CHECK_THAT(edited["remesh"]["why_from_scratch"].get<std::string>(),
+             Catch::StartsWith("the remesh's worst element has q -") && Catch::EndsWith(", below 0.1"));
+  CHECK(edited["remesh"]["new"] == edited["nodes"]);
+  CHECK(volumeMatches(edited));
+  CHECK(edited["quality"]["q_min"].get<double>() >= 0.1);
   // The mesh from scratch is the one --full makes.
   meshJson({script, "--size", size, "--full", "-o", full});
   CHECK(readFile(out) == readFile(full));
