@@ -391,18 +391,19 @@ struct BareSamples {
 // boundary is seeded as a mesh from scratch's is (filled alone, a face or
 // edge took the fill nodes nearest it from both sides: the rib's junction
 // 33 % denser than a full mesh's after its body grew by 3 spacings).
+// `closest`: each boundary copy's closest boundary point, from
+// snapCopiesOntoBoundary.
 void freeCopiedNodes(const Domain& domain, double spacing, std::vector<Node>& nodes,
-                     const std::vector<std::size_t>& origin, std::size_t added, const NodeGrid& grid,
-                     const NearestNodes& nearest, BareSamples& bare) {
+                     const std::vector<std::size_t>& origin, const std::vector<BoundaryPoint>& closest,
+                     std::size_t added, const NodeGrid& grid, const NearestNodes& nearest, BareSamples& bare) {
   std::size_t copied = origin.size();
   auto addedCorner = [&](std::uint32_t i) { return i >= copied && i < copied + added; };
   std::vector<bool> freed = besideOtherOrigin(domain, spacing, nodes, origin, grid);
   std::vector<bool> offBoundary(copied, false);
-  BoundarySearch search(domain, spacing);  // consecutive boundary nodes mostly lie close
   for (std::uint32_t a = 0; a < copied; ++a) {
     Node& n = nodes[a];
     if (n.kind == NodeKind::Face || n.kind == NodeKind::Edge) {
-      BoundaryPoint b = search.closest(n.p);
+      const BoundaryPoint& b = closest[a];
       offBoundary[a] = b.distance > kTolerance * spacing;
       if (offBoundary[a]) bare.offBoundary.push_back({a, b});
       n.entity = n.kind == NodeKind::Face ? b.face : UINT32_MAX;
@@ -619,22 +620,28 @@ std::vector<std::uint32_t> matchNodeCount(const Domain& domain, double spacing, 
 // the model edge whose sample lies nearest. Left where they were, the copies
 // of a face that moved by less than kTolerance lay that far inside it, beside
 // the seeds and free nodes projected onto it: the bed's boards 20 -> 21 thick
-// at 12,000 nodes remeshed with 2,671 tets below q 0.1.
-void snapCopiesOntoBoundary(const Domain& domain, double spacing, std::vector<Node>& copied) {
+// at 12,000 nodes remeshed with 2,671 tets below q 0.1. Returns each boundary
+// copy's closest boundary point from where it was (for freeCopiedNodes).
+std::vector<BoundaryPoint> snapCopiesOntoBoundary(const Domain& domain, double spacing, std::vector<Node>& copied) {
   double tolerance = kTolerance * spacing;
   std::vector<Node> edgeSamples;
   for (const Sample& s : domain.edgeSamples()) edgeSamples.push_back({s.p, NodeKind::Edge, false, s.entity});
   NodeGrid nearCurves(edgeSamples, spacing);
   BoundarySearch search(domain, spacing);  // consecutive copies mostly lie close
-  for (Node& n : copied) {
+  std::vector<BoundaryPoint> closest(copied.size());
+  for (std::size_t a = 0; a < copied.size(); ++a) {
+    Node& n = copied[a];
+    if (n.kind != NodeKind::Face && n.kind != NodeKind::Edge) continue;
+    closest[a] = search.closest(n.p);
+    if (closest[a].distance > tolerance) continue;
     if (n.kind == NodeKind::Face) {
-      BoundaryPoint b = search.closest(n.p);
-      if (b.distance <= tolerance) n.p = b.point;
-    } else if (n.kind == NodeKind::Edge && !edgeSamples.empty()) {
+      n.p = closest[a].point;
+    } else if (!edgeSamples.empty()) {
       Vec3 onCurve = domain.closestOnCurve(edgeSamples[nearCurves.nearest(n.p)].entity, n.p);
       if (distance(onCurve, n.p) <= tolerance) n.p = onCurve;
     }
   }
+  return closest;
 }
 
 // The corners of the modified model: a copied corner at one stays (fixed);
@@ -967,7 +974,7 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
     origin.push_back(c.origin);
   }
   std::vector<Node> added;
-  snapCopiesOntoBoundary(*domain, previousSpacing, all);
+  std::vector<BoundaryPoint> closest = snapCopiesOntoBoundary(*domain, previousSpacing, all);
   placeCorners(*domain, previousSpacing, all, added);
   for (std::size_t k = 0; k < copies.size(); ++k) copies[k].node = all[k];
   all.insert(all.end(), added.begin(), added.end());
@@ -982,7 +989,7 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   grid.emplace(all, kNeighbourhood * previousSpacing);  // cells of a neighbour's step, as most queries reach
   NearestNodes nearest(*domain, *grid);
   BareSamples bare;
-  freeCopiedNodes(*domain, previousSpacing, all, origin, added.size(), *grid, nearest, bare);
+  freeCopiedNodes(*domain, previousSpacing, all, origin, closest, added.size(), *grid, nearest, bare);
   std::vector<std::uint32_t> taken;
   double seedRadius = boundarySeedRadius(*domain, nodes);
   std::vector<Node> seeds =
