@@ -162,6 +162,14 @@ EditAtSpacing editAtSpacing(const std::string& text, const std::string& from, co
   return edit;
 }
 
+// The remesh's node count within 1 % of the mesh from scratch's, and its q
+// mean within 0.01 of its.
+void checkCountAndMean(const RemeshResult& r, const MeshResult& fresh) {
+  double nodes = static_cast<double>(r.mesh->points.size());
+  CHECK(std::abs(nodes / static_cast<double>(fresh.mesh->points.size()) - 1) < 0.01);
+  CHECK(r.quality.qMean > fresh.quality.qMean - 0.01);
+}
+
 TEST_CASE("a face moved out by half a spacing keeps the full mesh's boundary density and quality",
           "[mesh][remesh]") {
   // The bracket's walls 10 -> 11.5 thick: the foot's top and the leg's back
@@ -183,9 +191,7 @@ TEST_CASE("a hole enlarged by a tenth of a spacing keeps the full mesh's node co
   // mesh's nodes and its q mean 0.015 below; the walls are seeded now, and
   // the interior copies beside the seeds dropped to the full mesh's count.
   auto [r, fresh] = editAtSpacing(test::example("pins"), "param rh = 3;", "param rh = 3.3;", 12000);
-  double nodes = static_cast<double>(r.mesh->points.size());
-  CHECK(std::abs(nodes / static_cast<double>(fresh.mesh->points.size()) - 1) < 0.01);
-  CHECK(r.quality.qMean > fresh.quality.qMean - 0.01);
+  checkCountAndMean(r, fresh);
 }
 
 TEST_CASE("a block grown by three spacings gets its new top at the full mesh's density", "[mesh][remesh]") {
@@ -211,9 +217,7 @@ TEST_CASE("the bed's rails and base, moved, keep the previous mesh's node count 
   // the remesh added 314 nodes between the seeds: 11,635 nodes against the
   // full mesh's 11,291, and a q mean 0.0145 below its.
   auto [r, fresh] = editAtSpacing(test::example("bed"), "param z0 = 150;", "param z0 = 135;", 12000);
-  double nodes = static_cast<double>(r.mesh->points.size());
-  CHECK(std::abs(nodes / static_cast<double>(fresh.mesh->points.size()) - 1) < 0.01);
-  CHECK(r.quality.qMean > fresh.quality.qMean - 0.01);
+  checkCountAndMean(r, fresh);
 }
 
 TEST_CASE("boards thickened by a twentieth of a spacing remesh without slivers", "[mesh][remesh]") {
