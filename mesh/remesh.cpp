@@ -556,7 +556,7 @@ std::vector<bool> crowdedNodes(double spacing, std::size_t target, const std::ve
 // for the thinner wall. A face that moved out gets its old boundary layer
 // back, but not the nodes of the volume it gained; nor does the layer of a
 // newcell within kFillClearance of the copies. This drops crowdedNodes;
-// then where the node count is below `target`, a mesh from scratch's, by
+// then where the node count is below `target` (countTarget's), by
 // more than kCountTolerance, it adds nodes half a spacing inside the copies
 // the seeds took, then half a spacing from other free nodes (where no node
 // lies within kAddClearance: the gaps), until it matches. Keeps `origin`
@@ -822,7 +822,7 @@ double boundaryArea(const TetMesh& mesh) {
 // depends on the boards, and then the previous mesh's density is the
 // target (thesis 6.5): aiming at the volume's count added nodes squeezed
 // between the seeds of the bed's boards 0.98 spacings thick (docs/mesh.md,
-// *Thin boards' count*). Otherwise the volume's count: each remesh's count
+// *Copies on a face that moved, and thin boards' count*). Otherwise the volume's count: each remesh's count
 // may miss by kCountTolerance, and a chain of edits would add up the misses.
 std::size_t countTarget(double volume, double previousVolume, std::size_t previousNodes, double spacing) {
   std::size_t forVolume = nodesForSpacing(volume, spacing);
