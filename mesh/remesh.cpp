@@ -822,8 +822,9 @@ double boundaryArea(const TetMesh& mesh) {
 // depends on the boards, and then the previous mesh's density is the
 // target (thesis 6.5): aiming at the volume's count added nodes squeezed
 // between the seeds of the bed's boards 0.98 spacings thick (docs/mesh.md,
-// *Copies on a face that moved, and thin boards' count*). Otherwise the volume's count: each remesh's count
-// may miss by kCountTolerance, and a chain of edits would add up the misses.
+// *Copies on a face that moved, and thin boards' count*). Otherwise the
+// volume's count: each remesh's count may miss by kCountTolerance, and a
+// chain of edits would add up the misses.
 std::size_t countTarget(double volume, double previousVolume, std::size_t previousNodes, double spacing) {
   std::size_t forVolume = nodesForSpacing(volume, spacing);
   double previousShare = static_cast<double>(previousNodes) / static_cast<double>(nodesForSpacing(previousVolume, spacing));

@@ -2,8 +2,6 @@
 // mesh must pass (positive volumes, corners as nodes, model edges covered).
 #pragma once
 
-#include <catch2/catch.hpp>
-
 #include <algorithm>
 #include <fstream>
 #include <set>

@@ -540,10 +540,6 @@ TEST_CASE("two plates crossing share the nodes of their crossing line", "[mesh][
 
 namespace {
 
-// examples/rib.feat's analysis view: the body (100 × `length` × 20) stays a
-// solid, the rib (x 0..100, z 20..45) becomes a plate standing on the body's
-// top face along y = `ribY`. Its junction nodes are nodes of the body's
-// boundary on that line, from x = 0 to 100, and the body's tets fill it.
 // The rib's junction nodes: the plate's nodes on the body's top at z.
 std::set<std::uint32_t> junctionNodes(const mesh::MixedMesh& m, double z) {
   std::set<std::uint32_t> junction;
@@ -553,6 +549,10 @@ std::set<std::uint32_t> junctionNodes(const mesh::MixedMesh& m, double z) {
   return junction;
 }
 
+// examples/rib.feat's analysis view: the body (100 × `length` × 20) stays a
+// solid, the rib (x 0..100, z 20..45) becomes a plate standing on the body's
+// top face along y = `ribY`. Its junction nodes are nodes of the body's
+// boundary on that line, from x = 0 to 100, and the body's tets fill it.
 void checkRibOnBody(const mesh::MixedMeshResult& r, double length, double ribY) {
   INFO(r.error);
   REQUIRE(r.mesh);
