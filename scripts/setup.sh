@@ -12,7 +12,7 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libtet1.5-dev
   libnlopt-cxx-dev
-  antlr4 libantlr4-runtime-dev default-jre-headless
+  antlr4 libantlr4-runtime-dev uuid-dev default-jre-headless
   catch2
   libtbb-dev libeigen3-dev
   nlohmann-json3-dev libreadline-dev
@@ -29,9 +29,13 @@ for p in "${packages[@]}"; do
 done
 
 if ((${#missing[@]})); then
+  echo "setup: installing ${#missing[@]} Debian packages: ${missing[*]}"
   SUDO=""
   [ "$(id -u)" -eq 0 ] || SUDO="sudo"
   export DEBIAN_FRONTEND=noninteractive
   $SUDO apt-get update -qq
-  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  echo "setup: installed in ${SECONDS} s"
+else
+  echo "setup: all ${#packages[@]} Debian packages present"
 fi
