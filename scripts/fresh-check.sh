@@ -37,15 +37,16 @@ apt_uri_for_suite() {
   local file
   for file in /etc/apt/sources.list.d/*.sources; do
     awk -v suite="$suite" '
-      /^[[:space:]]*$/ { if (uri != "" && found) { print uri; exit } uri = ""; found = 0; next }
+      /^[[:space:]]*$/ { if (found) print uri; uri = ""; found = 0; next }
       /^URIs:/ { uri = $2 }
       /^Suites:/ { for (i = 2; i <= NF; i++) if ($i == suite) found = 1 }
-      END { if (uri != "" && found) print uri }' "$file"
+      END { if (found) print uri }' "$file"
   done
   for file in /etc/apt/sources.list /etc/apt/sources.list.d/*.list; do
+    [ -f "$file" ] || continue
     awk -v suite="$suite" '$1 == "deb" {
         i = 2; if ($i ~ /^\[/) { while ($i !~ /\]$/) i++; i++ }
-        if ($(i + 1) == suite) print $i }' "$file" 2>/dev/null
+        if ($(i + 1) == suite) print $i }' "$file"
   done
 }
 
@@ -102,7 +103,8 @@ run_in_root() {
     bash -c "cd /root/featc && $1"
 }
 
-seconds_of() { sed -n "s/^$1.* in \([0-9]*\) s$/\1/p" "$2" | tail -n1; }
+# The seconds of the last "WHAT ... in N s" line that setup.sh or build.sh printed.
+seconds_of() { sed -n "s|^$1.* in \([0-9]*\) s$|\1|p" "$2" | tail -n1; }
 
 echo "fresh-check: \$ $readme_main"
 SECONDS=0
