@@ -13,4 +13,5 @@ featc_add_test_suite(featc_mesh_tests
     test_remesh.cpp
     test_remesh_command.cpp
     test_splice.cpp
+    test_fingerprints.cpp
   LIBS featc_mesh featc_cli nlohmann_json::nlohmann_json)
