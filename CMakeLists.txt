@@ -14,6 +14,7 @@ option(FEATC_FUZZ "Build the parser fuzz target (needs clang with libFuzzer)" OF
 # #include "grammar/ast.hpp".
 set(FEATC_WARNINGS -Wall -Wextra -Wpedantic)
 
+add_subdirectory(base)
 add_subdirectory(grammar)
 add_subdirectory(kernel)
 add_subdirectory(views)

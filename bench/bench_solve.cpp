@@ -23,7 +23,7 @@
 #include "cli/calculix_run.hpp"
 #include "cli/pipeline.hpp"
 #include "cli/report.hpp"
-#include "grammar/atomic_file.hpp"
+#include "base/atomic_file.hpp"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "cli/meshing.hpp"
-#include "kernel/analysis_geometry.hpp"
+#include "kernel/analysis_brep.hpp"
 #include "mesh/mesher.hpp"
 
 namespace featc::cli {
@@ -49,7 +49,7 @@ mesh::MixedMeshResult meshSolids(Evaluation& e, const mesh::MixedMeshOptions& op
 // The geometry of an analysis view with plates or beams, and its solids
 // (none when it has none) for their mesher.
 struct ViewGeometry {
-  std::optional<kernel::AnalysisGeometry> geometry;
+  std::optional<AnalysisGeometry> geometry;
   std::optional<kernel::Solid> solids;
   std::string error;
 };
@@ -61,7 +61,7 @@ ViewGeometry viewGeometry(Evaluation& e) {
     view.error = "the analysis geometry could not be built";
     return view;
   }
-  auto described = kernel::describeAnalysisShape(*shape, e.model, e.placement, analysisPieces(e));
+  auto described = kernel::describeAnalysisBrep(*shape, e.model, e.placement, analysisPieces(e));
   view.error = described.error;
   view.geometry = std::move(described.geometry);
   if (view.geometry) view.solids = kernel::solidsOf(*shape);

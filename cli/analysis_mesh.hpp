@@ -11,7 +11,7 @@
 #include <string>
 
 #include "cli/pipeline.hpp"
-#include "kernel/analysis_geometry.hpp"
+#include "kernel/analysis_brep.hpp"
 #include "mesh/mixed_mesher.hpp"
 
 namespace featc::cli {
@@ -39,7 +39,7 @@ std::optional<std::string> omittedFromSolidView(const Evaluation& evaluation);
 struct MeshedAnalysis {
   kernel::Model model;
   kernel::Placement placement;
-  kernel::AnalysisGeometry geometry;
+  AnalysisGeometry geometry;
   std::vector<kernel::AnalysisPiece> pieces;  // the view's features as built, for its solids' remesh
   mesh::MixedRemeshResult result;             // result.mesh empty on failure, result.error says why
 };

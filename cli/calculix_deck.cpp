@@ -9,14 +9,12 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "base/number.hpp"
+
 namespace featc::cli {
 
 namespace {
 
-using mesh::Vec3;
-using mesh::operator+;
-using mesh::operator-;
-using mesh::operator*;
 using views::Abstraction;
 
 std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) {
@@ -68,9 +66,9 @@ namespace {
 // top and bottom the mid-surface, a beam's collapsed cross-section makes its
 // sides the mid-line), and for a cylinder's faces the disc of its radius.
 struct EntityRegion {
-  kernel::Box3 box;
+  Box3 box;
   std::optional<double> radius;  // cylinders' faces: x² + y² <= radius²
-  kernel::Frame frame;
+  Frame frame;
 
   bool contains(const Vec3& world, double tolerance) const {
     Vec3 d = world - frame.origin, local{0, 0, 0};
@@ -85,7 +83,7 @@ struct EntityRegion {
 EntityRegion regionOf(const Evaluation& e, const views::ResolvedEntity& at) {
   const auto& feature = e.model.feature(at.feature);
   EntityRegion region{e.analysis.feature(at.feature).local, std::nullopt, e.placement.frame(at.feature)};
-  kernel::Box3& box = region.box;
+  Box3& box = region.box;
   if (at.entity == kernel::Entity::Axis) {
     box.min[0] = box.max[0] = box.min[1] = box.max[1] = 0;  // a cylinder's axis line
     return region;
@@ -127,13 +125,13 @@ std::map<std::uint32_t, double> evenWeights(const std::vector<Facet>& facets,
     if (f.nodes.size() == 1) {
       weight[f.nodes[0]] += 1;
     } else if (f.nodes.size() == 3) {  // end, end, middle
-      double length = mesh::distance(points[f.nodes[0]], points[f.nodes[1]]);
+      double length = distance(points[f.nodes[0]], points[f.nodes[1]]);
       weight[f.nodes[0]] += length / 6;
       weight[f.nodes[1]] += length / 6;
       weight[f.nodes[2]] += 4 * length / 6;
     } else {
       const Vec3 &a = points[f.nodes[0]], &b = points[f.nodes[1]], &c = points[f.nodes[2]];
-      double area = 0.5 * mesh::norm(mesh::cross(b - a, c - a));
+      double area = 0.5 * norm(cross(b - a, c - a));
       for (int k = 3; k < 6; ++k) weight[f.nodes[k]] += area / 3;
     }
   }
@@ -143,11 +141,7 @@ std::map<std::uint32_t, double> evenWeights(const std::vector<Facet>& facets,
   return weight;
 }
 
-std::string number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.12g", v);
-  return buffer;
-}
+std::string number(double v) { return formatNumber(v, 12); }
 
 // CalculiX names are case-insensitive: the feature index keeps two features
 // that differ only in case apart.
@@ -299,7 +293,7 @@ class DeckBuilder {
     for (std::size_t i = 0; i < shells_.size(); ++i) {
       auto& t = shells_[i];
       const Vec3 &a = m_.points[t[0]], &b = m_.points[t[1]], &c = m_.points[t[2]];
-      if (mesh::dot(mesh::cross(b - a, c - a), plateNormal(m_.triangleFeature[i])) >= 0) continue;
+      if (dot(cross(b - a, c - a), plateNormal(m_.triangleFeature[i])) >= 0) continue;
       t = {t[0], t[2], t[1], t[5], t[4], t[3]};
     }
   }
@@ -340,12 +334,12 @@ class DeckBuilder {
       auto nodes = elementNodes(i);
       std::size_t corners = elementKind_[i] == Kind::Tet ? 4 : elementKind_[i] == Kind::Triangle ? 3 : 1;
       if (elementKind_[i] == Kind::Segment) {
-        lengths[elementFeature_[i]].push_back(mesh::distance(m_.points[nodes[0]], m_.points[nodes[2]]));
+        lengths[elementFeature_[i]].push_back(distance(m_.points[nodes[0]], m_.points[nodes[2]]));
         continue;
       }
       for (std::size_t a = 0; a < corners; ++a)
         for (std::size_t b = a + 1; b < corners; ++b)
-          lengths[elementFeature_[i]].push_back(mesh::distance(m_.points[nodes[a]], m_.points[nodes[b]]));
+          lengths[elementFeature_[i]].push_back(distance(m_.points[nodes[a]], m_.points[nodes[b]]));
     }
     size_.assign(lengths.size(), 0);
     for (std::size_t f = 0; f < lengths.size(); ++f) {

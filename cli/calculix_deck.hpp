@@ -22,7 +22,7 @@ namespace featc::cli {
 // triangle's corners then 12, 23, 31; a segment's ends with the middle
 // between them.
 struct QuadraticMesh {
-  std::vector<mesh::Vec3> points;
+  std::vector<Vec3> points;
   std::size_t cornerCount = 0;  // points[0, cornerCount) are the mixed mesh's nodes
   std::vector<std::array<std::uint32_t, 10>> tets;
   std::vector<std::uint32_t> tetFeature;

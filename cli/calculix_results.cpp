@@ -8,7 +8,7 @@
 #include <set>
 #include <sstream>
 
-#include "grammar/atomic_file.hpp"
+#include "base/atomic_file.hpp"
 
 namespace featc::cli {
 
@@ -109,7 +109,7 @@ class FrdReader {
   // name replaces an earlier one (the last increment is the result).
   std::optional<std::string> readResult(const std::string& name) {
     std::size_t count = name == "DISP" ? 3 : name == "STRESS" ? 6 : 0;
-    std::vector<mesh::Vec3> displacement;
+    std::vector<Vec3> displacement;
     std::vector<std::array<double, 6>> stress;
     if (count == 3) displacement.assign(r_.nodeNumbers.size(), {0, 0, 0});
     if (count == 6) stress.assign(r_.nodeNumbers.size(), {0, 0, 0, 0, 0, 0});
@@ -170,7 +170,7 @@ std::vector<FeatureResult> featureResults(const FrdResults& r, const std::vector
     for (std::uint32_t n : e.nodes) {
       auto index = r.nodeIndex.find(n);
       if (index == r.nodeIndex.end()) continue;
-      result.maxDisplacement = std::max(result.maxDisplacement, mesh::norm(r.displacement[index->second]));
+      result.maxDisplacement = std::max(result.maxDisplacement, norm(r.displacement[index->second]));
       if (!r.stress.empty()) result.maxVonMises = std::max(result.maxVonMises, vonMises(r.stress[index->second]));
     }
   }

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "grammar/source.hpp"
+#include "base/diagnostics.hpp"
 
 namespace featc::cli {
 

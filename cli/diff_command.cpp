@@ -10,6 +10,7 @@
 #include <optional>
 #include <sstream>
 
+#include "base/number.hpp"
 #include "cli/commands.hpp"
 #include "cli/json_number.hpp"
 #include "cli/pipeline.hpp"
@@ -154,7 +155,6 @@ std::string jsonDiff(const DiffOptions& o, const Evaluation& modified,
 std::string textDiff(const DiffOptions& o, const Evaluation& modified,
                      const kernel::DifferenceModel& difference,
                      const kernel::CombinedModel& combined) {
-  using kernel::formatNumber;
   std::ostringstream t;
   t << "difference " << o.original << " -> " << o.modified << " (aligned on each feature's "
     << (difference.alignment == kernel::Alignment::Origin ? "local origin" : "centre")

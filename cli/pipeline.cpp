@@ -113,7 +113,7 @@ std::vector<kernel::AnalysisPiece> analysisPieces(const Evaluation& e) {
 
 void buildAnalysisGeometry(Evaluation& e) {
   if (e.analysisShape || !e.analysed) return;
-  auto shape = kernel::buildAnalysisShape(e.model, e.placement, analysisPieces(e));
+  auto shape = kernel::buildAnalysisBrep(e.model, e.placement, analysisPieces(e));
   e.diagnostics.append(shape.diagnostics);
   e.analysisShape = std::move(shape.solid);
 }

@@ -13,7 +13,7 @@
 #include "kernel/model.hpp"
 #include "kernel/placement.hpp"
 #include "kernel/solid.hpp"
-#include "kernel/analysis_shape.hpp"
+#include "kernel/analysis_brep.hpp"
 #include "views/abstraction.hpp"
 #include "views/analysis_features.hpp"
 #include "views/analysis_view.hpp"
@@ -59,7 +59,7 @@ void buildDesignGeometry(Evaluation& evaluation);
 // The analysis view's features as pieces of its shape, in declaration order
 // (omitted features left out), of an evaluation whose analysis view is complete.
 std::vector<kernel::AnalysisPiece> analysisPieces(const Evaluation& evaluation);
-// Builds the analysis view's shape (kernel/analysis_shape.hpp) of an
+// Builds the analysis view's shape (kernel/analysis_brep.hpp) of an
 // evaluation whose analysis view is complete and has none yet.
 void buildAnalysisGeometry(Evaluation& evaluation);
 

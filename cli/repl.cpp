@@ -13,6 +13,7 @@
 #include <map>
 #include <sstream>
 
+#include "base/number.hpp"
 #include "cli/commands.hpp"
 #include "cli/meshing.hpp"
 #include "cli/report.hpp"
@@ -147,7 +148,7 @@ class Repl {
 
   void params(const std::string&, const std::vector<std::string>&) {
     for (const auto& p : session_.current().model.params)
-      out_ << p.name << " = " << kernel::formatNumber(p.value) << "\n";
+      out_ << p.name << " = " << formatNumber(p.value) << "\n";
   }
 
   void set(const std::string& line, const std::vector<std::string>& w) {

@@ -12,7 +12,7 @@ namespace {
 using nlohmann::ordered_json;
 
 
-ordered_json vec(const kernel::Vec3& v) { return {jsonNumber(v[0]), jsonNumber(v[1]), jsonNumber(v[2])}; }
+ordered_json vec(const Vec3& v) { return {jsonNumber(v[0]), jsonNumber(v[1]), jsonNumber(v[2])}; }
 
 ordered_json designDims(const kernel::Feature& f) {
   ordered_json d = ordered_json::object();
@@ -26,7 +26,7 @@ ordered_json analysisDimsJson(const kernel::Feature& f, const views::AnalysisFea
   return d;
 }
 
-ordered_json boxJson(const kernel::Box3& box) { return {vec(box.min), vec(box.max)}; }
+ordered_json boxJson(const Box3& box) { return {vec(box.min), vec(box.max)}; }
 
 ordered_json adjustmentsJson(const Evaluation& e, const views::AnalysisFeature& a) {
   ordered_json list = ordered_json::array();
@@ -39,7 +39,7 @@ ordered_json adjustmentsJson(const Evaluation& e, const views::AnalysisFeature& 
 
 ordered_json featureJson(const Evaluation& e, kernel::FeatureId id, View view) {
   const kernel::Feature& f = e.model.feature(id);
-  const kernel::Frame& frame = e.placement.frame(id);
+  const Frame& frame = e.placement.frame(id);
   ordered_json j;
   j["name"] = f.name;
   j["kind"] = kernel::kindName(f.kind);
@@ -57,7 +57,7 @@ ordered_json featureJson(const Evaluation& e, kernel::FeatureId id, View view) {
   ordered_json rotation = ordered_json::array();
   for (const auto& row : frame.rotation) rotation.push_back({row[0], row[1], row[2]});
   j["rotation"] = rotation;
-  j["bbox"] = boxJson(analysed ? kernel::worldBox(e.analysis.feature(id).local, frame)
+  j["bbox"] = boxJson(analysed ? worldBox(e.analysis.feature(id).local, frame)
                                : kernel::worldBox(f, frame));
   j["adjustments"] =
       analysed ? adjustmentsJson(e, e.analysis.feature(id)) : ordered_json::array();

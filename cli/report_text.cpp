@@ -1,25 +1,22 @@
 #include <cstdio>
 #include <sstream>
 
+#include "base/number.hpp"
 #include "cli/report.hpp"
 
 namespace featc::cli {
 
 namespace {
 
-std::string formatValue(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", v == 0 ? 0.0 : v);
-  return buffer;
-}
+std::string formatValue(double v) { return formatNumber(v, 10); }
 
-std::string formatPoint(const kernel::Vec3& p) {
+std::string formatPoint(const Vec3& p) {
   return "(" + formatValue(p[0]) + ", " + formatValue(p[1]) + ", " + formatValue(p[2]) + ")";
 }
 
 // Where the local axes point in the world, e.g. "+y -x +z"; "-" for none.
-std::string formatRotation(const kernel::Rotation& r) {
-  if (r == kernel::kIdentity) return "-";
+std::string formatRotation(const Rotation& r) {
+  if (r == kIdentity) return "-";
   std::string text;
   for (int local = 0; local < 3; ++local)
     for (int world = 0; world < 3; ++world)

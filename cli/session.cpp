@@ -6,8 +6,9 @@
 #include <set>
 #include <sstream>
 
+#include "base/atomic_file.hpp"
+#include "base/number.hpp"
 #include "cli/report.hpp"
-#include "grammar/atomic_file.hpp"
 #include "grammar/parse.hpp"
 #include "kernel/expression.hpp"
 #include "mesh/writers.hpp"
@@ -32,11 +33,7 @@ void collectParams(const grammar::Expr& e, std::set<std::string>& names) {
 
 // Twelve significant digits: what a person would type, and well inside the
 // precision the edits are solved to.
-std::string formatEditValue(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.12g", v == 0 ? 0.0 : v);
-  return buffer;
-}
+std::string formatEditValue(double v) { return formatNumber(v, 12); }
 
 std::size_t offsetOf(const SourceFile& file, SourceLoc loc) {
   std::size_t offset = 0;
@@ -54,9 +51,9 @@ std::string featureChanges(const Evaluation& before, const Evaluation& after, st
     double d0 = was.args[a].value, d1 = is.args[a].value;
     double a0 = wasAnalysis[a].second, a1 = isAnalysis[a].second;
     if (d0 == d1 && a0 == a1) continue;
-    text += "  " + is.name + "." + is.args[a].name + ": design " + kernel::formatNumber(d0) +
-            " -> " + kernel::formatNumber(d1) + ", analysis " + kernel::formatNumber(a0) + " -> " +
-            kernel::formatNumber(a1) + "\n";
+    text += "  " + is.name + "." + is.args[a].name + ": design " + formatNumber(d0) +
+            " -> " + formatNumber(d1) + ", analysis " + formatNumber(a0) + " -> " +
+            formatNumber(a1) + "\n";
   }
   return text;
 }
@@ -188,7 +185,7 @@ EditOutcome Session::setAnalysis(const std::string& target, double value,
   if (!e) return {false, "the edit was not made:\n" + problem};
   const char* method = solution.method == views::InverseSolution::Method::Exact ? "exact" : "nlopt";
   return commit(std::move(edits), std::move(*e),
-                "analysis " + target + " = " + kernel::formatNumber(value) + " by " + *design +
+                "analysis " + target + " = " + formatNumber(value) + " by " + *design +
                     " = " + formatEditValue(*solution.x) + " (" + method + ", " +
                     std::to_string(solution.evaluations) + " derivations)");
 }
@@ -222,8 +219,8 @@ std::string Session::changes() const {
   for (std::size_t p = 0; p < current_.model.params.size(); ++p) {
     double was = original_.model.params[p].value, is = current_.model.params[p].value;
     if (was != is)
-      text += "  param " + current_.model.params[p].name + ": " + kernel::formatNumber(was) +
-              " -> " + kernel::formatNumber(is) + "\n";
+      text += "  param " + current_.model.params[p].name + ": " + formatNumber(was) +
+              " -> " + formatNumber(is) + "\n";
   }
   for (std::uint32_t f = 0; f < current_.model.features.size(); ++f)
     text += featureChanges(original_, current_, f);

@@ -14,7 +14,7 @@
 #include "cli/commands.hpp"
 #include "cli/json_number.hpp"
 #include "cli/report.hpp"
-#include "grammar/atomic_file.hpp"
+#include "base/atomic_file.hpp"
 
 namespace featc::cli {
 

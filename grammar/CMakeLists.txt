@@ -23,8 +23,6 @@ set_target_properties(featc_antlr_generated PROPERTIES POSITION_INDEPENDENT_CODE
 target_compile_options(featc_antlr_generated PRIVATE -w -fno-char8_t)
 
 add_library(featc_grammar STATIC
-  atomic_file.cpp
-  source.cpp
   parse.cpp
   directives.cpp
   $<TARGET_OBJECTS:featc_antlr_generated>)
@@ -32,4 +30,4 @@ target_include_directories(featc_grammar PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(featc_grammar PRIVATE ${FEATC_WARNINGS})
 # ANTLR stays private: its types never leave grammar/*.cpp.
 target_include_directories(featc_grammar SYSTEM PRIVATE ${FEATC_ANTLR_DIR} ${ANTLR4_INCLUDE_DIR})
-target_link_libraries(featc_grammar PRIVATE antlr4_shared)
+target_link_libraries(featc_grammar PUBLIC featc_base PRIVATE antlr4_shared)

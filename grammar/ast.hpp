@@ -10,7 +10,7 @@
 #include <variant>
 #include <vector>
 
-#include "grammar/source.hpp"
+#include "base/diagnostics.hpp"
 
 namespace featc::grammar {
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "grammar/ast.hpp"
-#include "grammar/source.hpp"
+#include "base/diagnostics.hpp"
 
 namespace featc::grammar {
 

@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "grammar/ast.hpp"
-#include "grammar/source.hpp"
+#include "base/diagnostics.hpp"
 
 namespace featc::grammar {
 

@@ -5,9 +5,8 @@ add_library(featc_kernel STATIC
   expression.cpp
   placement.cpp
   solid_occt.cpp
-  analysis_shape_occt.cpp
-  analysis_geometry.cpp
-  analysis_geometry_occt.cpp
+  analysis_brep_occt.cpp
+  analysis_brep_describe_occt.cpp
   cellular.cpp
   cellular_occt.cpp
   cellular_query.cpp

@@ -11,8 +11,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "grammar/source.hpp"
-#include "kernel/analysis_shape.hpp"
+#include "base/diagnostics.hpp"
+#include "kernel/analysis_brep.hpp"
 #include "kernel/model.hpp"
 #include "kernel/placement.hpp"
 

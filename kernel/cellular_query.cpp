@@ -14,13 +14,6 @@ namespace {
 constexpr double kFeaturesPerBin = 0.5;
 constexpr int kMaxBinsPerAxis = 64;
 
-Rotation transposed(const Rotation& r) {
-  Rotation t{};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) t[i][j] = r[j][i];
-  return t;
-}
-
 }  // namespace
 
 PointQuery::PointQuery(const Model& model, const Placement& placement, double tolerance)

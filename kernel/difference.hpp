@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "grammar/source.hpp"
+#include "base/diagnostics.hpp"
 #include "kernel/cellular.hpp"
 #include "kernel/model.hpp"
 #include "kernel/placement.hpp"

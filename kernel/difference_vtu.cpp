@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "grammar/atomic_file.hpp"
+#include "base/atomic_file.hpp"
 #include "kernel/difference.hpp"
 
 namespace featc::kernel {

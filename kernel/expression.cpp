@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "base/number.hpp"
+
 namespace featc::kernel {
 
 namespace {
@@ -105,12 +107,6 @@ std::optional<double> evaluateNode(const Expr& e, const ReferenceResolver& resol
 }
 
 }  // namespace
-
-std::string formatNumber(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", value == 0 ? 0.0 : value);
-  return buffer;
-}
 
 std::optional<double> evaluateExpression(const Expr& expr, const ReferenceResolver& resolve,
                                          Diagnostics& diagnostics) {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "grammar/ast.hpp"
-#include "grammar/source.hpp"
+#include "base/diagnostics.hpp"
 
 namespace featc::kernel {
 
@@ -21,8 +21,5 @@ using ReferenceResolver = std::function<std::optional<double>(const grammar::Exp
 std::optional<double> evaluateExpression(const grammar::Expr& expr,
                                          const ReferenceResolver& resolve,
                                          Diagnostics& diagnostics);
-
-// A value as messages show it: "%g", without a negative zero.
-std::string formatNumber(double value);
 
 }  // namespace featc::kernel

@@ -1,17 +1,10 @@
-// Typed integer handles: cross-module references are ids, never pointers.
+// The kernel's typed handles (base/ids.hpp): features, parameters and
+// constraints, by their index in the model.
 #pragma once
 
-#include <cstdint>
+#include "base/ids.hpp"
 
 namespace featc::kernel {
-
-template <class Tag>
-struct Id {
-  std::uint32_t v = UINT32_MAX;
-  bool valid() const { return v != UINT32_MAX; }
-  friend bool operator==(Id, Id) = default;
-  friend auto operator<=>(Id, Id) = default;
-};
 
 using FeatureId = Id<struct FeatureTag>;
 using ParamId = Id<struct ParamTag>;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "base/number.hpp"
 #include "kernel/expression.hpp"
 
 namespace featc::kernel {

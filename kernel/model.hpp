@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "grammar/ast.hpp"
-#include "grammar/source.hpp"
+#include "base/diagnostics.hpp"
 #include "kernel/ids.hpp"
 
 namespace featc::kernel {

@@ -19,7 +19,7 @@
 #include <TopoDS_Shape.hxx>
 #include <gp_Trsf.hxx>
 
-#include "grammar/source.hpp"
+#include "base/diagnostics.hpp"
 #include "kernel/model.hpp"
 #include "kernel/placement.hpp"
 #include "kernel/solid.hpp"

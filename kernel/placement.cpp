@@ -4,50 +4,16 @@
 #include <cmath>
 #include <string>
 
+#include "base/number.hpp"
 #include "kernel/expression.hpp"
 
 namespace featc::kernel {
-
-Vec3 Frame::directionToWorld(const Vec3& local) const {
-  Vec3 w{0, 0, 0};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) w[i] += rotation[i][j] * local[j];
-  return w;
-}
-
-Vec3 Frame::toWorld(const Vec3& local) const {
-  Vec3 w = directionToWorld(local);
-  for (int i = 0; i < 3; ++i) w[i] += origin[i];
-  return w;
-}
-
-Rotation multiply(const Rotation& a, const Rotation& b) {
-  Rotation r{};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      for (int k = 0; k < 3; ++k) r[i][j] += a[i][k] * b[k][j];
-  return r;
-}
 
 Box3 localBox(const Feature& feature) {
   auto e = feature.extent();
   if (feature.shape() == Shape::Box) return {{0, 0, 0}, {e[0], e[1], e[2]}};
   double r = feature.arg("radius");
   return {{-r, -r, 0}, {r, r, e[2]}};
-}
-
-Box3 worldBox(const Box3& local, const Frame& frame) {
-  Box3 box{frame.toWorld(local.min), frame.toWorld(local.min)};
-  for (int corner = 1; corner < 8; ++corner) {
-    Vec3 p{corner & 1 ? local.max[0] : local.min[0], corner & 2 ? local.max[1] : local.min[1],
-           corner & 4 ? local.max[2] : local.min[2]};
-    Vec3 w = frame.toWorld(p);
-    for (int i = 0; i < 3; ++i) {
-      box.min[i] = std::min(box.min[i], w[i]);
-      box.max[i] = std::max(box.max[i], w[i]);
-    }
-  }
-  return box;
 }
 
 Box3 worldBox(const Feature& feature, const Frame& frame) {

@@ -10,7 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "grammar/source.hpp"
+#include "base/boundary.hpp"
+#include "base/diagnostics.hpp"
 #include "kernel/model.hpp"
 #include "kernel/placement.hpp"
 
@@ -61,33 +62,9 @@ ImportResult importSolid(const std::string& path);
 std::optional<std::string> exportSolid(const Solid& solid, const std::string& path,
                                        ExportFormat format, Units units);
 
-// The boundary of a solid as plain data, for the mesher (mesh/ samples it and
-// never sees OCCT): a closed, outward-oriented triangulation whose vertices
-// are shared between faces, each triangle tagged by its design face; the
-// model edges as polylines over those vertices; and the model corners.
-struct BoundaryTriangulation {
-  std::vector<Vec3> points;
-  std::vector<std::array<std::uint32_t, 3>> triangles;  // counter-clockwise seen from outside
-  std::vector<std::uint32_t> triangleFace;              // design face id, 0 .. faceCount-1
-  // A model edge where two faces meet (seams and degenerate edges excluded),
-  // as point indices in order along it; a closed edge repeats its first point.
-  struct Curve {
-    std::uint32_t edge = 0;  // design edge id (index among the solid's edges)
-    std::vector<std::uint32_t> points;
-    bool closed() const { return points.size() > 2 && points.front() == points.back(); }
-  };
-  std::vector<Curve> curves;
-  std::vector<std::uint32_t> corners;  // points at the ends of open curves, each once
-  std::uint32_t faceCount = 0;
-};
-
 // Triangulates the boundary with OCCT's BRepMesh: `deflection` is the chord
 // tolerance in model units, `angularDeflection` in radians. An error message
 // when the shape is empty or cannot be triangulated.
-struct BoundaryResult {
-  std::optional<BoundaryTriangulation> boundary;
-  std::string error;
-};
 BoundaryResult triangulateBoundary(const Solid& solid, double deflection,
                                    double angularDeflection);
 

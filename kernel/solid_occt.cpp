@@ -48,7 +48,7 @@
 #include <TopoDS_Shape.hxx>
 #include <gp_Trsf.hxx>
 
-#include "grammar/atomic_file.hpp"
+#include "base/atomic_file.hpp"
 #include "kernel/occt_util.hpp"
 
 namespace featc::kernel {

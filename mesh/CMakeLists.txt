@@ -18,7 +18,7 @@ add_library(featc_mesh STATIC
 )
 target_include_directories(featc_mesh PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(featc_mesh PRIVATE ${FEATC_WARNINGS})
-target_link_libraries(featc_mesh PUBLIC featc_kernel)
+target_link_libraries(featc_mesh PUBLIC featc_base featc_kernel)
 # CGAL and TetGen stay private: only mesh/*.cpp include them, and never in
 # the same file as OCCT (whose Handle macro breaks CGAL).
 target_link_libraries(featc_mesh PRIVATE CGAL::CGAL tet)

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <type_traits>
 
-#include "grammar/atomic_file.hpp"
+#include "base/atomic_file.hpp"
 
 namespace featc::mesh {
 

@@ -12,7 +12,7 @@ namespace featc::mesh {
 
 namespace {
 
-void fillInput(const kernel::BoundaryTriangulation& boundary, tetgenio& in) {
+void fillInput(const BoundaryTriangulation& boundary, tetgenio& in) {
   in.firstnumber = 0;
   in.numberofpoints = static_cast<int>(boundary.points.size());
   in.pointlist = new REAL[3 * boundary.points.size()];
@@ -111,7 +111,7 @@ bool ControlMesh::contains(const Vec3& p) const {
   return false;
 }
 
-ControlMeshResult buildControlMesh(const kernel::BoundaryTriangulation& boundary) {
+ControlMeshResult buildControlMesh(const BoundaryTriangulation& boundary) {
   tetgenio in, out;
   fillInput(boundary, in);
   try {

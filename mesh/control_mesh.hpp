@@ -25,7 +25,7 @@ class ControlMesh {
 
   std::vector<Vec3> points_;
   std::vector<Tet> tets_;
-  Box box_;
+  Box3 box_;
   std::array<std::size_t, 3> cells_{1, 1, 1};
   Vec3 cellSize_{1, 1, 1};
   std::vector<std::size_t> cellStart_;  // tets of cell c: cellTets_[cellStart_[c] .. cellStart_[c+1])
@@ -40,6 +40,6 @@ struct ControlMeshResult {
   std::string error;
 };
 
-ControlMeshResult buildControlMesh(const kernel::BoundaryTriangulation& boundary);
+ControlMeshResult buildControlMesh(const BoundaryTriangulation& boundary);
 
 }  // namespace featc::mesh

@@ -209,7 +209,7 @@ void sampleTriangle(const Vec3& a, const Vec3& b, const Vec3& c, double maxEdge,
 
 // A boundary node covers about √3/2·h² of surface (two triangles of edge
 // h); its samples share that.
-std::vector<Sample> faceSamplesOf(const kernel::BoundaryTriangulation& b, const DomainOptions& o) {
+std::vector<Sample> faceSamplesOf(const BoundaryTriangulation& b, const DomainOptions& o) {
   double sampleArea = std::sqrt(3.0) / 2.0 * o.spacing * o.spacing / o.samplesPerBoundaryNode;
   double cell = std::sqrt(sampleArea);
   double area = 0;
@@ -223,7 +223,7 @@ std::vector<Sample> faceSamplesOf(const kernel::BoundaryTriangulation& b, const 
   return grid.samples();
 }
 
-std::vector<Sample> edgeSamplesOf(const kernel::BoundaryTriangulation& b, const DomainOptions& o) {
+std::vector<Sample> edgeSamplesOf(const BoundaryTriangulation& b, const DomainOptions& o) {
   double maxLength = o.spacing / o.samplesPerBoundaryNode;
   std::vector<Sample> samples;
   for (std::size_t c = 0; c < b.curves.size(); ++c) {
@@ -253,16 +253,16 @@ Vec3 closestOnSegment(const Vec3& a, const Vec3& b, const Vec3& p) {
 }  // namespace
 
 struct Domain::Impl {
-  kernel::BoundaryTriangulation boundary;
+  BoundaryTriangulation boundary;
   std::vector<Sample> faceSamples, edgeSamples;
   std::vector<Vec3> corners;
   ControlMesh control;
   Triangles triangles;                   // the boundary, skipping degenerate triangles
   std::vector<std::uint32_t> triangleOf;  // index into boundary.triangles
   Tree tree;
-  Box box;
+  Box3 box;
 
-  Impl(kernel::BoundaryTriangulation b, ControlMesh c) : boundary(std::move(b)), control(std::move(c)) {}
+  Impl(BoundaryTriangulation b, ControlMesh c) : boundary(std::move(b)), control(std::move(c)) {}
 };
 
 bool Domain::inside(const Vec3& p) const { return impl_->control.contains(p); }
@@ -284,8 +284,8 @@ BoundaryPoint boundaryPointOf(const Domain::Impl& impl, const Vec3& p, const K::
   return b;
 }
 
-Box boxOf(const K::Triangle_3& t) {
-  Box b{toVec(t[0]), toVec(t[0])};
+Box3 boxOf(const K::Triangle_3& t) {
+  Box3 b{toVec(t[0]), toVec(t[0])};
   for (int k = 1; k < 3; ++k)
     for (int j = 0; j < 3; ++j) {
       b.min[j] = std::min(b.min[j], t[k][j]);
@@ -294,7 +294,7 @@ Box boxOf(const K::Triangle_3& t) {
   return b;
 }
 
-double squaredDistanceToBox(const Vec3& p, const Box& b) {
+double squaredDistanceToBox(const Vec3& p, const Box3& b) {
   double sum = 0;
   for (int j = 0; j < 3; ++j) {
     double out = std::max({b.min[j] - p[j], 0.0, p[j] - b.max[j]});
@@ -396,12 +396,12 @@ Vec3 Domain::closestOnCurve(std::uint32_t curve, const Vec3& p) const {
 const std::vector<Sample>& Domain::faceSamples() const { return impl_->faceSamples; }
 const std::vector<Sample>& Domain::edgeSamples() const { return impl_->edgeSamples; }
 const std::vector<Vec3>& Domain::corners() const { return impl_->corners; }
-const kernel::BoundaryTriangulation& Domain::boundary() const { return impl_->boundary; }
-Box Domain::box() const { return impl_->box; }
+const BoundaryTriangulation& Domain::boundary() const { return impl_->boundary; }
+Box3 Domain::box() const { return impl_->box; }
 double Domain::controlVolume() const { return impl_->control.volume(); }
 std::size_t Domain::controlTets() const { return impl_->control.tetCount(); }
 
-DomainResult makeDomain(kernel::BoundaryTriangulation boundary, const DomainOptions& options) {
+DomainResult makeDomain(BoundaryTriangulation boundary, const DomainOptions& options) {
   if (!(options.spacing > 0)) return {std::nullopt, "the node spacing must be positive"};
   if (boundary.triangles.empty()) return {std::nullopt, "the boundary has no triangles"};
   auto control = buildControlMesh(boundary);

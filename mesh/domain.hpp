@@ -55,8 +55,8 @@ class Domain {
   const std::vector<Sample>& faceSamples() const;
   const std::vector<Sample>& edgeSamples() const;
   const std::vector<Vec3>& corners() const;
-  const kernel::BoundaryTriangulation& boundary() const;
-  Box box() const;
+  const BoundaryTriangulation& boundary() const;
+  Box3 box() const;
   double controlVolume() const;     // volume of the control mesh
   std::size_t controlTets() const;  // its element count
 
@@ -78,7 +78,7 @@ class BoundaryPatch {
   Vec3 centre_{0, 0, 0};
   double halfWidth_ = 0;
   std::vector<std::size_t> triangles_;  // in increasing order
-  std::vector<Box> boxes_;              // per triangle of triangles_
+  std::vector<Box3> boxes_;              // per triangle of triangles_
 };
 
 // Closest boundary points of a run of points that mostly lie near the one
@@ -101,6 +101,6 @@ struct DomainResult {
   std::string error;  // when domain is empty
 };
 
-DomainResult makeDomain(kernel::BoundaryTriangulation boundary, const DomainOptions& options);
+DomainResult makeDomain(BoundaryTriangulation boundary, const DomainOptions& options);
 
 }  // namespace featc::mesh

@@ -1,21 +1,6 @@
 #include "mesh/feature_map.hpp"
 
 namespace featc::mesh {
-namespace {
-
-kernel::Rotation transposed(const kernel::Rotation& r) {
-  kernel::Rotation t{};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) t[i][j] = r[j][i];
-  return t;
-}
-
-Vec3 rotate(const kernel::Rotation& r, const Vec3& p) {
-  return {r[0][0] * p[0] + r[0][1] * p[1] + r[0][2] * p[2], r[1][0] * p[0] + r[1][1] * p[1] + r[1][2] * p[2],
-          r[2][0] * p[0] + r[2][1] * p[1] + r[2][2] * p[2]};
-}
-
-}  // namespace
 
 Vec3 FeatureMap::forward(const Vec3& p) const { return rotate(rotation, p) + shift; }
 Vec3 FeatureMap::backward(const Vec3& p) const { return rotate(transposed(rotation), p - shift); }
@@ -26,10 +11,10 @@ std::vector<FeatureMap> featureMaps(const kernel::Model& before, const kernel::P
   for (std::uint32_t i = 0; i < after.features.size(); ++i) {
     auto old = before.findFeature(after.features[i].name);
     if (!old) continue;
-    const kernel::Frame& from = beforeAt.frame(*old);
-    const kernel::Frame& to = afterAt.frame(kernel::FeatureId{i});
+    const Frame& from = beforeAt.frame(*old);
+    const Frame& to = afterAt.frame(kernel::FeatureId{i});
     FeatureMap m{*old, kernel::FeatureId{i}};
-    m.rotation = kernel::multiply(to.rotation, transposed(from.rotation));
+    m.rotation = multiply(to.rotation, transposed(from.rotation));
     m.shift = to.origin - rotate(m.rotation, from.origin);
     maps.push_back(m);
   }

@@ -18,7 +18,7 @@ namespace featc::mesh {
 // original to the modified model: M(p) = R_new R_oldᵀ (p − o_old) + o_new.
 struct FeatureMap {
   kernel::FeatureId before, after;
-  kernel::Rotation rotation = kernel::kIdentity;
+  Rotation rotation = kIdentity;
   Vec3 shift{0, 0, 0};
   std::size_t origin = 0;  // features with the same map share it
   std::size_t volume = 0;  // the tet remesher's: its persistent-identical additive volume, in original nodes

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "base/number.hpp"
 #include "kernel/cellular.hpp"
 #include "mesh/domain.hpp"
 #include "mesh/morton.hpp"
@@ -20,12 +21,7 @@
 
 namespace featc::mesh {
 
-std::string number(double value) {
-  std::ostringstream out;
-  out.precision(3);
-  out << value;
-  return out.str();
-}
+std::string number(double value) { return formatNumber(value, 3); }
 
 namespace {
 
@@ -50,7 +46,7 @@ struct Loop {
   Vec3 inside{0, 0, 0};    // a point just inside the rod (or just outside the hole)
 };
 
-Loop loopOf(const kernel::BoundaryTriangulation& b, const kernel::BoundaryTriangulation::Curve& curve,
+Loop loopOf(const BoundaryTriangulation& b, const BoundaryTriangulation::Curve& curve,
             const std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>>& edgeTriangles) {
   Loop loop;
   Vec3 centre{0, 0, 0};
@@ -91,14 +87,14 @@ Loop loopOf(const kernel::BoundaryTriangulation& b, const kernel::BoundaryTriang
 // material inside the loop) needs more: the mesh's inscribed polygon loses
 // about (h/r)²/6 of its cross-section, 10 % at 8 nodes per turn (the table's
 // legs at 15,000 nodes: 0.7 % of the table's volume), 4.6 % at L/12.
-std::optional<std::string> tooFine(const kernel::BoundaryTriangulation& b, double spacing, double volume,
+std::optional<std::string> tooFine(const BoundaryTriangulation& b, double spacing, double volume,
                                    std::size_t nodes, const std::function<std::string(const Vec3&)>& featureAt,
                                    std::string& hint) {
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>> edgeTriangles;
   for (std::uint32_t t = 0; t < b.triangles.size(); ++t)
     for (int k = 0; k < 3; ++k) edgeTriangles[std::minmax(b.triangles[t][k], b.triangles[t][(k + 1) % 3])].push_back(t);
   // The most demanding loop: its spacing makes every loop pass.
-  std::optional<std::pair<const kernel::BoundaryTriangulation::Curve*, Loop>> worst;
+  std::optional<std::pair<const BoundaryTriangulation::Curve*, Loop>> worst;
   double most = spacing;
   for (const auto& curve : b.curves) {
     if (!curve.closed()) continue;
@@ -125,7 +121,7 @@ std::optional<std::string> tooFine(const kernel::BoundaryTriangulation& b, doubl
 
 // The angle of design face `face` at boundary point `corner`: the sum of the
 // angles there of the face's triangles that have the point as a vertex.
-std::vector<std::pair<std::uint32_t, double>> faceAnglesAt(const kernel::BoundaryTriangulation& b,
+std::vector<std::pair<std::uint32_t, double>> faceAnglesAt(const BoundaryTriangulation& b,
                                                            const std::vector<std::vector<std::uint32_t>>& around,
                                                            std::uint32_t corner) {
   std::vector<std::pair<std::uint32_t, double>> angles;
@@ -145,7 +141,7 @@ std::vector<std::pair<std::uint32_t, double>> faceAnglesAt(const kernel::Boundar
 // face that narrows to a cusp at a model corner (two bodies touching
 // tangentially, such as a beam as wide as the rod it ends in) cannot be
 // meshed at any node count.
-std::optional<std::string> cuspCorner(const kernel::BoundaryTriangulation& b, const MeshOptions& options,
+std::optional<std::string> cuspCorner(const BoundaryTriangulation& b, const MeshOptions& options,
                                       const std::function<std::string(const Vec3&)>& featureAt, std::string& hint) {
   std::vector<std::vector<std::uint32_t>> around(b.points.size());
   for (std::uint32_t t = 0; t < b.triangles.size(); ++t)

@@ -27,7 +27,7 @@
 namespace featc::mesh {
 namespace {
 
-using Geometry = kernel::AnalysisGeometry;
+using Geometry = AnalysisGeometry;
 
 // Above this many nodes the element size is taken for a mistake.
 constexpr double kMaxNodes = 1e7;
@@ -125,7 +125,7 @@ std::string featureName(const Geometry& g, std::uint32_t feature) {
 // small hole stays round (a triangle would lose 60 % of its area).
 std::size_t segmentsOf(const Geometry::Edge& edge, double h) {
   auto n = static_cast<std::size_t>(std::llround(edge.curve.length / h));
-  if (edge.curve.kind == kernel::AnalysisCurve::Kind::Arc) {
+  if (edge.curve.kind == AnalysisCurve::Kind::Arc) {
     double angle = std::abs(edge.curve.angle1 - edge.curve.angle0);
     n = std::max(n, static_cast<std::size_t>(std::ceil(angle / kMaxArcAngle - 1e-9)));
   }
@@ -134,7 +134,7 @@ std::size_t segmentsOf(const Geometry::Edge& edge, double h) {
 
 // The boundary nodes of the solids' tet mesh along a straight edge, in order
 // from its start, within `tolerance` of it.
-std::vector<std::uint32_t> solidNodesAlong(const TetMesh& tets, const kernel::AnalysisCurve& line, double tolerance) {
+std::vector<std::uint32_t> solidNodesAlong(const TetMesh& tets, const AnalysisCurve& line, double tolerance) {
   Vec3 d = line.end - line.start;
   double length2 = dot(d, d);
   std::vector<std::pair<double, std::uint32_t>> along;
@@ -592,7 +592,7 @@ std::pair<std::string, std::string> refusal(const Geometry& g, bool meshesSolids
       return {"beam '" + featureName(g, edge.feature) + "' meets solid '" + name +
               "': beams meeting solids are not meshed yet",
               "make '" + featureName(g, edge.feature) + "' a solid, or the solid a plate or a beam"};
-    if (edge.onSolid && edge.curve.kind != kernel::AnalysisCurve::Kind::Line)
+    if (edge.onSolid && edge.curve.kind != AnalysisCurve::Kind::Line)
       return {"a curved junction of a plate with solid '" + name + "' is not meshed yet",
               "make the plate meet the solid along straight edges, or make the solid a plate"};
   }
@@ -720,7 +720,7 @@ std::vector<std::vector<Vec3>> mappedInteriorNodes(const MixedMeshResult& previo
   return mapped;
 }
 
-bool sameCurve(const kernel::AnalysisCurve& a, const kernel::AnalysisCurve& b) {
+bool sameCurve(const AnalysisCurve& a, const AnalysisCurve& b) {
   return a.kind == b.kind && a.start == b.start && a.end == b.end && a.center == b.center && a.xAxis == b.xAxis &&
          a.yAxis == b.yAxis && a.radius == b.radius && a.angle0 == b.angle0 && a.angle1 == b.angle1 &&
          a.points == b.points;

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "kernel/analysis_geometry.hpp"
+#include "base/analysis_geometry.hpp"
 #include "kernel/model.hpp"
 #include "kernel/placement.hpp"
 #include "mesh/mesher.hpp"
@@ -66,7 +66,7 @@ using SolidMesher = std::function<RemeshResult(double spacing, const TetMesh* pr
 // without `meshSolids`, beams meeting solids, curved plate–solid junctions.
 // A view of solids only is meshed by meshSolid and converted by mixedMeshOf.
 // Without `size`, h is the size that gives about `nodes` nodes in all.
-MixedMeshResult meshAnalysisView(const kernel::AnalysisGeometry& geometry, const MixedMeshOptions& options,
+MixedMeshResult meshAnalysisView(const AnalysisGeometry& geometry, const MixedMeshOptions& options,
                                  const SolidMesher& meshSolids = {});
 
 struct MixedRemeshResult : MixedMeshResult {
@@ -92,8 +92,8 @@ struct MixedRemeshResult : MixedMeshResult {
 // mesh's by `meshSolids`. Failures as meshAnalysisView's, and "the previous
 // mesh has no nodes".
 MixedRemeshResult remeshAnalysisView(const kernel::Model& previousModel, const kernel::Placement& previousPlacement,
-                                     const kernel::AnalysisGeometry& previousGeometry, const MixedMeshResult& previous,
-                                     const kernel::AnalysisGeometry& geometry, const kernel::Model& model,
+                                     const AnalysisGeometry& previousGeometry, const MixedMeshResult& previous,
+                                     const AnalysisGeometry& geometry, const kernel::Model& model,
                                      const kernel::Placement& placement,
                                      const MixedMeshOptions& options, const SolidMesher& meshSolids = {});
 

@@ -43,7 +43,7 @@ struct Buckets {
   }
 };
 
-inline Buckets bucketsOver(const Box& box, double cell) {
+inline Buckets bucketsOver(const Box3& box, double cell) {
   Buckets b;
   b.origin = box.min;
   b.cell = cell;
@@ -56,7 +56,7 @@ inline Buckets bucketsOver(const Box& box, double cell) {
 // box holds few). Asked about radii up to the bucket size.
 class SparsePoints {
  public:
-  SparsePoints(const Box& box, double cell) : grid_(bucketsOver(box, cell)) {}
+  SparsePoints(const Box3& box, double cell) : grid_(bucketsOver(box, cell)) {}
   void add(const Vec3& p) { buckets_[grid_.index(grid_.at(p))].push_back(p); }
   // Whether a point of the set lies closer than r to p.
   bool anyCloser(const Vec3& p, double r) const {
@@ -82,17 +82,17 @@ class SparsePoints {
 class NodeGrid {
  public:
   // Cells of `cell` over the nodes and, when given, `box`.
-  NodeGrid(const std::vector<Node>& nodes, double cell, const std::optional<Box>& box = std::nullopt)
+  NodeGrid(const std::vector<Node>& nodes, double cell, const std::optional<Box3>& box = std::nullopt)
       : nodes_(nodes) {
-    std::optional<Box> over = box;
+    std::optional<Box3> over = box;
     for (const Node& n : nodes) {
-      if (!over) over = Box{n.p, n.p};
+      if (!over) over = Box3{n.p, n.p};
       for (int j = 0; j < 3; ++j) {
         over->min[j] = std::min(over->min[j], n.p[j]);
         over->max[j] = std::max(over->max[j], n.p[j]);
       }
     }
-    grid_ = bucketsOver(over.value_or(Box{}), cell);
+    grid_ = bucketsOver(over.value_or(Box3{}), cell);
     start_.assign(grid_.count() + 1, 0);
     std::vector<std::size_t> cellOf(nodes.size());
     for (std::size_t i = 0; i < nodes.size(); ++i) ++start_[(cellOf[i] = grid_.index(grid_.at(nodes[i].p))) + 1];

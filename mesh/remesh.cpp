@@ -226,7 +226,7 @@ std::vector<Node> fillNewCells(const Domain& domain, const Correspondence& c, co
                                double clearance, std::uint32_t seed) {
   std::vector<std::size_t> rankOf(afterFeatures, SIZE_MAX);
   for (std::size_t r = 0; r < maps.size(); ++r) rankOf[maps[r].after.v] = r;
-  Box box = domain.box();
+  Box3 box = domain.box();
   double cell = std::cbrt(volumePerNode);
   std::array<std::size_t, 3> n{};
   for (int j = 0; j < 3; ++j) n[j] = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(box.size()[j] / cell)));

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "kernel/analysis_shape.hpp"
+#include "kernel/analysis_brep.hpp"
 #include "kernel/model.hpp"
 #include "kernel/placement.hpp"
 #include "kernel/solid.hpp"

@@ -305,7 +305,7 @@ std::vector<Vec3> surfaceSeeds(const Domain& domain, double radius) {
 }  // namespace
 
 Sizing::Sizing(const Domain& domain, double spacing) : hMin_(spacing / 3), hMax_(1.5 * spacing) {
-  const kernel::BoundaryTriangulation& b = domain.boundary();
+  const BoundaryTriangulation& b = domain.boundary();
   // Design faces that touch (share a boundary point) count as adjacent.
   std::size_t faces = b.faceCount;
   for (std::uint32_t f : b.triangleFace) faces = std::max<std::size_t>(faces, f + 1);
@@ -325,7 +325,7 @@ Sizing::Sizing(const Domain& domain, double spacing) : hMin_(spacing / 3), hMax_
   // non-adjacent face or across (about the distance to the medial axis),
   // searched within 2·hMax (buckets of 2·hMax).
   const auto& samples = domain.faceSamples();
-  Box box = domain.box();
+  Box3 box = domain.box();
   Buckets near = bucketsOver(box, 2 * hMax_);
   std::vector<std::vector<std::uint32_t>> members(near.n[0] * near.n[1] * near.n[2]);
   for (std::uint32_t i = 0; i < samples.size(); ++i) members[near.index(near.at(samples[i].p))].push_back(i);
@@ -418,7 +418,7 @@ std::vector<Node> distributeNodes(const Domain& domain, const VtmOptions& option
     depth = kSeedDepth * radius;
   }
   if (free == 0) return nodes;
-  Box box = domain.box();
+  Box3 box = domain.box();
   double cell = std::cbrt(domain.controlVolume() / static_cast<double>(free));
   if (options.graded) cell /= 2;  // resolve the grading: about 8 cells per node
   std::array<std::size_t, 3> n{};

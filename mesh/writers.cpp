@@ -10,7 +10,7 @@
 #include <ostream>
 #include <string_view>
 
-#include "grammar/atomic_file.hpp"
+#include "base/atomic_file.hpp"
 
 namespace featc::mesh {
 
@@ -72,8 +72,8 @@ std::string lowercase(std::string text) {
   return text;
 }
 
-Box boxOf(const std::vector<Vec3>& points) {
-  Box box;
+Box3 boxOf(const std::vector<Vec3>& points) {
+  Box3 box;
   if (points.empty()) return box;
   box.min = box.max = points[0];
   for (const Vec3& p : points)
@@ -122,7 +122,7 @@ int vtkCellType(const ElementBlock& b) { return b.nodesPer == 4 ? 10 : b.nodesPe
 void writeMsh(const std::vector<Vec3>& points, const std::vector<ElementBlock>& blocks, NumberText& out) {
   std::vector<std::map<std::uint32_t, std::vector<std::size_t>>> groups;
   for (const auto& b : blocks) groups.push_back(groupBy(*b.tags));
-  Box box = boxOf(points);
+  Box3 box = boxOf(points);
   std::size_t entities = 0;
   std::array<std::size_t, 4> perDimension{};
   for (std::size_t i = 0; i < blocks.size(); ++i) {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "grammar/source.hpp"
+#include "base/diagnostics.hpp"
 #include "kernel/model.hpp"
 
 namespace featc::views {

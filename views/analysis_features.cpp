@@ -2,6 +2,7 @@
 
 #include <map>
 
+#include "base/number.hpp"
 #include "kernel/expression.hpp"
 
 namespace featc::views {
@@ -93,7 +94,7 @@ class Resolver {
         error(known ? "bad-material-value" : "unknown-argument", arg.name.range,
               known ? "'" + name + "' of material '" + m.name + "' must be " +
                           (name == "nu" ? "between -1 and 0.5" : "positive") + ", got " +
-                          kernel::formatNumber(*value)
+                          formatNumber(*value)
                     : "a material has no argument '" + name + "' (its arguments: E, nu, density)");
       }
     }

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "grammar/source.hpp"
+#include "base/diagnostics.hpp"
 #include "kernel/model.hpp"
 #include "kernel/placement.hpp"
 #include "views/analysis_view.hpp"
@@ -43,7 +43,7 @@ struct Load {
   Kind kind = Kind::Pressure;
   ResolvedEntity at;
   double pressure = 0;          // force per area, along the inward normal
-  kernel::Vec3 force{0, 0, 0};  // total force, spread over the entity
+  Vec3 force{0, 0, 0};  // total force, spread over the entity
   SourceRange range;
 };
 

@@ -5,6 +5,7 @@
 #include <deque>
 #include <map>
 
+#include "base/number.hpp"
 #include "kernel/expression.hpp"
 
 namespace featc::views {
@@ -37,7 +38,7 @@ struct WorldShift {
 };
 
 // The outward normal of a face in the world, as (axis, sign).
-std::pair<int, int> worldNormal(const kernel::Frame& frame, Entity face) {
+std::pair<int, int> worldNormal(const Frame& frame, Entity face) {
   int local = faceAxis(face);
   for (int w = 0; w < 3; ++w)
     if (frame.rotation[w][local]) return {w, frame.rotation[w][local] * (isHighSide(face) ? 1 : -1)};
@@ -164,7 +165,7 @@ class AdjustmentSolver {
   void warnUnbridgeable(const kernel::Constraint& c, const std::string& why, double gap) {
     result_.diagnostics.warning("unbridgeable", c.range,
                                 "the analysis view cannot keep this constraint: " + why +
-                                    ", leaving a gap of " + kernel::formatNumber(gap));
+                                    ", leaving a gap of " + formatNumber(gap));
   }
 
   // Moves a face by `shift` and drags along, transitively, every in-place
@@ -233,7 +234,7 @@ class AdjustmentSolver {
   }
 
   static std::string signedNumber(double v) {
-    return (v > 0 ? "+" : "") + kernel::formatNumber(v);
+    return (v > 0 ? "+" : "") + formatNumber(v);
   }
 
   void buildFeatures() {

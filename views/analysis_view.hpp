@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "grammar/source.hpp"
+#include "base/diagnostics.hpp"
 #include "kernel/model.hpp"
 #include "kernel/placement.hpp"
 #include "views/abstraction.hpp"
@@ -30,7 +30,7 @@ struct AnalysisFeature {
   // design's kernel::localBox plus the adjustments; a plate is flat and a
   // beam a line at the design's mid-plane or mid-line (min == max on the
   // collapsed axes).
-  kernel::Box3 local;
+  Box3 local;
   std::vector<Adjustment> adjustments;  // in the order they were found
 };
 

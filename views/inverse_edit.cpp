@@ -3,6 +3,7 @@
 #include <cmath>
 #include <nlopt.hpp>
 
+#include "base/number.hpp"
 #include "kernel/expression.hpp"
 
 namespace featc::views {
@@ -30,7 +31,7 @@ class InverseSolver {
     if (auto x = solveLinear(*g0)) return done(*x, InverseSolution::Method::Exact);
     if (auto x = minimise()) return done(*x, InverseSolution::Method::Optimiser);
     return fail("no design value gives the analysis value " +
-                kernel::formatNumber(problem_.target));
+                formatNumber(problem_.target));
   }
 
  private:

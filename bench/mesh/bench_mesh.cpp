@@ -54,7 +54,7 @@ std::vector<std::string> split(const std::string& text) {
   return parts;
 }
 
-void row(const std::string& model, std::size_t target, const std::string& tool, const std::vector<mesh::Vec3>& points,
+void row(const std::string& model, std::size_t target, const std::string& tool, const std::vector<Vec3>& points,
          const std::vector<mesh::Tet>& tets, double seconds, double modelVolume) {
   auto q = mesh::qualityOf(points, tets);
   std::printf("| %s | %zu | %s | %zu | %zu | %.2f | %.3f | %.3f | %.3f | %.1f | %.1f | %zu | %.1e |\n", model.c_str(),
@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
       const auto& b = *boundary.boundary;
       // TetGen gets VTM's boundary triangles, a surface mesh at spacing h
       // (CGAL Mesh_3 remeshes the surface itself, from the fine BRepMesh one).
-      kernel::BoundaryTriangulation surface;
+      BoundaryTriangulation surface;
       for (const auto& p : vtm.mesh->points) surface.points.push_back(p);
       surface.triangles = vtm.mesh->boundaryTriangles;
       double maxVolume = h * h * h / (6 * std::sqrt(2.0)) * tetgenScale;

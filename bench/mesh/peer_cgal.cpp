@@ -48,7 +48,7 @@ PeerMesh extract(const C3t3& c3t3) {
 
 }  // namespace
 
-CgalMeshes cgalMeshes(const kernel::BoundaryTriangulation& b, double h, bool optimise) {
+CgalMeshes cgalMeshes(const BoundaryTriangulation& b, double h, bool optimise) {
   std::vector<K::Point_3> points;
   for (const auto& p : b.points) points.emplace_back(p[0], p[1], p[2]);
   std::vector<std::vector<std::size_t>> polygons;

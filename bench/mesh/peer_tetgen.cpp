@@ -7,7 +7,7 @@
 
 namespace featc::bench {
 
-PeerMesh tetgenMesh(const kernel::BoundaryTriangulation& b, const std::string& switches) {
+PeerMesh tetgenMesh(const BoundaryTriangulation& b, const std::string& switches) {
   tetgenio in, out;
   in.firstnumber = 0;
   in.numberofpoints = static_cast<int>(b.points.size());

@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "grammar/source.hpp"
+#include "base/diagnostics.hpp"
 
 using namespace featc;
 

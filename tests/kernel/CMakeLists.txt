@@ -1,7 +1,7 @@
 featc_add_test_suite(featc_kernel_tests
   SOURCES test_expression.cpp test_model.cpp test_placement.cpp test_solid.cpp
     test_cellular.cpp test_difference.cpp
-    test_analysis_shape.cpp
+    test_analysis_brep.cpp
   LIBS featc_kernel)
 
 # test_solid.cpp reads exported files back with OCCT to check their validity

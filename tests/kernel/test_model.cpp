@@ -83,7 +83,7 @@ TEST_CASE("constraint errors point at the reference", "[kernel]") {
 TEST_CASE("the root may be placed by 'at'", "[kernel]") {
   auto b = test::build("param z = 4;\nblock a(width = 1, length = 1, height = 1) at (1, 2, z);\n");
   REQUIRE(b.placed);
-  CHECK(b.placement.frames[0].origin == kernel::Vec3{1, 2, 4});
+  CHECK(b.placement.frames[0].origin == Vec3{1, 2, 4});
 }
 
 TEST_CASE("a feature kind word names a feature where it does not start a statement",

@@ -3,15 +3,13 @@
 #include "tests/support/script.hpp"
 
 using namespace featc;
-using kernel::Rotation;
-using kernel::Vec3;
 
 namespace {
 
 const std::string kCube = "block a(width = 100, length = 100, height = 100);\n";
 const std::string kSmall = "block b(width = 10, length = 20, height = 30);\n";
 
-const kernel::Frame& frameOf(const test::Built& b, const std::string& name) {
+const Frame& frameOf(const test::Built& b, const std::string& name) {
   return b.placement.frame(*b.model.findFeature(name));
 }
 
@@ -48,7 +46,7 @@ position base.bottom to rail_l.bottom = 0; position base.bottom to rail_r.bottom
   CHECK(frameOf(b, "rail_r").origin == Vec3{880, 20, 150});
   CHECK(frameOf(b, "foot").origin == Vec3{0, 1980, 0});
   CHECK(frameOf(b, "base").origin == Vec3{20, 20, 150});
-  for (const auto& f : b.placement.frames) CHECK(f.rotation == kernel::kIdentity);
+  for (const auto& f : b.placement.frames) CHECK(f.rotation == kIdentity);
 }
 
 TEST_CASE("a 90 degree rotation: the smallest one that satisfies the normals", "[kernel]") {
@@ -99,7 +97,7 @@ TEST_CASE("a hole is positioned by its axis", "[kernel]") {
                        "position h.axis to a.front = 40;\n");
   REQUIRE(b.placed);
   CHECK(b.diagnostics.all().empty());
-  CHECK(frameOf(b, "h").rotation == kernel::kIdentity);
+  CHECK(frameOf(b, "h").rotation == kIdentity);
   CHECK(frameOf(b, "h").origin == Vec3{30, 40, 0});
 }
 

@@ -16,6 +16,7 @@
 
 namespace featc::test {
 
+using namespace featc;
 using namespace featc::mesh;
 
 inline double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b, double& t) {
@@ -25,7 +26,7 @@ inline double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b, dou
 }
 
 // The arc-length position of p along the curve, if p lies on it.
-inline std::optional<double> positionOn(const kernel::BoundaryTriangulation& b, const kernel::BoundaryTriangulation::Curve& c,
+inline std::optional<double> positionOn(const BoundaryTriangulation& b, const BoundaryTriangulation::Curve& c,
                                  const Vec3& p, double tolerance) {
   double along = 0;
   for (std::size_t i = 0; i + 1 < c.points.size(); ++i) {
@@ -40,7 +41,7 @@ inline std::optional<double> positionOn(const kernel::BoundaryTriangulation& b, 
 
 // Every model edge is covered by mesh edges: the mesh nodes on it, in order
 // along it, are joined by edges of the mesh.
-inline void checkEdgesCovered(const TetMesh& m, const kernel::BoundaryTriangulation& b, double tolerance) {
+inline void checkEdgesCovered(const TetMesh& m, const BoundaryTriangulation& b, double tolerance) {
   auto edges = test::meshEdges(m);
   for (const auto& curve : b.curves) {
     std::vector<std::pair<double, std::uint32_t>> on;
@@ -67,7 +68,7 @@ inline double areaOf(const std::vector<Vec3>& p, const Triangle& f) {
 // is one of the mesh's boundary triangles, with the same orientation) or to
 // two on opposite sides, and the boundary's area is the model's, so that
 // no crack inside the model is counted as boundary.
-inline void checkConforming(const TetMesh& m, const kernel::BoundaryTriangulation& b) {
+inline void checkConforming(const TetMesh& m, const BoundaryTriangulation& b) {
   std::map<Triangle, std::vector<Triangle>> faces;  // sorted face -> its oriented copies
   for (const Tet& t : m.tets)
     for (int k = 0; k < 4; ++k) {
@@ -103,7 +104,7 @@ inline void checkConforming(const TetMesh& m, const kernel::BoundaryTriangulatio
 
 // No design face's triangles cover more than its area: a triangle tagged
 // with the wrong face adds area to it. (Less is the chords of a curved face.)
-inline void checkFaceAreas(const TetMesh& m, const kernel::BoundaryTriangulation& b) {
+inline void checkFaceAreas(const TetMesh& m, const BoundaryTriangulation& b) {
   std::vector<double> mesh(m.faceCount, 0), model(m.faceCount, 0);
   for (std::size_t i = 0; i < m.boundaryTriangles.size(); ++i)
     mesh[m.triangleFace[i]] += areaOf(m.points, m.boundaryTriangles[i]);

@@ -5,6 +5,7 @@
 #include "mesh/quality.hpp"
 #include "mesh/topology.hpp"
 
+using namespace featc;
 using namespace featc::mesh;
 
 namespace {

@@ -5,6 +5,7 @@
 #include "mesh/improve.hpp"
 #include "mesh/quality.hpp"
 
+using namespace featc;
 using namespace featc::mesh;
 
 namespace {

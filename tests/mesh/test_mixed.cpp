@@ -17,17 +17,14 @@
 
 #include "cli/analysis_mesh.hpp"
 #include "cli/pipeline.hpp"
-#include "kernel/analysis_geometry.hpp"
+#include "base/analysis_geometry.hpp"
 #include "mesh/mixed_mesher.hpp"
 #include "mesh/quality.hpp"
 #include "mesh/writers.hpp"
 #include "tests/mesh/helpers.hpp"
 
 using namespace featc;
-using Geometry = kernel::AnalysisGeometry;
-using mesh::operator+;
-using mesh::operator-;
-using mesh::operator*;
+using Geometry = AnalysisGeometry;
 
 namespace {
 
@@ -44,7 +41,7 @@ cli::Evaluation evaluationOf(const std::string& text) {
 Geometry geometryOf(cli::Evaluation& e) {
   const kernel::Solid* shape = cli::viewShape(e, cli::View::Analysis);
   REQUIRE(shape);
-  auto g = kernel::describeAnalysisShape(*shape, e.model, e.placement, cli::analysisPieces(e));
+  auto g = kernel::describeAnalysisBrep(*shape, e.model, e.placement, cli::analysisPieces(e));
   INFO(g.error);
   REQUIRE(g.geometry);
   return *g.geometry;
@@ -64,14 +61,14 @@ mesh::MixedMeshOptions sized(double h, std::uint32_t seed = 1) {
   return o;
 }
 
-double distanceToSegment(const mesh::Vec3& p, const mesh::Vec3& a, const mesh::Vec3& b) {
-  mesh::Vec3 d = b - a;
-  double t = std::clamp(mesh::dot(p - a, d) / mesh::dot(d, d), 0.0, 1.0);
-  return mesh::distance(p, a + t * d);
+double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
+  Vec3 d = b - a;
+  double t = std::clamp(dot(p - a, d) / dot(d, d), 0.0, 1.0);
+  return distance(p, a + t * d);
 }
 
 double triangleArea(const mesh::MixedMesh& m, const mesh::Triangle& t) {
-  return mesh::norm(mesh::cross(m.points[t[1]] - m.points[t[0]], m.points[t[2]] - m.points[t[0]])) / 2;
+  return norm(cross(m.points[t[1]] - m.points[t[0]], m.points[t[2]] - m.points[t[0]])) / 2;
 }
 
 // The nodes of `feature`'s triangles within 1e-9 of the straight edge.
@@ -86,9 +83,9 @@ std::set<std::uint32_t> nodesOnEdge(const mesh::MixedMesh& m, std::uint32_t feat
 }
 
 // The smallest distance between two distinct nodes (a bucket grid of `cell`).
-double closestPair(const std::vector<mesh::Vec3>& points, double cell) {
+double closestPair(const std::vector<Vec3>& points, double cell) {
   std::map<std::array<long long, 3>, std::vector<std::size_t>> grid;
-  auto cellOf = [&](const mesh::Vec3& p) {
+  auto cellOf = [&](const Vec3& p) {
     return std::array<long long, 3>{static_cast<long long>(std::floor(p[0] / cell)),
                                     static_cast<long long>(std::floor(p[1] / cell)),
                                     static_cast<long long>(std::floor(p[2] / cell))};
@@ -103,7 +100,7 @@ double closestPair(const std::vector<mesh::Vec3>& points, double cell) {
           auto found = grid.find({c[0] + dx, c[1] + dy, c[2] + dz});
           if (found == grid.end()) continue;
           for (std::size_t j : found->second)
-            if (j != i) closest = std::min(closest, mesh::distance(points[i], points[j]));
+            if (j != i) closest = std::min(closest, distance(points[i], points[j]));
         }
   }
   return closest;
@@ -126,12 +123,12 @@ std::map<std::uint32_t, double> areaByFeature(const mesh::MixedMesh& m) {
 
 // Every triangle of a plate turns the same way: along the normal of its faces.
 void requireOrientedAlongFaces(const Geometry& g, const mesh::MixedMesh& m) {
-  std::map<std::uint32_t, mesh::Vec3> normal;
+  std::map<std::uint32_t, Vec3> normal;
   for (const auto& face : g.faces) normal[face.feature] = face.normal;
   for (std::size_t i = 0; i < m.triangles.size(); ++i) {
     const auto& t = m.triangles[i];
-    mesh::Vec3 n = mesh::cross(m.points[t[1]] - m.points[t[0]], m.points[t[2]] - m.points[t[0]]);
-    REQUIRE(mesh::dot(n, normal.at(m.triangleFeature[i])) > 0);
+    Vec3 n = cross(m.points[t[1]] - m.points[t[0]], m.points[t[2]] - m.points[t[0]]);
+    REQUIRE(dot(n, normal.at(m.triangleFeature[i])) > 0);
   }
 }
 
@@ -181,7 +178,7 @@ Geometry squareFace(double lift, bool diagonals) {
     Geometry::Edge edge;
     edge.first = a, edge.last = b;
     edge.curve.start = g.vertices[a], edge.curve.end = g.vertices[b];
-    edge.curve.length = mesh::distance(edge.curve.start, edge.curve.end);
+    edge.curve.length = distance(edge.curve.start, edge.curve.end);
     edge.faces = {0};
     return edge;
   };
@@ -210,7 +207,7 @@ std::size_t requireConformingJunctions(const Geometry& g, const mesh::MixedMeshR
     for (std::uint32_t f : edge.faces) features.insert(g.faces[f].feature);
     if (features.size() < 2) continue;
     ++junctions;
-    REQUIRE(edge.curve.kind == kernel::AnalysisCurve::Kind::Line);
+    REQUIRE(edge.curve.kind == AnalysisCurve::Kind::Line);
     std::set<std::uint32_t> discretised(r.edgeNodes[i].begin(), r.edgeNodes[i].end());
     CHECK(discretised.size() == std::max<std::size_t>(2, std::llround(edge.curve.length / h) + 1));
     for (std::uint32_t feature : features) {
@@ -273,7 +270,7 @@ TEST_CASE("a hole through a plate is a cut-out of its mesh", "[mesh][mixed]") {
   // No triangle inside the hole: every centroid at least the hole's radius
   // minus the chord's sagitta from its axis at (60, 50).
   for (const auto& t : m.triangles) {
-    mesh::Vec3 c = (1.0 / 3) * (m.points[t[0]] + m.points[t[1]] + m.points[t[2]]);
+    Vec3 c = (1.0 / 3) * (m.points[t[0]] + m.points[t[1]] + m.points[t[2]]);
     REQUIRE(std::hypot(c[0] - 60, c[1] - 50) > 20 * std::cos(std::numbers::pi / 12) - 1e-9);
   }
   // The hole's rim: its nodes lie on the circle.
@@ -344,7 +341,7 @@ TEST_CASE("a beam meshes to segments of its length", "[mesh][mixed]") {
   CHECK(m.segments.size() == 25);
   CHECK(m.triangles.empty());
   double length = 0;
-  for (const auto& s : m.segments) length += mesh::distance(m.points[s[0]], m.points[s[1]]);
+  for (const auto& s : m.segments) length += distance(m.points[s[0]], m.points[s[1]]);
   CHECK(length == Approx(500).epsilon(1e-12));
   for (std::uint32_t f : m.segmentFeature) CHECK(m.featureNames[f] == "b");
 }
@@ -365,7 +362,7 @@ TEST_CASE("the table's legs and stretcher share their end nodes with the top pla
   std::map<std::uint32_t, double> beamLength;
   for (std::size_t i = 0; i < m.segments.size(); ++i) {
     beamNodes[m.segmentFeature[i]].insert(m.segments[i].begin(), m.segments[i].end());
-    beamLength[m.segmentFeature[i]] += mesh::distance(m.points[m.segments[i][0]], m.points[m.segments[i][1]]);
+    beamLength[m.segmentFeature[i]] += distance(m.points[m.segments[i][0]], m.points[m.segments[i][1]]);
   }
   for (std::string leg : {"leg1", "leg2", "leg3", "leg4"}) {
     INFO(leg);
@@ -447,7 +444,7 @@ TEST_CASE("a small hole keeps eight segments at least", "[mesh][mixed]") {
   Geometry g = geometryOf(e);
   auto r = meshed(g, sized(40));  // 2π·20 / 40: three segments by length alone
   for (std::size_t i = 0; i < g.edges.size(); ++i)
-    if (g.edges[i].curve.kind == kernel::AnalysisCurve::Kind::Arc) CHECK(r.edgeNodes[i].size() == 9);
+    if (g.edges[i].curve.kind == AnalysisCurve::Kind::Arc) CHECK(r.edgeNodes[i].size() == 9);
   CHECK(r.stats.triangleQMin > 0.3);
 }
 
@@ -500,7 +497,7 @@ TEST_CASE("beams along a plate's edge and across its face share the plate's node
   std::map<std::string, double> length;
   for (std::size_t i = 0; i < m.segments.size(); ++i) {
     const auto& s = m.segments[i];
-    length[m.featureNames[m.segmentFeature[i]]] += mesh::distance(m.points[s[0]], m.points[s[1]]);
+    length[m.featureNames[m.segmentFeature[i]]] += distance(m.points[s[0]], m.points[s[1]]);
     CHECK(plateNodes.count(s[0]) == 1);
     CHECK(plateNodes.count(s[1]) == 1);
   }

@@ -5,6 +5,7 @@
 
 #include "mesh/quality.hpp"
 
+using namespace featc;
 using namespace featc::mesh;
 
 TEST_CASE("the regular tetrahedron has volume-length ratio 1 and dihedral angles of 70.53 degrees", "[mesh]") {

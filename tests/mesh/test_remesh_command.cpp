@@ -138,7 +138,7 @@ TEST_CASE("a remesh whose worst element is below q 0.1 is meshed from scratch in
   auto& cache = std::get<mesh::MeshCache>(cached);
   auto& previous = std::get<mesh::TetMesh>(cache.mesh);
   // The top block moves from x = 20 to 50 on the base (100 x 60 x 20).
-  auto fromChange = [&previous](const mesh::Tet& t) { return mesh::distance(previous.points[t[0]], {50, 25, 20}); };
+  auto fromChange = [&previous](const mesh::Tet& t) { return distance(previous.points[t[0]], {50, 25, 20}); };
   auto farthest = std::max_element(previous.tets.begin(), previous.tets.end(),
                                    [&](const mesh::Tet& a, const mesh::Tet& b) { return fromChange(a) < fromChange(b); });
   std::swap((*farthest)[0], (*farthest)[1]);

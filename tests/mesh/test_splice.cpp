@@ -13,6 +13,7 @@
 #include "mesh/topology.hpp"
 #include "mesh/vtm.hpp"
 
+using namespace featc;
 using namespace featc::mesh;
 
 namespace {

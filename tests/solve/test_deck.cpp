@@ -18,10 +18,6 @@
 namespace featc::test {
 namespace {
 
-using mesh::Vec3;
-using mesh::operator+;
-using mesh::operator-;
-using mesh::operator*;
 
 cli::Evaluation evaluation(const std::string& text) {
   auto e = cli::evaluateScript(source(text), {.overrides = {}, .buildGeometry = false});
@@ -401,8 +397,8 @@ TEST_CASE("the results VTU orders a quadratic wedge's nodes as VTK does", "[solv
             Approx(0.5 * (frd->points[cell[ends[k][0]]][i] + frd->points[cell[ends[k][1]]][i])));
   // VTK's first triangle of a wedge faces away from the second.
   const auto& p = frd->points;
-  Vec3 normal = mesh::cross(p[cell[1]] - p[cell[0]], p[cell[2]] - p[cell[0]]);
-  CHECK(mesh::dot(normal, p[cell[3]] - p[cell[0]]) < 0);
+  Vec3 normal = cross(p[cell[1]] - p[cell[0]], p[cell[2]] - p[cell[0]]);
+  CHECK(dot(normal, p[cell[3]] - p[cell[0]]) < 0);
   CHECK(text.find("Name=\"von_mises\"") != std::string::npos);
   CHECK(text.find("Name=\"feature\" format=\"ascii\">\n0\n") != std::string::npos);
 }

@@ -55,7 +55,7 @@ TEST_CASE("entities resolve to what the abstraction made of them", "[views]") {
   CHECK(f.loads[0].at.role == EntityRole::MidSurface);
   CHECK(f.loads[0].pressure == 0.002);
   CHECK(f.loads[1].at.role == EntityRole::Edge);
-  CHECK(f.loads[1].force == kernel::Vec3{0, 0, -500});
+  CHECK(f.loads[1].force == Vec3{0, 0, -500});
 }
 
 TEST_CASE("materials are checked and used per feature or for every feature", "[views]") {

@@ -5,7 +5,6 @@
 #include "views/analysis_view.hpp"
 
 using namespace featc;
-using kernel::Vec3;
 
 namespace {
 
@@ -13,9 +12,9 @@ struct Derived {
   test::Built built;
   views::AnalysisResult result;
 
-  kernel::Box3 box(const std::string& name) const {
+  Box3 box(const std::string& name) const {
     auto id = *built.model.findFeature(name);
-    return kernel::worldBox(result.view.feature(id).local, built.placement.frame(id));
+    return worldBox(result.view.feature(id).local, built.placement.frame(id));
   }
   const std::vector<views::Adjustment>& adjustments(const std::string& name) const {
     return result.view.feature(*built.model.findFeature(name)).adjustments;
@@ -32,7 +31,7 @@ Derived derive(const std::string& text) {
   return d;
 }
 
-void requireBox(const kernel::Box3& box, Vec3 min, Vec3 max) {
+void requireBox(const Box3& box, Vec3 min, Vec3 max) {
   CHECK(box.min == min);
   CHECK(box.max == max);
 }

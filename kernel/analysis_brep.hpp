@@ -1,12 +1,15 @@
 // The analysis view's geometry as one BRep: plates as faces on their
 // mid-surfaces, beams as edges on their mid-lines, the other features as
-// solids, all fused so that junctions share their edges (non-manifold).
-// Built from plain descriptions; OCCT stays in kernel/*.cpp.
+// solids, all fused so that junctions share their edges (non-manifold); and
+// its description as plain data for the mixed mesher
+// (base/analysis_geometry.hpp). OCCT stays in kernel/*_occt.cpp.
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
+#include "base/analysis_geometry.hpp"
 #include "kernel/model.hpp"
 #include "kernel/placement.hpp"
 #include "kernel/solid.hpp"
@@ -30,7 +33,7 @@ struct AnalysisPiece {
 // was declared before it, so a hole crossing a plate's mid-surface becomes a
 // cut-out of the plate. Then one General Fuse makes every junction shared.
 // Errors name the feature whose geometry failed.
-SolidResult buildAnalysisShape(const Model& model, const Placement& placement,
+SolidResult buildAnalysisBrep(const Model& model, const Placement& placement,
                                const std::vector<AnalysisPiece>& pieces);
 
 // Topology counts, for tests and reports.
@@ -39,5 +42,18 @@ struct ShapeCounts {
   std::size_t edgesSharedByFaces = 0;  // edges bounding two or more faces
 };
 ShapeCounts countTopology(const Solid& shape);
+
+// The solids of the analysis BRep as one shape (with the junction edges of
+// plates on their faces, which become model edges of its tet mesh); none when
+// the shape has no solid.
+std::optional<Solid> solidsOf(const Solid& analysisBrep);
+
+// Describes the BRep `buildAnalysisBrep(model, placement, pieces)` built.
+// Faces belonging to solids are left out (a solid's boundary is meshed by
+// the tet mesher); every other face must lie on a plate's mid-surface and
+// every free edge on a beam's mid-line.
+AnalysisGeometryResult describeAnalysisBrep(const Solid& shape, const Model& model,
+                                             const Placement& placement,
+                                             const std::vector<AnalysisPiece>& pieces);
 
 }  // namespace featc::kernel

@@ -1,8 +1,6 @@
 // Writing a result file so that an interrupted or failed write never leaves
 // half a file under its name, nor damages a good file that was there: the
 // content goes to a temporary file beside it, renamed over it when complete.
-// In namespace featc, like source.hpp: every module writes files, and the
-// grammar is the lowest module (docs/development.md).
 #pragma once
 
 #include <functional>

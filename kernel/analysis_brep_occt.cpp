@@ -1,8 +1,8 @@
-// The analysis view's BRep (kernel/analysis_shape.hpp): solids, mid-surface
+// The analysis view's BRep (kernel/analysis_brep.hpp): solids, mid-surface
 // faces and mid-line edges built in their features' frames, cut by the holes
 // and slots declared after them, then made to share their junctions by one
 // General Fuse.
-#include "kernel/analysis_shape.hpp"
+#include "kernel/analysis_brep.hpp"
 
 #include <array>
 #include <exception>
@@ -123,11 +123,11 @@ std::size_t countOf(const TopoDS_Shape& shape, TopAbs_ShapeEnum type) {
 
 }  // namespace
 
-SolidResult buildAnalysisShape(const Model& model, const Placement& placement,
+SolidResult buildAnalysisBrep(const Model& model, const Placement& placement,
                                const std::vector<AnalysisPiece>& pieces) {
   for (const AnalysisPiece& piece : pieces)
     if (piece.feature.v >= model.features.size() || piece.feature.v >= placement.frames.size())
-      throw std::invalid_argument("buildAnalysisShape: a piece names feature " +
+      throw std::invalid_argument("buildAnalysisBrep: a piece names feature " +
                                   std::to_string(piece.feature.v) + " of " +
                                   std::to_string(model.features.size()));
   SolidResult result;

@@ -1,11 +1,9 @@
-// The plain part of kernel/analysis_geometry.hpp: evaluating a curve by arc
-// length, which the mixed mesher uses to place the nodes of an edge.
-#include "kernel/analysis_geometry.hpp"
+#include "base/analysis_geometry.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace featc::kernel {
+namespace featc {
 namespace {
 
 Vec3 between(const Vec3& a, const Vec3& b, double t) {
@@ -45,4 +43,4 @@ Vec3 AnalysisCurve::pointAt(double t) const {
   return start;
 }
 
-}  // namespace featc::kernel
+}  // namespace featc

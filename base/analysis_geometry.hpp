@@ -1,5 +1,5 @@
-// The analysis view's fused BRep (kernel/analysis_shape.hpp) as plain data
-// for the mixed mesher (mesh/mixed_mesher.hpp), which never sees OCCT: its
+// The analysis view's geometry as plain data, as the kernel describes its
+// fused BRep (kernel/analysis_brep.hpp) and the mixed mesher meshes it: its
 // vertices, its edges (junction lines shared by faces, and free edges: the
 // beams' mid-lines), its planar faces (the plates' mid-surfaces with their
 // outer and inner loops of edges, cut-outs being inner loops) and its solids,
@@ -11,12 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "kernel/analysis_shape.hpp"
-#include "kernel/model.hpp"
-#include "kernel/placement.hpp"
-#include "kernel/solid.hpp"
+#include "base/geometry.hpp"
 
-namespace featc::kernel {
+namespace featc {
 
 // An edge's curve, from its first vertex to its last: a segment, a circular
 // arc (center + radius·(cos a·xAxis + sin a·yAxis), a from angle0 to
@@ -86,17 +83,4 @@ struct AnalysisGeometryResult {
   std::string error;  // when there is no geometry: why
 };
 
-// Describes the shape `buildAnalysisShape(model, placement, pieces)` built.
-// Faces belonging to solids are left out (a solid's boundary is meshed by
-// the tet mesher); every other face must lie on a plate's mid-surface and
-// every free edge on a beam's mid-line.
-// The solids of the analysis shape as one shape (with the junction edges of
-// plates on their faces, which become model edges of its tet mesh); none when
-// the shape has no solid.
-std::optional<Solid> solidsOf(const Solid& analysisShape);
-
-AnalysisGeometryResult describeAnalysisShape(const Solid& shape, const Model& model,
-                                             const Placement& placement,
-                                             const std::vector<AnalysisPiece>& pieces);
-
-}  // namespace featc::kernel
+}  // namespace featc

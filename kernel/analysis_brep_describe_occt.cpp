@@ -1,8 +1,8 @@
-// kernel/analysis_geometry.hpp from the fused analysis BRep: faces not on a
+// describeAnalysisBrep (kernel/analysis_brep.hpp) over the fused analysis BRep: faces not on a
 // solid (the plates' mid-surfaces) with their wires split into loops and
 // internal edges, the edges they use and the free edges (beams), each tagged
 // by the piece that contains it.
-#include "kernel/analysis_geometry.hpp"
+#include "kernel/analysis_brep.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -109,7 +109,7 @@ std::uint32_t featureAt(const Model& model, const Placement& placement, const st
 const AnalysisPiece& pieceOf(const std::vector<AnalysisPiece>& pieces, std::uint32_t feature) {
   for (const AnalysisPiece& piece : pieces)
     if (piece.feature.v == feature) return piece;
-  throw std::logic_error("describeAnalysisShape: no piece for feature " + std::to_string(feature));
+  throw std::logic_error("describeAnalysisBrep: no piece for feature " + std::to_string(feature));
 }
 
 AnalysisCurve curveOf(const TopoDS_Edge& edge) {
@@ -319,7 +319,7 @@ std::optional<Solid> solidsOf(const Solid& analysisShape) {
   return solidOf(compound);
 }
 
-AnalysisGeometryResult describeAnalysisShape(const Solid& shape, const Model& model,
+AnalysisGeometryResult describeAnalysisBrep(const Solid& shape, const Model& model,
                                              const Placement& placement,
                                              const std::vector<AnalysisPiece>& pieces) {
   AnalysisGeometryResult result;

@@ -25,7 +25,7 @@
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Shape.hxx>
 
-#include "kernel/analysis_shape.hpp"
+#include "kernel/analysis_brep.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -75,7 +75,7 @@ struct Analysis {
 };
 
 Solid built(const Analysis& analysis) {
-  SolidResult result = buildAnalysisShape(analysis.model, analysis.placement, analysis.pieces);
+  SolidResult result = buildAnalysisBrep(analysis.model, analysis.placement, analysis.pieces);
   std::string messages;
   for (const auto& d : result.diagnostics.all()) messages += d.message + "\n";
   INFO(messages);
@@ -292,7 +292,7 @@ TEST_CASE("an analysis piece that cannot be built is a geometry error at its fea
   addPlate(analysis);
   analysis.add("rail", FeatureKind::Plate, at(0, 0, 0), Dimension::Face,
                box({0, 0, 0}, {10, 10, 10}));
-  SolidResult result = buildAnalysisShape(analysis.model, analysis.placement, analysis.pieces);
+  SolidResult result = buildAnalysisBrep(analysis.model, analysis.placement, analysis.pieces);
   REQUIRE(result.diagnostics.hasErrors());
   CHECK_FALSE(result.solid);
   const Diagnostic& error = result.diagnostics.all().front();

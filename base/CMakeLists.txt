@@ -1,0 +1,13 @@
+# The shared vocabulary of every module: source text and diagnostics, atomic
+# file writing, geometry values, number formatting, the VTU writer, and the
+# plain geometry the kernel hands the mesher. No third party.
+add_library(featc_base STATIC
+  analysis_geometry.cpp
+  atomic_file.cpp
+  diagnostics.cpp
+  geometry.cpp
+  number.cpp
+  source.cpp
+)
+target_include_directories(featc_base PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(featc_base PRIVATE ${FEATC_WARNINGS})

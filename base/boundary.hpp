@@ -1,0 +1,40 @@
+// A solid's boundary as plain data, as the kernel triangulates it and the
+// mesher samples it: the mesher never sees OCCT.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "base/geometry.hpp"
+
+namespace featc {
+
+// A closed, outward-oriented triangulation whose vertices are shared between
+// faces, each triangle tagged by its design face; the model edges as
+// polylines over those vertices; and the model corners.
+struct BoundaryTriangulation {
+  std::vector<Vec3> points;
+  std::vector<std::array<std::uint32_t, 3>> triangles;  // counter-clockwise seen from outside
+  std::vector<std::uint32_t> triangleFace;              // design face id, 0 .. faceCount-1
+  // A model edge where two faces meet (seams and degenerate edges excluded),
+  // as point indices in order along it; a closed edge repeats its first point.
+  struct Curve {
+    std::uint32_t edge = 0;  // design edge id (index among the solid's edges)
+    std::vector<std::uint32_t> points;
+    bool closed() const { return points.size() > 2 && points.front() == points.back(); }
+  };
+  std::vector<Curve> curves;
+  std::vector<std::uint32_t> corners;  // points at the ends of open curves, each once
+  std::uint32_t faceCount = 0;
+};
+
+// A boundary triangulation, or why there is none.
+struct BoundaryResult {
+  std::optional<BoundaryTriangulation> boundary;
+  std::string error;
+};
+
+}  // namespace featc
