@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Remesh quality over parameter edits of the examples (issue 6), run by hand.
+"""Remesh quality over parameter edits of the examples, run by hand.
 
 Each `param` of each example, times each factor, is remeshed from the
 original's mesh at the original's spacing (`featc mesh NEW --from OLD --size h`)
@@ -9,8 +9,9 @@ how the remeshes compare with the meshes from scratch.
     python3 bench/remesh/sweep.py build/cli/featc OUTDIR --view design \\
         [--cases pins:12000,bracket:6000] [--factors 0.9,1.1,1.25]
 
-A case without a node count meshes at its script's `mesh` setting. The
-defaults are session 22's sweep (docs/mesh.md, *Newcells' boundary*).
+A case without a node count meshes at its script's `mesh` setting. The first
+line names the source tree's commit and the settings, for bench/tables.py
+(bench/remesh/README.md).
 """
 import argparse
 import json
@@ -22,7 +23,14 @@ DEFAULT_CASES = {
     'design': 'pins:12000,bracket:6000,rib:12000,bed:12000',
     'analysis': 'rib:6000,table,bed',
 }
-EXAMPLES = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'examples')
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..')
+EXAMPLES = os.path.join(ROOT, 'examples')
+
+
+def source_commit():
+    """The commit of the source tree this script lies in (git describe), or 'an unknown commit'."""
+    run = subprocess.run(['git', '-C', ROOT, 'describe', '--always', '--dirty'], capture_output=True, text=True)
+    return run.stdout.strip() if run.returncode == 0 and run.stdout.strip() else 'an unknown commit'
 
 
 def featc_json(featc, args):
@@ -93,12 +101,15 @@ def main():
     factors = [float(f) for f in args.factors.split(',')]
     mean_key, min_key = quality_keys(args.view)
     rows, errors = [], 0
-    cases = [case.partition(':') for case in (args.cases or DEFAULT_CASES[args.view]).split(',')]
+    case_list = args.cases or DEFAULT_CASES[args.view]
+    cases = [case.partition(':') for case in case_list.split(',')]
     for name, _, nodes in cases:
         if not os.path.exists(os.path.join(EXAMPLES, name + '.feat')):
             parser.error('there is no example %s (examples/%s.feat)' % (name, name))
         if nodes and not nodes.isdigit():
             parser.error('%s:%s: the node count must be a whole number' % (name, nodes))
+    print('sweep of %s (source tree at %s): view %s, cases %s, factors %s' % (
+        args.featc, source_commit(), args.view, case_list, args.factors), flush=True)
     for name, _, nodes in cases:
         for edit, *result in sweep_case(args.featc, args.out, args.view, name, int(nodes) if nodes else None,
                                         factors):
