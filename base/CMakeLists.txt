@@ -8,6 +8,7 @@ add_library(featc_base STATIC
   geometry.cpp
   number.cpp
   source.cpp
+  vtu.cpp
 )
 target_include_directories(featc_base PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(featc_base PRIVATE ${FEATC_WARNINGS})

@@ -8,7 +8,7 @@
 #include <set>
 #include <sstream>
 
-#include "base/atomic_file.hpp"
+#include "base/vtu.hpp"
 
 namespace featc::cli {
 
@@ -186,28 +186,30 @@ namespace {
 // vertical; the .frd bottom, vertical, top. And a VTK wedge's first triangle
 // faces away from its second, where CalculiX's faces towards it (measured),
 // so a wedge's triangles are walked the other way round.
-struct VtkCell {
-  int type = 0;
+struct CellOrder {
+  VtkCell type;
   std::vector<int> order;  // VTK node k is .frd node order[k]
 };
 
-std::optional<VtkCell> vtkCell(int frdType) {
+std::optional<CellOrder> cellOrder(int frdType) {
   auto identity = [](int n) {
     std::vector<int> order(n);
     for (int i = 0; i < n; ++i) order[i] = i;
     return order;
   };
   switch (frdType) {
-    case 1: return VtkCell{12, identity(8)};   // 8-node brick
-    case 2: return VtkCell{13, {0, 2, 1, 3, 5, 4}};
-    case 3: return VtkCell{10, identity(4)};   // 4-node tet
-    case 4: return VtkCell{25, {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 16, 17, 18, 19, 12, 13, 14, 15}};
-    case 5: return VtkCell{26, {0, 2, 1, 3, 5, 4, 8, 7, 6, 14, 13, 12, 9, 11, 10}};
-    case 6: return VtkCell{24, identity(10)};  // 10-node tet, same order
-    case 7: return VtkCell{5, identity(3)};    // 3-node triangle
-    case 8: return VtkCell{22, identity(6)};   // 6-node triangle
-    case 11: return VtkCell{3, identity(2)};   // 2-node line
-    case 12: return VtkCell{21, identity(3)};  // 3-node line: ends, then the middle
+    case 1: return CellOrder{VtkCell::Hexahedron, identity(8)};
+    case 2: return CellOrder{VtkCell::Wedge, {0, 2, 1, 3, 5, 4}};
+    case 3: return CellOrder{VtkCell::Tetra, identity(4)};
+    case 4:
+      return CellOrder{VtkCell::QuadraticHexahedron,
+                       {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 16, 17, 18, 19, 12, 13, 14, 15}};
+    case 5: return CellOrder{VtkCell::QuadraticWedge, {0, 2, 1, 3, 5, 4, 8, 7, 6, 14, 13, 12, 9, 11, 10}};
+    case 6: return CellOrder{VtkCell::QuadraticTetra, identity(10)};  // same order
+    case 7: return CellOrder{VtkCell::Triangle, identity(3)};
+    case 8: return CellOrder{VtkCell::QuadraticTriangle, identity(6)};
+    case 11: return CellOrder{VtkCell::Line, identity(2)};
+    case 12: return CellOrder{VtkCell::QuadraticLine, identity(3)};  // ends, then the middle
     default: return std::nullopt;
   }
 }
@@ -216,44 +218,31 @@ std::optional<VtkCell> vtkCell(int frdType) {
 
 std::optional<std::string> writeResultsVtu(const FrdResults& r, const std::vector<std::uint32_t>& elementFeature,
                                            const std::string& path) {
-  std::vector<const FrdElement*> cells;
-  std::vector<VtkCell> types;
+  VtuGrid grid;
+  grid.points = r.points;
+  VtuArray feature{"feature", VtuArray::Type::Int32, 1, {}};
   for (const auto& e : r.elements) {
-    auto cell = vtkCell(e.type);
+    auto cell = cellOrder(e.type);
     if (!cell || cell->order.size() != e.nodes.size() || e.number == 0 || e.number > elementFeature.size())
       continue;
-    cells.push_back(&e);
-    types.push_back(*cell);
+    std::vector<std::uint32_t> nodes;
+    for (int k : cell->order) nodes.push_back(static_cast<std::uint32_t>(r.nodeIndex.at(e.nodes[k])));
+    grid.addCell(cell->type, nodes.begin(), nodes.end());
+    feature.values.push_back(elementFeature[e.number - 1]);
   }
-  std::ostringstream out;
-  out.precision(9);
-  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-      << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << r.points.size() << "\" NumberOfCells=\"" << cells.size()
-      << "\">\n<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (const auto& p : r.points) out << p[0] << " " << p[1] << " " << p[2] << "\n";
-  out << "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-  for (std::size_t c = 0; c < cells.size(); ++c) {
-    for (int k : types[c].order) out << r.nodeIndex.at(cells[c]->nodes[k]) << " ";
-    out << "\n";
-  }
-  out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-  std::size_t offset = 0;
-  for (const auto& t : types) out << (offset += t.order.size()) << "\n";
-  out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-  for (const auto& t : types) out << t.type << "\n";
-  out << "</DataArray>\n</Cells>\n<PointData Vectors=\"displacement\" Scalars=\"von_mises\">\n"
-      << "<DataArray type=\"Float64\" Name=\"displacement\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (const auto& u : r.displacement) out << u[0] << " " << u[1] << " " << u[2] << "\n";
-  out << "</DataArray>\n";
+  VtuArray displacement{"displacement", VtuArray::Type::Float64, 3, {}};
+  for (const auto& u : r.displacement) displacement.values.insert(displacement.values.end(), u.begin(), u.end());
+  grid.pointData.push_back(std::move(displacement));
+  grid.pointVectors = "displacement";
   if (!r.stress.empty()) {
-    out << "<DataArray type=\"Float64\" Name=\"von_mises\" format=\"ascii\">\n";
-    for (const auto& s : r.stress) out << vonMises(s) << "\n";
-    out << "</DataArray>\n";
+    VtuArray mises{"von_mises", VtuArray::Type::Float64, 1, {}};
+    for (const auto& s : r.stress) mises.values.push_back(vonMises(s));
+    grid.pointData.push_back(std::move(mises));
+    grid.pointScalars = "von_mises";
   }
-  out << "</PointData>\n<CellData Scalars=\"feature\">\n<DataArray type=\"Int32\" Name=\"feature\" format=\"ascii\">\n";
-  for (const auto* c : cells) out << elementFeature[c->number - 1] << "\n";
-  out << "</DataArray>\n</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
-  return writeAtomically(path, [&](std::ostream& file) { file << out.str(); });
+  grid.cellData.push_back(std::move(feature));
+  grid.cellScalars = "feature";
+  return writeVtu(grid, path);
 }
 
 }  // namespace featc::cli

@@ -16,7 +16,7 @@ add_library(featc_kernel STATIC
 )
 target_include_directories(featc_kernel PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(featc_kernel PRIVATE ${FEATC_WARNINGS})
-target_link_libraries(featc_kernel PUBLIC featc_grammar)
+target_link_libraries(featc_kernel PUBLIC featc_base featc_grammar)
 # OCCT stays private: its headers are included only by kernel/*.cpp.
 target_include_directories(featc_kernel SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(featc_kernel PRIVATE

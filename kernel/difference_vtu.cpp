@@ -1,35 +1,31 @@
 // The difference model as a VTK XML unstructured grid, so that ParaView colours
 // every cell, face, edge and vertex of every feature difference by its
 // classification (the thesis coloured its Figure 5.12 by hand).
-#include <cstdio>
-#include <sstream>
+#include <string>
+#include <vector>
 
-#include "base/atomic_file.hpp"
+#include "base/vtu.hpp"
 #include "kernel/difference.hpp"
 
 namespace featc::kernel {
 
 namespace {
 
-// VTK cell types.
-constexpr int kVtkVertex = 1;
-constexpr int kVtkLine = 3;
-constexpr int kVtkTriangle = 5;
-
-struct VtuGrid {
-  std::vector<Vec3> points;
-  std::vector<std::uint32_t> connectivity, offsets;
-  std::vector<int> types, classification, change, dimension, feature;
+// The difference's elements with their cell data: per element its
+// classification (the row of the thesis's table), change, dimension and feature.
+struct DifferenceGrid {
+  VtuGrid grid;
+  std::vector<double> classification, change, dimension, feature;
 
   // An element of `type` over `corners` (already mapped to the world).
-  void add(int type, const std::vector<Vec3>& corners, Dimension d, const Classification& c,
+  void add(VtkCell type, const std::vector<Vec3>& corners, Dimension d, const Classification& c,
            std::size_t featureIndex) {
+    std::vector<std::uint32_t> nodes;
     for (const Vec3& p : corners) {
-      connectivity.push_back(static_cast<std::uint32_t>(points.size()));
-      points.push_back(p);
+      nodes.push_back(static_cast<std::uint32_t>(grid.points.size()));
+      grid.points.push_back(p);
     }
-    offsets.push_back(static_cast<std::uint32_t>(connectivity.size()));
-    types.push_back(type);
+    grid.addCell(type, nodes.begin(), nodes.end());
     classification.push_back(c.row());
     change.push_back(static_cast<int>(*c.change()));
     dimension.push_back(static_cast<int>(index(d)));
@@ -37,16 +33,16 @@ struct VtuGrid {
   }
 };
 
-void addTriangles(VtuGrid& grid, const TriangleMesh& mesh, const Frame& map, Dimension d,
+void addTriangles(DifferenceGrid& grid, const TriangleMesh& mesh, const Frame& map, Dimension d,
                   const Classification& c, std::size_t featureIndex) {
   for (const auto& t : mesh.triangles)
-    grid.add(kVtkTriangle,
+    grid.add(VtkCell::Triangle,
              {map.toWorld(mesh.points[t[0]]), map.toWorld(mesh.points[t[1]]),
               map.toWorld(mesh.points[t[2]])},
              d, c, featureIndex);
 }
 
-void addPart(VtuGrid& grid, const DifferencePart& part, const Frame& map,
+void addPart(DifferenceGrid& grid, const DifferencePart& part, const Frame& map,
              std::size_t featureIndex) {
   const CellComplex& complex = part.complex;
   ComplexMesh mesh = triangulate(complex);
@@ -65,44 +61,13 @@ void addPart(VtuGrid& grid, const DifferencePart& part, const Frame& map,
     if (auto* c = classified(Dimension::Edge, edge)) {
       const auto& line = mesh.edges[edge];
       for (std::size_t k = 1; k < line.size(); ++k)
-        grid.add(kVtkLine, {map.toWorld(line[k - 1]), map.toWorld(line[k])}, Dimension::Edge, *c,
+        grid.add(VtkCell::Line, {map.toWorld(line[k - 1]), map.toWorld(line[k])}, Dimension::Edge, *c,
                  featureIndex);
     }
   for (std::size_t v = 0; v < complex.count(Dimension::Vertex); ++v)
     if (auto* c = classified(Dimension::Vertex, v))
-      grid.add(kVtkVertex, {map.toWorld(complex.vertexPoint(v))}, Dimension::Vertex, *c,
+      grid.add(VtkCell::Vertex, {map.toWorld(complex.vertexPoint(v))}, Dimension::Vertex, *c,
                featureIndex);
-}
-
-template <class T>
-void writeArray(std::ostream& out, const char* type, const char* name, const std::vector<T>& values,
-                int components = 1) {
-  out << "<DataArray type=\"" << type << "\" Name=\"" << name << "\" NumberOfComponents=\""
-      << components << "\" format=\"ascii\">\n";
-  for (const auto& v : values) out << v << ' ';
-  out << "\n</DataArray>\n";
-}
-
-void writeGrid(std::ostream& out, const VtuGrid& grid) {
-  out.precision(12);
-  out << "<?xml version=\"1.0\"?>\n"
-      << "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-      << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << grid.points.size()
-      << "\" NumberOfCells=\"" << grid.types.size() << "\">\n<Points>\n";
-  std::vector<double> coordinates;
-  for (const Vec3& p : grid.points) coordinates.insert(coordinates.end(), p.begin(), p.end());
-  writeArray(out, "Float64", "points", coordinates, 3);
-  out << "</Points>\n<Cells>\n";
-  writeArray(out, "Int64", "connectivity", grid.connectivity);
-  writeArray(out, "Int64", "offsets", grid.offsets);
-  // Held as int so that the ASCII writer prints numbers, not characters.
-  writeArray(out, "UInt8", "types", grid.types);
-  out << "</Cells>\n<CellData Scalars=\"classification\">\n";
-  writeArray(out, "Int32", "classification", grid.classification);
-  writeArray(out, "Int32", "change", grid.change);
-  writeArray(out, "Int32", "dimension", grid.dimension);
-  writeArray(out, "Int32", "feature", grid.feature);
-  out << "</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
 }
 
 }  // namespace
@@ -113,7 +78,7 @@ std::optional<std::string> writeDifferenceVtu(const DifferenceModel& difference,
                                               const Model& modified,
                                               const Placement& modifiedPlacement,
                                               const std::string& path) {
-  VtuGrid grid;
+  DifferenceGrid grid;
   try {
     for (std::size_t i = 0; i < difference.features.size(); ++i) {
       const FeatureDifference& d = difference.features[i];
@@ -128,7 +93,13 @@ std::optional<std::string> writeDifferenceVtu(const DifferenceModel& difference,
   } catch (const GeometryError& error) {
     return "cannot triangulate the difference: " + std::string(error.what());
   }
-  return writeAtomically(path, [&](std::ostream& out) { writeGrid(out, grid); });
+  auto int32 = [](std::string name, std::vector<double> values) {
+    return VtuArray{std::move(name), VtuArray::Type::Int32, 1, std::move(values)};
+  };
+  grid.grid.cellData = {int32("classification", std::move(grid.classification)), int32("change", std::move(grid.change)),
+                        int32("dimension", std::move(grid.dimension)), int32("feature", std::move(grid.feature))};
+  grid.grid.cellScalars = "classification";
+  return writeVtu(grid.grid, path);
 }
 
 }  // namespace featc::kernel

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
-#include <concepts>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -11,60 +9,12 @@
 #include <string_view>
 
 #include "base/atomic_file.hpp"
+#include "base/text_writer.hpp"
+#include "base/vtu.hpp"
 
 namespace featc::mesh {
 
 namespace {
-
-// Mesh text through std::to_chars into a buffer: iostream formatting took
-// most of the time to write a mesh. Doubles are written in the shortest
-// form that reads back to the same value.
-class NumberText {
- public:
-  explicit NumberText(std::ostream& out) : out_(out) {}
-  NumberText(const NumberText&) = delete;
-  NumberText& operator=(const NumberText&) = delete;
-  ~NumberText() { flush(); }
-
-  template <class T>
-    requires std::integral<T> || std::floating_point<T>
-  NumberText& operator<<(T x) {
-    room(kNumber);
-    char* end = std::to_chars(buffer_.data() + used_, buffer_.data() + buffer_.size(), x).ptr;
-    used_ = static_cast<std::size_t>(end - buffer_.data());
-    return *this;
-  }
-  NumberText& operator<<(char c) {
-    room(1);
-    buffer_[used_++] = c;
-    return *this;
-  }
-  NumberText& operator<<(std::string_view text) {
-    room(text.size());
-    if (text.size() > buffer_.size()) {
-      out_.write(text.data(), static_cast<std::streamsize>(text.size()));
-    } else {
-      std::copy(text.begin(), text.end(), buffer_.data() + used_);
-      used_ += text.size();
-    }
-    return *this;
-  }
-
- private:
-  static constexpr std::size_t kNumber = 32;  // the longest double or 64-bit integer, with room to spare
-
-  void room(std::size_t n) {
-    if (buffer_.size() - used_ < n) flush();
-  }
-  void flush() {
-    out_.write(buffer_.data(), static_cast<std::streamsize>(used_));
-    used_ = 0;
-  }
-
-  std::ostream& out_;
-  std::array<char, 1 << 16> buffer_;
-  std::size_t used_ = 0;
-};
 
 std::string lowercase(std::string text) {
   std::transform(text.begin(), text.end(), text.begin(),
@@ -114,12 +64,11 @@ ElementBlock blockOf(const std::vector<std::array<std::uint32_t, N>>& elements, 
 }
 
 int mshElementType(const ElementBlock& b) { return b.nodesPer == 4 ? 4 : b.nodesPer == 3 ? 2 : 1; }
-int vtkCellType(const ElementBlock& b) { return b.nodesPer == 4 ? 10 : b.nodesPer == 3 ? 5 : 3; }
 
 // MSH 4.1: a Gmsh entity and physical group (tag + 1) per tag of each block,
 // physical names block by block, entities by dimension, every node in one
 // block of the first entity.
-void writeMsh(const std::vector<Vec3>& points, const std::vector<ElementBlock>& blocks, NumberText& out) {
+void writeMsh(const std::vector<Vec3>& points, const std::vector<ElementBlock>& blocks, TextWriter& out) {
   std::vector<std::map<std::uint32_t, std::vector<std::size_t>>> groups;
   for (const auto& b : blocks) groups.push_back(groupBy(*b.tags));
   Box3 box = boxOf(points);
@@ -180,42 +129,30 @@ double cellQuality(const std::vector<Vec3>& points, const ElementBlock& b, const
   return 1;
 }
 
+VtkCell vtkCellOf(const ElementBlock& b) {
+  return b.nodesPer == 4 ? VtkCell::Tetra : b.nodesPer == 3 ? VtkCell::Triangle : VtkCell::Line;
+}
+
 // VTU: the blocks' cells in order, cell data `feature` (the tag) and `quality`.
-void writeVtu(const std::vector<Vec3>& points, const std::vector<ElementBlock>& blocks, NumberText& out) {
-  std::size_t cells = 0;
-  for (const auto& b : blocks) cells += b.elements.size();
-  out << "<?xml version=\"1.0\"?>\n"
-      << "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-      << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << points.size() << "\" NumberOfCells=\"" << cells
-      << "\">\n";
-  out << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (const Vec3& p : points) out << p[0] << ' ' << p[1] << ' ' << p[2] << "\n";
-  out << "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-  for (const auto& b : blocks)
+VtuGrid vtuGridOf(const std::vector<Vec3>& points, const std::vector<ElementBlock>& blocks) {
+  VtuGrid grid;
+  grid.points = points;
+  VtuArray feature{"feature", VtuArray::Type::Int32, 1, {}}, quality{"quality", VtuArray::Type::Float64, 1, {}};
+  for (const auto& b : blocks) {
     for (const std::uint32_t* e : b.elements) {
-      for (std::size_t k = 0; k < b.nodesPer; ++k) out << (k ? " " : "") << e[k];
-      out << "\n";
+      grid.addCell(vtkCellOf(b), e, e + b.nodesPer);
+      quality.values.push_back(cellQuality(points, b, e));
     }
-  out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-  std::size_t offset = 0;
-  for (const auto& b : blocks)
-    for (std::size_t i = 0; i < b.elements.size(); ++i) out << (offset += b.nodesPer) << "\n";
-  out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-  for (const auto& b : blocks)
-    for (std::size_t i = 0; i < b.elements.size(); ++i) out << vtkCellType(b) << "\n";
-  out << "</DataArray>\n</Cells>\n<CellData Scalars=\"quality\">\n"
-      << "<DataArray type=\"Int32\" Name=\"feature\" format=\"ascii\">\n";
-  for (const auto& b : blocks)
-    for (std::uint32_t tag : *b.tags) out << tag << "\n";
-  out << "</DataArray>\n<DataArray type=\"Float64\" Name=\"quality\" format=\"ascii\">\n";
-  for (const auto& b : blocks)
-    for (const std::uint32_t* e : b.elements) out << cellQuality(points, b, e) << "\n";
-  out << "</DataArray>\n</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+    for (std::uint32_t tag : *b.tags) feature.values.push_back(tag);
+  }
+  grid.cellData = {std::move(feature), std::move(quality)};
+  grid.cellScalars = "quality";
+  return grid;
 }
 
 // Medit: Edges (only when there are segments), Triangles, Tetrahedra, each
 // element with ref tag + 1.
-void writeMedit(const std::vector<Vec3>& points, const std::vector<ElementBlock>& blocks, NumberText& out) {
+void writeMedit(const std::vector<Vec3>& points, const std::vector<ElementBlock>& blocks, TextWriter& out) {
   out << "MeshVersionFormatted 2\nDimension 3\nVertices\n" << points.size() << "\n";
   for (const Vec3& p : points) out << p[0] << ' ' << p[1] << ' ' << p[2] << " 0\n";
   for (std::size_t nodesPer : {2, 3, 4}) {
@@ -258,13 +195,11 @@ void svgHistogram(std::ostream& out, const std::array<std::size_t, N>& bins, dou
 
 std::optional<std::string> writeBlocks(const std::vector<Vec3>& points, const std::vector<ElementBlock>& blocks,
                                        const std::string& path, MeshFormat format) {
+  if (format == MeshFormat::Vtu) return writeVtu(vtuGridOf(points, blocks), path);
   return writeAtomically(path, [&](std::ostream& stream) {
-    NumberText out(stream);
-    switch (format) {
-      case MeshFormat::Msh: writeMsh(points, blocks, out); break;
-      case MeshFormat::Vtu: writeVtu(points, blocks, out); break;
-      case MeshFormat::Medit: writeMedit(points, blocks, out); break;
-    }
+    TextWriter out(stream);
+    if (format == MeshFormat::Msh) writeMsh(points, blocks, out);
+    else writeMedit(points, blocks, out);
   });
 }
 
