@@ -12,13 +12,16 @@ option(FEATC_FUZZ "Build the parser fuzz target (needs clang with libFuzzer)" OF
 
 # Every module includes headers by their path from the project root:
 # #include "grammar/ast.hpp".
-set(FEATC_WARNINGS -Wall -Wextra -Wpedantic)
+# Designated initializers leave the members they skip at their defaults, as
+# meant: GCC 12's -Wmissing-field-initializers warns about each of them.
+set(FEATC_WARNINGS -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 
 add_subdirectory(base)
 add_subdirectory(grammar)
 add_subdirectory(kernel)
 add_subdirectory(views)
 add_subdirectory(mesh)
+add_subdirectory(session)
 add_subdirectory(cli)
 
 if(FEATC_FUZZ)

@@ -17,11 +17,11 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "cli/analysis_mesh.hpp"
+#include "session/meshing.hpp"
 #include "cli/calculix_deck.hpp"
 #include "cli/calculix_results.hpp"
 #include "cli/calculix_run.hpp"
-#include "cli/pipeline.hpp"
+#include "session/evaluation.hpp"
 #include "cli/report.hpp"
 #include "base/atomic_file.hpp"
 
@@ -36,12 +36,11 @@ struct Figures {
 
 Figures solve(const std::string& name, const std::string& text, const std::filesystem::path& dir) {
   auto source = std::make_shared<const SourceFile>(SourceFile{name + ".feat", text});
-  auto e = cli::evaluateScript(source, {.overrides = {}, .buildGeometry = false});
+  auto e = session::evaluateScript(source, {.overrides = {}, .buildGeometry = false});
   if (!e.analysed) throw std::runtime_error(cli::formatDiagnostics(e.diagnostics));
   mesh::MixedMeshOptions defaults;
   auto start = std::chrono::steady_clock::now();
-  auto meshed = cli::meshAnalysis(e, cli::analysisMeshOptions(e, std::nullopt, std::nullopt, defaults.iterations,
-                                                              defaults.seed));
+  auto meshed = session::meshAnalysis(e, session::mixedMeshOptions({.iterations = defaults.iterations, .seed = defaults.seed}, e.abstraction.settings));
   Figures f;
   f.meshSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!meshed.mesh) throw std::runtime_error(name + ": " + meshed.error);

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/session.hpp"
+#include "session/session.hpp"
 
 namespace {
 
@@ -50,7 +50,7 @@ int main() {
   using Clock = std::chrono::steady_clock;
   auto source = std::make_shared<const featc::SourceFile>(
       featc::SourceFile{"boards300.feat", boardModel(300)});
-  featc::cli::Session session(source);
+  featc::session::Session session(source);
   if (!session.loaded()) {
     std::fprintf(stderr, "the generated model has errors\n");
     return 1;

@@ -1,26 +1,22 @@
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(featc_cli STATIC
-  allocator.cpp
-  analysis_mesh.cpp
   calculix_deck.cpp
   calculix_results.cpp
   calculix_run.cpp
   commands.cpp
   diff_command.cpp
   mesh_command.cpp
-  meshing.cpp
-  pipeline.cpp
+  mesh_report.cpp
   repl.cpp
   report_json.cpp
   report_text.cpp
-  session.cpp
   solve_command.cpp
 )
 target_include_directories(featc_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(featc_cli PRIVATE ${FEATC_WARNINGS})
 target_compile_definitions(featc_cli PRIVATE FEATC_VERSION="${PROJECT_VERSION}")
-target_link_libraries(featc_cli PUBLIC featc_views featc_grammar featc_mesh PRIVATE nlohmann_json::nlohmann_json readline)
+target_link_libraries(featc_cli PUBLIC featc_session PRIVATE nlohmann_json::nlohmann_json readline)
 
 add_executable(featc main.cpp)
 target_link_libraries(featc PRIVATE featc_cli)

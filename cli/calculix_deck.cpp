@@ -80,7 +80,7 @@ struct EntityRegion {
   }
 };
 
-EntityRegion regionOf(const Evaluation& e, const views::ResolvedEntity& at) {
+EntityRegion regionOf(const session::Evaluation& e, const views::ResolvedEntity& at) {
   const auto& feature = e.model.feature(at.feature);
   EntityRegion region{e.analysis.feature(at.feature).local, std::nullopt, e.placement.frame(at.feature)};
   Box3& box = region.box;
@@ -96,7 +96,7 @@ EntityRegion regionOf(const Evaluation& e, const views::ResolvedEntity& at) {
   return region;
 }
 
-std::string entityText(const Evaluation& e, const views::ResolvedEntity& at) {
+std::string entityText(const session::Evaluation& e, const views::ResolvedEntity& at) {
   return e.model.feature(at.feature).name + "." + std::string(kernel::entityName(at.entity));
 }
 
@@ -151,7 +151,7 @@ std::string elementSetName(std::uint32_t feature, const std::string& name) {
 
 class DeckBuilder {
  public:
-  DeckBuilder(const Evaluation& e, const QuadraticMesh& m, DeckResult& result)
+  DeckBuilder(const session::Evaluation& e, const QuadraticMesh& m, DeckResult& result)
       : e_(e), m_(m), result_(result) {}
 
   void build() {
@@ -580,7 +580,7 @@ class DeckBuilder {
     double value;
   };
 
-  const Evaluation& e_;
+  const session::Evaluation& e_;
   const QuadraticMesh& m_;
   DeckResult& result_;
   std::vector<std::uint32_t> elementFeature_;
@@ -598,7 +598,7 @@ class DeckBuilder {
 
 }  // namespace
 
-DeckResult calculixDeck(const Evaluation& evaluation, const QuadraticMesh& mesh) {
+DeckResult calculixDeck(const session::Evaluation& evaluation, const QuadraticMesh& mesh) {
   DeckResult result;
   DeckBuilder(evaluation, mesh, result).build();
   result.diagnostics.sortByLocation();

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "cli/pipeline.hpp"
-#include "mesh/mixed_mesh.hpp"
+#include "session/evaluation.hpp"
+#include "mesh/types.hpp"
 
 namespace featc::cli {
 
@@ -54,6 +54,6 @@ struct DeckResult {
 // without a material, elements that do not fit the feature's abstraction (a
 // plate meshed with tets, ...), an entity on which no node of its feature's
 // elements lies, a model without any support.
-DeckResult calculixDeck(const Evaluation& evaluation, const QuadraticMesh& mesh);
+DeckResult calculixDeck(const session::Evaluation& evaluation, const QuadraticMesh& mesh);
 
 }  // namespace featc::cli

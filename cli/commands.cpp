@@ -3,6 +3,9 @@
 #include <unistd.h>
 
 #include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -12,7 +15,7 @@
 
 #include "cli/diff_command.hpp"
 #include "cli/mesh_command.hpp"
-#include "cli/pipeline.hpp"
+#include "session/evaluation.hpp"
 #include "cli/repl.hpp"
 #include "cli/report.hpp"
 #include "cli/solve_command.hpp"
@@ -21,6 +24,25 @@
 namespace featc::cli {
 
 namespace {
+
+long long integerArg(const std::string& flag, const std::string& text, long long lo, long long hi) {
+  char* end = nullptr;
+  errno = 0;
+  long long v = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno != 0 || v < lo || v > hi)
+    throw UsageError{flag + " takes an integer from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                         ", not '" + text + "'"};
+  return v;
+}
+
+double positiveArg(const std::string& flag, const std::string& text) {
+  char* end = nullptr;
+  double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(v > 0) || !std::isfinite(v))
+    throw UsageError{flag + " takes a positive number, not '" + text + "'"};
+  return v;
+}
+
 
 constexpr const char* kUsage =
     "usage: featc check FILE\n"
@@ -36,7 +58,7 @@ constexpr const char* kUsage =
 struct Options {
   std::string command;
   std::string file;
-  View view = View::Design;
+  session::View view = session::View::Design;
   bool json = false;
   std::vector<std::string> sets;  // NAME=VALUE, as given
   std::optional<std::string> output;  // -o OUT.step|.stl|.brep
@@ -88,7 +110,7 @@ Options parseOptions(const std::vector<std::string>& args) {
   if ((o.solve.solve || o.solve.deck || o.solve.vtu) && !o.mesh)
     throw UsageError{"--solve, -o OUT.inp and -o OUT.vtu go with --mesh"};
   if (o.solve.vtu && !o.solve.solve) throw UsageError{"-o OUT.vtu holds results: it needs --solve"};
-  if (o.mesh && o.view != View::Analysis) throw UsageError{"--mesh meshes the analysis view: add --view analysis"};
+  if (o.mesh && o.view != session::View::Analysis) throw UsageError{"--mesh meshes the analysis view: add --view analysis"};
   return o;
 }
 
@@ -118,7 +140,7 @@ std::vector<kernel::Override> parseOverrides(const std::vector<std::string>& set
 
 int check(const Options& o, std::ostream& out, std::ostream& err) {
   auto source = readScriptArgument(o.file);
-  auto e = evaluateScript(source, {.overrides = {}, .buildGeometry = false});
+  auto e = session::evaluateScript(source, {.overrides = {}, .buildGeometry = false});
   err << formatDiagnostics(e.diagnostics);
   if (e.diagnostics.hasErrors()) return kExitScriptError;
   out << o.file << ": ok, " << e.model.features.size() << " features, "
@@ -133,8 +155,8 @@ int run(const Options& o, std::ostream& out, std::ostream& err) {
   // Checked against the parsed script before anything else, so that a
   // misspelt --set is a usage error, not a script error.
   auto overrides = parseOverrides(o.sets, grammar::parseScript(source).script, err);
-  auto e = evaluateScript(source, {.overrides = overrides, .buildGeometry = false});
-  if (e.analysed) viewShape(e, o.view);
+  auto e = session::evaluateScript(source, {.overrides = overrides, .buildGeometry = false});
+  if (e.analysed) session::viewShape(e, o.view);
   // With --mesh the document is printed once the mesh (and results) are there.
   if (!o.json)
     err << formatDiagnostics(e.diagnostics);
@@ -143,7 +165,7 @@ int run(const Options& o, std::ostream& out, std::ostream& err) {
   if (e.diagnostics.hasErrors()) return kExitScriptError;
   if (!o.json) out << textReport(e, o.view);
   if (o.output) {
-    if (auto problem = exportView(e, o.view, *o.output)) {
+    if (auto problem = session::exportView(e, o.view, *o.output)) {
       err << "featc: " << *problem << "\n";
       return kExitScriptError;
     }
@@ -155,15 +177,38 @@ int run(const Options& o, std::ostream& out, std::ostream& err) {
 
 }  // namespace
 
-View viewNamed(const std::string& name) {
+bool readMeshFlag(const std::vector<std::string>& args, std::size_t& i, session::MeshRequest& request) {
+  const std::string& flag = args[i];
+  auto value = [&]() -> std::string {
+    if (i + 1 >= args.size()) throw UsageError{flag + " needs a value"};
+    return args[++i];
+  };
+  if (flag == "--nodes") {
+    request.nodes = static_cast<std::size_t>(integerArg(flag, value(), 8, 100000000));
+  } else if (flag == "--size") {
+    request.size = positiveArg(flag, value());
+  } else if (flag == "--iterations") {
+    request.iterations = static_cast<int>(integerArg(flag, value(), 0, 1000));
+  } else if (flag == "--seed") {
+    request.seed = static_cast<std::uint32_t>(integerArg(flag, value(), 0, 4294967295LL));
+  } else if (flag == "--graded") {
+    request.graded = true;
+  } else {
+    return false;
+  }
+  if (request.nodes && request.size) throw UsageError{"--nodes and --size exclude each other"};
+  return true;
+}
+
+session::View viewNamed(const std::string& name) {
   if (name != "design" && name != "analysis")
     throw UsageError{"--view takes 'design' or 'analysis', not '" + name + "'"};
-  return name == "design" ? View::Design : View::Analysis;
+  return name == "design" ? session::View::Design : session::View::Analysis;
 }
 
 std::shared_ptr<const SourceFile> readScriptArgument(const std::string& path) {
   std::string error;
-  auto source = readScriptFile(path, error);
+  auto source = session::readScriptFile(path, error);
   if (!source) throw UsageError{error};
   return *source;
 }

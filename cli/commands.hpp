@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "base/diagnostics.hpp"
+#include "session/evaluation.hpp"
+#include "session/meshing.hpp"
 
 namespace featc::cli {
 
@@ -20,10 +22,13 @@ struct UsageError {
   std::string message;
 };
 
-enum class View;  // cli/pipeline.hpp
-
 // The view a --view value names; UsageError for any other word.
-View viewNamed(const std::string& name);
+session::View viewNamed(const std::string& name);
+
+// Reads the sizing flag at args[i] (--nodes N, --size H, --iterations K,
+// --seed S, --graded) into `request`, advancing i past its value. False
+// when args[i] is none of them; UsageError on a bad value.
+bool readMeshFlag(const std::vector<std::string>& args, std::size_t& i, session::MeshRequest& request);
 
 // A script named on the command line; UsageError when it cannot be read.
 std::shared_ptr<const SourceFile> readScriptArgument(const std::string& path);

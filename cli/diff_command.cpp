@@ -13,7 +13,7 @@
 #include "base/number.hpp"
 #include "cli/commands.hpp"
 #include "cli/json_number.hpp"
-#include "cli/pipeline.hpp"
+#include "session/evaluation.hpp"
 #include "cli/report.hpp"
 #include "kernel/difference.hpp"
 #include "kernel/expression.hpp"
@@ -132,7 +132,7 @@ ordered_json featureJson(const kernel::FeatureDifference& d, double persistentAd
             {"modified_to_non_boundary", facesJson(changedFaces(d, kToNonBoundary))}}}};
 }
 
-std::string jsonDiff(const DiffOptions& o, const Evaluation& modified,
+std::string jsonDiff(const DiffOptions& o, const session::Evaluation& modified,
                      const kernel::DifferenceModel& difference,
                      const kernel::CombinedModel& combined) {
   ordered_json features = ordered_json::array();
@@ -152,7 +152,7 @@ std::string jsonDiff(const DiffOptions& o, const Evaluation& modified,
   return doc.dump(2) + "\n";
 }
 
-std::string textDiff(const DiffOptions& o, const Evaluation& modified,
+std::string textDiff(const DiffOptions& o, const session::Evaluation& modified,
                      const kernel::DifferenceModel& difference,
                      const kernel::CombinedModel& combined) {
   std::ostringstream t;
@@ -186,8 +186,8 @@ std::string textDiff(const DiffOptions& o, const Evaluation& modified,
 }
 
 int diff(const DiffOptions& o, std::ostream& out, std::ostream& err) {
-  Evaluation original = evaluateScript(readScriptArgument(o.original), {.overrides = {}, .buildGeometry = false});
-  Evaluation modified = evaluateScript(readScriptArgument(o.modified), {.overrides = {}, .buildGeometry = false});
+  session::Evaluation original = session::evaluateScript(readScriptArgument(o.original), {.overrides = {}, .buildGeometry = false});
+  session::Evaluation modified = session::evaluateScript(readScriptArgument(o.modified), {.overrides = {}, .buildGeometry = false});
   err << formatDiagnostics(original.diagnostics) << formatDiagnostics(modified.diagnostics);
   if (original.diagnostics.hasErrors() || modified.diagnostics.hasErrors()) return kExitScriptError;
   if (original.model.units != modified.model.units) {

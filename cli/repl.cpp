@@ -15,9 +15,8 @@
 
 #include "base/number.hpp"
 #include "cli/commands.hpp"
-#include "cli/meshing.hpp"
+#include "cli/mesh_report.hpp"
 #include "cli/report.hpp"
-#include "cli/session.hpp"
 #include "grammar/parse.hpp"
 #include "kernel/expression.hpp"
 
@@ -93,7 +92,7 @@ class LineReader {
 
 class Repl {
  public:
-  Repl(Session& session, std::ostream& out) : session_(session), out_(out) {}
+  Repl(session::Session& session, std::ostream& out) : session_(session), out_(out) {}
 
   // On a terminal VTM's iterations are drawn on one line of standard error
   // while a mesh or remesh runs, as featc mesh draws them; the line is
@@ -126,7 +125,7 @@ class Repl {
   void show(const std::string&, const std::vector<std::string>& w) {
     if (w.size() < 2 || (w[1] != "design" && w[1] != "analysis"))
       throw CommandError{"show design|analysis [--values adjusted|annotated|design] [--json]"};
-    View view = w[1] == "design" ? View::Design : View::Analysis;
+    session::View view = w[1] == "design" ? session::View::Design : session::View::Analysis;
     Values values = Values::Adjusted;
     bool json = false;
     for (std::size_t i = 2; i < w.size(); ++i) {
@@ -142,7 +141,7 @@ class Repl {
         throw CommandError{"unknown option '" + w[i] + "' for show"};
       }
     }
-    const Evaluation& e = session_.withShape(view);
+    const session::Evaluation& e = session_.withShape(view);
     out_ << (json ? jsonReport(e, view) : textReport(e, view, values));
   }
 
@@ -161,13 +160,17 @@ class Repl {
                                   : "set NAME = EXPR, or set FEATURE.ARG = EXPR"};
     std::string target = trim(rest.substr(0, eq));
     std::string value = trim(rest.substr(eq + 1));
-    EditOutcome outcome = analysis ? setAnalysis(target, value) : session_.setDesign(target, value);
-    if (!outcome.applied) throw CommandError{outcome.message};
-    out_ << outcome.message << "\n";
+    if (analysis) {
+      setAnalysis(target, value);
+    } else {
+      session::EditOutcome outcome = session_.setDesign(target, value);
+      if (!outcome.applied) throw CommandError{rejectionText(outcome)};
+      out_ << target << " = " << value << "\n";
+    }
     remeshAfterEdit();
   }
 
-  EditOutcome setAnalysis(const std::string& target, std::string value) {
+  void setAnalysis(const std::string& target, std::string value) {
     std::optional<std::string> via;
     auto words = featc::cli::words(value);
     if (words.size() >= 2 && words[words.size() - 2] == "via") {
@@ -180,7 +183,9 @@ class Repl {
     Diagnostics diagnostics;
     auto number = kernel::evaluate(session_.current().model, *parsed.expr, diagnostics);
     if (!number) throw CommandError{formatDiagnostics(diagnostics)};
-    return session_.setAnalysis(target, *number, via);
+    session::EditOutcome outcome = session_.setAnalysis(target, *number, via);
+    if (!outcome.applied) throw CommandError{rejectionText(outcome)};
+    out_ << analysisEditText(target, *number, *outcome.solution) << "\n";
   }
 
   void undo(const std::string&, const std::vector<std::string>&) {
@@ -195,7 +200,7 @@ class Repl {
     remeshAfterEdit();
   }
 
-  void changes(const std::string&, const std::vector<std::string>&) { out_ << session_.changes(); }
+  void changes(const std::string&, const std::vector<std::string>&) { out_ << changesText(session_.changes()); }
 
   void save(const std::string&, const std::vector<std::string>& w) {
     std::optional<std::string> path;
@@ -207,21 +212,21 @@ class Repl {
   void exportTo(const std::string&, const std::vector<std::string>& w) {
     if (w.size() != 2 && !(w.size() == 4 && w[2] == "--view"))
       throw CommandError{"export FILE [--view design|analysis]"};
-    View view = View::Design;
+    session::View view = session::View::Design;
     try {
       if (w.size() == 4) view = viewNamed(w[3]);
     } catch (const UsageError& e) {
       throw CommandError{e.message};
     }
-    if (auto problem = exportView(session_.withShape(view), view, w[1]))
+    if (auto problem = session::exportView(session_.withShape(view), view, w[1]))
       throw CommandError{*problem};
     out_ << "wrote " << w[1] << "\n";
   }
 
   void mesh(const std::string&, const std::vector<std::string>& w) {
-    MeshRequest request;
+    session::MeshRequest request;
     std::optional<std::string> output;
-    View view = View::Design;
+    session::View view = session::View::Design;
     std::vector<std::string> args(w.begin() + 1, w.end());
     try {
       for (std::size_t i = 0; i < args.size(); ++i) {
@@ -236,19 +241,21 @@ class Repl {
     } catch (const UsageError& e) {
       throw CommandError{e.message};
     }
-    EditOutcome outcome = session_.meshCurrent(request, output, view);
+    session::MeshOutcome outcome = session_.meshCurrent(request, output, view);
     endProgressLine();
-    if (!outcome.applied) throw CommandError{outcome.message};
-    out_ << outcome.message;
+    std::string text = meshOutcomeText(outcome, session_.current().source->path);
+    if (!outcome.applied) throw CommandError{text};
+    out_ << text;
   }
 
   // Once a mesh exists every edit remeshes it (thesis chapter 6).
   void remeshAfterEdit() {
     if (!session_.hasMesh()) return;
-    EditOutcome outcome = session_.remeshCurrent();
+    session::MeshOutcome outcome = session_.remeshCurrent();
     endProgressLine();
-    if (!outcome.applied) throw CommandError{outcome.message};
-    out_ << outcome.message;
+    std::string text = meshOutcomeText(outcome, session_.current().source->path);
+    if (!outcome.applied) throw CommandError{text};
+    out_ << text;
   }
 
   void endProgressLine() {
@@ -258,22 +265,90 @@ class Repl {
 
   void help(const std::string&, const std::vector<std::string>&) { out_ << kHelp; }
 
-  Session& session_;
+  session::Session& session_;
   std::ostream& out_;
   bool progressDrawn_ = false;
 };
 
 }  // namespace
 
+std::string rejectionText(const session::EditOutcome& outcome) {
+  if (outcome.diagnostics.all().empty()) return outcome.problem;
+  return outcome.problem + (outcome.problem.empty() ? "" : "\n") + formatDiagnostics(outcome.diagnostics);
+}
+
+std::string analysisEditText(const std::string& target, double value, const session::AnalysisSolution& solution) {
+  return "analysis " + target + " = " + formatNumber(value) + " by " + solution.designTarget + " = " +
+         formatNumber(solution.designValue, 12) + " (" + (solution.exact ? "exact" : "nlopt") + ", " +
+         std::to_string(solution.evaluations) + " derivations)";
+}
+
+std::string changesText(const std::vector<session::Change>& changes) {
+  std::string text;
+  for (const auto& c : changes) {
+    if (c.parameter) {
+      text += "  param " + c.name + ": " + formatNumber(c.designBefore) + " -> " + formatNumber(c.designAfter) + "\n";
+    } else {
+      text += "  " + c.name + ": design " + formatNumber(c.designBefore) + " -> " + formatNumber(c.designAfter) +
+              ", analysis " + formatNumber(c.analysisBefore) + " -> " + formatNumber(c.analysisAfter) + "\n";
+    }
+  }
+  return text.empty() ? "no changes\n" : text;
+}
+
+namespace {
+
+// After a remesh: what it reused, or that the view moved to the other
+// mesher; the mesh's size and quality, and the last full mesh's time.
+std::string remeshReport(const session::MeshOutcome& o) {
+  std::ostringstream message;
+  message.precision(4);
+  const mesh::RemeshStats& remesh = o.tets ? o.tets->remesh : o.mixed->remesh;
+  double seconds = o.tets ? o.tets->stats.seconds : o.mixed->stats.seconds;
+  if (o.remeshed) message << remeshSummary(remesh);
+  else
+    message << "meshed from scratch (the analysis view has " << (o.tets ? "no plates or beams" : "plates or beams")
+            << " now) in " << seconds << " s\n";
+  if (o.tets) {
+    const mesh::QualityReport& q = o.tets->quality;
+    message << "  " << o.tets->mesh->points.size() << " nodes, " << o.tets->mesh->tets.size() << " tets, q min "
+            << q.qMin << " mean " << q.qMean;
+  } else {
+    const mesh::MixedMesh& m = *o.mixed->mesh;
+    message << "  " << m.points.size() << " nodes, " << m.tets.size() << " tets, " << m.triangles.size()
+            << " triangles, " << m.segments.size() << " segments, triangle q min " << o.mixed->stats.triangleQMin
+            << " mean " << o.mixed->stats.triangleQMean;
+  }
+  message << "; the last full mesh took " << o.fullSeconds << " s\n";
+  return message.str();
+}
+
+}  // namespace
+
+std::string meshOutcomeText(const session::MeshOutcome& o, const std::string& script) {
+  std::string failed = o.afterEdit ? "the remesh failed: " : "";
+  if (!o.applied) {
+    if (o.refusal) return failed + o.refusal->message;
+    if (o.failure) return failed + failureText(*o.failure);
+    return o.problem;
+  }
+  std::string text = o.afterEdit ? remeshReport(o) : o.tets ? meshSummary(script, *o.tets)
+                                                            : mixedMeshSummary(script, *o.mixed);
+  if (o.wrote) text += "wrote " + *o.wrote + "\n";
+  if (o.cacheWarning)
+    text += "warning: " + *o.cacheWarning + " (the next featc mesh of " + *o.wrote + " meshes from scratch)\n";
+  return text;
+}
+
 int runRepl(const std::string& path, std::istream& in, std::ostream& out, std::ostream& err,
             bool interactive) {
   std::string error;
-  auto source = readScriptFile(path, error);
+  auto source = session::readScriptFile(path, error);
   if (!source) {
     err << "featc: " << error << "\n";
     return kExitUsage;
   }
-  Session session(*source);
+  session::Session session(*source);
   err << formatDiagnostics(session.current().diagnostics);
   if (!session.loaded()) return kExitScriptError;
   if (interactive) out << "featc repl on " << path << " ('help' lists the commands)\n";

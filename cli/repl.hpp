@@ -4,8 +4,21 @@
 
 #include <iosfwd>
 #include <string>
+#include <vector>
+
+#include "session/session.hpp"
 
 namespace featc::cli {
+
+// How the REPL words what the session did.
+// An edit that was not made: its problem, then the script's diagnostics.
+std::string rejectionText(const session::EditOutcome& outcome);
+// "analysis F.A = V by D = X (exact, N derivations)".
+std::string analysisEditText(const std::string& target, double value, const session::AnalysisSolution& solution);
+// One line per change, or "no changes".
+std::string changesText(const std::vector<session::Change>& changes);
+// A mesh's or remesh's report, or why it made none.
+std::string meshOutcomeText(const session::MeshOutcome& outcome, const std::string& script);
 
 // Runs the session until `quit` or the end of the input. On a terminal
 // (`interactive`) lines are read with line editing and history, and quitting

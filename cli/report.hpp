@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "cli/pipeline.hpp"
+#include "session/evaluation.hpp"
 
 namespace featc::cli {
 
@@ -13,8 +13,8 @@ namespace featc::cli {
 // value alone (920).
 enum class Values { Adjusted, Annotated, Design };
 
-std::string jsonReport(const Evaluation& evaluation, View view);
-std::string textReport(const Evaluation& evaluation, View view,
+std::string jsonReport(const session::Evaluation& evaluation, session::View view);
+std::string textReport(const session::Evaluation& evaluation, session::View view,
                        Values values = Values::Adjusted);
 
 // Diagnostics as `file:line:col: severity: message` with the source line and a caret.

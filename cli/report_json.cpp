@@ -28,7 +28,7 @@ ordered_json analysisDimsJson(const kernel::Feature& f, const views::AnalysisFea
 
 ordered_json boxJson(const Box3& box) { return {vec(box.min), vec(box.max)}; }
 
-ordered_json adjustmentsJson(const Evaluation& e, const views::AnalysisFeature& a) {
+ordered_json adjustmentsJson(const session::Evaluation& e, const views::AnalysisFeature& a) {
   ordered_json list = ordered_json::array();
   for (const auto& adj : a.adjustments)
     list.push_back({{"face", kernel::entityName(adj.face)},
@@ -37,7 +37,7 @@ ordered_json adjustmentsJson(const Evaluation& e, const views::AnalysisFeature& 
   return list;
 }
 
-ordered_json featureJson(const Evaluation& e, kernel::FeatureId id, View view) {
+ordered_json featureJson(const session::Evaluation& e, kernel::FeatureId id, session::View view) {
   const kernel::Feature& f = e.model.feature(id);
   const Frame& frame = e.placement.frame(id);
   ordered_json j;
@@ -46,11 +46,11 @@ ordered_json featureJson(const Evaluation& e, kernel::FeatureId id, View view) {
   j["shape"] = kernel::shapeName(f.shape());
   j["nature"] = f.nature() == kernel::Nature::Additive ? "add" : "subtract";
   const auto& chosen = e.abstraction.features[id.v];
-  auto abstraction = view == View::Analysis ? chosen.kind : views::Abstraction::Solid;
+  auto abstraction = view == session::View::Analysis ? chosen.kind : views::Abstraction::Solid;
   j["abstraction"] = views::abstractionName(abstraction);
   if (abstraction == views::Abstraction::Plate) j["drop"] = views::dimensionName(f, chosen.axis);
   if (abstraction == views::Abstraction::Beam) j["along"] = views::dimensionName(f, chosen.axis);
-  bool analysed = view == View::Analysis && e.analysed;
+  bool analysed = view == session::View::Analysis && e.analysed;
   j["dims"] = analysed ? analysisDimsJson(f, e.analysis.feature(id)) : designDims(f);
   if (analysed) j["design_dims"] = designDims(f);
   j["origin"] = vec(frame.origin);
@@ -84,14 +84,14 @@ ordered_json diagnosticJson(const Diagnostic& d) {
   return j;
 }
 
-ordered_json entityJson(const Evaluation& e, const views::ResolvedEntity& at) {
+ordered_json entityJson(const session::Evaluation& e, const views::ResolvedEntity& at) {
   return {{"feature", e.model.feature(at.feature).name},
           {"entity", kernel::entityName(at.entity)},
           {"role", views::entityRoleName(at.role)}};
 }
 
 // Materials, supports and loads as the analysis view resolved them.
-void addAnalysisFeatures(const Evaluation& e, ordered_json& doc) {
+void addAnalysisFeatures(const session::Evaluation& e, ordered_json& doc) {
   const auto& af = e.analysisFeatures;
   ordered_json materials = ordered_json::array();
   for (const auto& m : af.materials) {
@@ -122,10 +122,10 @@ void addAnalysisFeatures(const Evaluation& e, ordered_json& doc) {
 
 }  // namespace
 
-std::string jsonReport(const Evaluation& e, View view) {
+std::string jsonReport(const session::Evaluation& e, session::View view) {
   ordered_json doc;
   doc["file"] = e.source->path;
-  doc["view"] = view == View::Design ? "design" : "analysis";
+  doc["view"] = view == session::View::Design ? "design" : "analysis";
   doc["units"] = kernel::unitsName(e.model.units);
   ordered_json params = ordered_json::object();
   ordered_json features = ordered_json::array();
@@ -136,8 +136,8 @@ std::string jsonReport(const Evaluation& e, View view) {
   }
   doc["params"] = params;
   doc["features"] = features;
-  if (view == View::Analysis && e.analysed) addAnalysisFeatures(e, doc);
-  const auto& shape = view == View::Design ? e.design : e.analysisShape;
+  if (view == session::View::Analysis && e.analysed) addAnalysisFeatures(e, doc);
+  const auto& shape = view == session::View::Design ? e.design : e.analysisShape;
   if (shape) {
     doc["volume"] = jsonNumber(shape->volume());
     doc["area"] = jsonNumber(shape->area());

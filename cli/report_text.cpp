@@ -87,7 +87,7 @@ std::string constraintText(const kernel::Constraint& c) {
   return std::string(line.substr(from, to - from));
 }
 
-std::string formatAdjustments(const Evaluation& e) {
+std::string formatAdjustments(const session::Evaluation& e) {
   std::vector<std::vector<std::string>> rows{{"face", "delta", "because of", "at"}};
   for (std::uint32_t i = 0; i < e.model.features.size(); ++i)
     for (const auto& adj : e.analysis.features[i].adjustments) {
@@ -110,13 +110,13 @@ std::string formatAbstraction(const kernel::Feature& f, const views::FeatureAbst
 
 }  // namespace
 
-std::string textReport(const Evaluation& e, View view, Values values) {
+std::string textReport(const session::Evaluation& e, session::View view, Values values) {
   std::ostringstream out;
   std::string units(kernel::unitsName(e.model.units));
-  out << e.source->path << ": " << (view == View::Design ? "design" : "analysis") << " view, "
+  out << e.source->path << ": " << (view == session::View::Design ? "design" : "analysis") << " view, "
       << e.model.features.size() << " features, units " << units << "\n\n";
   std::vector<std::string> header{"feature", "kind", "nature", "origin", "axes"};
-  if (view == View::Analysis) header.push_back("abstraction");
+  if (view == session::View::Analysis) header.push_back("abstraction");
   header.push_back("dims");
   std::vector<std::vector<std::string>> rows{header};
   for (std::uint32_t i = 0; i < e.model.features.size(); ++i) {
@@ -125,15 +125,15 @@ std::string textReport(const Evaluation& e, View view, Values values) {
     std::vector<std::string> row{f.name, std::string(kernel::kindName(f.kind)),
                                  f.nature() == kernel::Nature::Additive ? "add" : "subtract",
                                  formatPoint(frame.origin), formatRotation(frame.rotation)};
-    if (view == View::Analysis) row.push_back(formatAbstraction(f, e.abstraction.features[i]));
-    row.push_back(view == View::Analysis && e.analysed
+    if (view == session::View::Analysis) row.push_back(formatAbstraction(f, e.abstraction.features[i]));
+    row.push_back(view == session::View::Analysis && e.analysed
                       ? formatAnalysisDims(f, e.analysis.features[i], values)
                       : formatDims(f));
     rows.push_back(row);
   }
   out << formatTable(rows);
-  if (view == View::Analysis && e.analysed) out << formatAdjustments(e);
-  const auto& shape = view == View::Design ? e.design : e.analysisShape;
+  if (view == session::View::Analysis && e.analysed) out << formatAdjustments(e);
+  const auto& shape = view == session::View::Design ? e.design : e.analysisShape;
   if (shape)
     out << "\nvolume " << formatValue(shape->volume()) << " " << units << "^3, area "
         << formatValue(shape->area()) << " " << units << "^2\n";

@@ -7,11 +7,12 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "cli/analysis_mesh.hpp"
+#include "session/meshing.hpp"
 #include "cli/calculix_deck.hpp"
 #include "cli/calculix_results.hpp"
 #include "cli/calculix_run.hpp"
 #include "cli/commands.hpp"
+#include "cli/mesh_report.hpp"
 #include "cli/json_number.hpp"
 #include "cli/report.hpp"
 #include "base/atomic_file.hpp"
@@ -28,7 +29,7 @@ struct Outputs {
 
 // Default: a directory STEM.ccx beside the script holding the deck, what
 // ccx writes beside it, and the VTU.
-Outputs outputsFor(const Evaluation& e, const SolveArgs& args) {
+Outputs outputsFor(const session::Evaluation& e, const SolveArgs& args) {
   fs::path script(e.source->path);
   std::string stem = script.stem().string();
   Outputs o;
@@ -66,15 +67,13 @@ std::string resultsTable(const std::vector<FeatureResult>& results) {
 
 }  // namespace
 
-int meshAnalysisAndSolve(Evaluation& e, const SolveArgs& args, std::ostream& out, std::ostream& err) {
+int meshAnalysisAndSolve(session::Evaluation& e, const SolveArgs& args, std::ostream& out, std::ostream& err) {
   Outputs paths = outputsFor(e, args);
   // The script's `mesh size` or `mesh nodes`, with the mesher's defaults.
-  mesh::MixedMeshOptions defaults;
-  auto meshed = meshAnalysis(e, analysisMeshOptions(e, std::nullopt, std::nullopt, defaults.iterations, defaults.seed));
+  auto meshed = session::meshAnalysis(e, session::mixedMeshOptions({}, e.abstraction.settings));
   if (!meshed.mesh) {
-    err << "featc: error: the analysis view of '" << e.source->path << "' could not be meshed: " << meshed.error
-        << "\n";
-    if (!meshed.hint.empty()) err << "  hint: " << meshed.hint << "\n";
+    err << "featc: error: the analysis view of '" << e.source->path
+        << "' could not be meshed: " << failureText(*meshed.failure) << "\n";
     return kExitScriptError;
   }
   QuadraticMesh q = quadraticMesh(*meshed.mesh);
@@ -91,7 +90,7 @@ int meshAnalysisAndSolve(Evaluation& e, const SolveArgs& args, std::ostream& out
   }
   nlohmann::ordered_json doc;
   if (args.json) {
-    doc = nlohmann::ordered_json::parse(jsonReport(e, View::Analysis));
+    doc = nlohmann::ordered_json::parse(jsonReport(e, session::View::Analysis));
     doc["mesh"] = {{"nodes", q.cornerCount},          {"deck_nodes", q.points.size()},
                    {"tets", q.tets.size()},           {"triangles", q.triangles.size()},
                    {"segments", q.segments.size()},

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "cli/pipeline.hpp"
+#include "session/evaluation.hpp"
 
 namespace featc::cli {
 
@@ -21,7 +21,7 @@ struct SolveArgs {
 // After `run` evaluated the script without errors: meshes the analysis view,
 // writes the deck and, with --solve, solves and reports. The solver is `ccx`,
 // or the program named by the environment variable FEATC_CCX.
-int meshAnalysisAndSolve(Evaluation& evaluation, const SolveArgs& args, std::ostream& out,
+int meshAnalysisAndSolve(session::Evaluation& evaluation, const SolveArgs& args, std::ostream& out,
                          std::ostream& err);
 
 }  // namespace featc::cli

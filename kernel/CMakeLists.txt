@@ -9,7 +9,6 @@ add_library(featc_kernel STATIC
   analysis_brep_describe_occt.cpp
   cellular.cpp
   cellular_occt.cpp
-  cellular_query.cpp
   difference.cpp
   combined.cpp
   difference_vtu.cpp

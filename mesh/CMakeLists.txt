@@ -2,7 +2,10 @@ find_package(CGAL REQUIRED)
 
 add_library(featc_mesh STATIC
   cache.cpp
+  failure.cpp
+  stats.cpp
   control_mesh.cpp
+  detail/subdomain_query.cpp
   domain.cpp
   extract.cpp
   feature_map.cpp
@@ -13,12 +16,13 @@ add_library(featc_mesh STATIC
   remesh.cpp
   splice.cpp
   topology.cpp
+  types.cpp
   vtm.cpp
   writers.cpp
 )
 target_include_directories(featc_mesh PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(featc_mesh PRIVATE ${FEATC_WARNINGS})
-target_link_libraries(featc_mesh PUBLIC featc_base featc_kernel)
+target_link_libraries(featc_mesh PUBLIC featc_base)
 # CGAL and TetGen stay private: only mesh/*.cpp include them, and never in
 # the same file as OCCT (whose Handle macro breaks CGAL).
 target_link_libraries(featc_mesh PRIVATE CGAL::CGAL tet)

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "kernel/solid.hpp"
+#include "base/boundary.hpp"
 #include "mesh/types.hpp"
 
 namespace featc::mesh {

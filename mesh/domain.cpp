@@ -15,6 +15,7 @@
 #include <limits>
 
 #include "mesh/control_mesh.hpp"
+#include "mesh/detail/subdomain_query.hpp"
 #include "mesh/morton.hpp"
 
 namespace featc::mesh {
@@ -254,6 +255,8 @@ Vec3 closestOnSegment(const Vec3& a, const Vec3& b, const Vec3& p) {
 
 struct Domain::Impl {
   BoundaryTriangulation boundary;
+  Subdomains subdomains;
+  SubdomainQuery material;  // within a millionth of the spacing
   std::vector<Sample> faceSamples, edgeSamples;
   std::vector<Vec3> corners;
   ControlMesh control;
@@ -262,7 +265,11 @@ struct Domain::Impl {
   Tree tree;
   Box3 box;
 
-  Impl(BoundaryTriangulation b, ControlMesh c) : boundary(std::move(b)), control(std::move(c)) {}
+  Impl(BoundaryTriangulation b, Subdomains s, double spacing, ControlMesh c)
+      : boundary(std::move(b)),
+        subdomains(std::move(s)),
+        material(subdomains, kMaterialTolerance * spacing),
+        control(std::move(c)) {}
 };
 
 bool Domain::inside(const Vec3& p) const { return impl_->control.contains(p); }
@@ -397,16 +404,22 @@ const std::vector<Sample>& Domain::faceSamples() const { return impl_->faceSampl
 const std::vector<Sample>& Domain::edgeSamples() const { return impl_->edgeSamples; }
 const std::vector<Vec3>& Domain::corners() const { return impl_->corners; }
 const BoundaryTriangulation& Domain::boundary() const { return impl_->boundary; }
+SubdomainId Domain::subdomainAt(const Vec3& p) const { return impl_->material.materialAt(p); }
+const Subdomains& Domain::subdomains() const { return impl_->subdomains; }
 Box3 Domain::box() const { return impl_->box; }
 double Domain::controlVolume() const { return impl_->control.volume(); }
 std::size_t Domain::controlTets() const { return impl_->control.tetCount(); }
 
-DomainResult makeDomain(BoundaryTriangulation boundary, const DomainOptions& options) {
-  if (!(options.spacing > 0)) return {std::nullopt, "the node spacing must be positive"};
-  if (boundary.triangles.empty()) return {std::nullopt, "the boundary has no triangles"};
+DomainResult makeDomain(BoundaryTriangulation boundary, Subdomains subdomains, const DomainOptions& options) {
+  auto failure = [](MeshError code, std::string message) {
+    return DomainResult{std::nullopt, MeshFailure{.code = code, .message = std::move(message)}};
+  };
+  if (!(options.spacing > 0)) return failure(MeshError::SizeNotPositive, "the node spacing must be positive");
+  if (boundary.triangles.empty()) return failure(MeshError::BoundaryNotTriangulated, "the boundary has no triangles");
   auto control = buildControlMesh(boundary);
-  if (!control.mesh) return {std::nullopt, control.error};
-  auto impl = std::make_shared<Domain::Impl>(std::move(boundary), std::move(*control.mesh));
+  if (!control.mesh) return failure(MeshError::ControlMeshFailed, control.error);
+  auto impl = std::make_shared<Domain::Impl>(std::move(boundary), std::move(subdomains), options.spacing,
+                                             std::move(*control.mesh));
   const auto& b = impl->boundary;
   impl->faceSamples = faceSamplesOf(b, options);
   impl->edgeSamples = edgeSamplesOf(b, options);
@@ -425,7 +438,7 @@ DomainResult makeDomain(BoundaryTriangulation boundary, const DomainOptions& opt
       impl->box.min[j] = std::min(impl->box.min[j], p[j]);
       impl->box.max[j] = std::max(impl->box.max[j], p[j]);
     }
-  return {Domain(std::move(impl)), ""};
+  return {Domain(std::move(impl)), std::nullopt};
 }
 
 }  // namespace featc::mesh

@@ -1,8 +1,11 @@
 // The domain (as in CGAL Mesh_3): all the mesher knows of the geometry.
-// "Is this point inside", "closest boundary point and normal", and the
-// boundary samples tagged with the design face or model edge they sample.
-// Built from the plain boundary triangulation of a kernel::Solid; OCCT,
-// CGAL and TetGen stay in the .cpp files.
+// A DomainSource is what session/ hands the mesher for one solid: its
+// volume, its boundary triangulated for a node spacing, and its features.
+// From it the mesher builds a Domain at the spacing it meshes at: "is this
+// point inside", "closest boundary point, its normal and design face", the
+// closest point on a model edge, the boundary samples tagged with the design
+// face or model edge they sample, and "which feature's material is this
+// point". CGAL and TetGen stay in the .cpp files; the mesher sees no kernel.
 #pragma once
 
 #include <cstdint>
@@ -11,7 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "kernel/solid.hpp"
+#include "base/boundary.hpp"
+#include "mesh/failure.hpp"
+#include "mesh/subdomains.hpp"
 #include "mesh/types.hpp"
 
 namespace featc::mesh {
@@ -37,6 +42,22 @@ struct DomainOptions {
   double samplesPerBoundaryNode = 10;  // samples around each boundary node (thesis 4.5)
 };
 
+// A solid to mesh, as its owner (session/) presents it to the mesher.
+class DomainSource {
+ public:
+  virtual ~DomainSource() = default;
+  // No material: everything was cut away.
+  virtual bool empty() const = 0;
+  // Model units³.
+  virtual double volume() const = 0;
+  // The boundary triangulated finely enough for a node spacing h (model
+  // units), or why it cannot be.
+  virtual BoundaryResult boundary(double spacing) const = 0;
+  // The model's features, in declaration order: which one's material a
+  // point is, and their names.
+  virtual const Subdomains& subdomains() const = 0;
+};
+
 class BoundaryPatch;
 
 class Domain {
@@ -56,6 +77,11 @@ class Domain {
   const std::vector<Sample>& edgeSamples() const;
   const std::vector<Vec3>& corners() const;
   const BoundaryTriangulation& boundary() const;
+  // The feature whose material p is (the last-declared additive feature
+  // holding it, within a millionth of the spacing), or for a point outside
+  // the model the additive feature it lies closest to.
+  SubdomainId subdomainAt(const Vec3& p) const;
+  const Subdomains& subdomains() const;
   Box3 box() const;
   double controlVolume() const;     // volume of the control mesh
   std::size_t controlTets() const;  // its element count
@@ -98,9 +124,9 @@ class BoundarySearch {
 
 struct DomainResult {
   std::optional<Domain> domain;
-  std::string error;  // when domain is empty
+  std::optional<MeshFailure> failure;  // when domain is empty
 };
 
-DomainResult makeDomain(BoundaryTriangulation boundary, const DomainOptions& options);
+DomainResult makeDomain(BoundaryTriangulation boundary, Subdomains subdomains, const DomainOptions& options);
 
 }  // namespace featc::mesh

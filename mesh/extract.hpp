@@ -9,22 +9,11 @@
 #include <functional>
 #include <vector>
 
+#include "mesh/options.hpp"
+#include "mesh/stats.hpp"
 #include "mesh/types.hpp"
 
 namespace featc::mesh {
-
-struct ExtractionOptions {
-  double cleanupQuality = 1e-1;  // rule 4: all-boundary tets below this q are peeling candidates
-  double flatQuality = 1e-4;     // rule 5: a candidate with one boundary face goes below this q
-};
-
-struct ExtractionStats {
-  std::size_t allBoundary = 0;     // tets with four boundary nodes
-  std::size_t centroidOutside = 0;  // removed by rule 3
-  std::size_t candidates = 0;       // rule 4: kept for the clean-up peeling
-  std::size_t peeled = 0;           // removed by rule 5
-  std::size_t faultPeeled = 0;      // removed after the boundary check (mesher.cpp)
-};
 
 struct Extraction {
   std::vector<bool> kept;  // per input tet

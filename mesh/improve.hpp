@@ -10,20 +10,12 @@
 #include <optional>
 #include <vector>
 
+#include "mesh/options.hpp"
+#include "mesh/stats.hpp"
 #include "mesh/topology.hpp"
 #include "mesh/types.hpp"
 
 namespace featc::mesh {
-
-struct FlipOptions {
-  double target = 0.1;  // tets below this volume-length ratio are improved
-  int maxPasses = 8;    // passes over the tets below target
-};
-
-struct FlipStats {
-  std::size_t flips23 = 0, flips32 = 0;
-  std::size_t before = 0, after = 0;  // tets below target
-};
 
 FlipStats improveByFlips(const std::vector<Vec3>& points, std::vector<Tet>& tets,
                          const FlipOptions& options = {});
@@ -32,22 +24,6 @@ FlipStats improveByFlips(const std::vector<Vec3>& points, std::vector<Tet>& tets
 // faces again.
 FlipStats improveByFlips(const std::vector<Vec3>& points, std::vector<Tet>& tets, TetNeighbours& neighbours,
                          const FlipOptions& options);
-
-struct MoveOptions {
-  double target = 0.3;      // first the movable nodes of tets below this q, for the ring's worst q
-  double meanTarget = 0.7;  // then those of tets below this q, keeping the ring's mean q
-  int passes = 3;
-  int trials = 24;      // candidate positions per node and pass
-  // Then eq. 4.1 for every movable node, kept when it raises the mean q of
-  // the node's ring and keeps its worst q at least min(worst before, floor).
-  int smoothPasses = 2;
-  double smoothFloor = 0.6;
-};
-
-struct MoveStats {
-  std::size_t moved = 0;     // accepted trial moves of the nodes of bad tets
-  std::size_t smoothed = 0;  // accepted eq. 4.1 moves
-};
 
 // Where a node may go when asked to go to `candidate`: the candidate itself
 // for an interior node, its projection onto the node's face or model edge for

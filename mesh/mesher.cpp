@@ -12,16 +12,16 @@
 #include <unordered_map>
 
 #include "base/number.hpp"
-#include "kernel/cellular.hpp"
+#include "mesh/detail/subdomain_query.hpp"
 #include "mesh/domain.hpp"
+#include "mesh/extract.hpp"
+#include "mesh/improve.hpp"
 #include "mesh/morton.hpp"
 #include "mesh/node_grid.hpp"
 #include "mesh/splice.hpp"
 #include "mesh/topology.hpp"
 
 namespace featc::mesh {
-
-std::string number(double value) { return formatNumber(value, 3); }
 
 namespace {
 
@@ -34,7 +34,7 @@ constexpr double kCrackProbe = 0.2;
 constexpr int kPeelRounds = 4;
 
 std::string pointText(const Vec3& p) {
-  return "(" + number(p[0]) + ", " + number(p[1]) + ", " + number(p[2]) + ")";
+  return "(" + formatNumber(p[0], 3) + ", " + formatNumber(p[1], 3) + ", " + formatNumber(p[2], 3) + ")";
 }
 
 // A closed model edge and the curved design face it bounds: a rod (the
@@ -87,9 +87,8 @@ Loop loopOf(const BoundaryTriangulation& b, const BoundaryTriangulation::Curve& 
 // material inside the loop) needs more: the mesh's inscribed polygon loses
 // about (h/r)²/6 of its cross-section, 10 % at 8 nodes per turn (the table's
 // legs at 15,000 nodes: 0.7 % of the table's volume), 4.6 % at L/12.
-std::optional<std::string> tooFine(const BoundaryTriangulation& b, double spacing, double volume,
-                                   std::size_t nodes, const std::function<std::string(const Vec3&)>& featureAt,
-                                   std::string& hint) {
+std::optional<MeshFailure> tooFine(const BoundaryTriangulation& b, double spacing, double volume,
+                                   std::size_t nodes, const SubdomainQuery& material, const Subdomains& features) {
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>> edgeTriangles;
   for (std::uint32_t t = 0; t < b.triangles.size(); ++t)
     for (int k = 0; k < 3; ++k) edgeTriangles[std::minmax(b.triangles[t][k], b.triangles[t][(k + 1) % 3])].push_back(t);
@@ -106,15 +105,20 @@ std::optional<std::string> tooFine(const BoundaryTriangulation& b, double spacin
   }
   if (worst) {
     const auto& [curve, loop] = *worst;
-    hint = "use --nodes " + std::to_string(nodesForSpacing(volume, most)) + " or more, or --size " + number(most) +
-           " or less";
-    std::string what = loop.rod ? "the rod-like design face " + std::to_string(loop.face) + " of feature " +
-                                      featureAt(loop.inside)
-                                : "the hole of design face " + std::to_string(loop.face);
-    return "the model is too fine for " + std::to_string(nodes) + " nodes: " + what +
-           " is bounded by the closed model edge " + std::to_string(curve->edge) + " near " +
-           pointText(b.points[curve->points[0]]) + ", " + number(loop.length) + " long, which needs a node spacing of at most " +
-           number(most) + ", but the spacing is " + number(spacing);
+    MeshFailure failure{.code = MeshError::TooFine, .face = loop.face, .where = b.points[curve->points[0]]};
+    std::string what = "the hole of design face " + std::to_string(loop.face);
+    if (loop.rod) {
+      failure.feature = material.materialAt(loop.inside);
+      what = "the rod-like design face " + std::to_string(loop.face) + " of feature " + features[failure.feature->v].name;
+    }
+    failure.message = "the model is too fine for " + std::to_string(nodes) + " nodes: " + what +
+                      " is bounded by the closed model edge " + std::to_string(curve->edge) + " near " +
+                      pointText(*failure.where) + ", " + formatNumber(loop.length, 3) +
+                      " long, which needs a node spacing of at most " + formatNumber(most, 3) +
+                      ", but the spacing is " + formatNumber(spacing, 3);
+    failure.nodes = nodesForSpacing(volume, most);
+    failure.spacing = most;
+    return failure;
   }
   return std::nullopt;
 }
@@ -141,8 +145,8 @@ std::vector<std::pair<std::uint32_t, double>> faceAnglesAt(const BoundaryTriangu
 // face that narrows to a cusp at a model corner (two bodies touching
 // tangentially, such as a beam as wide as the rod it ends in) cannot be
 // meshed at any node count.
-std::optional<std::string> cuspCorner(const BoundaryTriangulation& b, const MeshOptions& options,
-                                      const std::function<std::string(const Vec3&)>& featureAt, std::string& hint) {
+std::optional<MeshFailure> cuspCorner(const BoundaryTriangulation& b, const MeshOptions& options,
+                                      const SubdomainQuery& material, const Subdomains& features) {
   std::vector<std::vector<std::uint32_t>> around(b.points.size());
   for (std::uint32_t t = 0; t < b.triangles.size(); ++t)
     for (std::uint32_t v : b.triangles[t]) around[v].push_back(t);
@@ -150,12 +154,18 @@ std::optional<std::string> cuspCorner(const BoundaryTriangulation& b, const Mesh
   for (std::uint32_t corner : b.corners)
     for (const auto& [face, angle] : faceAnglesAt(b, around, corner)) {
       if (angle >= limit) continue;
-      hint = "change the geometry there so that the faces meet at an angle (for example, a body narrower or wider "
-             "than the one it touches)";
-      return "the model cannot be meshed: design face " + std::to_string(face) + " (feature " +
-             featureAt(b.points[corner]) + ") narrows to a cusp of " +
-             number(angle * 180 / std::numbers::pi) + " degrees at the corner " + pointText(b.points[corner]) +
-             " (two bodies touching tangentially)";
+      SubdomainId feature = material.materialAt(b.points[corner]);
+      return MeshFailure{
+          .code = MeshError::CuspCorner,
+          .message = "the model cannot be meshed: design face " + std::to_string(face) + " (feature " +
+                     features[feature.v].name + ") narrows to a cusp of " +
+                     formatNumber(angle * 180 / std::numbers::pi, 3) + " degrees at the corner " +
+                     pointText(b.points[corner]) + " (two bodies touching tangentially)",
+          .face = face,
+          .feature = feature,
+          .where = b.points[corner],
+          .advice = "change the geometry there so that the faces meet at an angle (for example, a body narrower or "
+                    "wider than the one it touches)"};
     }
   return std::nullopt;
 }
@@ -164,7 +174,7 @@ Vec3 centroidOf(const std::vector<Vec3>& p, const Triangle& t) { return (1.0 / 3
 
 // Thesis 4.4: a boundary triangle against the control mesh. Nothing when it
 // follows the model boundary, else why not.
-std::optional<std::string> boundaryFault(BoundarySearch& search, const std::vector<Vec3>& points, const Triangle& f,
+std::optional<MeshFailure> boundaryFault(BoundarySearch& search, const std::vector<Vec3>& points, const Triangle& f,
                                          double spacing, const MeshOptions& options) {
   double minCos = std::cos(options.boundaryAngle * std::numbers::pi / 180);
   Vec3 n = cross(points[f[1]] - points[f[0]], points[f[2]] - points[f[0]]);
@@ -173,12 +183,16 @@ std::optional<std::string> boundaryFault(BoundarySearch& search, const std::vect
   bool far = b.distance > options.boundaryDistance * spacing;
   bool turned = len == 0 || dot((1.0 / len) * n, b.normal) < minCos;
   if (!far && !turned) return std::nullopt;
-  return "the mesh does not follow design face " + std::to_string(b.face) + " near " + pointText(b.point) +
-         (far ? ": a boundary triangle lies " + number(b.distance) + " from it"
-              : ": a boundary triangle there is turned away from it");
+  return MeshFailure{.code = MeshError::BoundaryNotRecovered,
+                     .message = "the mesh does not follow design face " + std::to_string(b.face) + " near " +
+                                pointText(b.point) +
+                                (far ? ": a boundary triangle lies " + formatNumber(b.distance, 3) + " from it"
+                                     : ": a boundary triangle there is turned away from it"),
+                     .face = b.face,
+                     .where = b.point};
 }
 
-std::optional<std::string> checkBoundary(const Domain& domain, const std::vector<Vec3>& points,
+std::optional<MeshFailure> checkBoundary(const Domain& domain, const std::vector<Vec3>& points,
                                          const std::vector<Triangle>& faces, double spacing,
                                          const MeshOptions& options) {
   // In the Morton order of their centroids consecutive triangles lie close,
@@ -288,22 +302,13 @@ std::uint32_t faceOfTriangle(BoundarySearch& search, const TetMesh& mesh, const 
   return search.closest(centroidOf(mesh.points, f)).face;
 }
 
-// Which feature's material a point is (kernel::PointQuery::materialFeature).
-// Boundary points carry the rounding of the boundary's triangulation: a
-// point a millionth of a spacing outside a feature lies on it.
-kernel::PointQuery materialQuery(const kernel::Model& model, const kernel::Placement& placement, double spacing) {
-  return kernel::PointQuery(model, placement, 1e-6 * spacing);
-}
-
 // Per tet its feature, per boundary triangle (mesh.boundaryTriangles) its design face.
-void assignAttributes(const Domain& domain, const kernel::Model& model, const kernel::Placement& placement,
-                      double spacing, TetMesh& mesh) {
-  kernel::PointQuery material = materialQuery(model, placement, spacing);
+void assignAttributes(const Domain& domain, double spacing, TetMesh& mesh) {
   for (const Tet& t : mesh.tets) {
     Vec3 c = 0.25 * (mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]] + mesh.points[t[3]]);
-    mesh.tetFeature.push_back(material.materialFeature(c).v);
+    mesh.tetFeature.push_back(domain.subdomainAt(c).v);
   }
-  for (const auto& f : model.features) mesh.featureNames.push_back(f.name);
+  for (const SubdomainExtent& f : domain.subdomains()) mesh.featureNames.push_back(f.name);
   BoundarySearch search(domain, spacing);
   for (const Triangle& f : mesh.boundaryTriangles) mesh.triangleFace.push_back(faceOfTriangle(search, mesh, f));
   mesh.faceCount = domain.boundary().faceCount;
@@ -331,76 +336,57 @@ Placement onItsEntity(const Domain& domain, const TetMesh& mesh, double spacing)
   };
 }
 
-bool fail(MeshResult& result, std::string error, std::string hint) {
-  result.error = std::move(error);
-  result.hint = std::move(hint);
+bool fail(MeshResult& result, MeshFailure failure) {
+  result.failure = std::move(failure);
   return false;
 }
 
 }  // namespace
 
-std::uint64_t TetMesh::fingerprint() const {
-  std::uint64_t h = 1469598103934665603ULL;
-  auto mix = [&h](std::uint64_t v) {
-    for (int i = 0; i < 8; ++i) {
-      h ^= (v >> (8 * i)) & 0xFF;
-      h *= 1099511628211ULL;
-    }
-  };
-  for (const Vec3& p : points)
-    for (double x : p) {
-      std::uint64_t bits;
-      std::memcpy(&bits, &x, sizeof bits);
-      mix(bits);
-    }
-  for (const Tet& t : tets)
-    for (std::uint32_t v : t) mix(v);
-  return h;
-}
-
 std::optional<std::size_t> nodeTarget(const MeshOptions& options, MeshResult& result) {
   MeshStats& stats = result.stats;
   if (options.size && !(*options.size > 0)) {
-    fail(result, "the mesh size must be positive", "");
+    fail(result, {.code = MeshError::SizeNotPositive, .message = "the mesh size must be positive"});
     return std::nullopt;
   }
   std::size_t nodes = options.size ? nodesForSpacing(stats.modelVolume, *options.size) : options.vtm.nodes;
   if (nodes > kMaxNodes) {
-    fail(result, "the mesh asks for " + std::to_string(nodes) + " nodes, more than " + std::to_string(kMaxNodes),
-         "use a larger --size or fewer --nodes");
+    fail(result, {.code = MeshError::TooManyNodes,
+                  .message = "the mesh asks for " + std::to_string(nodes) + " nodes, more than " +
+                             std::to_string(kMaxNodes)});
     return std::nullopt;
   }
   return nodes;
 }
 
-std::optional<Domain> domainStage(const kernel::Solid& solid, const kernel::Model& model,
-                                  const kernel::Placement& placement, std::size_t nodes, const MeshOptions& options,
+std::optional<Domain> domainStage(const DomainSource& solid, std::size_t nodes, const MeshOptions& options,
                                   MeshResult& result, StageTimer& timer) {
   MeshStats& stats = result.stats;
   stats.requestedNodes = nodes;
-  auto boundary = kernel::triangulateBoundary(solid, options.deflection * stats.spacing, options.angularDeflection);
-  if (!boundary.boundary) return fail(result, boundary.error, ""), std::nullopt;
-  timer.done("boundary", boundary.boundary->triangles.size(), "triangles");
-  std::string hint;
-  kernel::PointQuery material = materialQuery(model, placement, stats.spacing);
-  auto featureAt = [&](const Vec3& p) { return model.feature(material.materialFeature(p)).name; };
-  if (auto problem = cuspCorner(*boundary.boundary, options, featureAt, hint))
-    return fail(result, *problem, hint), std::nullopt;
-  if (auto problem = tooFine(*boundary.boundary, stats.spacing, stats.modelVolume, nodes, featureAt, hint))
-    return fail(result, *problem, hint), std::nullopt;
-  if (nodes <= boundary.boundary->corners.size())
-    return fail(result,
-                "the model is too fine for " + std::to_string(nodes) + " nodes: it has " +
-                    std::to_string(boundary.boundary->corners.size()) + " corners",
-                "use --nodes " + std::to_string(10 * boundary.boundary->corners.size()) + " or more"),
+  auto boundary = solid.boundary(stats.spacing);
+  if (!boundary.boundary)
+    return fail(result, {.code = MeshError::BoundaryNotTriangulated, .message = boundary.error}), std::nullopt;
+  timer.done(Stage::Boundary, boundary.boundary->triangles.size(), "triangles");
+  const Subdomains& features = solid.subdomains();
+  SubdomainQuery material(features, kMaterialTolerance * stats.spacing);
+  if (auto problem = cuspCorner(*boundary.boundary, options, material, features))
+    return fail(result, std::move(*problem)), std::nullopt;
+  if (auto problem = tooFine(*boundary.boundary, stats.spacing, stats.modelVolume, nodes, material, features))
+    return fail(result, std::move(*problem)), std::nullopt;
+  if (std::size_t corners = boundary.boundary->corners.size(); nodes <= corners)
+    return fail(result, {.code = MeshError::FewerNodesThanCorners,
+                         .message = "the model is too fine for " + std::to_string(nodes) + " nodes: it has " +
+                                    std::to_string(corners) + " corners",
+                         .nodes = 10 * corners}),
            std::nullopt;
 
-  auto made = makeDomain(std::move(*boundary.boundary), {stats.spacing, options.vtm.samplesPerBoundaryNode});
-  if (!made.domain) return fail(result, made.error, ""), std::nullopt;
+  auto made = makeDomain(std::move(*boundary.boundary), features,
+                         {stats.spacing, options.vtm.samplesPerBoundaryNode});
+  if (!made.domain) return fail(result, std::move(*made.failure)), std::nullopt;
   stats.faceSamples = made.domain->faceSamples().size();
   stats.edgeSamples = made.domain->edgeSamples().size();
   stats.corners = made.domain->corners().size();
-  timer.done("domain", made.domain->controlTets(), "control tets");
+  timer.done(Stage::Domain, made.domain->controlTets(), "control tets");
   return made.domain;
 }
 
@@ -423,8 +409,10 @@ std::vector<bool> boundaryNodes(const TetMesh& mesh) {
   return boundary;
 }
 
-std::string moreNodesHint(const MeshStats& stats) {
-  return "try more nodes (--nodes " + std::to_string(2 * stats.requestedNodes) + ")";
+// A failure after the optimisation: more nodes may resolve it.
+MeshFailure withMoreNodes(MeshFailure failure, const MeshStats& stats) {
+  failure.nodes = 2 * stats.requestedNodes;
+  return failure;
 }
 
 // Thesis 4.5 on `tets`, the whole mesh or a region of it: flips for the
@@ -452,19 +440,17 @@ void improve(const Domain& domain, TetMesh& mesh, std::vector<Tet>& tets, const 
   stats.flips.after = again.after;
 }
 
-void finishMesh(const Domain& domain, const kernel::Model& model, const kernel::Placement& placement,
-                TetMesh mesh, MeshResult& result, StageTimer& timer) {
-  assignAttributes(domain, model, placement, result.stats.spacing, mesh);
+void finishMesh(const Domain& domain, TetMesh mesh, MeshResult& result, StageTimer& timer) {
+  assignAttributes(domain, result.stats.spacing, mesh);
   mesh.spacing = result.stats.spacing;
   result.quality = qualityOf(mesh.points, mesh.tets);
-  timer.done("attributes", mesh.boundaryTriangles.size(), "boundary triangles");
+  timer.done(Stage::Attributes, mesh.boundaryTriangles.size(), "boundary triangles");
   result.mesh = std::move(mesh);
 }
 
 }  // namespace
 
-bool finishStages(const Domain& domain, const OptimisedNodes& optimised, const kernel::Model& model,
-                  const kernel::Placement& placement, const MeshOptions& options, MeshResult& result,
+bool finishStages(const Domain& domain, const OptimisedNodes& optimised, const MeshOptions& options, MeshResult& result,
                   StageTimer& timer) {
   MeshStats& stats = result.stats;
   TetMesh mesh = meshOfNodes(optimised.nodes);
@@ -476,27 +462,30 @@ bool finishStages(const Domain& domain, const OptimisedNodes& optimised, const k
     if (extraction.kept[i]) mesh.tets.push_back(delaunay.tets[i]);
   TetNeighbours neighbours = keptNeighbours(delaunay.neighbours, extraction.kept);
   dropUnusedPoints(mesh);
-  timer.done("extract", mesh.tets.size(), "tets");
+  timer.done(Stage::Extract, mesh.tets.size(), "tets");
 
-  if (mesh.tets.empty()) return fail(result, "no element was left inside the model", moreNodesHint(stats));
+  if (mesh.tets.empty())
+    return fail(result, withMoreNodes({.code = MeshError::NoElementInside,
+                                       .message = "no element was left inside the model"},
+                                      stats));
   if (auto problem = checkBoundary(domain, mesh.points, boundaryFaces(mesh.tets, neighbours), stats.spacing, options)) {
     stats.extraction.faultPeeled = peelFaultyBoundaryTets(domain, mesh, neighbours, stats.spacing, options);
     dropUnusedPoints(mesh);
     problem = checkBoundary(domain, mesh.points, boundaryFaces(mesh.tets, neighbours), stats.spacing, options);
-    if (problem) return fail(result, *problem, moreNodesHint(stats));
+    if (problem) return fail(result, withMoreNodes(std::move(*problem), stats));
   }
-  timer.done("check", stats.extraction.faultPeeled, "tets peeled where the boundary check failed");
+  timer.done(Stage::Check, stats.extraction.faultPeeled, "tets peeled where the boundary check failed");
 
   improve(domain, mesh, mesh.tets, std::vector<bool>(mesh.points.size(), true), options, stats, neighbours);
   mesh.boundaryTriangles = boundaryFaces(mesh.tets, neighbours);
-  timer.done("improve", stats.flips.flips23 + stats.flips.flips32 + stats.moves.moved + stats.moves.smoothed,
+  timer.done(Stage::Improve, stats.flips.flips23 + stats.flips.flips32 + stats.moves.moved + stats.moves.smoothed,
                "flips and moves");
-  finishMesh(domain, model, placement, std::move(mesh), result, timer);
+  finishMesh(domain, std::move(mesh), result, timer);
   return true;
 }
 
 bool finishSplicedStages(const Domain& domain, const OptimisedNodes& optimised, const ReusedConnectivity& reused,
-                         const kernel::Model& model, const kernel::Placement& placement, const MeshOptions& options,
+                         const MeshOptions& options,
                          RemeshResult& result, StageTimer& timer) {
   MeshStats& stats = result.stats;
   TetMesh mesh = meshOfNodes(optimised.nodes);
@@ -531,8 +520,8 @@ bool finishSplicedStages(const Domain& domain, const OptimisedNodes& optimised, 
     if (spliced) break;
   }
   if (!spliced) {
-    timer.done("splice", 0, "the zone was too small: the whole mesh is extracted");
-    return finishStages(domain, optimised, model, placement, options, result, timer);
+    timer.done(Stage::Splice, 0, "the zone was too small: the whole mesh is extracted");
+    return finishStages(domain, optimised, options, result, timer);
   }
   stats.extraction = spliced->extraction;
   result.remesh.spliced = true;
@@ -540,7 +529,7 @@ bool finishSplicedStages(const Domain& domain, const OptimisedNodes& optimised, 
   mesh.tets = std::move(spliced->tets);
   mesh.boundaryTriangles = std::move(spliced->boundary);
   dropUnusedPoints(mesh);
-  timer.done("splice", spliced->replaced, "previous tets replaced, in a zone of " + std::to_string(layers) + " layers");
+  timer.done(Stage::Splice, spliced->replaced, "previous tets replaced, in a zone of " + std::to_string(layers) + " layers");
 
   std::vector<Triangle> changed;
   for (std::size_t i = 0; i < mesh.boundaryTriangles.size(); ++i)
@@ -548,10 +537,10 @@ bool finishSplicedStages(const Domain& domain, const OptimisedNodes& optimised, 
   if (checkBoundary(domain, mesh.points, changed, stats.spacing, options) ||
       materialInFront(domain, mesh.points, changed, stats.spacing)) {
     // The whole mesh's extraction and check decide, and name the failure.
-    timer.done("check", changed.size(), "boundary triangles near the change: one failed");
-    return finishStages(domain, optimised, model, placement, options, result, timer);
+    timer.done(Stage::Check, changed.size(), "boundary triangles near the change: one failed");
+    return finishStages(domain, optimised, options, result, timer);
   }
-  timer.done("check", changed.size(), "boundary triangles near the change");
+  timer.done(Stage::Check, changed.size(), "boundary triangles near the change");
 
   // The region improved: the new tets and the kept ones that share a node
   // with them, so that every node of a new tet has all its tets in it.
@@ -571,43 +560,42 @@ bool finishSplicedStages(const Domain& domain, const OptimisedNodes& optimised, 
   TetNeighbours regionNeighbours;
   improve(domain, mesh, region, inner, options, stats, regionNeighbours);
   mesh.tets.insert(mesh.tets.end(), region.begin(), region.end());
-  timer.done("improve", stats.flips.flips23 + stats.flips.flips32 + stats.moves.moved + stats.moves.smoothed,
+  timer.done(Stage::Improve, stats.flips.flips23 + stats.flips.flips32 + stats.moves.moved + stats.moves.smoothed,
                "flips and moves");
-  finishMesh(domain, model, placement, std::move(mesh), result, timer);
+  finishMesh(domain, std::move(mesh), result, timer);
   return true;
 }
 
-MeshResult meshSolid(const kernel::Solid& solid, const kernel::Model& model, const kernel::Placement& placement,
-                     const MeshOptions& options, const ProgressFn& progress) {
+MeshResult meshSolid(const DomainSource& solid, const MeshOptions& options, const ProgressFn& progress) {
   MeshResult result;
   MeshStats& stats = result.stats;
   StageTimer timer(stats);
-  if (solid.isEmpty()) return fail(result, "the design has no material to mesh", ""), result;
+  if (solid.empty())
+    return fail(result, {.code = MeshError::NoMaterial, .message = "the design has no material to mesh"}), result;
   stats.modelVolume = solid.volume();
   auto nodes = nodeTarget(options, result);
   if (!nodes) return result;
   stats.spacing = options.size ? *options.size : nodeSpacing(stats.modelVolume, *nodes);
-  auto domain = domainStage(solid, model, placement, *nodes, options, result, timer);
+  auto domain = domainStage(solid, *nodes, options, result, timer);
   if (!domain) return result;
-  meshOnDomain(*domain, *nodes, model, placement, options, progress, result, timer);
+  meshOnDomain(*domain, *nodes, options, progress, result, timer);
   stats.seconds = timer.total();
   return result;
 }
 
-void meshOnDomain(const Domain& domain, std::size_t nodes, const kernel::Model& model,
-                  const kernel::Placement& placement, const MeshOptions& options, const ProgressFn& progress,
+void meshOnDomain(const Domain& domain, std::size_t nodes, const MeshOptions& options, const ProgressFn& progress,
                   MeshResult& result, StageTimer& timer) {
   VtmOptions vtm = options.vtm;
   vtm.nodes = nodes;
   std::vector<Node> initial = distributeNodes(domain, vtm);
-  timer.done("distribute", initial.size(), "nodes");
+  timer.done(Stage::Distribute, initial.size(), "nodes");
 
   OptimisedNodes optimised = optimiseNodes(domain, std::move(initial), vtm, progress);
   result.stats.iterations = optimised.iterations;
   result.stats.splits = optimised.splits;
-  timer.done("optimise", optimised.nodes.size(), "nodes");
+  timer.done(Stage::Optimise, optimised.nodes.size(), "nodes");
 
-  finishStages(domain, optimised, model, placement, options, result, timer);
+  finishStages(domain, optimised, options, result, timer);
 }
 
 }  // namespace featc::mesh

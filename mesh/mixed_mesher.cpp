@@ -572,51 +572,62 @@ void meshFace(const Geometry::Face& face, PlanarFace planar, const MixedMeshOpti
 
 // --- checks before meshing -------------------------------------------------
 
-// Why the geometry cannot be meshed, with a hint; empty when it can.
-std::pair<std::string, std::string> refusal(const Geometry& g, bool meshesSolids) {
+// Why the geometry cannot be meshed; empty when it can.
+std::optional<MeshFailure> refusal(const Geometry& g, bool meshesSolids) {
   bool platesOrBeams = !g.faces.empty() || !g.edges.empty();
   if (!platesOrBeams && g.solids.empty())
-    return {"the analysis view has nothing to mesh", "check that not every feature is omitted"};
+    return MeshFailure{.code = MeshError::NothingToMesh,
+                       .message = "the analysis view has nothing to mesh",
+                       .advice = "check that not every feature is omitted"};
   if (!platesOrBeams)
-    return {"the analysis view has only solids, which the tet mesher meshes",
-            "mesh it with featc mesh --view analysis (meshSolid)"};
-  if (g.solids.empty()) return {};
-  std::string name = featureName(g, g.solids.front().feature);
+    return MeshFailure{.code = MeshError::OnlySolids,
+                       .message = "the analysis view has only solids, which the tet mesher meshes"};
+  if (g.solids.empty()) return std::nullopt;
+  SubdomainId solid{g.solids.front().feature};
+  std::string name = featureName(g, solid.v);
   if (!meshesSolids)
-    return {"feature '" + name + "' stays a solid in an analysis view with plates or beams, and no mesher "
-            "of the view's solids was given",
-            "mesh the analysis view with cli::meshAnalysis, which meshes its solids first"};
+    return MeshFailure{.code = MeshError::SolidsWithoutMesher,
+                       .message = "feature '" + name + "' stays a solid in an analysis view with plates or beams, "
+                                  "and no mesher of the view's solids was given",
+                       .feature = solid};
   for (const auto& edge : g.edges) {
     bool endsOnSolid = onSolid(g, edge.first) || onSolid(g, edge.last);
-    if (edge.feature != Geometry::kNone && endsOnSolid && !edge.onSolid)
-      return {"beam '" + featureName(g, edge.feature) + "' meets solid '" + name +
-              "': beams meeting solids are not meshed yet",
-              "make '" + featureName(g, edge.feature) + "' a solid, or the solid a plate or a beam"};
+    if (edge.feature != Geometry::kNone && endsOnSolid && !edge.onSolid) {
+      std::string beam = featureName(g, edge.feature);
+      return MeshFailure{.code = MeshError::BeamMeetsSolid,
+                         .message = "beam '" + beam + "' meets solid '" + name +
+                                    "': beams meeting solids are not meshed yet",
+                         .feature = SubdomainId{edge.feature},
+                         .advice = "make '" + beam + "' a solid, or the solid a plate or a beam"};
+    }
     if (edge.onSolid && edge.curve.kind != AnalysisCurve::Kind::Line)
-      return {"a curved junction of a plate with solid '" + name + "' is not meshed yet",
-              "make the plate meet the solid along straight edges, or make the solid a plate"};
+      return MeshFailure{.code = MeshError::CurvedJunction,
+                         .message = "a curved junction of a plate with solid '" + name + "' is not meshed yet",
+                         .feature = solid,
+                         .advice = "make the plate meet the solid along straight edges, or make the solid a plate"};
   }
-  return {};
+  return std::nullopt;
 }
 
 // The element size `options` asks for `g`, or none with why in `result`.
 std::optional<double> spacingOf(const Geometry& g, const MixedMeshOptions& options, bool meshesSolids,
                                 MixedMeshResult& result) {
-  auto fail = [&](std::string error, std::string hint = {}) {
-    result.error = std::move(error);
-    result.hint = std::move(hint);
+  auto fail = [&](MeshFailure failure) -> std::optional<double> {
+    result.failure = std::move(failure);
     return std::nullopt;
   };
   if (options.size && !(*options.size > 0 && std::isfinite(*options.size)))
-    return fail("the element size must be a positive number");
-  if (!options.size && options.nodes == 0) return fail("the node count must be positive");
-  if (auto [error, hint] = refusal(g, meshesSolids); !error.empty()) return fail(error, hint);
+    return fail({.code = MeshError::SizeNotPositive, .message = "the element size must be a positive number"});
+  if (!options.size && options.nodes == 0)
+    return fail({.code = MeshError::NodeCountNotPositive, .message = "the node count must be positive"});
+  if (auto refused = refusal(g, meshesSolids)) return fail(std::move(*refused));
   double h = options.size ? *options.size : spacingForNodes(g, options.nodes);
   double expected = nodesForSpacing(g, h);
   if (expected > kMaxNodes)
-    return fail("element size " + std::to_string(h) + " gives about " + std::to_string(std::llround(expected)) +
-                    " nodes, more than " + std::to_string(std::llround(kMaxNodes)),
-                "use a larger element size (--size) or fewer nodes (--nodes)");
+    return fail({.code = MeshError::TooManyNodes,
+                 .message = "element size " + std::to_string(h) + " gives about " +
+                            std::to_string(std::llround(expected)) + " nodes, more than " +
+                            std::to_string(std::llround(kMaxNodes))});
   return h;
 }
 
@@ -628,9 +639,8 @@ MixedMeshResult meshAtSpacing(const Geometry& g, const MixedMeshOptions& options
                               const SolidMesher& meshSolids, const std::vector<std::vector<Vec3>>& candidates,
                               const TetMesh* previousSolids, RemeshStats& remesh) {
   MixedMeshResult result;
-  auto fail = [&](std::string error, std::string hint = {}) {
-    result.error = std::move(error);
-    result.hint = std::move(hint);
+  auto fail = [&](MeshFailure failure) {
+    result.failure = std::move(failure);
     return result;
   };
   MixedMeshStats& stats = result.stats;
@@ -644,7 +654,11 @@ MixedMeshResult meshAtSpacing(const Geometry& g, const MixedMeshOptions& options
   std::optional<TetMesh> solids;
   if (!g.solids.empty()) {
     RemeshResult tets = meshSolids(h, previousSolids);
-    if (!tets.mesh) return fail("the solids of the analysis view could not be meshed: " + tets.error, tets.hint);
+    if (!tets.mesh) {
+      MeshFailure failure = std::move(*tets.failure);
+      failure.message = "the solids of the analysis view could not be meshed: " + failure.message;
+      return fail(std::move(failure));
+    }
     remesh.reused += tets.remesh.reused;
     remesh.moved += tets.remesh.moved;
     solids = std::move(tets.mesh);
@@ -655,7 +669,7 @@ MixedMeshResult meshAtSpacing(const Geometry& g, const MixedMeshOptions& options
   try {
     result.edgeNodes = discretiseEdges(g, h, solids ? &*solids : nullptr, mesh.points);
   } catch (const std::runtime_error& error) {
-    return fail(error.what(), "mesh with another --size or --seed");
+    return fail({.code = MeshError::EdgesNotDiscretised, .message = error.what()});
   }
   const std::vector<Vec3> none;
   for (const auto& face : g.faces) {
@@ -663,9 +677,14 @@ MixedMeshResult meshAtSpacing(const Geometry& g, const MixedMeshOptions& options
       const std::vector<Vec3>& copies = face.feature < candidates.size() ? candidates[face.feature] : none;
       meshFace(face, planarFace(face, result.edgeNodes, mesh.points), options, h, copies, mesh, remesh);
     } catch (const Cdt::Intersection_of_constraints_exception&) {
-      return fail("the edges of a face of feature '" + featureName(g, face.feature) + "' cross each other");
+      return fail({.code = MeshError::FaceEdgesCross,
+                   .message = "the edges of a face of feature '" + featureName(g, face.feature) + "' cross each other",
+                   .feature = SubdomainId{face.feature}});
     } catch (const std::runtime_error& error) {
-      return fail("a face of feature '" + featureName(g, face.feature) + "' cannot be meshed: " + error.what());
+      return fail({.code = MeshError::FaceNotMeshed,
+                   .message = "a face of feature '" + featureName(g, face.feature) + "' cannot be meshed: " +
+                              error.what(),
+                   .feature = SubdomainId{face.feature}});
     }
   }
   for (std::size_t e = 0; e < g.edges.size(); ++e) {
@@ -765,14 +784,13 @@ MixedMeshResult meshAnalysisView(const Geometry& g, const MixedMeshOptions& opti
   return result;
 }
 
-MixedRemeshResult remeshAnalysisView(const kernel::Model& previousModel, const kernel::Placement& previousPlacement,
-                                     const Geometry& previousGeometry, const MixedMeshResult& previous,
-                                     const Geometry& g, const kernel::Model& model, const kernel::Placement& placement,
-                                     const MixedMeshOptions& options, const SolidMesher& meshSolids) {
+MixedRemeshResult remeshAnalysisView(const Geometry& previousGeometry, const MixedMeshResult& previous,
+                                     const Geometry& g, const DomainChange& change, const MixedMeshOptions& options,
+                                     const SolidMesher& meshSolids) {
   auto started = std::chrono::steady_clock::now();
   MixedRemeshResult result;
   if (!previous.mesh || previous.mesh->points.empty()) {
-    result.error = "the previous mesh has no nodes";
+    result.failure = MeshFailure{.code = MeshError::PreviousMeshEmpty, .message = "the previous mesh has no nodes"};
     return result;
   }
   auto h = spacingOf(g, options, static_cast<bool>(meshSolids), result);
@@ -784,34 +802,25 @@ MixedRemeshResult remeshAnalysisView(const kernel::Model& previousModel, const k
   if (!(previousSpacing > 0) || std::abs(*h / previousSpacing - 1) > kDensityTolerance) {
     // Another density changes every node: a mesh from scratch.
     result = meshFromScratch("the node density changed");
-  } else if (sameFeatures(previousModel, previousPlacement, model, placement) && sameGeometry(previousGeometry, g)) {
+  } else if (change.unchanged && sameGeometry(previousGeometry, g)) {
     static_cast<MixedMeshResult&>(result) = previous;
     result.remesh.unchanged = true;
     result.remesh.reused = previous.mesh->points.size();
   } else {
-    auto maps = featureMaps(previousModel, previousPlacement, model, placement);
-    auto candidates = mappedInteriorNodes(previous, maps, model.features.size());
+    auto maps = featureMaps(change);
+    auto candidates = mappedInteriorNodes(previous, maps, g.featureNames.size());
     const TetMesh* previousSolids = previous.solids ? &*previous.solids : nullptr;
     static_cast<MixedMeshResult&>(result) =
         meshAtSpacing(g, options, previousSpacing, meshSolids, candidates, previousSolids, result.remesh);
     if (result.mesh) {
-      result.remesh.fresh = result.mesh->points.size() - result.remesh.reused - result.remesh.moved;
+      result.remesh.created = result.mesh->points.size() - result.remesh.reused - result.remesh.moved;
     } else {
       // Nodes the remesh could not mesh: the mesher from scratch may still mesh the view.
-      result = meshFromScratch("the remesh failed: " + result.error);
+      result = meshFromScratch("the remesh failed: " + result.failure->message);
     }
   }
   result.remesh.seconds = result.stats.seconds = secondsSince(started);
   return result;
-}
-
-MixedMesh mixedMeshOf(const TetMesh& tets) {
-  MixedMesh mesh;
-  mesh.points = tets.points;
-  mesh.tets = tets.tets;
-  mesh.tetFeature = tets.tetFeature;
-  mesh.featureNames = tets.featureNames;
-  return mesh;
 }
 
 }  // namespace featc::mesh

@@ -17,7 +17,9 @@
 #include <span>
 #include <unordered_map>
 
-#include "kernel/cellular.hpp"
+#include "base/number.hpp"
+#include "mesh/detail/subdomain_query.hpp"
+#include "mesh/detail/free_set.hpp"
 #include "mesh/feature_map.hpp"
 #include "mesh/node_grid.hpp"
 #include "mesh/splice.hpp"
@@ -80,7 +82,7 @@ constexpr std::uint32_t kDropped = UINT32_MAX;
 // persistent-identical.
 class Correspondence {
  public:
-  Correspondence(kernel::PointQuery before, kernel::PointQuery after)
+  Correspondence(SubdomainQuery before, SubdomainQuery after)
       : before_(std::move(before)), after_(std::move(after)) {}
 
   // For p = m.forward(q), where feature m covers p in the modified model
@@ -88,7 +90,7 @@ class Correspondence {
   // with the same nature at both, so p lies in one of its copycells. The
   // natures come from the owners found: each search of a point's owners
   // costs as much as the rest.
-  bool persistentAt(const FeatureMap& m, const Vec3& q, const std::vector<kernel::FeatureId>& ownersOfP) const {
+  bool persistentAt(const FeatureMap& m, const Vec3& q, const std::vector<SubdomainId>& ownersOfP) const {
     return covers(before_, m.before, q) && before_.natureOf(scratch_) == after_.natureOf(ownersOfP);
   }
   // Per map, whether it makes each of the original's `points` persistent:
@@ -101,12 +103,12 @@ class Correspondence {
       if (maps[k].before.v >= mapOf.size()) mapOf.resize(maps[k].before.v + 1, SIZE_MAX);
       mapOf[maps[k].before.v] = k;
     }
-    std::vector<kernel::FeatureId> owners;
+    std::vector<SubdomainId> owners;
     for (std::size_t i = 0; i < points.size(); ++i) {
       const Vec3& q = points[i];
       before_.owners(q, owners);
-      std::optional<std::optional<kernel::Nature>> nature;  // at q, once asked
-      for (kernel::FeatureId f : owners) {
+      std::optional<std::optional<Nature>> nature;  // at q, once asked
+      for (SubdomainId f : owners) {
         std::size_t k = f.v < mapOf.size() ? mapOf[f.v] : SIZE_MAX;
         if (k == SIZE_MAX) continue;
         Vec3 p = maps[k].forward(q);
@@ -117,29 +119,29 @@ class Correspondence {
     }
     return persistent;
   }
-  void ownersAfter(const Vec3& p, std::vector<kernel::FeatureId>& out) const { after_.owners(p, out); }
+  void ownersAfter(const Vec3& p, std::vector<SubdomainId>& out) const { after_.owners(p, out); }
   // Whether the modified model is additive at a point of these owners.
-  bool additiveAmong(const std::vector<kernel::FeatureId>& ownersOfP) const {
-    return after_.natureOf(ownersOfP) == kernel::Nature::Additive;
+  bool additiveAmong(const std::vector<SubdomainId>& ownersOfP) const {
+    return after_.natureOf(ownersOfP) == Nature::Additive;
   }
 
  private:
   // Whether f is among p's owners, which it leaves in scratch_.
-  bool covers(const kernel::PointQuery& query, kernel::FeatureId f, const Vec3& p) const {
+  bool covers(const SubdomainQuery& query, SubdomainId f, const Vec3& p) const {
     query.owners(p, scratch_);
     return std::find(scratch_.begin(), scratch_.end(), f) != scratch_.end();
   }
-  kernel::PointQuery before_, after_;
-  mutable std::vector<kernel::FeatureId> scratch_;
+  SubdomainQuery before_, after_;
+  mutable std::vector<SubdomainId> scratch_;
 };
 
 // Copycell of a feature earlier in the copy order (rank below `rank`) at p:
 // those are filled already. Leaves p's owners in the modified model in
 // `owners`.
 bool filledBefore(const Correspondence& c, const std::vector<FeatureMap>& maps, const std::vector<std::size_t>& rankOf,
-                  std::size_t rank, const Vec3& p, std::vector<kernel::FeatureId>& owners) {
+                  std::size_t rank, const Vec3& p, std::vector<SubdomainId>& owners) {
   c.ownersAfter(p, owners);
-  for (kernel::FeatureId f : owners) {
+  for (SubdomainId f : owners) {
     std::size_t r = rankOf[f.v];
     if (r < rank && c.persistentAt(maps[r], maps[r].backward(p), owners)) return true;
   }
@@ -174,7 +176,7 @@ std::vector<CopiedNode> copyNodes(const TetMesh& previous, const Domain& domain,
   std::vector<std::size_t> rankOf(afterFeatures, SIZE_MAX);
   for (std::size_t r = 0; r < maps.size(); ++r) rankOf[maps[r].after.v] = r;
   std::vector<CopiedNode> copied;
-  std::vector<kernel::FeatureId> owners;
+  std::vector<SubdomainId> owners;
   for (std::size_t r = 0; r < maps.size(); ++r) {
     const FeatureMap& m = maps[r];
     if (m.volume == 0) continue;
@@ -231,7 +233,7 @@ std::vector<Node> fillNewCells(const Domain& domain, const Correspondence& c, co
   std::array<std::size_t, 3> n{};
   for (int j = 0; j < 3; ++j) n[j] = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(box.size()[j] / cell)));
   Vec3 size{box.size()[0] / n[0], box.size()[1] / n[1], box.size()[2] / n[2]};
-  std::vector<kernel::FeatureId> owners;
+  std::vector<SubdomainId> owners;
   std::vector<Node> fresh;
   for (std::size_t z = 0; z < n[2]; ++z)
     for (std::size_t y = 0; y < n[1]; ++y)
@@ -869,38 +871,20 @@ std::size_t expandFreeSet(std::vector<Node>& nodes, const std::vector<Tet>& tets
 
 namespace {
 
-// Of the same features, the same solid pieces in the same extents.
-bool samePieces(const std::vector<kernel::AnalysisPiece>& a, const std::vector<kernel::AnalysisPiece>& b) {
-  auto same = [](const kernel::AnalysisPiece& p, const kernel::AnalysisPiece& q) {
-    return p.feature.v == q.feature.v && p.dimension == q.dimension && p.local.min == q.local.min &&
-           p.local.max == q.local.max;
-  };
-  return std::equal(a.begin(), a.end(), b.begin(), b.end(), same);
-}
-
-// The point query of the material a remesh copies nodes from or into.
-kernel::PointQuery materialOf(const kernel::Model& model, const kernel::Placement& placement,
-                              const std::vector<kernel::AnalysisPiece>* solids, double tolerance) {
-  return solids ? kernel::PointQuery(model, placement, *solids, tolerance)
-                : kernel::PointQuery(model, placement, tolerance);
-}
-
 }  // namespace
 
-RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Placement& previousPlacement,
-                         const TetMesh& previous, const kernel::Solid& solid, const kernel::Model& model,
-                         const kernel::Placement& placement, const MeshOptions& options, const ProgressFn& progress,
-                         const AnalysisSolids* solids) {
+RemeshResult remeshSolid(const TetMesh& previous, const DomainSource& solid, const DomainChange& change,
+                         const MeshOptions& options, const ProgressFn& progress) {
   RemeshResult result;
   MeshStats& stats = result.stats;
   StageTimer timer(stats);
-  auto fail = [&result](std::string error) {
-    result.error = std::move(error);
+  auto fail = [&result](MeshError code, std::string message) {
+    result.failure = MeshFailure{.code = code, .message = std::move(message)};
     return std::move(result);
   };
-  if (solid.isEmpty()) return fail("the design has no material to mesh");
-  if (previous.tets.empty()) return fail("the previous mesh has no elements");
-  if (!(previous.spacing > 0)) return fail("the previous mesh has no node spacing");
+  if (solid.empty()) return fail(MeshError::NoMaterial, "the design has no material to mesh");
+  if (previous.tets.empty()) return fail(MeshError::PreviousMeshEmpty, "the previous mesh has no elements");
+  if (!(previous.spacing > 0)) return fail(MeshError::PreviousMeshNoSpacing, "the previous mesh has no node spacing");
   stats.modelVolume = solid.volume();
   auto target = nodeTarget(options, result);
   if (!target) return result;
@@ -913,7 +897,7 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   // Its time includes what the remesh spent before it gave up.
   auto meshFromScratch = [&](std::string why) {
     double spent = timer.total();
-    auto full = fromScratch<RemeshResult>(meshSolid(solid, model, placement, options, progress), std::move(why));
+    auto full = fromScratch<RemeshResult>(meshSolid(solid, options, progress), std::move(why));
     full.remesh.seconds += spent;
     return full;
   };
@@ -921,20 +905,19 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   // every node changes, so this is a mesh from scratch.
   if (options.vtm.graded) return meshFromScratch("graded sizing was asked for");
   if (std::abs(asked / previousSpacing - 1) > kDensityTolerance) return meshFromScratch("the node density changed");
-  if (sameFeatures(previousModel, previousPlacement, model, placement) &&
-      (!solids || samePieces(solids->before, solids->after))) {
+  if (change.unchanged) {
     result.mesh = previous;
     result.quality = qualityOf(previous.points, previous.tets);
     result.remesh.unchanged = true;
     result.remesh.reused = previous.points.size();
     stats.spacing = previousSpacing;
-    timer.done("unchanged", previous.points.size(), "nodes reused");
+    timer.done(Stage::Unchanged, previous.points.size(), "nodes reused");
     result.remesh.seconds = stats.seconds = timer.total();
     return result;
   }
   stats.spacing = previousSpacing;
   std::size_t nodes = nodesForSpacing(stats.modelVolume, previousSpacing);
-  auto domain = domainStage(solid, model, placement, nodes, options, result, timer);
+  auto domain = domainStage(solid, nodes, options, result, timer);
   if (!domain) return result;
   // From here a mesh from scratch at the spacing the domain was built at (a
   // remesh at the kept spacing, as the REPL's and the cache's are) is
@@ -947,7 +930,7 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
     MeshResult full;
     full.stats = afterDomain;
     StageTimer rest(full.stats);
-    meshOnDomain(*domain, nodes, model, placement, options, progress, full, rest);
+    meshOnDomain(*domain, nodes, options, progress, full, rest);
     double after = rest.total();
     full.stats.seconds = domainSeconds + after;
     auto fresh = fromScratch<RemeshResult>(std::move(full), std::move(why));
@@ -962,12 +945,10 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
     return meshFromScratchOnDomain("the boundary's node spacing changed (walls changed thickness)");
 
   double tolerance = kTolerance * previousSpacing;
-  Correspondence correspondence(
-      materialOf(previousModel, previousPlacement, solids ? &solids->before : nullptr, tolerance),
-      materialOf(model, placement, solids ? &solids->after : nullptr, tolerance));
-  auto maps = featureMaps(previousModel, previousPlacement, model, placement);
-  std::vector<CopiedNode> copies = copyNodes(previous, *domain, tolerance, correspondence, maps,
-                                               model.features.size());
+  Correspondence correspondence(SubdomainQuery(change.before, tolerance), SubdomainQuery(change.after, tolerance));
+  auto maps = featureMaps(change);
+  std::size_t features = change.after.size();
+  std::vector<CopiedNode> copies = copyNodes(previous, *domain, tolerance, correspondence, maps, features);
   std::vector<Node> all;
   std::vector<std::size_t> origin;
   for (const CopiedNode& c : copies) {
@@ -980,11 +961,11 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   for (std::size_t k = 0; k < copies.size(); ++k) copies[k].node = all[k];
   all.insert(all.end(), added.begin(), added.end());
   double volumePerNode = stats.modelVolume / static_cast<double>(nodes);
-  std::vector<Node> fresh = fillNewCells(*domain, correspondence, maps, model.features.size(), volumePerNode,
+  std::vector<Node> fresh = fillNewCells(*domain, correspondence, maps, features, volumePerNode,
                                          NodeGrid(all, previousSpacing), kFillClearance * previousSpacing,
                                          options.vtm.seed);
   all.insert(all.end(), fresh.begin(), fresh.end());
-  timer.done("copy", copies.size(), "nodes copied");
+  timer.done(Stage::Copy, copies.size(), "nodes copied");
 
   std::optional<NodeGrid> grid;
   grid.emplace(all, kNeighbourhood * previousSpacing);  // cells of a neighbour's step, as most queries reach
@@ -1029,7 +1010,7 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
     else if (layer[i] <= kHaloLayers + expansions) later[layer[i] - kHaloLayers - 1].push_back(all[i]);
     else outside.push_back(all[i]);
   }
-  timer.done("free", inside.size(), "nodes in the local optimisation");
+  timer.done(Stage::Free, inside.size(), "nodes in the local optimisation");
 
   std::size_t expanded = 0;
   // The expansion follows the Delaunay edges of the iteration's interior
@@ -1049,7 +1030,7 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   for (std::size_t e = expanded; e < expansions; ++e)
     optimised.nodes.insert(optimised.nodes.end(), later[e].begin(), later[e].end());
   optimised.nodes.insert(optimised.nodes.end(), outside.begin(), outside.end());
-  timer.done("optimise", optimised.nodes.size(), "nodes");
+  timer.done(Stage::Optimise, optimised.nodes.size(), "nodes");
 
   // Reused: the copied nodes VTM kept fixed (the improvement may still move
   // those of the worst tets, see finishStages).
@@ -1058,23 +1039,23 @@ RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Place
   result.remesh.reused = fixedCount - std::min(fixedCount, added.size());
   result.remesh.moved = moved;
   ReusedConnectivity reused = reusedConnectivity(previous, copies, optimised.nodes, previousSpacing);
-  timer.done("reuse", reused.previous.tets.size(), "previous tets");
-  if (!finishSplicedStages(*domain, optimised, reused, model, placement, options, result, timer)) {
+  timer.done(Stage::Reuse, reused.previous.tets.size(), "previous tets");
+  if (!finishSplicedStages(*domain, optimised, reused, options, result, timer)) {
     // The copied and new nodes could not be meshed (a face that moved in by
     // less than a spacing has lost the boundary nodes it had): the mesher
     // from scratch may still mesh the model.
-    return meshFromScratchOnDomain("the remesh failed: " + result.error);
+    return meshFromScratchOnDomain("the remesh failed: " + result.failure->message);
   }
   if (result.quality.qMin < kLeastWorstQuality) {
-    return meshFromScratchOnDomain("the remesh's worst element has q " + number(result.quality.qMin) + ", below " +
-                                   number(kLeastWorstQuality));
+    return meshFromScratchOnDomain("the remesh's worst element has q " + formatNumber(result.quality.qMin, 3) +
+                                   ", below " + formatNumber(kLeastWorstQuality, 3));
   }
   // Extraction may leave a node out of every element: take it from the
   // new ones first, then from the moved ones.
   std::size_t count = result.mesh->points.size();
   result.remesh.reused = std::min(result.remesh.reused, count);
   result.remesh.moved = std::min(result.remesh.moved, count - result.remesh.reused);
-  result.remesh.fresh = count - result.remesh.reused - result.remesh.moved;
+  result.remesh.created = count - result.remesh.reused - result.remesh.moved;
   result.remesh.seconds = stats.seconds = timer.total();
   return result;
 }

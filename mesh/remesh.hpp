@@ -1,48 +1,47 @@
 // Remeshing after an edit (thesis chapter 6): the mesh of a modified model
 // built from the mesh of the original. Nodes are copied feature by feature
-// through each feature's old inverse and new transformation, the volume no
-// feature can supply is filled with new nodes at the previous density, and
-// VTM then moves only the free nodes (new ones, copied ones near faces
-// between copies of different origin and near persistent-different faces,
-// and two layers around them) with only the boundary samples near them
-// pulling. Extraction, check, improvement and attributes are meshSolid's.
+// through each feature's rigid map from the original to the modified model,
+// the volume no feature can supply is filled with new nodes at the previous
+// density, and VTM then moves only the free nodes (new ones, copied ones near
+// faces between copies of different origin and near persistent-different
+// faces, and two layers around them) with only the boundary samples near
+// them pulling. Extraction, check, improvement and attributes are
+// meshSolid's, around the previous connectivity kept where it still holds.
 #pragma once
 
-#include <cstddef>
 #include <string>
 #include <vector>
 
-#include "kernel/analysis_brep.hpp"
-#include "kernel/model.hpp"
-#include "kernel/placement.hpp"
-#include "kernel/solid.hpp"
+#include "base/geometry.hpp"
+#include "mesh/domain.hpp"
 #include "mesh/mesher.hpp"
-#include "mesh/types.hpp"
-#include "mesh/vtm.hpp"
+#include "mesh/subdomains.hpp"
 
 namespace featc::mesh {
 
-struct RemeshStats {
-  std::size_t reused = 0;  // copied nodes kept fixed throughout
-  std::size_t moved = 0;   // copied nodes freed, so moved by the optimisation
-  std::size_t fresh = 0;   // new nodes (the newcells, splits; all of them when `full`)
-  // The node density asked for differs from the previous mesh's by more than
-  // kDensityTolerance in spacing (or the boundary's spacing does), or graded
-  // sizing is asked for, or the previous mesh has nothing to copy from (a
-  // mixed mesh from solids only), or the change reaches nearly every node,
-  // or the copied nodes could not be meshed: the model was meshed from
-  // scratch and every node is new. `whyFull` says which.
-  bool full = false;
-  std::string whyFull;
-  // Nothing changed: the previous mesh itself, every node reused.
+// A feature present before and after an edit (the same name), and the map
+// of its points from the original to the modified model:
+// M(p) = rotation · p + shift = R_new R_oldᵀ (p − o_old) + o_new.
+struct SubdomainMap {
+  SubdomainId before, after;
+  Rotation rotation = kIdentity;
+  Vec3 shift{0, 0, 0};
+
+  Vec3 forward(const Vec3& p) const;
+  Vec3 backward(const Vec3& p) const;
+};
+
+// What changed between the model a mesh was made of and the modified one,
+// as session/ tells the remesher.
+struct DomainChange {
+  std::vector<SubdomainMap> maps;  // every feature of the modified model present before, in its order
+  // The same features, arguments and frames (and, for an analysis view, the
+  // same pieces): the previous mesh is the mesh.
   bool unchanged = false;
-  std::size_t activeSamples = 0, borderSamples = 0;  // boundary samples that pulled
-  // Thesis 6.8: previous tets kept with their connectivity, and whether the
-  // new tets stayed in the zone around the changes (else the whole mesh was
-  // extracted and improved again).
-  std::size_t keptTets = 0;
-  bool spliced = false;
-  double seconds = 0;  // the whole remesh, as MeshStats::seconds
+  // The features nodes are copied from and into, before and after: the
+  // design's, or an analysis view's solids in the view's extents (plates and
+  // beams owning no points).
+  Subdomains before, after;
 };
 
 struct RemeshResult : MeshResult {
@@ -51,14 +50,15 @@ struct RemeshResult : MeshResult {
 
 // A mesh made from scratch as a remesh's result (a RemeshResult of a
 // MeshResult, a MixedRemeshResult of a MixedMeshResult): every node new.
-// With `whyFull` it stands in for a remesh that did not copy (RemeshStats::full).
+// With `why` it stands in for a remesh that did not copy
+// (RemeshStats::fromScratch).
 template <class Remeshed, class Meshed>
-Remeshed fromScratch(Meshed meshed, std::string whyFull = {}) {
+Remeshed fromScratch(Meshed meshed, std::string why = {}) {
   Remeshed result;
   static_cast<Meshed&>(result) = std::move(meshed);
-  if (result.mesh) result.remesh.fresh = result.mesh->points.size();
-  result.remesh.full = !whyFull.empty();
-  result.remesh.whyFull = std::move(whyFull);
+  if (result.mesh) result.remesh.created = result.mesh->points.size();
+  result.remesh.fromScratch = !why.empty();
+  result.remesh.whyFromScratch = std::move(why);
   result.remesh.seconds = result.stats.seconds;
   return result;
 }
@@ -68,31 +68,13 @@ Remeshed fromScratch(Meshed meshed, std::string whyFull = {}) {
 // volume) above which the model is meshed from scratch.
 inline constexpr double kDensityTolerance = 0.05;
 
-// An analysis view's solid pieces before and after an edit (cli's
-// analysisPieces): a remesh of the view's solids (kernel::solidsOf) copies
-// nodes from and into these, in their analysis extents, and not into the
-// models' plates and beams.
-struct AnalysisSolids {
-  const std::vector<kernel::AnalysisPiece>& before;
-  const std::vector<kernel::AnalysisPiece>& after;
-};
-
-// The mesh of `solid` (the design of `model` placed by `placement`, or with
-// `solids` the solids of its analysis view) from `previous`, the mesh of
-// `previousModel` placed by `previousPlacement` (meshSolid's or
-// remeshSolid's result). `options` as for meshSolid; new nodes get the
-// previous mesh's density. When the copied and new nodes cannot be meshed
-// (the boundary check fails on them), the model is meshed from scratch:
-// failures are meshSolid's.
-RemeshResult remeshSolid(const kernel::Model& previousModel, const kernel::Placement& previousPlacement,
-                         const TetMesh& previous, const kernel::Solid& solid, const kernel::Model& model,
-                         const kernel::Placement& placement, const MeshOptions& options,
-                         const ProgressFn& progress = {}, const AnalysisSolids* solids = nullptr);
-
-// Thesis 6.6: frees every fixed node that shares an edge of `tets` with a
-// free node, except corners and except a step between two boundary nodes
-// that have no interior node as a common neighbour (such an edge may cross
-// the outside of a concave model). Returns the number of nodes freed.
-std::size_t expandFreeSet(std::vector<Node>& nodes, const std::vector<Tet>& tets);
+// The mesh of `solid` (the modified model) from `previous`, the mesh of the
+// original (meshSolid's or remeshSolid's result). `options` as for
+// meshSolid; new nodes get the previous mesh's density. When the copied and
+// new nodes cannot be meshed (the boundary check fails on them), the model
+// is meshed from scratch: failures are meshSolid's, and PreviousMeshEmpty,
+// PreviousMeshNoSpacing.
+RemeshResult remeshSolid(const TetMesh& previous, const DomainSource& solid, const DomainChange& change,
+                         const MeshOptions& options, const ProgressFn& progress = {});
 
 }  // namespace featc::mesh

@@ -10,9 +10,6 @@
 #include <string>
 #include <vector>
 
-#include "kernel/model.hpp"
-#include "kernel/placement.hpp"
-#include "kernel/solid.hpp"
 #include "mesh/domain.hpp"
 #include "mesh/mesher.hpp"
 #include "mesh/remesh.hpp"
@@ -25,9 +22,9 @@ class StageTimer {
  public:
   using Clock = std::chrono::steady_clock;
   explicit StageTimer(MeshStats& stats) : stats_(stats) {}
-  void done(std::string name, std::size_t count, std::string what) {
+  void done(Stage stage, std::size_t count, std::string what) {
     auto now = Clock::now();
-    stats_.stages.push_back({std::move(name), std::chrono::duration<double>(now - last_).count(), count, std::move(what)});
+    stats_.stages.push_back({stage, std::chrono::duration<double>(now - last_).count(), count, std::move(what)});
     last_ = now;
   }
   double total() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
@@ -41,30 +38,26 @@ class StageTimer {
 std::string number(double value);
 
 // The node count `options` asks for over result.stats.modelVolume; empty
-// with result.error set when it is not a valid one.
+// with result.failure set when it is not a valid one.
 std::optional<std::size_t> nodeTarget(const MeshOptions& options, MeshResult& result);
 
 // The boundary triangulation at result.stats.spacing, the checks before
-// optimisation (cusps, too fine for `nodes` nodes; errors name the feature
-// of `model` placed by `placement` there), and the domain. Empty with
-// result.error (and hint) set on failure.
-std::optional<Domain> domainStage(const kernel::Solid& solid, const kernel::Model& model,
-                                  const kernel::Placement& placement, std::size_t nodes, const MeshOptions& options,
+// optimisation (cusps, too fine for `nodes` nodes; failures name the
+// feature there), and the domain. Empty with result.failure set on failure.
+std::optional<Domain> domainStage(const DomainSource& solid, std::size_t nodes, const MeshOptions& options,
                                   MeshResult& result, StageTimer& timer);
 
 // meshSolid after its domain stage: distribution, optimisation and
 // finishStages on `domain`, built by domainStage for `nodes` nodes at
 // result.stats.spacing.
-void meshOnDomain(const Domain& domain, std::size_t nodes, const kernel::Model& model,
-                  const kernel::Placement& placement, const MeshOptions& options, const ProgressFn& progress,
+void meshOnDomain(const Domain& domain, std::size_t nodes, const MeshOptions& options, const ProgressFn& progress,
                   MeshResult& result, StageTimer& timer);
 
 // Extraction, boundary check, improvement, attributes and quality of the
 // optimised nodes into result.mesh and result.quality; false with
-// result.error set on failure.
-bool finishStages(const Domain& domain, const OptimisedNodes& optimised, const kernel::Model& model,
-                  const kernel::Placement& placement, const MeshOptions& options, MeshResult& result,
-                  StageTimer& timer);
+// result.failure set on failure.
+bool finishStages(const Domain& domain, const OptimisedNodes& optimised, const MeshOptions& options,
+                  MeshResult& result, StageTimer& timer);
 
 // What a remesh reused of the previous mesh (thesis 6.8), for
 // finishSplicedStages: see SpliceInput (mesh/splice.hpp). Indices of the
@@ -93,7 +86,6 @@ inline constexpr std::array<SpliceZone, 2> kSpliceZones{{{2, 1}, {8, 6}}};
 // near them checked and the tets around them improved. When the new tets
 // reach the edge of the zone, finishStages on the whole mesh.
 bool finishSplicedStages(const Domain& domain, const OptimisedNodes& optimised, const ReusedConnectivity& reused,
-                         const kernel::Model& model, const kernel::Placement& placement, const MeshOptions& options,
-                         RemeshResult& result, StageTimer& timer);
+                         const MeshOptions& options, RemeshResult& result, StageTimer& timer);
 
 }  // namespace featc::mesh

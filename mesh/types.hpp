@@ -1,12 +1,19 @@
-// Plain geometry vocabulary of the mesher: tetrahedra and triangles over
-// node indices, and the tet geometry every stage needs (points, vectors and
-// boxes are base/geometry.hpp's). CGAL and TetGen types never appear in
-// mesh/ headers; the stages meet through these.
+// The meshes the mesher makes, as plain data, and the element vocabulary
+// every stage shares. CGAL and TetGen types never appear in mesh/ headers;
+// the stages meet through these.
+//
+// Attributes (the contract the writers, the cache and solve/ rely on):
+// every element carries the feature (SubdomainId value, an index into
+// featureNames) whose material it is; every boundary triangle of a tet mesh
+// its design face (an index below faceCount); every node its kind and the
+// design face or model edge it lies on.
 #pragma once
 
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include "base/geometry.hpp"
 
@@ -14,6 +21,58 @@ namespace featc::mesh {
 
 using Tet = std::array<std::uint32_t, 4>;       // node indices, positively oriented
 using Triangle = std::array<std::uint32_t, 3>;  // node indices
+using Segment = std::array<std::uint32_t, 2>;   // node indices along a beam's mid-line
+
+enum class NodeKind : std::uint8_t {
+  Interior,  // pulled by no boundary sample
+  Face,      // pulled by face samples only: lies on a design face
+  Edge,      // pulled by edge samples: lies on a model edge
+  Corner,    // a model corner, added explicitly (thesis 4.3)
+};
+
+bool isBoundary(NodeKind kind);
+
+// A tet mesh of a solid with its named per-element attributes.
+struct TetMesh {
+  std::vector<Vec3> points;
+  std::vector<NodeKind> nodeKind;         // per point
+  // Per point: fixed in the optimisation (a corner; a reused node when
+  // remeshing, which the improvement may still move in a tet below q 0.3).
+  std::vector<bool> nodeFixed;
+  std::vector<std::uint32_t> nodeEntity;  // per point: design face (Face) or curve index (Edge)
+  std::vector<Tet> tets;                  // positively oriented
+  std::vector<std::uint32_t> tetFeature;  // per tet: its feature
+  std::vector<Triangle> boundaryTriangles;   // outward
+  std::vector<std::uint32_t> triangleFace;   // per boundary triangle: design face id
+  std::vector<std::string> featureNames;     // indexed by feature
+  std::uint32_t faceCount = 0;               // design faces
+  // The node spacing h it was meshed at: a remesh keeps its previous mesh's,
+  // so that a chain of edits keeps the density asked for at first.
+  double spacing = 0;
+
+  // Hash of the points' bits and the connectivity: same seed, same value.
+  std::uint64_t fingerprint() const;
+};
+
+// The mesh of an analysis view: one node array shared by the tetrahedra of
+// solid features, the triangles of plates' mid-surfaces and the segments of
+// beams' mid-lines, so that junctions share their nodes.
+struct MixedMesh {
+  std::vector<Vec3> points;
+  std::vector<Tet> tets;                       // positively oriented
+  std::vector<std::uint32_t> tetFeature;       // per tet
+  std::vector<Triangle> triangles;             // on plates' mid-surfaces
+  std::vector<std::uint32_t> triangleFeature;  // per triangle
+  std::vector<Segment> segments;               // on beams' mid-lines
+  std::vector<std::uint32_t> segmentFeature;   // per segment
+  std::vector<std::string> featureNames;       // indexed by feature
+
+  // TetMesh::fingerprint's hash over the points and every element.
+  std::uint64_t fingerprint() const;
+};
+
+// A tet mesh as a mixed mesh (tets only, features kept).
+MixedMesh mixedMeshOf(const TetMesh& mesh);
 
 // Signed volume: positive when d lies on the side of abc that abc's
 // counter-clockwise normal points away from (the orientation of our Tet).

@@ -370,8 +370,6 @@ double Sizing::operator()(const Vec3& x) const {
   return mu;
 }
 
-bool isBoundary(NodeKind kind) { return kind != NodeKind::Interior; }
-
 double nodeSpacing(double volume, std::size_t nodes) {
   return std::cbrt(6.0 * std::numbers::sqrt2 * volume / (5.5 * static_cast<double>(std::max<std::size_t>(nodes, 1))));
 }

@@ -11,38 +11,17 @@
 #include <vector>
 
 #include "mesh/domain.hpp"
+#include "mesh/options.hpp"
+#include "mesh/stats.hpp"
 #include "mesh/types.hpp"
 
 namespace featc::mesh {
-
-enum class NodeKind : std::uint8_t {
-  Interior,  // pulled by no boundary sample
-  Face,      // pulled by face samples only: lies on a design face
-  Edge,      // pulled by edge samples: lies on a model edge
-  Corner,    // a model corner, added explicitly (thesis 4.3)
-};
 
 struct Node {
   Vec3 p{0, 0, 0};
   NodeKind kind = NodeKind::Interior;
   bool fixed = false;                  // never moved by the optimisation
   std::uint32_t entity = UINT32_MAX;   // Face: design face id; Edge: curve index
-};
-
-bool isBoundary(NodeKind kind);
-
-struct VtmOptions {
-  std::size_t nodes = 15000;   // target node count, corners included
-  int iterations = 10;         // optimisation sweeps (thesis 4.1)
-  // Iterations (1-based) in which a node pulled by samples of several model
-  // edges is split (thesis 4.3); each is followed by iterations without.
-  std::vector<int> splitIterations{1, 3, 5};
-  double samplesPerBoundaryNode = 10;  // boundary samples per boundary node
-  std::uint32_t seed = 1;              // same seed, same mesh
-  // Graded sizing (thesis 4.1): the node density follows a sizing field μ
-  // graded by an approximation of the local feature size (see Sizing). When
-  // false μ = 1 everywhere (uniform sizing, the default).
-  bool graded = false;
 };
 
 // The sizing field of graded meshing (thesis 4.1, after Alliez et al. 2005):
@@ -107,14 +86,6 @@ constexpr double kSeedDepth = 0.8;
 // and a grid of 8 times as many cells, each given nodes in proportion to 1/μ³
 // at its centre.
 std::vector<Node> distributeNodes(const Domain& domain, const VtmOptions& options);
-
-struct IterationStats {
-  int iteration = 0;
-  std::size_t nodes = 0, boundaryNodes = 0, splits = 0;
-  double qMin = 0, qMean = 0;  // over the Delaunay tets that have an interior node
-  double seconds = 0;
-};
-using ProgressFn = std::function<void(const IterationStats&)>;
 
 struct OptimisedNodes {
   std::vector<Node> nodes;  // boundary nodes projected onto the boundary

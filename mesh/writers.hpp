@@ -11,7 +11,7 @@
 #include <string>
 
 #include "mesh/mesher.hpp"
-#include "mesh/mixed_mesh.hpp"
+#include "mesh/types.hpp"
 #include "mesh/quality.hpp"
 
 namespace featc::mesh {

@@ -15,8 +15,8 @@
 
 #include "build_info.hpp"  // generated: the commit it is built from
 #include "bench/mesh/peers.hpp"
-#include "cli/allocator.hpp"
-#include "cli/pipeline.hpp"
+#include "session/heap.hpp"
+#include "session/evaluation.hpp"
 #include "mesh/mesher.hpp"
 #include "mesh/quality.hpp"
 #include "mesh/vtm.hpp"
@@ -73,7 +73,7 @@ double since(std::chrono::steady_clock::time_point start) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  featc::cli::setUpHeapForMeshing();  // as featc does
+  featc::session::setUpHeapForMeshing();  // as featc does
   std::vector<std::string> models{"simple", "tool1", "bed3d"};
   std::vector<std::size_t> targets{15000, 100000};
   bool cgal = true;
@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> floors;
   for (const auto& model : models) {
     auto source = std::make_shared<const SourceFile>(SourceFile{model + ".feat", scriptOf(model)});
-    auto e = cli::evaluateScript(source, {.overrides = {}, .buildGeometry = true});
+    auto e = session::evaluateScript(source, {.overrides = {}, .buildGeometry = true});
     if (!e.design) {
       std::cerr << model << ": the design does not build\n";
       return 1;

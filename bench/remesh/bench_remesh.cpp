@@ -21,8 +21,8 @@
 #include <sstream>
 
 #include "build_info.hpp"  // generated: the commit it is built from
-#include "cli/allocator.hpp"
-#include "cli/pipeline.hpp"
+#include "session/heap.hpp"
+#include "session/evaluation.hpp"
 #include "mesh/mesher.hpp"
 #include "mesh/remesh.hpp"
 
@@ -38,13 +38,13 @@ const std::vector<Case> kCases{{"simple", "simple_a", "simple_b"}, {"tool1-ab", 
                                {"tool1-ac", "tool1_a", "tool1_c"}, {"tool2-ab", "tool2_a", "tool2_b"},
                                {"tool2-bc", "tool2_b", "tool2_c"}, {"tool3", "tool3_a", "tool3_b"}};
 
-cli::Evaluation evaluated(const std::string& name) {
+session::Evaluation evaluated(const std::string& name) {
   std::string path = FEATC_SOURCE_DIR "/examples/remesh/" + name + ".feat";
   std::ifstream in(path);
   std::ostringstream text;
   text << in.rdbuf();
   auto source = std::make_shared<const SourceFile>(SourceFile{name + ".feat", text.str()});
-  auto e = cli::evaluateScript(source, {.overrides = {}, .buildGeometry = true});
+  auto e = session::evaluateScript(source, {.overrides = {}, .buildGeometry = true});
   if (!e.design) throw std::runtime_error(path + ": the design does not build");
   return e;
 }
@@ -96,7 +96,7 @@ std::string quality(const mesh::QualityReport& q) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  featc::cli::setUpHeapForMeshing();  // as featc does
+  featc::session::setUpHeapForMeshing();  // as featc does
   std::vector<std::size_t> targets{15000, 100000};
   std::vector<int> iterations{5, 10};
   std::vector<std::string> names;

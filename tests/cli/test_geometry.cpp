@@ -7,7 +7,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "cli/pipeline.hpp"
+#include "session/evaluation.hpp"
 #include "tests/support/script.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -16,8 +16,8 @@ using std::numbers::pi;
 
 namespace {
 
-cli::Evaluation evaluateText(const std::string& text) {
-  auto e = cli::evaluateScript(test::source(text), {});
+session::Evaluation evaluateText(const std::string& text) {
+  auto e = session::evaluateScript(test::source(text), {});
   INFO(text);
   for (const auto& d : e.diagnostics.all()) UNSCOPED_INFO(d.message);
   REQUIRE_FALSE(e.diagnostics.hasErrors());
@@ -25,7 +25,7 @@ cli::Evaluation evaluateText(const std::string& text) {
   return e;
 }
 
-cli::Evaluation evaluateExample(const std::string& name) {
+session::Evaluation evaluateExample(const std::string& name) {
   std::ifstream in(std::string(FEATC_SOURCE_DIR) + "/examples/" + name);
   std::ostringstream text;
   text << in.rdbuf();
@@ -90,7 +90,7 @@ TEST_CASE("the bed's analysis view exports as one shape whose plates share their
   auto e = evaluateExample("bed.feat");
   test::TempDir dir("featc_geometry");
   auto path = dir.file("bed_analysis.step");
-  REQUIRE_FALSE(cli::exportView(e, cli::View::Analysis, path));
+  REQUIRE_FALSE(session::exportView(e, session::View::Analysis, path));
   auto read = kernel::importSolid(path);
   INFO(read.error);
   REQUIRE(read.solid);
@@ -111,7 +111,7 @@ TEST_CASE("a hole through a plate becomes a cut-out of its mid-surface", "[cli][
       "attach h.top to p.top aligned;\n"
       "position h.axis to p.left = 50; position h.axis to p.front = 40;\n";
   auto cut = evaluateText(plate);
-  cli::buildAnalysisGeometry(cut);
+  session::buildAnalysisGeometry(cut);
   REQUIRE(cut.analysisShape);
   CHECK(cut.analysisShape->area() == Approx(100 * 80 - pi * 100).epsilon(1e-9));
   // A blind hole from the top that stops short of the mid-surface leaves it whole.
@@ -120,7 +120,7 @@ TEST_CASE("a hole through a plate becomes a cut-out of its mid-surface", "[cli][
       "hole h(radius = 10, height = 2);\n"
       "attach h.top to p.top aligned;\n"
       "position h.axis to p.left = 50; position h.axis to p.front = 40;\n");
-  cli::buildAnalysisGeometry(blind);
+  session::buildAnalysisGeometry(blind);
   REQUIRE(blind.analysisShape);
   CHECK(blind.analysisShape->area() == Approx(100 * 80).epsilon(1e-9));
 }

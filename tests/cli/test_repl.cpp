@@ -7,7 +7,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/repl.hpp"
-#include "cli/session.hpp"
+#include "session/session.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tests/support/text.hpp"
 
@@ -43,7 +43,7 @@ std::string copyOfExample(const std::string& name) {
   return path.string();
 }
 
-double designValue(const cli::Session& s, const std::string& feature, const std::string& arg) {
+double designValue(const session::Session& s, const std::string& feature, const std::string& arg) {
   return s.current().model.feature(*s.current().model.findFeature(feature)).arg(arg);
 }
 
@@ -64,18 +64,18 @@ TEST_CASE("a design edit re-derives both views", "[cli][repl]") {
 }
 
 TEST_CASE("an analysis edit solves for the parameter the value depends on", "[cli][repl]") {
-  cli::Session s(exampleSource("bed.feat"));
+  session::Session s(exampleSource("bed.feat"));
   REQUIRE(s.loaded());
   auto edit = s.setAnalysis("head.width", 900, std::nullopt);
-  INFO(edit.message);
+  INFO(cli::rejectionText(edit));
   REQUIRE(edit.applied);
-  CHECK(edit.message.find("by W = 920 (exact") != std::string::npos);
+  CHECK(cli::analysisEditText("head.width", 900, *edit.solution).find("by W = 920 (exact") != std::string::npos);
   CHECK(designValue(s, "head", "width") == 920);
   CHECK(designValue(s, "foot", "width") == 920);  // W drives both
 }
 
 TEST_CASE("a dropped dimension is edited in the analysis view", "[cli][repl]") {
-  cli::Session s(exampleSource("bed.feat"));
+  session::Session s(exampleSource("bed.feat"));
   auto edit = s.setAnalysis("base.height", 25, std::nullopt);
   REQUIRE(edit.applied);
   CHECK(s.current().model.params[0].value == 25);  // t
@@ -83,10 +83,10 @@ TEST_CASE("a dropped dimension is edited in the analysis view", "[cli][repl]") {
 
 TEST_CASE("an ambiguous or impossible analysis edit changes nothing and says why",
           "[cli][repl]") {
-  cli::Session s(exampleSource("bed.feat"));
+  session::Session s(exampleSource("bed.feat"));
   auto ambiguous = s.setAnalysis("rail_l.length", 2000, std::nullopt);
   CHECK_FALSE(ambiguous.applied);
-  CHECK(ambiguous.message.find("depends on L, t: say which with 'via NAME'") !=
+  CHECK(cli::rejectionText(ambiguous).find("depends on L, t: say which with 'via NAME'") !=
         std::string::npos);
   auto negative = s.setAnalysis("head.width", -100, std::nullopt);
   CHECK_FALSE(negative.applied);
@@ -94,22 +94,22 @@ TEST_CASE("an ambiguous or impossible analysis edit changes nothing and says why
   CHECK_FALSE(unknown.applied);
   auto badVia = s.setAnalysis("head.width", 900, std::string("nope"));
   CHECK_FALSE(badVia.applied);
-  CHECK(badVia.message.find("'nope' is not a model parameter") != std::string::npos);
+  CHECK(cli::rejectionText(badVia).find("'nope' is not a model parameter") != std::string::npos);
   CHECK_FALSE(s.hasUnsavedEdits());
-  CHECK(s.changes() == "no changes\n");
+  CHECK(cli::changesText(s.changes()) == "no changes\n");
 }
 
 TEST_CASE("via names the parameter to solve for", "[cli][repl]") {
-  cli::Session s(exampleSource("bed.feat"));
+  session::Session s(exampleSource("bed.feat"));
   auto edit = s.setAnalysis("rail_l.length", 2000, std::string("L"));
-  INFO(edit.message);
+  INFO(cli::rejectionText(edit));
   REQUIRE(edit.applied);
   // The rail runs between the head's and foot's mid-surfaces: L - 2t + t.
   CHECK(s.current().model.params[3].value == Approx(2020).epsilon(1e-12));
 }
 
 TEST_CASE("an analysis edit and its inverse restore every design value", "[cli][repl]") {
-  cli::Session s(exampleSource("bed.feat"));
+  session::Session s(exampleSource("bed.feat"));
   auto before = s.current().model;
   REQUIRE(s.setAnalysis("rail_l.height", 250, std::nullopt).applied);  // via h
   CHECK(s.current().model.params[1].value == 260);
@@ -212,11 +212,11 @@ TEST_CASE("an edit that creates conflicting adjustments changes nothing", "[cli]
       "block c(width = 30, length = 40, height = tc);\n"
       "attach c.bottom to a.top; position c.right to a.right = 0; position c.front to a.front = 0;\n"
       "analysis { plate b; plate c; }\n"});
-  cli::Session s(source);
+  session::Session s(source);
   REQUIRE(s.loaded());
   auto edit = s.setDesign("tc", "20");
   CHECK_FALSE(edit.applied);
-  CHECK(edit.message.find("conflicting adjustments of 'a.top'") != std::string::npos);
+  CHECK(cli::rejectionText(edit).find("conflicting adjustments of 'a.top'") != std::string::npos);
   CHECK(s.current().model.params[1].value == 10);
   CHECK_FALSE(s.hasUnsavedEdits());
   CHECK(s.setDesign("tb", "20").applied == false);

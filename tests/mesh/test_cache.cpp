@@ -130,7 +130,7 @@ TEST_CASE("a mixed mesh cache reads back the mesh and what its remesh needs", "[
   REQUIRE(r.solids);
   CHECK(r.solids->fingerprint() == w.solids->fingerprint());
   CHECK(r.solids->nodeKind == w.solids->nodeKind);
-  CHECK(r.error.empty());
+  CHECK_FALSE(r.failure);
 
   MixedMeshResult withoutSolids = w;
   withoutSolids.solids.reset();

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <set>
+#include <stdexcept>
 
 #include "mesh/control_mesh.hpp"
 #include "mesh/domain.hpp"
@@ -12,22 +14,14 @@
 #include "mesh/morton.hpp"
 #include "mesh/node_grid.hpp"
 #include "mesh/vtm.hpp"
-#include "tests/mesh/helpers.hpp"
+#include "tests/mesh/analytic.hpp"
 
 using namespace featc;
 using namespace featc::mesh;
 
 namespace {
 
-Domain boxDomain(double w, double l, double h, double spacing) {
-  auto design = test::designOf("units mm;\nblock b(width = " + std::to_string(w) + ", length = " + std::to_string(l) +
-                               ", height = " + std::to_string(h) + ");\n");
-  auto boundary = kernel::triangulateBoundary(design.solid, 0.01, 0.25);
-  REQUIRE(boundary.boundary);
-  auto domain = makeDomain(*boundary.boundary, {spacing, 10});
-  REQUIRE(domain.domain);
-  return *domain.domain;
-}
+Domain boxDomain(double w, double l, double h, double spacing) { return test::boxDomain({w, l, h}, spacing); }
 
 double distanceToLine(const Vec3& p, const Vec3& a, const Vec3& b) {
   Vec3 d = b - a;
@@ -52,61 +46,6 @@ TEST_CASE("the domain of a box: inside test, closest boundary point, samples and
   for (const auto& s : d.edgeSamples()) length += s.measure;
   CHECK(area == Approx(2 * (10 * 20 + 20 * 30 + 10 * 30)));
   CHECK(length == Approx(4 * (10 + 20 + 30)));
-}
-
-TEST_CASE("a boundary patch finds the closest boundary point the whole boundary's search finds, or says it cannot", "[mesh]") {
-  auto design = test::designOf("units mm;\ncylinder c(radius = 5, height = 20);\n");
-  auto boundary = kernel::triangulateBoundary(design.solid, 0.01, 0.25);
-  REQUIRE(boundary.boundary);
-  auto made = makeDomain(*boundary.boundary, {1, 10});
-  REQUIRE(made.domain);
-  const Domain& d = *made.domain;
-  // About a point on the curved face, where many thin triangles meet.
-  Vec3 centre = d.closestBoundaryPoint({6, 0.5, 7}).point;
-  BoundaryPatch patch = d.patchAround(centre, 0.5);
-  std::size_t answered = 0;
-  for (int i = 0; i < 200; ++i) {
-    double a = 0.1 * i, r = 0.002 * i;
-    Vec3 p = centre + Vec3{r * std::cos(a), r * std::sin(a), r * std::cos(3 * a)};
-    auto near = patch.closest(p);
-    if (!near) continue;
-    ++answered;
-    BoundaryPoint all = d.closestBoundaryPoint(p);
-    CHECK(near->distance == Approx(all.distance).margin(1e-12));
-    CHECK(distance(near->point, all.point) < 1e-9);
-    CHECK(near->face == all.face);
-  }
-  CHECK(answered > 150);
-  // Beyond the patch's box it cannot vouch for its triangles.
-  CHECK_FALSE(patch.closest(centre + Vec3{0.6, 0, 0}));
-  CHECK_FALSE(patch.closest(Vec3{0, 0, 10}));
-}
-
-TEST_CASE("a boundary search finds, along a run of points, the closest points the whole boundary's search finds", "[mesh]") {
-  auto design = test::designOf("units mm;\nblock b(width = 20, length = 10, height = 10);\n"
-                               "cylinder c(radius = 5, height = 20);\nattach c.bottom to b.top;\n"
-                               "position c.axis to b.left = 10;\nposition c.axis to b.front = 5;\n");
-  auto boundary = kernel::triangulateBoundary(design.solid, 0.01, 0.25);
-  REQUIRE(boundary.boundary);
-  auto made = makeDomain(*boundary.boundary, {1, 10});
-  REQUIRE(made.domain);
-  const Domain& d = *made.domain;
-  BoundarySearch search(d, 1);
-  // A spiral about the pin, a walk over the block's top, a jump far off:
-  // never equally close to two faces.
-  std::vector<Vec3> run;
-  for (int i = 0; i < 300; ++i) {
-    double a = 0.05 * i;
-    run.push_back({10 + 5.2 * std::cos(a), 5 + 5.2 * std::sin(a), 28 - 0.05 * i});
-  }
-  for (int i = 0; i < 60; ++i) run.push_back({16 + 0.05 * i, 2 + 0.1 * i, 10.2});
-  run.push_back({30, 5, 5});
-  for (const Vec3& p : run) {
-    BoundaryPoint near = search.closest(p), all = d.closestBoundaryPoint(p);
-    CHECK(near.distance == Approx(all.distance).margin(1e-12));
-    CHECK(distance(near.point, all.point) < 1e-9);
-    CHECK(near.face == all.face);
-  }
 }
 
 TEST_CASE("points in Morton order visit each block of 2×2×2 cells before the next", "[mesh]") {

@@ -19,8 +19,8 @@ namespace featc::test {
 namespace {
 
 
-cli::Evaluation evaluation(const std::string& text) {
-  auto e = cli::evaluateScript(source(text), {.overrides = {}, .buildGeometry = false});
+session::Evaluation evaluation(const std::string& text) {
+  auto e = session::evaluateScript(source(text), {.overrides = {}, .buildGeometry = false});
   INFO(cli::formatDiagnostics(e.diagnostics));
   REQUIRE(e.analysed);
   return e;

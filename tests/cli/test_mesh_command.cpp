@@ -88,8 +88,10 @@ TEST_CASE("featc mesh --view analysis refuses what the mixed mesher cannot do", 
                              "block b(width = 2, length = 2, height = 2);\nattach b.bottom to a.top;\n"
                              "analysis { omit b; }\n";
     Run r = mesh({script, "--view", "analysis", "-o", temporary(".msh")});
-    CHECK(r.code == 2);
+    // A limitation of the model, not a bad command line: located at the feature.
+    CHECK(r.code == 1);
     CHECK_THAT(r.err, Catch::Contains("omitted feature 'b' and has no plates or beams"));
+    CHECK_THAT(r.err, Catch::Contains(script + ":2:7: error: the analysis view"));
     std::filesystem::remove(script);
   }
   SECTION("a beam meeting a solid") {

@@ -11,10 +11,12 @@
 
 #include "cli/commands.hpp"
 #include "cli/mesh_command.hpp"
-#include "cli/meshing.hpp"
+#include "session/meshing.hpp"
 #include "cli/repl.hpp"
-#include "cli/session.hpp"
+#include "session/session.hpp"
 #include "mesh/cache.hpp"
+#include "cli/mesh_report.hpp"
+#include "cli/repl.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tests/support/text.hpp"
 
@@ -159,9 +161,9 @@ TEST_CASE("a remesh whose worst element is below q 0.1 is meshed from scratch in
 
 TEST_CASE("a mesh from scratch in place of a remesh says why", "[remesh][cli]") {
   mesh::RemeshStats stats;
-  stats.full = true;
-  stats.whyFull = "the node density changed";
-  stats.fresh = 5;
+  stats.fromScratch = true;
+  stats.whyFromScratch = "the node density changed";
+  stats.created = 5;
   stats.seconds = 1.5;
   CHECK(cli::remeshSummary(stats) == "meshed from scratch: the node density changed, 5 new nodes in 1.5 s\n");
 }
@@ -347,17 +349,20 @@ TEST_CASE("the REPL remeshes after every edit once it has meshed", "[remesh][rep
 namespace {
 
 // A session over the rib (27 from the front), written to `script`.
-cli::Session ribSession(const std::string& script) {
+// What the REPL prints of a mesh or remesh.
+std::string said(const session::MeshOutcome& outcome) { return cli::meshOutcomeText(outcome, "rib.feat"); }
+
+session::Session ribSession(const std::string& script) {
   writeFile(script, ribScript("27"));
-  cli::Session session(std::make_shared<const SourceFile>(SourceFile{script, readFile(script)}));
+  session::Session session(std::make_shared<const SourceFile>(SourceFile{script, readFile(script)}));
   REQUIRE(session.loaded());
   return session;
 }
 
 // The same, meshed at 2,000 nodes into `out`.
-cli::Session meshedRib(const std::string& script, const std::string& out) {
-  cli::Session session = ribSession(script);
-  cli::MeshRequest request;
+session::Session meshedRib(const std::string& script, const std::string& out) {
+  session::Session session = ribSession(script);
+  session::MeshRequest request;
   request.nodes = 2000;
   REQUIRE(session.meshCurrent(request, out).applied);
   return session;
@@ -369,26 +374,26 @@ TEST_CASE("undo and redo bring back each state's mesh as it was, and a saved ses
           "[remesh][repl]") {
   test::TempDir dir("featc_remesh_undo");
   std::string script = dir.file("rib.feat"), out = dir.file("rib.msh");
-  cli::Session session = meshedRib(script, out);
+  session::Session session = meshedRib(script, out);
   std::string original = readFile(out);
 
   REQUIRE(session.setDesign("rib_h", "20").applied);
   auto edited = session.remeshCurrent();
   REQUIRE(edited.applied);
-  CHECK_THAT(edited.message, Catch::Contains(" moved, "));
+  CHECK_THAT(said(edited), Catch::Contains(" moved, "));
   std::string afterEdit = readFile(out);
   CHECK(afterEdit != original);
 
   REQUIRE(session.undo());
   auto undone = session.remeshCurrent();
   REQUIRE(undone.applied);
-  CHECK_THAT(undone.message, Catch::StartsWith("remeshed: nothing changed, all "));
+  CHECK_THAT(said(undone), Catch::StartsWith("remeshed: nothing changed, all "));
   CHECK(readFile(out) == original);
 
   REQUIRE(session.redo());
   auto redone = session.remeshCurrent();
   REQUIRE(redone.applied);
-  CHECK_THAT(redone.message, Catch::StartsWith("remeshed: nothing changed, all "));
+  CHECK_THAT(said(redone), Catch::StartsWith("remeshed: nothing changed, all "));
   CHECK(readFile(out) == afterEdit);
 
   // Saving over the script makes it the new start; the mesh stays kept.
@@ -397,16 +402,16 @@ TEST_CASE("undo and redo bring back each state's mesh as it was, and a saved ses
   REQUIRE(session.setDesign("rib_h", "25").applied);
   auto afterSave = session.remeshCurrent();
   REQUIRE(afterSave.applied);
-  CHECK_THAT(afterSave.message, Catch::Contains(" moved, "));
+  CHECK_THAT(said(afterSave), Catch::Contains(" moved, "));
 }
 
 TEST_CASE("the session reports each VTM iteration of a mesh and of the remeshes after edits", "[remesh][repl]") {
   test::TempDir dir("featc_remesh_progress");
   std::string script = dir.file("rib.feat");
-  cli::Session session = ribSession(script);
+  session::Session session = ribSession(script);
   std::vector<int> iterations;
   session.setProgress([&](const mesh::IterationStats& s) { iterations.push_back(s.iteration); });
-  cli::MeshRequest request;
+  session::MeshRequest request;
   request.nodes = 2000;
   request.iterations = 6;
   REQUIRE(session.meshCurrent(request, std::nullopt).applied);
@@ -428,8 +433,8 @@ TEST_CASE("the session reports each VTM iteration of a mesh and of the remeshes 
 TEST_CASE("an edit that changes the volume much remeshes at the kept mesh's density", "[remesh][repl]") {
   test::TempDir dir("featc_remesh_density");
   std::string script = dir.file("rib.feat");
-  cli::Session session = ribSession(script);
-  cli::MeshRequest request;
+  session::Session session = ribSession(script);
+  session::MeshRequest request;
   request.nodes = 2000;
   REQUIRE(session.meshCurrent(request, std::nullopt).applied);
 
@@ -437,17 +442,17 @@ TEST_CASE("an edit that changes the volume much remeshes at the kept mesh's dens
   REQUIRE(session.setDesign("w", "130").applied);
   auto wider = session.remeshCurrent();
   REQUIRE(wider.applied);
-  CHECK_THAT(wider.message, Catch::StartsWith("remeshed: ") && Catch::Contains(" moved, "));
+  CHECK_THAT(said(wider), Catch::StartsWith("remeshed: ") && Catch::Contains(" moved, "));
 }
 
 namespace {
 
 // The session's analysis view meshed at `nodes` nodes into `out`: the file written.
-std::string meshAnalysisView(cli::Session& session, const std::string& out, std::size_t nodes) {
+std::string meshAnalysisView(session::Session& session, const std::string& out, std::size_t nodes) {
   REQUIRE(session.loaded());
-  cli::MeshRequest request;
+  session::MeshRequest request;
   request.nodes = nodes;
-  REQUIRE(session.meshCurrent(request, out, cli::View::Analysis).applied);
+  REQUIRE(session.meshCurrent(request, out, session::View::Analysis).applied);
   return readFile(out);
 }
 
@@ -467,36 +472,36 @@ TEST_CASE("an edit that turns the analysis view's last plate into a solid, and b
   test::TempDir dir("featc_remesh_repl_switch");
   std::string script = dir.file("rib.feat"), out = dir.file("rib.vtu");
   writeFile(script, readFile(std::string(FEATC_SOURCE_DIR) + "/examples/rib.feat"));
-  cli::Session session(std::make_shared<const SourceFile>(SourceFile{script, readFile(script)}));
+  session::Session session(std::make_shared<const SourceFile>(SourceFile{script, readFile(script)}));
   std::string plate = meshAnalysisView(session, out, 3000);
 
   REQUIRE(session.setDesign("rib_t", "10").applied);
   auto solid = session.remeshCurrent();
   REQUIRE(solid.applied);
-  CHECK_THAT(solid.message, Catch::StartsWith("meshed from scratch (the analysis view has no plates or beams now)") &&
+  CHECK_THAT(said(solid), Catch::StartsWith("meshed from scratch (the analysis view has no plates or beams now)") &&
                                 Catch::Contains(" tets, q min "));
   CHECK(readFile(out) != plate);
   // The mesh from scratch is the one later remeshes compare with.
-  std::string scratch = secondsAfter(solid.message, "plates or beams now) in ");
-  CHECK(secondsAfter(solid.message, "the last full mesh took ") == scratch);
+  std::string scratch = secondsAfter(said(solid), "plates or beams now) in ");
+  CHECK(secondsAfter(said(solid), "the last full mesh took ") == scratch);
 
   REQUIRE(session.setDesign("rib_h", "30").applied);  // still a solid: the design's remesh
   auto taller = session.remeshCurrent();
   REQUIRE(taller.applied);
-  CHECK_THAT(taller.message, Catch::StartsWith("remeshed: ") && Catch::Contains(" moved, "));
-  CHECK(secondsAfter(taller.message, "the last full mesh took ") == scratch);
+  CHECK_THAT(said(taller), Catch::StartsWith("remeshed: ") && Catch::Contains(" moved, "));
+  CHECK(secondsAfter(said(taller), "the last full mesh took ") == scratch);
 
   REQUIRE(session.setDesign("rib_t", "7").applied);  // a plate again
   auto back = session.remeshCurrent();
   REQUIRE(back.applied);
-  CHECK_THAT(back.message, Catch::StartsWith("meshed from scratch (the analysis view has plates or beams now)") &&
+  CHECK_THAT(said(back), Catch::StartsWith("meshed from scratch (the analysis view has plates or beams now)") &&
                                Catch::Contains(" triangles, "));
-  CHECK(secondsAfter(back.message, "the last full mesh took ") == secondsAfter(back.message, "plates or beams now) in "));
+  CHECK(secondsAfter(said(back), "the last full mesh took ") == secondsAfter(said(back), "plates or beams now) in "));
 
   REQUIRE(session.setDesign("rib_h", "28").applied);  // and the mixed mesh remeshes
   auto lower = session.remeshCurrent();
   REQUIRE(lower.applied);
-  CHECK_THAT(lower.message, Catch::StartsWith("remeshed: ") && Catch::Contains(" triangles, "));
+  CHECK_THAT(said(lower), Catch::StartsWith("remeshed: ") && Catch::Contains(" triangles, "));
 
   for (int i = 0; i < 4; ++i) {
     REQUIRE(session.undo());
@@ -516,19 +521,19 @@ TEST_CASE("an edit that leaves the analysis view solids with an omitted feature 
                       "position bore.axis to body.left = 20;\nposition bore.axis to body.front = 10;\n\nanalysis {\n  omit bore;");
   std::string script = dir.file("rib.feat"), out = dir.file("rib.vtu");
   writeFile(script, text);
-  cli::Session session(std::make_shared<const SourceFile>(SourceFile{script, readFile(script)}));
+  session::Session session(std::make_shared<const SourceFile>(SourceFile{script, readFile(script)}));
   std::string plate = meshAnalysisView(session, out, 2000);
   REQUIRE(session.setDesign("rib_t", "10").applied);
   auto refused = session.remeshCurrent();
   CHECK_FALSE(refused.applied);
-  CHECK_THAT(refused.message, Catch::StartsWith("the remesh failed: ") && Catch::Contains("feature 'bore'"));
+  CHECK_THAT(said(refused), Catch::StartsWith("the remesh failed: ") && Catch::Contains("feature 'bore'"));
   CHECK(readFile(out) == plate);
 }
 
 TEST_CASE("the REPL's mesh -o keeps the cache that featc mesh of the same output remeshes from", "[remesh][repl]") {
   test::TempDir dir("featc_remesh_repl_cache");
   std::string script = dir.file("rib.feat"), out = dir.file("rib.msh");
-  cli::Session session = meshedRib(script, out);
+  session::Session session = meshedRib(script, out);
   REQUIRE(std::filesystem::exists(mesh::meshCachePath(out)));
   REQUIRE(session.setDesign("rib_h", "20").applied);
   REQUIRE(session.remeshCurrent().applied);
@@ -555,7 +560,7 @@ TEST_CASE("the REPL's mesh -o keeps the cache that featc mesh of the same output
     REQUIRE(session.setDesign("rib_h", "25").applied);
     auto remeshed = session.remeshCurrent();
     REQUIRE(remeshed.applied);
-    CHECK_THAT(remeshed.message, Catch::Contains("wrote " + out + "\nwarning: ") &&
+    CHECK_THAT(said(remeshed), Catch::Contains("wrote " + out + "\nwarning: ") &&
                                      Catch::Contains("(the next featc mesh of " + out + " meshes from scratch)"));
     CHECK(readFile(out) != edited);
   }
@@ -576,24 +581,24 @@ TEST_CASE("the REPL meshes the bed's analysis view and remeshes its plates after
   test::TempDir dir("featc_remesh_repl_mixed");
   std::string script = dir.file("bed.feat"), out = dir.file("bed.vtu");
   writeFile(script, readFile(std::string(FEATC_SOURCE_DIR) + "/examples/bed.feat"));
-  cli::Session session(std::make_shared<const SourceFile>(SourceFile{script, readFile(script)}));
+  session::Session session(std::make_shared<const SourceFile>(SourceFile{script, readFile(script)}));
   REQUIRE(session.loaded());
-  auto meshed = session.meshCurrent({}, out, cli::View::Analysis);
+  auto meshed = session.meshCurrent({}, out, session::View::Analysis);
   REQUIRE(meshed.applied);
-  CHECK_THAT(meshed.message, Catch::Contains(" triangles, ") && Catch::Contains("triangle quality min "));
+  CHECK_THAT(said(meshed), Catch::Contains(" triangles, ") && Catch::Contains("triangle quality min "));
   std::string original = readFile(out);
 
   REQUIRE(session.setDesign("W", "950").applied);
   auto wider = session.remeshCurrent();
   REQUIRE(wider.applied);
-  CHECK_THAT(wider.message, Catch::StartsWith("remeshed: ") && Catch::Contains(" moved, ") &&
+  CHECK_THAT(said(wider), Catch::StartsWith("remeshed: ") && Catch::Contains(" moved, ") &&
                                 Catch::Contains(" triangles, ") && Catch::Contains("the last full mesh took "));
   CHECK(readFile(out) != original);
 
   REQUIRE(session.undo());
   auto undone = session.remeshCurrent();
   REQUIRE(undone.applied);
-  CHECK_THAT(undone.message, Catch::StartsWith("remeshed: nothing changed, all "));
+  CHECK_THAT(said(undone), Catch::StartsWith("remeshed: nothing changed, all "));
   CHECK(readFile(out) == original);
   // The session left the cache of its mixed mesh beside the output.
   json again = meshJson({script, "--view", "analysis", "-o", out});
@@ -601,22 +606,22 @@ TEST_CASE("the REPL meshes the bed's analysis view and remeshes its plates after
   CHECK(readFile(out) == original);
 
   SECTION("graded sizing is for tet meshes") {
-    cli::MeshRequest graded;
+    session::MeshRequest graded;
     graded.graded = true;
-    auto refused = session.meshCurrent(graded, std::nullopt, cli::View::Analysis);
+    auto refused = session.meshCurrent(graded, std::nullopt, session::View::Analysis);
     CHECK_FALSE(refused.applied);
-    CHECK_THAT(refused.message, Catch::Contains("--graded applies to tet meshes"));
+    CHECK_THAT(said(refused), Catch::Contains("--graded applies to tet meshes"));
   }
   SECTION("an analysis view of solids that omits a feature is refused") {
     std::string solids = dir.file("solids.feat");
     writeFile(solids, "units mm;\nblock a(width = 10, length = 10, height = 10);\n"
                       "block b(width = 2, length = 2, height = 2);\nattach b.bottom to a.top;\n"
                       "analysis { omit b; }\n");
-    cli::Session other(std::make_shared<const SourceFile>(SourceFile{solids, readFile(solids)}));
+    session::Session other(std::make_shared<const SourceFile>(SourceFile{solids, readFile(solids)}));
     REQUIRE(other.loaded());
-    auto refused = other.meshCurrent({}, std::nullopt, cli::View::Analysis);
+    auto refused = other.meshCurrent({}, std::nullopt, session::View::Analysis);
     CHECK_FALSE(refused.applied);
-    CHECK_THAT(refused.message, Catch::Contains("omitted feature 'b' and has no plates or beams"));
+    CHECK_THAT(said(refused), Catch::Contains("omitted feature 'b' and has no plates or beams"));
     CHECK_FALSE(other.hasMesh());
   }
   SECTION("through standard input, and naming a view it does not know") {

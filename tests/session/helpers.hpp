@@ -1,5 +1,5 @@
-// Mesh test helpers: design solids from scripts and examples, and checks a
-// mesh must pass (positive volumes, corners as nodes, model edges covered).
+// Helpers of the tests that mesh models: design solids from scripts and
+// examples, as the mesher sees them, meshed at a node count.
 #pragma once
 
 #include <algorithm>
@@ -9,8 +9,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "base/analysis_geometry.hpp"
 #include "kernel/solid.hpp"
 #include "mesh/mesher.hpp"
+#include "mesh/remesh.hpp"
+#include "session/solid_domain.hpp"
 #include "tests/support/script.hpp"
 #include "tests/support/text.hpp"
 
@@ -19,7 +22,17 @@ namespace featc::test {
 struct Design {
   Built built;
   kernel::Solid solid;
+
+  // The design as the mesher sees it.
+  session::SolidDomain domain() const {
+    return {solid, session::designSubdomains(built.model, built.placement)};
+  }
 };
+
+// The change from `before` to `after` for the remesher.
+inline mesh::DomainChange changeOf(const Design& before, const Design& after) {
+  return session::designChange(before.built.model, before.built.placement, after.built.model, after.built.placement);
+}
 
 inline Design designOf(std::string text) {
   Built b = build(std::move(text));
@@ -51,8 +64,15 @@ inline mesh::MeshResult meshOf(const Design& d, std::size_t nodes, std::uint32_t
   o.vtm.nodes = nodes;
   o.vtm.seed = seed;
   o.vtm.graded = graded;
-  return mesh::meshSolid(d.solid, d.built.model, d.built.placement, o);
+  return mesh::meshSolid(d.domain(), o);
 }
+
+// A mesh result's failure message; empty when it has a mesh.
+template <class Result>
+std::string messageOf(const Result& result) {
+  return result.failure ? result.failure->message : std::string();
+}
+inline std::string messageOf(const AnalysisGeometryResult& result) { return result.error; }
 
 inline std::set<std::pair<std::uint32_t, std::uint32_t>> meshEdges(const mesh::TetMesh& m) {
   std::set<std::pair<std::uint32_t, std::uint32_t>> edges;

@@ -1,6 +1,6 @@
-// The data flow of DESIGN.md for one script: text -> AST -> model ->
-// placement -> abstractions and adjustments (analysis view) -> design
-// geometry. Each stage runs only when the
+// One script evaluated into its views (docs/architecture.md): text -> AST ->
+// model -> placement -> abstractions and adjustments (analysis view) ->
+// design and analysis BReps, built on demand. Each stage runs only when the
 // ones before it had no errors, so that one mistake is reported once.
 #pragma once
 
@@ -18,7 +18,7 @@
 #include "views/analysis_features.hpp"
 #include "views/analysis_view.hpp"
 
-namespace featc::cli {
+namespace featc::session {
 
 enum class View { Design, Analysis };
 
@@ -71,4 +71,4 @@ const kernel::Solid* viewShape(Evaluation& evaluation, View view);
 // an error message on failure.
 std::optional<std::string> exportView(Evaluation& evaluation, View view, const std::string& path);
 
-}  // namespace featc::cli
+}  // namespace featc::session

@@ -15,21 +15,21 @@
 #include <string>
 #include <vector>
 
-#include "cli/analysis_mesh.hpp"
-#include "cli/pipeline.hpp"
+#include "session/meshing.hpp"
+#include "session/evaluation.hpp"
 #include "base/analysis_geometry.hpp"
 #include "mesh/mixed_mesher.hpp"
 #include "mesh/quality.hpp"
 #include "mesh/writers.hpp"
-#include "tests/mesh/helpers.hpp"
+#include "tests/session/helpers.hpp"
 
 using namespace featc;
 using Geometry = AnalysisGeometry;
 
 namespace {
 
-cli::Evaluation evaluationOf(const std::string& text) {
-  auto e = cli::evaluateScript(test::source(text), {.overrides = {}, .buildGeometry = false});
+session::Evaluation evaluationOf(const std::string& text) {
+  auto e = session::evaluateScript(test::source(text), {.overrides = {}, .buildGeometry = false});
   std::string messages;
   for (const auto& d : e.diagnostics.all()) messages += d.message + "\n";
   INFO(messages);
@@ -38,18 +38,18 @@ cli::Evaluation evaluationOf(const std::string& text) {
   return e;
 }
 
-Geometry geometryOf(cli::Evaluation& e) {
-  const kernel::Solid* shape = cli::viewShape(e, cli::View::Analysis);
+Geometry geometryOf(session::Evaluation& e) {
+  const kernel::Solid* shape = session::viewShape(e, session::View::Analysis);
   REQUIRE(shape);
-  auto g = kernel::describeAnalysisBrep(*shape, e.model, e.placement, cli::analysisPieces(e));
-  INFO(g.error);
+  auto g = kernel::describeAnalysisBrep(*shape, e.model, e.placement, session::analysisPieces(e));
+  INFO(test::messageOf(g));
   REQUIRE(g.geometry);
   return *g.geometry;
 }
 
 mesh::MixedMeshResult meshed(const Geometry& g, mesh::MixedMeshOptions options) {
   auto r = mesh::meshAnalysisView(g, options);
-  INFO(r.error);
+  INFO(test::messageOf(r));
   REQUIRE(r.mesh);
   return r;
 }
@@ -107,7 +107,7 @@ double closestPair(const std::vector<Vec3>& points, double cell) {
 }
 
 // The area of a plate's analysis rectangle (its local box without the flat axis).
-double plateArea(const cli::Evaluation& e, std::uint32_t feature) {
+double plateArea(const session::Evaluation& e, std::uint32_t feature) {
   const auto& local = e.analysis.features[feature].local;
   double area = 1;
   for (int axis = 0; axis < 3; ++axis)
@@ -219,7 +219,7 @@ std::size_t requireConformingJunctions(const Geometry& g, const mesh::MixedMeshR
 }
 
 // Each plate's mesh has its analysis rectangle's area.
-void requirePlateAreas(const cli::Evaluation& e, const Geometry& g, const mesh::MixedMesh& m) {
+void requirePlateAreas(const session::Evaluation& e, const Geometry& g, const mesh::MixedMesh& m) {
   auto area = areaByFeature(m);
   std::set<std::uint32_t> plates;
   for (const auto& face : g.faces) plates.insert(face.feature);
@@ -239,7 +239,7 @@ TEST_CASE("the bed's analysis view: five plates sharing their junction nodes", "
   REQUIRE(plates.size() == 5);
   REQUIRE(g.solids.empty());
 
-  auto r = meshed(g, cli::analysisMeshOptions(e, std::nullopt, std::nullopt, 10, 1));
+  auto r = meshed(g, session::mixedMeshOptions({}, e.abstraction.settings));
   const mesh::MixedMesh& m = *r.mesh;
   CHECK(r.stats.spacing == 25);
   REQUIRE(m.triangles.size() == m.triangleFeature.size());
@@ -321,7 +321,7 @@ TEST_CASE("a plate's edge ending inside another plate is a line of the other's m
 TEST_CASE("a cantilever plate meshes to well-shaped triangles of its area", "[mesh][mixed]") {
   auto e = evaluationOf(cantileverPlate());
   Geometry g = geometryOf(e);
-  auto r = meshed(g, cli::analysisMeshOptions(e, std::nullopt, std::nullopt, 10, 1));
+  auto r = meshed(g, session::mixedMeshOptions({}, e.abstraction.settings));
   CHECK(r.stats.area == Approx(200.0 * 20).epsilon(1e-9));
   CHECK(r.stats.triangleQMin > 0.5);
   // The fixed edge x = 0 carries 20 / 5 + 1 nodes.
@@ -336,7 +336,7 @@ TEST_CASE("a beam meshes to segments of its length", "[mesh][mixed]") {
   Geometry g = geometryOf(e);
   REQUIRE(g.faces.empty());
   REQUIRE(g.edges.size() == 1);
-  auto r = meshed(g, cli::analysisMeshOptions(e, std::nullopt, std::nullopt, 10, 1));
+  auto r = meshed(g, session::mixedMeshOptions({}, e.abstraction.settings));
   const mesh::MixedMesh& m = *r.mesh;
   CHECK(m.segments.size() == 25);
   CHECK(m.triangles.empty());
@@ -451,9 +451,9 @@ TEST_CASE("a small hole keeps eight segments at least", "[mesh][mixed]") {
 TEST_CASE("an analysis view of solids only is meshed by VTM into tets with their features", "[mesh][mixed]") {
   auto e = evaluationOf("units mm;\nblock bar(width = 100, length = 10, height = 10);\n"
                         "analysis { mesh nodes 800; }\n");
-  REQUIRE_FALSE(cli::hasPlatesOrBeams(e));
-  auto r = cli::meshAnalysis(e, cli::analysisMeshOptions(e, std::nullopt, std::nullopt, 10, 1));
-  INFO(r.error);
+  REQUIRE_FALSE(session::hasPlatesOrBeams(e));
+  auto r = session::meshAnalysis(e, session::mixedMeshOptions({}, e.abstraction.settings));
+  INFO(test::messageOf(r));
   REQUIRE(r.mesh);
   const mesh::MixedMesh& m = *r.mesh;
   CHECK(m.triangles.empty());
@@ -465,10 +465,10 @@ TEST_CASE("an analysis view of solids only is meshed by VTM into tets with their
   for (std::uint32_t f : m.tetFeature) CHECK(m.featureNames[f] == "bar");
 }
 
-TEST_CASE("cli::meshAnalysis meshes plates and beams and leaves omitted features out", "[mesh][mixed]") {
+TEST_CASE("session::meshAnalysis meshes plates and beams and leaves omitted features out", "[mesh][mixed]") {
   auto e = evaluationOf(test::example("table") + "analysis { omit lamp; }\n");
-  auto r = cli::meshAnalysis(e, cli::analysisMeshOptions(e, std::nullopt, 10.0, 10, 1));
-  INFO(r.error);
+  auto r = session::meshAnalysis(e, session::mixedMeshOptions({.size = 10.0}, e.abstraction.settings));
+  INFO(test::messageOf(r));
   REQUIRE(r.mesh);
   std::set<std::string> meshed;
   for (std::uint32_t f : r.mesh->triangleFeature) meshed.insert(r.mesh->featureNames[f]);
@@ -551,7 +551,7 @@ std::set<std::uint32_t> junctionNodes(const mesh::MixedMesh& m, double z) {
 // top face along y = `ribY`. Its junction nodes are nodes of the body's
 // boundary on that line, from x = 0 to 100, and the body's tets fill it.
 void checkRibOnBody(const mesh::MixedMeshResult& r, double length, double ribY) {
-  INFO(r.error);
+  INFO(test::messageOf(r));
   REQUIRE(r.mesh);
   const mesh::MixedMesh& m = *r.mesh;
   REQUIRE_FALSE(m.tets.empty());
@@ -598,7 +598,7 @@ void checkRibOnBody(const mesh::MixedMeshResult& r, double length, double ribY) 
 
 TEST_CASE("the rib's plate meets the body's tets at nodes of the body's boundary", "[mesh][mixed]") {
   auto e = evaluationOf(test::example("rib"));
-  auto r = cli::meshAnalysis(e, cli::analysisMeshOptions(e, 3000, std::nullopt, 10, 1));
+  auto r = session::meshAnalysis(e, session::mixedMeshOptions({.nodes = 3000}, e.abstraction.settings));
   REQUIRE(r.mesh);
   CHECK(std::abs(static_cast<double>(r.mesh->points.size()) - 3000) < 300);
   checkRibOnBody(r, 60, 30);
@@ -609,7 +609,7 @@ namespace {
 // The rib's analysis view meshed at `nodes`, and its script with `from`
 // replaced by `to` remeshed from it at its spacing, as the REPL remeshes.
 struct RibEdit {
-  cli::MeshedAnalysis previous, remeshed;
+  session::MeshedAnalysis previous, remeshed;
   std::string edited;  // the script after the edit
   mesh::MixedMeshOptions options;
 };
@@ -617,14 +617,14 @@ struct RibEdit {
 RibEdit ribEdited(std::size_t nodes, const std::string& from, const std::string& to) {
   RibEdit r;
   auto before = evaluationOf(test::example("rib"));
-  r.options = cli::analysisMeshOptions(before, nodes, std::nullopt, 10, 1);
-  r.previous = cli::meshAnalysisToRemesh(before, r.options);
+  r.options = session::mixedMeshOptions({.nodes = nodes}, before.abstraction.settings);
+  r.previous = session::meshAnalysisToRemesh(before, r.options);
   REQUIRE(r.previous.result.mesh);
   REQUIRE(r.previous.result.solids);
   r.edited = test::edited(test::example("rib"), from, to);
   auto after = evaluationOf(r.edited);
   r.options.size = r.previous.result.stats.spacing;
-  r.remeshed = cli::remeshAnalysis(after, r.previous, r.options);
+  r.remeshed = session::remeshAnalysis(after, r.previous, r.options);
   return r;
 }
 
@@ -636,7 +636,7 @@ TEST_CASE("an edit of the rib's analysis view remeshes the body's tets from thei
   auto [previous, remeshed, edited, options] = ribEdited(3000, "param l = 60;", "param l = 70;");
   checkRibOnBody(remeshed.result, 70, 35);
   const mesh::RemeshStats& stats = remeshed.result.remesh;
-  CHECK_FALSE(stats.full);
+  CHECK_FALSE(stats.fromScratch);
   // Most of the body's nodes are its previous ones, in place.
   std::size_t bodyNodes = remeshed.result.solids->points.size();
   CHECK(stats.reused > bodyNodes / 2);
@@ -644,7 +644,7 @@ TEST_CASE("an edit of the rib's analysis view remeshes the body's tets from thei
   std::size_t inPlace = 0;
   for (const auto& p : remeshed.result.solids->points) inPlace += old.count(p);
   CHECK(inPlace > bodyNodes / 2);
-  CHECK(stats.reused + stats.moved + stats.fresh == remeshed.result.mesh->points.size());
+  CHECK(stats.reused + stats.moved + stats.created == remeshed.result.mesh->points.size());
 }
 
 TEST_CASE("a rib whose body grows by three spacings keeps the full mesh's junction spacing and triangle quality",
@@ -656,11 +656,11 @@ TEST_CASE("a rib whose body grows by three spacings keeps the full mesh's juncti
   // 0.9698 (6,000 nodes). They are seeded now as a mesh from scratch seeds
   // its boundary, and the fill keeps the seeds' depth.
   auto [previous, remeshed, edited, options] = ribEdited(6000, "param t = 20;", "param t = 30;");
-  INFO(remeshed.result.error);
+  INFO(test::messageOf(remeshed.result));
   REQUIRE(remeshed.result.mesh);
-  REQUIRE_FALSE(remeshed.result.remesh.full);
+  REQUIRE_FALSE(remeshed.result.remesh.fromScratch);
   auto after = evaluationOf(edited);
-  auto full = cli::meshAnalysis(after, options);
+  auto full = session::meshAnalysis(after, options);
   REQUIRE(full.mesh);
   double junction = static_cast<double>(junctionNodes(*remeshed.result.mesh, 30).size());
   CHECK(junction < 1.1 * static_cast<double>(junctionNodes(*full.mesh, 30).size()));
@@ -675,13 +675,12 @@ TEST_CASE("the mixed mesher reports a solid mesh that fails or lacks the junctio
   SECTION("the solids' mesher fails") {
     auto r = mesh::meshAnalysisView(g, sized(5), [](double, const mesh::TetMesh*) {
       mesh::RemeshResult failed;
-      failed.error = "no luck";
-      failed.hint = "try again";
+      failed.failure = mesh::MeshFailure{.code = mesh::MeshError::CuspCorner, .message = "no luck", .advice = "try again"};
       return failed;
     });
     CHECK_FALSE(r.mesh);
-    CHECK(r.error == "the solids of the analysis view could not be meshed: no luck");
-    CHECK(r.hint == "try again");
+    CHECK(test::messageOf(r) == "the solids of the analysis view could not be meshed: no luck");
+    CHECK(r.failure->advice == "try again");
   }
   SECTION("its mesh has no node at a junction") {
     auto r = mesh::meshAnalysisView(g, sized(5), [](double, const mesh::TetMesh*) {
@@ -690,7 +689,7 @@ TEST_CASE("the mixed mesher reports a solid mesh that fails or lacks the junctio
       return empty;
     });
     CHECK_FALSE(r.mesh);
-    CHECK_THAT(r.error, Catch::Contains("is not a node of the solids' tet mesh"));
+    CHECK_THAT(test::messageOf(r), Catch::Contains("is not a node of the solids' tet mesh"));
   }
 }
 
@@ -709,68 +708,68 @@ TEST_CASE("the mixed mesher refuses what it cannot mesh, with a reason", "[mesh]
   SECTION("a non-positive element size") {
     auto r = mesh::meshAnalysisView(g, sized(-1));
     CHECK_FALSE(r.mesh);
-    CHECK(r.error == "the element size must be a positive number");
+    CHECK(test::messageOf(r) == "the element size must be a positive number");
   }
   SECTION("a zero node count") {
     mesh::MixedMeshOptions o;
     o.nodes = 0;
     auto r = mesh::meshAnalysisView(g, o);
     CHECK_FALSE(r.mesh);
-    CHECK(r.error == "the node count must be positive");
+    CHECK(test::messageOf(r) == "the node count must be positive");
   }
   SECTION("an element size that asks for too many nodes") {
     auto r = mesh::meshAnalysisView(g, sized(0.01));
     CHECK_FALSE(r.mesh);
-    CHECK(r.error.find("gives about 46188022 nodes, more than 10000000") != std::string::npos);
-    CHECK(r.hint.find("larger element size") != std::string::npos);
+    CHECK(test::messageOf(r).find("gives about 46188022 nodes, more than 10000000") != std::string::npos);
+    CHECK(r.failure->code == mesh::MeshError::TooManyNodes);
   }
   SECTION("nothing to mesh") {
     Geometry empty;
     auto r = mesh::meshAnalysisView(empty, sized(1));
-    CHECK(r.error == "the analysis view has nothing to mesh");
+    CHECK(test::messageOf(r) == "the analysis view has nothing to mesh");
   }
   SECTION("a solid beside plates, without a mesher of solids") {
     Geometry withSolid = g;
     withSolid.solids.push_back({0, 1.0});
     auto r = mesh::meshAnalysisView(withSolid, sized(5));
     CHECK_FALSE(r.mesh);
-    CHECK(r.error.find("feature 'p' stays a solid in an analysis view with plates or beams") != std::string::npos);
+    CHECK(test::messageOf(r).find("feature 'p' stays a solid in an analysis view with plates or beams") != std::string::npos);
   }
   // The analysis view of a script meshed at size 5.
   auto meshedScript = [](const std::string& script) {
     auto e = evaluationOf(script);
-    return cli::meshAnalysis(e, cli::analysisMeshOptions(e, std::nullopt, 5.0, 10, 1));
+    return session::meshAnalysis(e, session::mixedMeshOptions({.size = 5.0}, e.abstraction.settings));
   };
   SECTION("a plate lying on a solid's face") {
     auto r = meshedScript("units mm;\nblock a(width = 60, length = 40, height = 20);\n"
                           "plate p(width = 40, length = 40, thickness = 2);\nattach p.bottom to a.top;\n"
                           "position p.left to a.left = 20;\nposition p.front to a.front = 0;\n");
     CHECK_FALSE(r.mesh);
-    CHECK(r.error == "plate 'p' lies on a face of a solid: plates on solids' faces are not meshed yet");
+    CHECK(test::messageOf(r) == "plate 'p' lies on a face of a solid: plates on solids' faces are not meshed yet");
   }
   SECTION("a beam meeting a solid") {
     auto r = meshedScript("units mm;\nblock base(width = 50, length = 50, height = 10);\n"
                           "rod post(radius = 2, height = 40);\nattach post.bottom to base.top;\n"
                           "position post.axis to base.left = 25;\nposition post.axis to base.front = 25;\n");
     CHECK_FALSE(r.mesh);
-    CHECK(r.error == "beam 'post' meets solid 'base': beams meeting solids are not meshed yet");
+    CHECK(test::messageOf(r) == "beam 'post' meets solid 'base': beams meeting solids are not meshed yet");
   }
   SECTION("solids only") {
     Geometry solids;
     solids.featureNames = {"b"};
     solids.solids.push_back({0, 1.0});
     auto r = mesh::meshAnalysisView(solids, sized(5));
-    CHECK(r.error == "the analysis view has only solids, which the tet mesher meshes");
+    CHECK(test::messageOf(r) == "the analysis view has only solids, which the tet mesher meshes");
   }
   SECTION("edges of a face that cross") {
     auto r = mesh::meshAnalysisView(squareFace(0, true), sized(20));
     CHECK_FALSE(r.mesh);
-    CHECK(r.error == "the edges of a face of feature 'p' cross each other");
+    CHECK(test::messageOf(r) == "the edges of a face of feature 'p' cross each other");
   }
   SECTION("a face whose edges leave its plane") {
     auto r = mesh::meshAnalysisView(squareFace(1, false), sized(20));
     CHECK_FALSE(r.mesh);
-    CHECK(r.error == "a face of feature 'p' cannot be meshed: its edges leave its plane");
+    CHECK(test::messageOf(r) == "a face of feature 'p' cannot be meshed: its edges leave its plane");
   }
 }
 
@@ -789,16 +788,16 @@ TEST_CASE("remeshing the bed's unchanged analysis view reuses every node and giv
           "[mesh][mixed][remesh]") {
   auto e = evaluationOf(test::example("bed"));
   Geometry g = geometryOf(e);
-  auto options = cli::analysisMeshOptions(e, std::nullopt, std::nullopt, 10, 1);
+  auto options = session::mixedMeshOptions({}, e.abstraction.settings);
   auto r = meshed(g, options);
   auto again = evaluationOf(test::example("bed"));
   Geometry same = geometryOf(again);
-  auto rr = mesh::remeshAnalysisView(e.model, e.placement, g, r, same, again.model, again.placement, options);
+  auto rr = mesh::remeshAnalysisView(g, r, same, session::designChange(e.model, e.placement, again.model, again.placement), options);
   REQUIRE(rr.mesh);
   CHECK(rr.remesh.unchanged);
-  CHECK_FALSE(rr.remesh.full);
+  CHECK_FALSE(rr.remesh.fromScratch);
   CHECK(rr.remesh.reused == r.mesh->points.size());
-  CHECK(rr.remesh.moved + rr.remesh.fresh == 0);
+  CHECK(rr.remesh.moved + rr.remesh.created == 0);
   CHECK(rr.mesh->points == r.mesh->points);
   CHECK(rr.mesh->triangles == r.mesh->triangles);
   CHECK(rr.edgeNodes == r.edgeNodes);
@@ -807,17 +806,17 @@ TEST_CASE("remeshing the bed's unchanged analysis view reuses every node and giv
 TEST_CASE("remeshing the bed after W changes keeps most plate nodes and still conforms", "[mesh][mixed][remesh]") {
   auto e = evaluationOf(test::example("bed"));
   Geometry g = geometryOf(e);
-  auto options = cli::analysisMeshOptions(e, std::nullopt, std::nullopt, 10, 1);
+  auto options = session::mixedMeshOptions({}, e.abstraction.settings);
   auto r = meshed(g, options);
   auto wider = evaluationOf(bedOfWidth(920));
   Geometry gw = geometryOf(wider);
-  auto rr = mesh::remeshAnalysisView(e.model, e.placement, g, r, gw, wider.model, wider.placement, options);
-  INFO(rr.error);
+  auto rr = mesh::remeshAnalysisView(g, r, gw, session::designChange(e.model, e.placement, wider.model, wider.placement), options);
+  INFO(test::messageOf(rr));
   REQUIRE(rr.mesh);
   const mesh::MixedMesh& m = *rr.mesh;
   CHECK_FALSE(rr.remesh.unchanged);
-  CHECK_FALSE(rr.remesh.full);
-  CHECK(rr.remesh.reused + rr.remesh.moved + rr.remesh.fresh == m.points.size());
+  CHECK_FALSE(rr.remesh.fromScratch);
+  CHECK(rr.remesh.reused + rr.remesh.moved + rr.remesh.created == m.points.size());
   CHECK(rr.remesh.reused > m.points.size() / 2);
   CHECK(rr.remesh.moved > 0);
   // The reused nodes are previous nodes mapped: an unmoved plate's in place,
@@ -849,14 +848,14 @@ TEST_CASE("an edit of the table's legs remeshes its top with a worst triangle ne
   std::string text = test::example("table");
   auto e = evaluationOf(text);
   Geometry g = geometryOf(e);
-  auto options = cli::analysisMeshOptions(e, std::nullopt, std::nullopt, 10, 1);
+  auto options = session::mixedMeshOptions({}, e.abstraction.settings);
   auto r = meshed(g, options);
   auto thicker = evaluationOf(test::edited(text, "param r = 2;", "param r = 2.1;"));
   Geometry gt = geometryOf(thicker);
-  auto rr = mesh::remeshAnalysisView(e.model, e.placement, g, r, gt, thicker.model, thicker.placement, options);
-  INFO(rr.error);
+  auto rr = mesh::remeshAnalysisView(g, r, gt, session::designChange(e.model, e.placement, thicker.model, thicker.placement), options);
+  INFO(test::messageOf(rr));
   REQUIRE(rr.mesh);
-  REQUIRE_FALSE(rr.remesh.full);
+  REQUIRE_FALSE(rr.remesh.fromScratch);
   CHECK(rr.remesh.reused > rr.mesh->points.size() / 2);
   auto full = meshed(gt, options);
   CHECK(rr.stats.triangleQMin > full.stats.triangleQMin - 0.06);
@@ -866,18 +865,19 @@ namespace {
 
 // VTM of an evaluation's analysis solids from scratch at the mixed mesher's
 // h; a remesh from a previous mesh of them fails.
-mesh::SolidMesher solidsFromScratchOnly(cli::Evaluation& e) {
-  auto solids = kernel::solidsOf(*cli::viewShape(e, cli::View::Analysis));
+mesh::SolidMesher solidsFromScratchOnly(session::Evaluation& e) {
+  auto solids = kernel::solidsOf(*session::viewShape(e, session::View::Analysis));
   REQUIRE(solids);
   return [&e, solids = *solids](double h, const mesh::TetMesh* previous) {
     mesh::RemeshResult r;
     if (previous) {
-      r.error = "no luck";
+      r.failure = mesh::MeshFailure{.code = mesh::MeshError::BoundaryNotRecovered, .message = "no luck"};
       return r;
     }
     mesh::MeshOptions options;
     options.size = h;
-    return mesh::fromScratch<mesh::RemeshResult>(mesh::meshSolid(solids, e.model, e.placement, options));
+    session::SolidDomain domain(solids, session::designSubdomains(e.model, e.placement));
+    return mesh::fromScratch<mesh::RemeshResult>(mesh::meshSolid(domain, options));
   };
 }
 
@@ -890,13 +890,12 @@ TEST_CASE("a remesh of the analysis view whose solids cannot be remeshed is mesh
   Geometry g = geometryOf(before), longer = geometryOf(after);
   auto previous = mesh::meshAnalysisView(g, sized(5), solidsFromScratchOnly(before));
   REQUIRE(previous.solids);
-  auto rr = mesh::remeshAnalysisView(before.model, before.placement, g, previous, longer, after.model, after.placement,
-                                     sized(5), solidsFromScratchOnly(after));
-  INFO(rr.error);
+  auto rr = mesh::remeshAnalysisView(g, previous, longer, session::designChange(before.model, before.placement, after.model, after.placement), sized(5), solidsFromScratchOnly(after));
+  INFO(test::messageOf(rr));
   REQUIRE(rr.mesh);
-  CHECK(rr.remesh.full);
-  CHECK(rr.remesh.whyFull == "the remesh failed: the solids of the analysis view could not be meshed: no luck");
-  CHECK(rr.remesh.fresh == rr.mesh->points.size());
+  CHECK(rr.remesh.fromScratch);
+  CHECK(rr.remesh.whyFromScratch == "the remesh failed: the solids of the analysis view could not be meshed: no luck");
+  CHECK(rr.remesh.created == rr.mesh->points.size());
   CHECK(rr.mesh->points == mesh::meshAnalysisView(longer, sized(5), solidsFromScratchOnly(after)).mesh->points);
 }
 
@@ -905,14 +904,14 @@ TEST_CASE("remeshing the analysis view at another density meshes from scratch; a
   auto e = evaluationOf(test::example("bed"));
   Geometry g = geometryOf(e);
   auto r = meshed(g, sized(25));
-  auto coarser = mesh::remeshAnalysisView(e.model, e.placement, g, r, g, e.model, e.placement, sized(30));
+  auto coarser = mesh::remeshAnalysisView(g, r, g, session::designChange(e.model, e.placement, e.model, e.placement), sized(30));
   REQUIRE(coarser.mesh);
-  CHECK(coarser.remesh.full);
-  CHECK(coarser.remesh.fresh == coarser.mesh->points.size());
+  CHECK(coarser.remesh.fromScratch);
+  CHECK(coarser.remesh.created == coarser.mesh->points.size());
   CHECK(coarser.mesh->points == meshed(g, sized(30)).mesh->points);
 
   mesh::MixedMeshResult empty;
-  auto failed = mesh::remeshAnalysisView(e.model, e.placement, g, empty, g, e.model, e.placement, sized(25));
+  auto failed = mesh::remeshAnalysisView(g, empty, g, session::designChange(e.model, e.placement, e.model, e.placement), sized(25));
   CHECK_FALSE(failed.mesh);
-  CHECK(failed.error == "the previous mesh has no nodes");
+  CHECK(test::messageOf(failed) == "the previous mesh has no nodes");
 }

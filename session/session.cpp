@@ -1,4 +1,4 @@
-#include "cli/session.hpp"
+#include "session/session.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -8,23 +8,25 @@
 
 #include "base/atomic_file.hpp"
 #include "base/number.hpp"
-#include "cli/report.hpp"
 #include "grammar/parse.hpp"
 #include "kernel/expression.hpp"
 #include "mesh/writers.hpp"
 #include "views/inverse_edit.hpp"
 
-namespace featc::cli {
+namespace featc::session {
 
 namespace {
 
+// The expression of an edit; null with its syntax errors in `diagnostics`.
 grammar::ExprPtr parseEditExpression(const std::string& target, const std::string& text,
-                                     std::string& problem) {
+                                     Diagnostics& diagnostics) {
   auto source = std::make_shared<const SourceFile>(SourceFile{"set " + target, text});
   auto parsed = grammar::parseExpression(source);
-  if (parsed.diagnostics.hasErrors()) problem = formatDiagnostics(parsed.diagnostics);
+  if (parsed.diagnostics.hasErrors()) diagnostics = parsed.diagnostics;
   return parsed.expr;
 }
+
+EditOutcome rejected(std::string problem) { return {false, std::move(problem), {}, std::nullopt}; }
 
 void collectParams(const grammar::Expr& e, std::set<std::string>& names) {
   if (e.kind == grammar::Expr::Kind::Param) names.insert(e.name);
@@ -41,21 +43,18 @@ std::size_t offsetOf(const SourceFile& file, SourceLoc loc) {
   return offset + loc.col - 1;
 }
 
-std::string featureChanges(const Evaluation& before, const Evaluation& after, std::uint32_t i) {
+// The arguments of feature i that the edits changed, in either view.
+void featureChanges(const Evaluation& before, const Evaluation& after, std::uint32_t i, std::vector<Change>& out) {
   const auto& was = before.model.features[i];
   const auto& is = after.model.features[i];
   auto wasAnalysis = views::analysisDims(was, before.analysis.features[i]);
   auto isAnalysis = views::analysisDims(is, after.analysis.features[i]);
-  std::string text;
   for (std::size_t a = 0; a < is.args.size(); ++a) {
     double d0 = was.args[a].value, d1 = is.args[a].value;
     double a0 = wasAnalysis[a].second, a1 = isAnalysis[a].second;
     if (d0 == d1 && a0 == a1) continue;
-    text += "  " + is.name + "." + is.args[a].name + ": design " + formatNumber(d0) +
-            " -> " + formatNumber(d1) + ", analysis " + formatNumber(a0) + " -> " +
-            formatNumber(a1) + "\n";
+    out.push_back({is.name + "." + is.args[a].name, false, d0, d1, a0, a1});
   }
-  return text;
 }
 
 }  // namespace
@@ -71,28 +70,30 @@ Evaluation& Session::withShape(View view) {
   return current_;
 }
 
-std::optional<Evaluation> Session::evaluateWith(const Edits& edits, std::string& problem) const {
+// The script with `edits`; none when it has errors, which `outcome` then holds.
+std::optional<Evaluation> Session::evaluateWith(const Edits& edits, EditOutcome& outcome) const {
   std::vector<kernel::Override> overrides;
   for (const auto& [target, text] : edits) {
-    auto expr = parseEditExpression(target, text, problem);
+    auto expr = parseEditExpression(target, text, outcome.diagnostics);
     if (!expr) return std::nullopt;
     overrides.push_back({target, expr});
   }
   auto e = evaluateParsed(script_, {.overrides = overrides, .buildGeometry = false});
   if (e.diagnostics.hasErrors()) {
-    problem = formatDiagnostics(e.diagnostics);
+    outcome.problem = "the edit was not made:";
+    outcome.diagnostics = std::move(e.diagnostics);
     return std::nullopt;
   }
   return e;
 }
 
-EditOutcome Session::commit(Edits edits, Evaluation evaluation, std::string message) {
+EditOutcome Session::commit(Edits edits, Evaluation evaluation, std::optional<AnalysisSolution> solution) {
   undo_.push_back(leave());
   redo_.clear();
   forgetOldMeshes();
   edits_ = std::move(edits);
   current_ = std::move(evaluation);
-  return {true, std::move(message)};
+  return {true, {}, {}, std::move(solution)};
 }
 
 Session::State Session::leave() const { return {edits_, mesh_ ? mesh_->from : Remeshable{}}; }
@@ -112,14 +113,14 @@ void Session::forgetOldMeshes() {
 
 EditOutcome Session::setDesign(const std::string& target, const std::string& expression) {
   if (!kernel::findOverrideTarget(script_, target))
-    return {false, "no parameter or feature argument '" + target + "' in " + source_->path};
-  std::string problem;
-  if (!parseEditExpression(target, expression, problem)) return {false, problem};
+    return rejected("no parameter or feature argument '" + target + "' in " + source_->path);
+  EditOutcome outcome;
+  if (!parseEditExpression(target, expression, outcome.diagnostics)) return outcome;
   Edits edits = edits_;
   edits[target] = expression;
-  auto e = evaluateWith(edits, problem);
-  if (!e) return {false, "the edit was not made:\n" + problem};
-  return commit(std::move(edits), std::move(*e), target + " = " + expression);
+  auto e = evaluateWith(edits, outcome);
+  if (!e) return outcome;
+  return commit(std::move(edits), std::move(*e));
 }
 
 // The design value an analysis edit changes: `via NAME`, the feature
@@ -136,8 +137,8 @@ std::optional<std::string> Session::designTargetFor(const std::string& target,
     return via;
   }
   grammar::ExprPtr edited;
-  if (auto it = edits_.find(target); it != edits_.end())
-    edited = parseEditExpression(target, it->second, problem);
+  Diagnostics ignored;  // a kept edit parsed when it was made
+  if (auto it = edits_.find(target); it != edits_.end()) edited = parseEditExpression(target, it->second, ignored);
   const grammar::Expr* expr = edited ? edited.get() : kernel::findOverrideTarget(script_, target);
   if (expr->kind == grammar::Expr::Kind::Number) return target;
   std::set<std::string> params;
@@ -157,11 +158,11 @@ EditOutcome Session::setAnalysis(const std::string& target, double value,
   auto feature = dot == std::string::npos ? std::nullopt
                                           : current_.model.findFeature(target.substr(0, dot));
   if (!feature || !kernel::findOverrideTarget(script_, target))
-    return {false, "no feature argument '" + target + "' in " + source_->path};
+    return rejected("no feature argument '" + target + "' in " + source_->path);
   std::string arg = target.substr(dot + 1);
   std::string problem;
   auto design = designTargetFor(target, via, problem);
-  if (!design) return {false, "the edit was not made: " + problem};
+  if (!design) return rejected("the edit was not made: " + problem);
 
   double start = design->find('.') == std::string::npos
                      ? current_.model.params[current_.model.findParam(*design)->v].value
@@ -170,30 +171,30 @@ EditOutcome Session::setAnalysis(const std::string& target, double value,
       [&](double x) -> std::optional<double> {
         Edits trial = edits_;
         trial[*design] = formatEditValue(x);
-        std::string ignored;
+        EditOutcome ignored;
         auto e = evaluateWith(trial, ignored);
         if (!e) return std::nullopt;
         return views::analysisValue(e->model.feature(*feature), e->analysis.feature(*feature), arg);
       },
       start, value};
   auto solution = views::solveInverse(inverse);
-  if (!solution.x) return {false, "the edit was not made: " + solution.failure};
+  if (!solution.x) return rejected("the edit was not made: " + solution.failure);
 
   Edits edits = edits_;
   edits[*design] = formatEditValue(*solution.x);
-  auto e = evaluateWith(edits, problem);
-  if (!e) return {false, "the edit was not made:\n" + problem};
-  const char* method = solution.method == views::InverseSolution::Method::Exact ? "exact" : "nlopt";
+  EditOutcome outcome;
+  auto e = evaluateWith(edits, outcome);
+  if (!e) return outcome;
   return commit(std::move(edits), std::move(*e),
-                "analysis " + target + " = " + formatNumber(value) + " by " + *design +
-                    " = " + formatEditValue(*solution.x) + " (" + method + ", " +
-                    std::to_string(solution.evaluations) + " derivations)");
+                AnalysisSolution{*design, *solution.x,
+                                 solution.method == views::InverseSolution::Method::Exact,
+                                 solution.evaluations});
 }
 
 bool Session::undo() {
   if (undo_.empty()) return false;
-  std::string problem;
-  auto e = evaluateWith(undo_.back().edits, problem);
+  EditOutcome ignored;
+  auto e = evaluateWith(undo_.back().edits, ignored);
   if (!e) return false;  // every state in the history was valid when made
   redo_.push_back(leave());
   State state = std::move(undo_.back());
@@ -204,8 +205,8 @@ bool Session::undo() {
 
 bool Session::redo() {
   if (redo_.empty()) return false;
-  std::string problem;
-  auto e = evaluateWith(redo_.back().edits, problem);
+  EditOutcome ignored;
+  auto e = evaluateWith(redo_.back().edits, ignored);
   if (!e) return false;
   undo_.push_back(leave());
   State state = std::move(redo_.back());
@@ -214,17 +215,14 @@ bool Session::redo() {
   return true;
 }
 
-std::string Session::changes() const {
-  std::string text;
+std::vector<Change> Session::changes() const {
+  std::vector<Change> changes;
   for (std::size_t p = 0; p < current_.model.params.size(); ++p) {
     double was = original_.model.params[p].value, is = current_.model.params[p].value;
-    if (was != is)
-      text += "  param " + current_.model.params[p].name + ": " + formatNumber(was) +
-              " -> " + formatNumber(is) + "\n";
+    if (was != is) changes.push_back({current_.model.params[p].name, true, was, is, 0, 0});
   }
-  for (std::uint32_t f = 0; f < current_.model.features.size(); ++f)
-    text += featureChanges(original_, current_, f);
-  return text.empty() ? "no changes\n" : text;
+  for (std::uint32_t f = 0; f < current_.model.features.size(); ++f) featureChanges(original_, current_, f, changes);
+  return changes;
 }
 
 std::string Session::editedText() const {
@@ -258,10 +256,6 @@ std::optional<std::string> Session::save(const std::optional<std::string>& path)
 
 namespace {
 
-std::string failureMessage(const std::string& error, const std::string& hint) {
-  return error + (hint.empty() ? "" : "\n  hint: " + hint);
-}
-
 // The options of the analysis view's other mesher, for an edit that moves
 // the view to it: the same spacing, iterations and seed.
 mesh::MixedMeshOptions mixedOptionsOf(const mesh::MeshOptions& vtm) {
@@ -284,40 +278,56 @@ mesh::MeshOptions designOptionsOf(const mesh::MixedMeshOptions& mixed) {
 
 }  // namespace
 
-std::optional<std::string> Session::keep(const mesh::RemeshResult& result, std::string& report) {
+bool Session::keep(const mesh::RemeshResult& result, MeshOutcome& outcome) {
   mesh_->from = std::make_shared<const MeshedDesign>(keepMesh(current_, result));
-  if (!mesh_->output) return std::nullopt;
-  return writeKept(*result.mesh, *result.mesh, report);
+  if (!mesh_->output) return true;
+  return writeKept(*result.mesh, *result.mesh, outcome);
 }
 
-std::optional<std::string> Session::keep(MeshedAnalysis meshed, std::string& report) {
+bool Session::keep(MeshedAnalysis meshed, MeshOutcome& outcome) {
   auto kept = std::make_shared<const MeshedAnalysis>(std::move(meshed));
   mesh_->from = kept;
-  if (!mesh_->output) return std::nullopt;
-  return writeKept(*kept->result.mesh, static_cast<const mesh::MixedMeshResult&>(kept->result), report);
+  if (!mesh_->output) return true;
+  return writeKept(*kept->result.mesh, static_cast<const mesh::MixedMeshResult&>(kept->result), outcome);
 }
 
 // Beside the mesh, the cache that `featc mesh` of the same output remeshes
 // from, as after `featc mesh` itself: of the session's script with its
 // edits. Failing to write it is a warning, as there.
 template <class Mesh>
-std::optional<std::string> Session::writeKept(const Mesh& mesh, mesh::CachedMesh cached, std::string& report) const {
+bool Session::writeKept(const Mesh& mesh, mesh::CachedMesh cached, MeshOutcome& outcome) const {
   const std::string& output = *mesh_->output;
-  if (auto problem = mesh::writeMesh(mesh, output, *mesh::meshFormatFor(output))) return problem;
-  report += "wrote " + output + "\n";
+  if (auto problem = mesh::writeMesh(mesh, output, *mesh::meshFormatFor(output))) {
+    outcome.problem = *problem;
+    return false;
+  }
+  outcome.wrote = output;
   mesh::MeshCache cache{source_->path, editedText(), mesh_->cacheSettings, std::move(cached)};
-  if (auto problem = mesh::writeMeshCache(cache, mesh::meshCachePath(output)))
-    report += "warning: " + *problem + " (the next featc mesh of " + output + " meshes from scratch)\n";
-  return std::nullopt;
+  if (auto problem = mesh::writeMeshCache(cache, mesh::meshCachePath(output))) outcome.cacheWarning = *problem;
+  return true;
 }
 
-EditOutcome Session::meshCurrent(const MeshRequest& request, const std::optional<std::string>& output, View view) {
+namespace {
+
+MeshOutcome refusedBecause(std::string problem) {
+  MeshOutcome outcome;
+  outcome.problem = std::move(problem);
+  return outcome;
+}
+
+}  // namespace
+
+MeshOutcome Session::meshCurrent(const MeshRequest& request, const std::optional<std::string>& output, View view) {
   if (output && !mesh::meshFormatFor(*output))
-    return {false, "unknown mesh format of '" + *output + "' (use .msh, .vtu or .mesh)"};
+    return refusedBecause("unknown mesh format of '" + *output + "' (use .msh, .vtu or .mesh)");
   bool mixed = view == View::Analysis && hasPlatesOrBeams(current_);
   if (view == View::Analysis && !mixed)
-    if (auto problem = omittedFromSolidView(current_)) return {false, *problem};
-  EditOutcome outcome =
+    if (auto refusal = omittedFromSolidView(current_)) {
+      MeshOutcome outcome;
+      outcome.refusal = std::move(refusal);
+      return outcome;
+    }
+  MeshOutcome outcome =
       mixed ? meshMixedView(request, output) : meshDesignView(request, output, view == View::Analysis);
   if (!outcome.applied) return outcome;
   // The history's meshes were made with other options, or by another mesh.
@@ -329,78 +339,93 @@ EditOutcome Session::meshCurrent(const MeshRequest& request, const std::optional
 // Edits remesh at the new mesh's density, as the thesis remeshes: a node
 // count asked for holds for this design, and an edit that changes the
 // volume (or area) by more than some 16 % would otherwise mesh from scratch.
-EditOutcome Session::meshDesignView(const MeshRequest& request, const std::optional<std::string>& output,
+MeshOutcome Session::meshDesignView(const MeshRequest& request, const std::optional<std::string>& output,
                                     bool analysis) {
   auto options = meshOptions(request, current_.abstraction.settings);
+  MeshOutcome outcome;
   auto result = meshDesign(current_, options, nullptr, progress_);
-  if (!result.mesh) return {false, failureMessage(result.error, result.hint)};
+  if (!result.mesh) {
+    outcome.failure = std::move(result.failure);
+    return outcome;
+  }
   if (!options.vtm.graded) options.size = result.stats.spacing;
   View view = analysis ? View::Analysis : View::Design;
   mesh_ = KeptMesh{{}, options, mixedOptionsOf(options), output, cacheSettings(view, request), result.stats.seconds,
                    analysis};  // keep() fills in the mesh
-  std::string message = meshSummary(current_.source->path, result);
-  if (auto problem = keep(result, message)) return {false, *problem};
-  return {true, message};
+  outcome.fullSeconds = result.stats.seconds;
+  outcome.applied = keep(result, outcome);
+  outcome.tets = std::move(result);
+  return outcome;
 }
 
-EditOutcome Session::meshMixedView(const MeshRequest& request, const std::optional<std::string>& output) {
+MeshOutcome Session::meshMixedView(const MeshRequest& request, const std::optional<std::string>& output) {
   if (request.graded)
-    return {false, "--graded applies to tet meshes; the analysis view of '" + current_.source->path +
-                       "' has plates or beams"};
-  auto options = analysisMeshOptions(current_, request.nodes, request.size, request.iterations, request.seed);
+    return refusedBecause("--graded applies to tet meshes; the analysis view of '" + current_.source->path +
+                          "' has plates or beams");
+  auto options = mixedMeshOptions(request, current_.abstraction.settings);
   MeshedAnalysis meshed = meshAnalysisToRemesh(current_, options);
-  if (!meshed.result.mesh) return {false, failureMessage(meshed.result.error, meshed.result.hint)};
+  MeshOutcome outcome;
+  if (!meshed.result.mesh) {
+    outcome.failure = std::move(meshed.result.failure);
+    return outcome;
+  }
   options.size = meshed.result.stats.spacing;  // edits remesh at this density, as meshDesignView's
   mesh_ = KeptMesh{{}, designOptionsOf(options), options, output, cacheSettings(View::Analysis, request),
                    meshed.result.stats.seconds, true};  // keep() fills in the mesh
-  std::string message = mixedMeshSummary(current_.source->path, meshed.result);
-  if (auto problem = keep(std::move(meshed), message)) return {false, *problem};
-  return {true, message};
+  outcome.fullSeconds = meshed.result.stats.seconds;
+  outcome.mixed = meshed.result;
+  outcome.applied = keep(std::move(meshed), outcome);
+  return outcome;
 }
 
-EditOutcome Session::remeshCurrent() {
+MeshOutcome Session::remeshCurrent() {
+  MeshOutcome outcome = remeshKept();
+  outcome.afterEdit = true;
+  return outcome;
+}
+
+MeshOutcome Session::remeshKept() {
   auto* analysis = std::get_if<std::shared_ptr<const MeshedAnalysis>>(&mesh_->from);
   auto* design = std::get_if<std::shared_ptr<const MeshedDesign>>(&mesh_->from);
   if (mesh_->analysis && hasPlatesOrBeams(current_)) return remeshMixed(analysis ? analysis->get() : nullptr);
   if (mesh_->analysis)
-    if (auto problem = omittedFromSolidView(current_)) return {false, "the remesh failed: " + *problem};
+    if (auto refusal = omittedFromSolidView(current_)) {
+      MeshOutcome outcome;
+      outcome.refusal = std::move(refusal);
+      return outcome;
+    }
   return remeshDesign(design ? design->get() : nullptr);
 }
 
-EditOutcome Session::remeshDesign(const MeshedDesign* previous) {
+MeshOutcome Session::remeshDesign(const MeshedDesign* previous) {
+  MeshOutcome outcome;
   auto result = meshDesign(current_, mesh_->options, previous, progress_);
-  if (!result.mesh) return {false, "the remesh failed: " + failureMessage(result.error, result.hint)};
-  std::ostringstream message;
-  message.precision(4);
-  const mesh::QualityReport& q = result.quality;
-  if (previous) message << remeshSummary(result.remesh);
-  else message << "meshed from scratch (the analysis view has no plates or beams now) in " << result.stats.seconds << " s\n";
-  if (!previous || result.remesh.full) mesh_->fullSeconds = result.stats.seconds;
-  message << "  " << result.mesh->points.size() << " nodes, " << result.mesh->tets.size()
-          << " tets, q min " << q.qMin << " mean " << q.qMean << "; the last full mesh took " << mesh_->fullSeconds
-          << " s\n";
-  std::string report = message.str();
-  if (auto problem = keep(result, report)) return {false, *problem};
-  return {true, report};
+  if (!result.mesh) {
+    outcome.failure = std::move(result.failure);
+    return outcome;
+  }
+  if (!previous || result.remesh.fromScratch) mesh_->fullSeconds = result.stats.seconds;
+  outcome.remeshed = previous != nullptr;
+  outcome.fullSeconds = mesh_->fullSeconds;
+  outcome.applied = keep(result, outcome);
+  outcome.tets = std::move(result);
+  return outcome;
 }
 
-EditOutcome Session::remeshMixed(const MeshedAnalysis* previous) {
+MeshOutcome Session::remeshMixed(const MeshedAnalysis* previous) {
   MeshedAnalysis meshed = previous ? remeshAnalysis(current_, *previous, mesh_->mixedOptions)
                                    : meshAnalysisToRemesh(current_, mesh_->mixedOptions);
-  const mesh::MixedRemeshResult& r = meshed.result;
-  if (!r.mesh) return {false, "the remesh failed: " + failureMessage(r.error, r.hint)};
-  std::ostringstream message;
-  message.precision(4);
-  if (previous) message << remeshSummary(r.remesh);
-  else message << "meshed from scratch (the analysis view has plates or beams now) in " << r.stats.seconds << " s\n";
-  if (!previous || r.remesh.full) mesh_->fullSeconds = r.stats.seconds;
-  message << "  " << r.mesh->points.size() << " nodes, " << r.mesh->tets.size()
-          << " tets, " << r.mesh->triangles.size() << " triangles, " << r.mesh->segments.size()
-          << " segments, triangle q min " << r.stats.triangleQMin << " mean " << r.stats.triangleQMean
-          << "; the last full mesh took " << mesh_->fullSeconds << " s\n";
-  std::string report = message.str();
-  if (auto problem = keep(std::move(meshed), report)) return {false, *problem};
-  return {true, report};
+  MeshOutcome outcome;
+  if (!meshed.result.mesh) {
+    outcome.failure = std::move(meshed.result.failure);
+    return outcome;
+  }
+  if (!previous || meshed.result.remesh.fromScratch) mesh_->fullSeconds = meshed.result.stats.seconds;
+  outcome.remeshed = previous != nullptr;
+  outcome.fullSeconds = mesh_->fullSeconds;
+  outcome.mixed = meshed.result;
+  outcome.applied = keep(std::move(meshed), outcome);
+  return outcome;
 }
 
-}  // namespace featc::cli
+}  // namespace featc::session

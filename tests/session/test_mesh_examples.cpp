@@ -9,8 +9,8 @@
 #include <unistd.h>
 
 #include "mesh/writers.hpp"
-#include "tests/mesh/checks.hpp"
-#include "tests/mesh/helpers.hpp"
+#include "tests/session/checks.hpp"
+#include "tests/session/helpers.hpp"
 
 using namespace featc;
 using namespace featc::mesh;
@@ -160,9 +160,10 @@ TEST_CASE("a beam as wide as the rod it ends in is refused before meshing", "[me
                           "position arm.left to base.top = -8;\n");
   auto r = test::meshOf(d, 3000);
   CHECK_FALSE(r.mesh);
-  CHECK_THAT(r.error, Catch::Contains("cannot be meshed") && Catch::Contains("cusp") &&
+  CHECK_THAT(test::messageOf(r), Catch::Contains("cannot be meshed") && Catch::Contains("cusp") &&
                           Catch::Contains("(feature arm)") && Catch::Contains("at the corner (5, 3, 10)"));
-  CHECK_THAT(r.hint, Catch::Contains("change the geometry"));
+  CHECK(r.failure->code == mesh::MeshError::CuspCorner);
+  CHECK_THAT(r.failure->advice, Catch::Contains("change the geometry"));
   CHECK(r.stats.iterations.empty());  // before the optimisation
 }
 
@@ -172,12 +173,11 @@ TEST_CASE("table: thin legs ask for the node count that passes every check", "[m
   auto d = test::designOf(test::example("table"));
   auto coarse = test::meshOf(d, 15000);
   CHECK_FALSE(coarse.mesh);
-  CHECK_THAT(coarse.error, Catch::Contains("too fine for 15000 nodes") && Catch::Contains("rod-like design face") &&
+  CHECK_THAT(test::messageOf(coarse), Catch::Contains("too fine for 15000 nodes") && Catch::Contains("rod-like design face") &&
                                Catch::Contains("of feature leg"));
   CHECK(coarse.stats.iterations.empty());
-  auto at = coarse.hint.find("--nodes ");
-  REQUIRE(at != std::string::npos);
-  std::size_t nodes = std::stoul(coarse.hint.substr(at + 8));
+  REQUIRE(coarse.failure->nodes);
+  std::size_t nodes = *coarse.failure->nodes;
   CHECK(nodes > 30000);
   checkMesh(d, test::meshOf(d, nodes));
 }
@@ -200,16 +200,18 @@ TEST_CASE("a mesh that does not follow the model's boundary fails naming the des
   auto d = test::designOf(test::example("bed"));
   auto r = test::meshOf(d, 6476);
   CHECK_FALSE(r.mesh);
-  CHECK_THAT(r.error, Catch::Contains("the mesh does not follow design face") && Catch::Contains(" near ("));
-  CHECK(r.hint == "try more nodes (--nodes 12952)");
+  CHECK_THAT(test::messageOf(r), Catch::Contains("the mesh does not follow design face") && Catch::Contains(" near ("));
+  CHECK(r.failure->code == mesh::MeshError::BoundaryNotRecovered);
+  CHECK(r.failure->nodes == 12952u);
 }
 
 TEST_CASE("a model too fine for the node count fails with a clear error and a hint", "[mesh]") {
   auto d = test::designOf(test::example("pins"));
   auto r = test::meshOf(d, 1000);
   CHECK_FALSE(r.mesh);
-  CHECK_THAT(r.error, Catch::Contains("too fine for 1000 nodes"));
-  CHECK_THAT(r.hint, Catch::Contains("--nodes"));
+  CHECK_THAT(test::messageOf(r), Catch::Contains("too fine for 1000 nodes"));
+  CHECK(r.failure->code == mesh::MeshError::TooFine);
+  CHECK(r.failure->nodes.has_value());
 }
 
 TEST_CASE("the writers write MSH 4.1, VTU and Medit through a temporary file", "[mesh]") {

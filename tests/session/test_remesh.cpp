@@ -8,8 +8,8 @@
 #include <set>
 
 #include "mesh/remesh.hpp"
-#include "tests/mesh/checks.hpp"
-#include "tests/mesh/helpers.hpp"
+#include "tests/session/checks.hpp"
+#include "tests/session/helpers.hpp"
 
 using namespace featc;
 using namespace featc::mesh;
@@ -37,8 +37,7 @@ bool isNodeOf(const TetMesh& mesh, const Vec3& p) {
 
 RemeshResult remeshOf(const test::Design& before, const TetMesh& mesh, const test::Design& after,
                       MeshOptions options = {}) {
-  return remeshSolid(before.built.model, before.built.placement, mesh, after.solid, after.built.model,
-                     after.built.placement, options);
+  return remeshSolid(mesh, after.domain(), test::changeOf(before, after), options);
 }
 
 struct Remeshed {
@@ -53,7 +52,7 @@ Remeshed remeshedAt4000(const test::Design& before, const test::Design& after) {
   MeshOptions options;
   options.vtm.nodes = 4000;
   out.r = remeshOf(before, *out.full.mesh, after, options);
-  INFO(out.r.error << " " << out.r.hint);
+  INFO(test::messageOf(out.r));
   REQUIRE(out.r.mesh);
   return out;
 }
@@ -74,7 +73,7 @@ TEST_CASE("remeshing an unchanged model reuses every node and gives the same mes
   CHECK(r.remesh.unchanged);
   CHECK(r.remesh.reused == full.mesh->points.size());
   CHECK(r.remesh.moved == 0);
-  CHECK(r.remesh.fresh == 0);
+  CHECK(r.remesh.created == 0);
   CHECK(r.mesh->fingerprint() == full.mesh->fingerprint());
 }
 
@@ -83,7 +82,7 @@ TEST_CASE("a translated feature's nodes are reused in its new place, and the mes
   auto a = test::designOf(simpleAt(20));
   auto b = test::designOf(simpleAt(50));
   auto [full, r] = remeshedAt4000(a, b);
-  CHECK_FALSE(r.remesh.full);
+  CHECK_FALSE(r.remesh.fromScratch);
   CHECK_FALSE(r.remesh.unchanged);
   test::checkMesh(b, r);
 
@@ -100,7 +99,7 @@ TEST_CASE("a translated feature's nodes are reused in its new place, and the mes
   CHECK(translated > 20);   // the top block's inner nodes
   CHECK(inPlace > 2000);    // the base away from both footprints
   CHECK(r.remesh.moved > 0);
-  CHECK(r.remesh.reused + r.remesh.moved + r.remesh.fresh == r.mesh->points.size());
+  CHECK(r.remesh.reused + r.remesh.moved + r.remesh.created == r.mesh->points.size());
   CHECK(r.remesh.activeSamples > 0);
   CHECK(r.remesh.activeSamples + r.remesh.borderSamples < r.stats.faceSamples + r.stats.edgeSamples);
   // Thesis 6.8: the previous mesh's elements stay where their nodes did.
@@ -155,9 +154,9 @@ EditAtSpacing editAtSpacing(const std::string& text, const std::string& from, co
   REQUIRE(full.mesh);
   MeshOptions options;
   options.size = full.stats.spacing;
-  EditAtSpacing edit{remeshOf(a, *full.mesh, b, options), meshSolid(b.solid, b.built.model, b.built.placement, options)};
+  EditAtSpacing edit{remeshOf(a, *full.mesh, b, options), meshSolid(b.domain(), options)};
   test::checkMesh(b, edit.remesh);
-  REQUIRE_FALSE(edit.remesh.remesh.full);
+  REQUIRE_FALSE(edit.remesh.remesh.fromScratch);
   REQUIRE(edit.fresh.mesh);
   return edit;
 }
@@ -249,13 +248,13 @@ TEST_CASE("a wall thinned by a large share is meshed from scratch: its boundary 
   auto b = plate("12");
   auto thinner = remeshOf(a, *full.mesh, b, options);
   REQUIRE(thinner.mesh);
-  CHECK(thinner.remesh.full);
-  CHECK(thinner.remesh.whyFull == "the boundary's node spacing changed (walls changed thickness)");
+  CHECK(thinner.remesh.fromScratch);
+  CHECK(thinner.remesh.whyFromScratch == "the boundary's node spacing changed (walls changed thickness)");
   CHECK(thinner.mesh->fingerprint() ==
-        meshSolid(b.solid, b.built.model, b.built.placement, options).mesh->fingerprint());
+        meshSolid(b.domain(), options).mesh->fingerprint());
   auto slightly = remeshOf(a, *full.mesh, plate("27"), options);
   REQUIRE(slightly.mesh);
-  CHECK_FALSE(slightly.remesh.full);
+  CHECK_FALSE(slightly.remesh.fromScratch);
   CHECK(slightly.remesh.reused > 0);
 }
 
@@ -270,9 +269,9 @@ TEST_CASE("a change that reaches nearly every node is meshed from scratch", "[me
   auto b = plate("9");
   auto r = remeshOf(a, *full.mesh, b, options);
   REQUIRE(r.mesh);
-  CHECK(r.remesh.full);
-  CHECK(r.remesh.whyFull == "the change reaches nearly every node");
-  CHECK(r.mesh->fingerprint() == meshSolid(b.solid, b.built.model, b.built.placement, options).mesh->fingerprint());
+  CHECK(r.remesh.fromScratch);
+  CHECK(r.remesh.whyFromScratch == "the change reaches nearly every node");
+  CHECK(r.mesh->fingerprint() == meshSolid(b.domain(), options).mesh->fingerprint());
 }
 
 TEST_CASE("a chain of edits, each remeshed from the last, keeps the density asked for at first",
@@ -295,15 +294,15 @@ TEST_CASE("a chain of edits, each remeshed from the last, keeps the density aske
   for (int b : {66, 62, 58, 54, 50, 54, 58, 62, 66, 70}) {
     auto after = legOf(b);
     auto r = remeshOf(before, *last.mesh, after, options);
-    INFO("b = " << b << ": " << r.error);
+    INFO("b = " << b << ": " << test::messageOf(r));
     REQUIRE(r.mesh);
-    REQUIRE_FALSE(r.remesh.full);
+    REQUIRE_FALSE(r.remesh.fromScratch);
     CHECK(r.stats.spacing == first.stats.spacing);
     last = r;
     before = std::move(after);
   }
   test::checkMesh(before, last);
-  auto fresh = meshSolid(before.solid, before.built.model, before.built.placement, options);
+  auto fresh = meshSolid(before.domain(), options);
   REQUIRE(fresh.mesh);
   double nodes = static_cast<double>(last.mesh->points.size());
   CHECK(std::abs(nodes / static_cast<double>(fresh.mesh->points.size()) - 1) < 0.015);
@@ -319,9 +318,9 @@ TEST_CASE("another node density meshes from scratch", "[mesh][remesh]") {
   options.vtm.nodes = 3000;  // spacing 0.79 of the previous one
   auto r = remeshOf(a, *full.mesh, b, options);
   REQUIRE(r.mesh);
-  CHECK(r.remesh.full);
+  CHECK(r.remesh.fromScratch);
   CHECK(r.remesh.reused == 0);
-  CHECK(r.remesh.fresh == r.mesh->points.size());
+  CHECK(r.remesh.created == r.mesh->points.size());
   CHECK(r.mesh->fingerprint() == test::meshOf(b, 3000).mesh->fingerprint());
 }
 
@@ -331,7 +330,7 @@ TEST_CASE("remeshing fails clearly without a previous mesh, its spacing or mater
   TetMesh empty;
   auto r = remeshOf(a, empty, b);
   CHECK_FALSE(r.mesh);
-  CHECK(r.error == "the previous mesh has no elements");
+  CHECK(test::messageOf(r) == "the previous mesh has no elements");
 
   auto full = test::meshOf(a, 1500);
   REQUIRE(full.mesh);
@@ -342,68 +341,18 @@ TEST_CASE("remeshing fails clearly without a previous mesh, its spacing or mater
   REQUIRE(cut.solid.isEmpty());
   auto none = remeshOf(a, *full.mesh, cut);
   CHECK_FALSE(none.mesh);
-  CHECK(none.error == "the design has no material to mesh");
+  CHECK(test::messageOf(none) == "the design has no material to mesh");
 
   TetMesh unsized = *full.mesh;
   unsized.spacing = 0;
   auto noSpacing = remeshOf(a, unsized, b);
   CHECK_FALSE(noSpacing.mesh);
-  CHECK(noSpacing.error == "the previous mesh has no node spacing");
+  CHECK(test::messageOf(noSpacing) == "the previous mesh has no node spacing");
 
   MeshOptions bad;
   bad.size = -1;
   auto negative = remeshOf(a, *full.mesh, b, bad);
   CHECK_FALSE(negative.mesh);
-  CHECK(negative.error == "the mesh size must be positive");
+  CHECK(test::messageOf(negative) == "the mesh size must be positive");
 }
 
-namespace {
-
-// Nodes 0..n-1 of the given kinds, fixed unless listed free.
-std::vector<Node> nodesOf(const std::vector<NodeKind>& kinds, const std::set<std::uint32_t>& free) {
-  std::vector<Node> nodes;
-  for (std::uint32_t i = 0; i < kinds.size(); ++i)
-    nodes.push_back({{static_cast<double>(i), 0, 0}, kinds[i], !free.count(i), UINT32_MAX});
-  return nodes;
-}
-
-std::set<std::uint32_t> freeOf(const std::vector<Node>& nodes) {
-  std::set<std::uint32_t> free;
-  for (std::uint32_t i = 0; i < nodes.size(); ++i)
-    if (!nodes[i].fixed) free.insert(i);
-  return free;
-}
-
-constexpr NodeKind I = NodeKind::Interior, F = NodeKind::Face, C = NodeKind::Corner;
-
-}  // namespace
-
-TEST_CASE("expanding the free set frees one layer of neighbours, never a corner", "[mesh][remesh]") {
-  // Two tets sharing the face 1-2-3; node 0 free; node 4 only in the second.
-  auto nodes = nodesOf({I, I, I, C, I}, {0});
-  std::vector<Tet> tets{{0, 1, 2, 3}, {1, 2, 3, 4}};
-  CHECK(expandFreeSet(nodes, tets) == 2);
-  CHECK(freeOf(nodes) == std::set<std::uint32_t>{0, 1, 2});
-  // The next layer: node 4 (the corner 3 stays fixed).
-  CHECK(expandFreeSet(nodes, tets) == 1);
-  CHECK(freeOf(nodes) == std::set<std::uint32_t>{0, 1, 2, 4});
-  CHECK(expandFreeSet(nodes, tets) == 0);
-}
-
-TEST_CASE("a boundary-to-boundary step needs a common interior neighbour", "[mesh][remesh]") {
-  // Face nodes 0 (free) and 1 (fixed) share only boundary neighbours in the
-  // first tet set: the step 0-1 may cross the outside, so it is not taken.
-  {
-    auto nodes = nodesOf({F, F, F, F}, {0});
-    std::vector<Tet> tets{{0, 1, 2, 3}};
-    CHECK(expandFreeSet(nodes, tets) == 0);
-    CHECK(freeOf(nodes) == std::set<std::uint32_t>{0});
-  }
-  // With interior node 4 joined to both, it is.
-  {
-    auto nodes = nodesOf({F, F, F, F, I}, {0});
-    std::vector<Tet> tets{{0, 1, 2, 3}, {0, 1, 2, 4}};
-    CHECK(expandFreeSet(nodes, tets) == 3);  // 1 and 2 through 4, and 4 itself
-    CHECK(freeOf(nodes) == std::set<std::uint32_t>{0, 1, 2, 4});
-  }
-}

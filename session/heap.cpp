@@ -1,4 +1,4 @@
-#include "cli/allocator.hpp"
+#include "session/heap.hpp"
 
 #include <malloc.h>
 #include <sys/mman.h>
@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <cstdlib>
 
-namespace featc::cli {
+namespace featc::session {
 
 namespace {
 
@@ -51,4 +51,4 @@ void setUpHeapForMeshing() {
   reserveHeapOnHugePages(512 * kMiB);
 }
 
-}  // namespace featc::cli
+}  // namespace featc::session

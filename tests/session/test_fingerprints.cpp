@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "cli/analysis_mesh.hpp"
-#include "cli/meshing.hpp"
-#include "cli/pipeline.hpp"
+#include "session/meshing.hpp"
+#include "session/meshing.hpp"
+#include "session/evaluation.hpp"
 
 using namespace featc;
 
@@ -67,19 +67,19 @@ std::shared_ptr<const SourceFile> exampleSource(const std::string& name) {
 
 // "NAME VIEW FINGERPRINT NODES" of one view's mesh, as `featc mesh --view VIEW`
 // makes it without a cache; "NAME VIEW fails" when it cannot be meshed.
-std::string meshLine(const std::string& name, cli::View view) {
-  std::string prefix = name + (view == cli::View::Design ? " design " : " analysis ");
-  auto e = cli::evaluateScript(exampleSource(name), {.overrides = {}, .buildGeometry = true});
+std::string meshLine(const std::string& name, session::View view) {
+  std::string prefix = name + (view == session::View::Design ? " design " : " analysis ");
+  auto e = session::evaluateScript(exampleSource(name), {.overrides = {}, .buildGeometry = true});
   REQUIRE_FALSE(e.diagnostics.hasErrors());
-  cli::MeshRequest request;
-  if (view == cli::View::Analysis && cli::hasPlatesOrBeams(e)) {
-    auto options = cli::analysisMeshOptions(e, request.nodes, request.size, request.iterations, request.seed);
-    auto result = cli::meshAnalysis(e, options);
+  session::MeshRequest request;
+  if (view == session::View::Analysis && session::hasPlatesOrBeams(e)) {
+    auto options = session::mixedMeshOptions({.nodes = request.nodes, .size = request.size, .iterations = request.iterations, .seed = request.seed}, e.abstraction.settings);
+    auto result = session::meshAnalysis(e, options);
     if (!result.mesh) return prefix + "fails";
     return prefix + hex(fingerprintOf(*result.mesh)) + " " + std::to_string(result.mesh->points.size());
   }
-  if (view == cli::View::Analysis && cli::omittedFromSolidView(e)) return prefix + "fails";
-  auto result = cli::meshDesign(e, cli::meshOptions(request, e.abstraction.settings), nullptr);
+  if (view == session::View::Analysis && session::omittedFromSolidView(e)) return prefix + "fails";
+  auto result = session::meshDesign(e, session::meshOptions(request, e.abstraction.settings), nullptr);
   if (!result.mesh) return prefix + "fails";
   return prefix + hex(result.mesh->fingerprint()) + " " + std::to_string(result.mesh->points.size());
 }
@@ -89,7 +89,7 @@ std::string meshLine(const std::string& name, cli::View view) {
 TEST_CASE("every example meshes to its pinned fingerprint in both views", "[mesh][slow]") {
   std::ostringstream lines;
   for (const std::string& name : kExamples)
-    for (cli::View view : {cli::View::Design, cli::View::Analysis}) lines << meshLine(name, view) << "\n";
+    for (session::View view : {session::View::Design, session::View::Analysis}) lines << meshLine(name, view) << "\n";
   std::filesystem::path golden = std::string(FEATC_SOURCE_DIR) + "/tests/golden/fingerprints.txt";
   if (std::getenv("FEATC_BLESS")) {
     std::ofstream(golden) << lines.str();

@@ -1,4 +1,4 @@
-#include "cli/pipeline.hpp"
+#include "session/evaluation.hpp"
 
 #include <cerrno>
 #include <cstring>
@@ -8,7 +8,7 @@
 
 #include "grammar/parse.hpp"
 
-namespace featc::cli {
+namespace featc::session {
 
 namespace {
 
@@ -136,4 +136,4 @@ std::optional<std::string> exportView(Evaluation& e, View view, const std::strin
   return kernel::exportSolid(*shape, path, *format, e.model.units);
 }
 
-}  // namespace featc::cli
+}  // namespace featc::session

@@ -1,5 +1,5 @@
-// The checks every mesh of a design must pass (issue 4's acceptance, also
-// remeshing's, issue 6): volume within 0.5 %, positive volumes, no element
+// The checks every mesh of a design must pass, from scratch or remeshed:
+// volume within 0.5 %, positive volumes, no element
 // below q 0.1, every model corner a node, every model edge covered by mesh
 // edges, every design face tagged on the boundary.
 #pragma once
@@ -12,7 +12,7 @@
 #include <set>
 
 #include "mesh/topology.hpp"
-#include "tests/mesh/helpers.hpp"
+#include "tests/session/helpers.hpp"
 
 namespace featc::test {
 
@@ -117,7 +117,7 @@ inline void checkFaceAreas(const TetMesh& m, const BoundaryTriangulation& b) {
 }
 
 inline void checkMesh(const test::Design& d, const MeshResult& r) {
-  INFO(r.error << " " << r.hint);
+  INFO((r.failure ? r.failure->message : ""));
   REQUIRE(r.mesh);
   const TetMesh& m = *r.mesh;
   double modelVolume = d.solid.volume();
@@ -126,8 +126,7 @@ inline void checkMesh(const test::Design& d, const MeshResult& r) {
   CHECK(r.quality.below01 == 0);
   CHECK(r.quality.qMin >= 0.1);
 
-  auto boundary = kernel::triangulateBoundary(d.solid, MeshOptions{}.deflection * r.stats.spacing,
-                                              MeshOptions{}.angularDeflection);
+  auto boundary = d.domain().boundary(r.stats.spacing);
   REQUIRE(boundary.boundary);
   std::set<Vec3> points(m.points.begin(), m.points.end());
   for (std::uint32_t c : boundary.boundary->corners) CHECK(points.count(boundary.boundary->points[c]) == 1);

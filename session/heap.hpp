@@ -2,11 +2,11 @@
 // benchmarks, which must time what featc does).
 #pragma once
 
-namespace featc::cli {
+namespace featc::session {
 
 // Keeps freed memory in the heap for reuse instead of giving it back to the
 // kernel, and puts the heap on transparent huge pages. Call once, first
 // thing in main.
 void setUpHeapForMeshing();
 
-}  // namespace featc::cli
+}  // namespace featc::session

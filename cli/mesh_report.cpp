@@ -1,0 +1,82 @@
+#include "cli/mesh_report.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "base/number.hpp"
+
+namespace featc::cli {
+
+std::string meshSummary(const std::string& name, const mesh::MeshResult& r) {
+  const mesh::TetMesh& tm = *r.mesh;
+  const mesh::QualityReport& q = r.quality;
+  std::ostringstream out;
+  out.precision(4);
+  out << name << ": " << tm.points.size() << " nodes, " << tm.tets.size() << " tets, " << tm.boundaryTriangles.size()
+      << " boundary triangles in " << r.stats.seconds << " s\n";
+  out << "volume " << q.volume << " (model " << r.stats.modelVolume << ", error "
+      << 100 * (q.volume - r.stats.modelVolume) / r.stats.modelVolume << " %)\n";
+  out << "quality q min " << q.qMin << ", 1st percentile " << q.qP1 << ", mean " << q.qMean << "; " << q.below01
+      << " below 0.1; dihedral " << q.dihedralMin << " .. " << q.dihedralMax << " degrees\n";
+  out << "stages:";
+  for (const auto& s : r.stats.stages) out << " " << toString(s.stage) << " " << s.seconds << " s;";
+  out << "\n";
+  return out.str();
+}
+
+std::string mixedMeshSummary(const std::string& name, const mesh::MixedMeshResult& r) {
+  const mesh::MixedMesh& mm = *r.mesh;
+  std::ostringstream text;
+  text.precision(4);
+  text << name << ": " << mm.points.size() << " nodes, " << mm.tets.size() << " tets, " << mm.triangles.size()
+       << " triangles, " << mm.segments.size() << " segments in " << r.stats.seconds << " s\n";
+  if (!mm.triangles.empty())
+    text << "triangle quality min " << r.stats.triangleQMin << ", mean " << r.stats.triangleQMean << "\n";
+  return text.str();
+}
+
+std::string remeshSummary(const mesh::RemeshStats& s) {
+  std::ostringstream out;
+  out.precision(4);
+  if (s.unchanged) {
+    out << "remeshed: nothing changed, all " << s.reused << " nodes reused";
+  } else if (s.fromScratch) {
+    out << "meshed from scratch: " << s.whyFromScratch << ", " << s.created << " new nodes";
+  } else {
+    out << "remeshed: " << s.reused << " nodes reused, " << s.moved << " moved, " << s.created << " new";
+    if (s.spliced) out << ", " << s.keptTets << " elements kept";
+  }
+  out << " in " << s.seconds << " s\n";
+  return out.str();
+}
+
+std::string hintFor(const mesh::MeshFailure& f) {
+  using mesh::MeshError;
+  std::string nodes = f.nodes ? std::to_string(*f.nodes) : std::string();
+  switch (f.code) {
+    case MeshError::TooFine:
+      return "use --nodes " + nodes + " or more, or --size " + formatNumber(f.spacing.value_or(0), 3) + " or less";
+    case MeshError::FewerNodesThanCorners: return "use --nodes " + nodes + " or more";
+    case MeshError::NoElementInside:
+    case MeshError::BoundaryNotRecovered: return f.nodes ? "try more nodes (--nodes " + nodes + ")" : f.advice;
+    case MeshError::TooManyNodes: return "use a larger --size or fewer --nodes";
+    case MeshError::EdgesNotDiscretised: return "mesh with another --size or --seed";
+    case MeshError::OnlySolids: return "mesh it with featc mesh --view analysis";
+    case MeshError::SolidsWithoutMesher: return "mesh the analysis view with featc mesh --view analysis";
+    case MeshError::OmittedFeature: return "mesh the design (--view design), or make features plates or beams";
+    default: return f.advice;
+  }
+}
+
+std::string failureText(const mesh::MeshFailure& failure) {
+  std::string hint = hintFor(failure);
+  return failure.message + (hint.empty() ? "" : "\n  hint: " + hint);
+}
+
+void drawProgress(const mesh::IterationStats& s) {
+  std::fprintf(stderr, "\riteration %d: %zu nodes (%zu on the boundary, %zu splits), q min %.3f mean %.3f   ",
+               s.iteration, s.nodes, s.boundaryNodes, s.splits, s.qMin, s.qMean);
+  std::fflush(stderr);
+}
+
+}  // namespace featc::cli

@@ -1,0 +1,167 @@
+// An editing session over one script (LANGUAGE.md 5.3): the only place
+// besides the command line that keeps state — the script, the edits made to
+// it, their undo and redo history with each state's mesh, and both views
+// derived from them. Every operation returns what it did as data; the REPL
+// (cli/repl.cpp) words it.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "base/diagnostics.hpp"
+#include "mesh/cache.hpp"
+#include "session/evaluation.hpp"
+#include "session/meshing.hpp"
+
+namespace featc::session {
+
+// An analysis edit's solution: the design value it set, and how it was found.
+struct AnalysisSolution {
+  std::string designTarget;  // the parameter or feature argument changed
+  double designValue = 0;
+  bool exact = false;        // solved exactly, else by nlopt
+  int evaluations = 0;       // derivations of the views it took
+};
+
+// What an edit did, or why it changed nothing: `problem` (may be empty)
+// followed by the edited script's `diagnostics`.
+struct EditOutcome {
+  bool applied = false;
+  std::string problem;
+  Diagnostics diagnostics;
+  std::optional<AnalysisSolution> solution;  // an applied analysis edit's
+};
+
+// A value the edits since loading (or the last save) changed: a parameter's,
+// or a feature argument's in both views.
+struct Change {
+  std::string name;  // "t", or "rail.height"
+  bool parameter = false;
+  double designBefore = 0, designAfter = 0;
+  double analysisBefore = 0, analysisAfter = 0;  // feature arguments only
+};
+
+// What a mesh or remesh did, or why it made none.
+struct MeshOutcome {
+  bool applied = false;
+  std::optional<mesh::MeshFailure> failure;  // the mesher's
+  std::optional<Diagnostic> refusal;         // the view cannot be meshed (a limitation of the model)
+  std::string problem;                       // any other reason (a format, a file that cannot be written)
+  // Applied: the mesh, of the design or an analysis view of solids (tets),
+  // or of an analysis view with plates or beams (mixed).
+  std::optional<mesh::RemeshResult> tets;
+  std::optional<mesh::MixedRemeshResult> mixed;
+  // remeshCurrent's: the kept mesh brought up to date after an edit.
+  bool afterEdit = false;
+  // A remesh from the kept mesh; false for the first mesh and after an edit
+  // moved the analysis view to the other mesher.
+  bool remeshed = false;
+  double fullSeconds = 0;            // how long the last mesh from scratch took
+  std::optional<std::string> wrote;  // the output written
+  std::optional<std::string> cacheWarning;  // the cache beside it could not be written
+};
+
+class Session {
+ public:
+  // Evaluates the script; `loaded()` tells whether it had no errors.
+  explicit Session(std::shared_ptr<const SourceFile> source);
+
+  bool loaded() const { return current_.analysed; }
+  const Evaluation& current() const { return current_; }
+  // The current evaluation with the BRep of `view` built (show, export).
+  Evaluation& withShape(View view);
+
+  // set NAME = EXPR | set FEATURE.ARG = EXPR
+  EditOutcome setDesign(const std::string& target, const std::string& expression);
+  // set analysis FEATURE.ARG = VALUE [via NAME]
+  EditOutcome setAnalysis(const std::string& target, double value, const std::optional<std::string>& via);
+
+  bool undo();
+  bool redo();
+
+  std::vector<Change> changes() const;
+  bool hasUnsavedEdits() const { return !edits_.empty(); }
+
+  // Writes the edited values into the script text, keeping everything else
+  // of it (comments, layout), through a temporary file renamed into place.
+  // Saving over the script itself makes the saved text the new start.
+  std::optional<std::string> save(const std::optional<std::string>& path);
+
+  // Meshes the current design, or its analysis view, from scratch and keeps
+  // the mesh (written to `output` when given, with the cache `featc mesh`
+  // remeshes from); once a mesh is kept, remeshCurrent brings it up to date
+  // after an edit. An analysis view with plates or beams is meshed by the
+  // mixed mesher, one of solids only as the design.
+  MeshOutcome meshCurrent(const MeshRequest& request, const std::optional<std::string>& output,
+                          View view = View::Design);
+  bool hasMesh() const { return mesh_.has_value(); }
+  // Called after every iteration of VTM's loop while the design (or an
+  // analysis view of solids) is meshed or remeshed; the mixed mesher reports
+  // none.
+  void setProgress(mesh::ProgressFn progress) { progress_ = std::move(progress); }
+  // Remeshes the kept mesh to the current design; on failure the kept mesh
+  // stays, and remains what the next remesh starts from.
+  MeshOutcome remeshCurrent();
+
+ private:
+  using Edits = std::map<std::string, std::string>;  // target -> expression text
+
+  std::optional<Evaluation> evaluateWith(const Edits& edits, EditOutcome& outcome) const;
+  EditOutcome commit(Edits edits, Evaluation evaluation, std::optional<AnalysisSolution> solution = {});
+  std::optional<std::string> designTargetFor(const std::string& target, const std::optional<std::string>& via,
+                                             std::string& problem) const;
+  std::string editedText() const;
+  MeshOutcome meshDesignView(const MeshRequest& request, const std::optional<std::string>& output, bool analysis);
+  MeshOutcome meshMixedView(const MeshRequest& request, const std::optional<std::string>& output);
+  // previous: the kept mesh to remesh from; null: from scratch, when an edit
+  // moved the analysis view to the other mesher (its last plate or beam
+  // became a solid, or a solid a plate).
+  MeshOutcome remeshKept();
+  MeshOutcome remeshDesign(const MeshedDesign* previous);
+  MeshOutcome remeshMixed(const MeshedAnalysis* previous);
+  // Keep a result's mesh as the one to remesh from, and write it to the
+  // kept output (recorded in `outcome`); false when it could not be written.
+  bool keep(const mesh::RemeshResult& result, MeshOutcome& outcome);
+  bool keep(MeshedAnalysis meshed, MeshOutcome& outcome);
+  template <class Mesh>
+  bool writeKept(const Mesh& mesh, mesh::CachedMesh cached, MeshOutcome& outcome) const;
+
+  // What a remesh starts from: a mesh of the design (VTM) or of an analysis
+  // view with plates or beams (the mixed mesher), with the model it was
+  // made of; none for a history state whose mesh was forgotten.
+  using Remeshable =
+      std::variant<std::monostate, std::shared_ptr<const MeshedDesign>, std::shared_ptr<const MeshedAnalysis>>;
+  struct KeptMesh {
+    Remeshable from;
+    mesh::MeshOptions options;            // of a design mesh
+    mesh::MixedMeshOptions mixedOptions;  // of an analysis view's
+    std::optional<std::string> output;    // rewritten after every remesh, with its cache
+    std::string cacheSettings;            // the cache's: those of `featc mesh` with the same flags
+    double fullSeconds = 0;               // how long the last mesh from scratch took
+    bool analysis = false;                // of the analysis view: both options are set
+  };
+  // A state of the history: its edits, and the mesh kept when it was left,
+  // which undo and redo remesh from: a state's own mesh comes back as it
+  // was, without a remesh (nothing changed).
+  struct State {
+    Edits edits;
+    Remeshable mesh;
+  };
+  State leave() const;
+  void enter(State state, Evaluation evaluation);
+  void forgetOldMeshes();
+
+  std::shared_ptr<const SourceFile> source_;
+  grammar::Script script_;
+  Evaluation original_, current_;
+  Edits edits_;
+  std::vector<State> undo_, redo_;
+  std::optional<KeptMesh> mesh_;
+  mesh::ProgressFn progress_;
+};
+
+}  // namespace featc::session

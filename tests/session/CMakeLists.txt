@@ -1,0 +1,9 @@
+featc_add_test_suite(featc_session_tests
+  SOURCES
+    test_mesh_examples.cpp
+    test_mixed.cpp
+    test_remesh.cpp
+    test_fingerprints.cpp
+    test_domain.cpp
+    test_subdomains.cpp
+  LIBS featc_session)
