@@ -21,6 +21,7 @@ add_subdirectory(grammar)
 add_subdirectory(kernel)
 add_subdirectory(views)
 add_subdirectory(mesh)
+add_subdirectory(solve)
 add_subdirectory(session)
 add_subdirectory(cli)
 

@@ -59,6 +59,12 @@ std::string formatDiagnostic(const Diagnostic& diagnostic) {
   return text;
 }
 
+std::string formatDiagnostics(const Diagnostics& diagnostics) {
+  std::string text;
+  for (const auto& d : diagnostics.all()) text += formatDiagnostic(d);
+  return text;
+}
+
 Diagnostic& Diagnostics::error(std::string code, SourceRange range, std::string message) {
   items_.push_back({Severity::Error, std::move(code), std::move(range), std::move(message), {}});
   return items_.back();

@@ -31,6 +31,10 @@ struct Diagnostic {
 // range, then each note the same way.
 std::string formatDiagnostic(const Diagnostic& diagnostic);
 
+class Diagnostics;
+// Each of them as formatDiagnostic writes it, in order.
+std::string formatDiagnostics(const Diagnostics& diagnostics);
+
 // The diagnostics of one stage. Library code collects them; only cli/ prints.
 class Diagnostics {
  public:

@@ -2,7 +2,7 @@
 # `cmake --build build --target bench_difference`.
 add_executable(bench_difference bench_difference.cpp)
 target_compile_options(bench_difference PRIVATE ${FEATC_WARNINGS})
-target_link_libraries(bench_difference PRIVATE featc_kernel featc_grammar)
+target_link_libraries(bench_difference PRIVATE featc_session)
 
 # The commit the meshing benchmarks are built from, which they print above
 # their tables: they are built only on request, and a binary left from an
@@ -19,9 +19,9 @@ add_subdirectory(remesh)
 
 add_executable(bench_views bench_views.cpp)
 target_compile_options(bench_views PRIVATE ${FEATC_WARNINGS})
-target_link_libraries(bench_views PRIVATE featc_cli)
+target_link_libraries(bench_views PRIVATE featc_session)
 
 add_executable(bench_solve bench_solve.cpp)
 target_compile_options(bench_solve PRIVATE ${FEATC_WARNINGS})
 target_compile_definitions(bench_solve PRIVATE FEATC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(bench_solve PRIVATE featc_cli)
+target_link_libraries(bench_solve PRIVATE featc_session)

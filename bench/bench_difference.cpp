@@ -17,6 +17,8 @@
 #include "kernel/cellular.hpp"
 #include "kernel/difference.hpp"
 #include "kernel/placement.hpp"
+#include "mesh/detail/subdomain_query.hpp"
+#include "session/solid_domain.hpp"
 
 using namespace featc;
 using namespace featc::kernel;
@@ -131,13 +133,13 @@ void benchPointQuery(const Placed& modified) {
   for (auto& p : points)
     for (int a = 0; a < 3; ++a)
       p[a] = std::uniform_real_distribution<double>(all.min[a], all.max[a] + 30)(random);
-  PointQuery query(modified.model, modified.placement);
+  mesh::SubdomainQuery query(session::designSubdomains(modified.model, modified.placement));
   Clock::time_point start = Clock::now();
   std::size_t material = 0;
-  for (const auto& p : points) material += query.natureAt(p) == Nature::Additive;
+  for (const auto& p : points) material += query.natureAt(p) == mesh::Nature::Additive;
   double natureRate = kPoints / secondsSince(start);
   start = Clock::now();
-  std::vector<FeatureId> owners;
+  std::vector<mesh::SubdomainId> owners;
   std::size_t owned = 0;
   for (const auto& p : points) {
     query.owners(p, owners);

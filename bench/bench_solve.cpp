@@ -17,13 +17,13 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "session/meshing.hpp"
-#include "cli/calculix_deck.hpp"
-#include "cli/calculix_results.hpp"
-#include "cli/calculix_run.hpp"
-#include "session/evaluation.hpp"
-#include "cli/report.hpp"
 #include "base/atomic_file.hpp"
+#include "session/evaluation.hpp"
+#include "session/meshing.hpp"
+#include "session/solve_problem.hpp"
+#include "solve/deck.hpp"
+#include "solve/results.hpp"
+#include "solve/run.hpp"
 
 namespace {
 
@@ -34,27 +34,27 @@ struct Figures {
   double meshSeconds = 0, solveSeconds = 0, maxDisplacement = 0;
 };
 
-Figures solve(const std::string& name, const std::string& text, const std::filesystem::path& dir) {
+Figures meshAndSolve(const std::string& name, const std::string& text, const std::filesystem::path& dir) {
   auto source = std::make_shared<const SourceFile>(SourceFile{name + ".feat", text});
   auto e = session::evaluateScript(source, {.overrides = {}, .buildGeometry = false});
-  if (!e.analysed) throw std::runtime_error(cli::formatDiagnostics(e.diagnostics));
+  if (!e.analysed) throw std::runtime_error(formatDiagnostics(e.diagnostics));
   mesh::MixedMeshOptions defaults;
   auto start = std::chrono::steady_clock::now();
   auto meshed = session::meshAnalysis(e, session::mixedMeshOptions({.iterations = defaults.iterations, .seed = defaults.seed}, e.abstraction.settings));
   Figures f;
   f.meshSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!meshed.mesh) throw std::runtime_error(name + ": " + meshed.error);
-  auto quadratic = cli::quadraticMesh(*meshed.mesh);
-  auto deck = cli::calculixDeck(e, quadratic);
-  if (!deck.deck) throw std::runtime_error(cli::formatDiagnostics(deck.diagnostics));
+  if (!meshed.mesh) throw std::runtime_error(name + ": " + meshed.failure->message);
+  auto quadratic = solve::quadraticMesh(*meshed.mesh);
+  auto deck = solve::calculixDeck(session::problemOf(e), quadratic);
+  if (!deck.deck) throw std::runtime_error(formatDiagnostics(deck.diagnostics));
   std::filesystem::path inp = dir / (name + ".inp");
   if (auto problem = writeAtomically(inp.string(), [&](std::ostream& out) { out << deck.deck->text; })) throw std::runtime_error(*problem);
-  auto run = cli::runCalculix(inp);
+  auto run = solve::runCalculix(inp);
   if (!run.ok) throw std::runtime_error(name + ": " + run.message);
   std::string error;
-  auto frd = cli::readFrd(run.frd.string(), error);
+  auto frd = solve::readFrd(run.frd.string(), error);
   if (!frd) throw std::runtime_error(error);
-  for (const auto& r : cli::featureResults(*frd, deck.deck->elementFeature, deck.deck->featureNames))
+  for (const auto& r : solve::featureResults(*frd, deck.deck->elementFeature, deck.deck->featureNames))
     f.maxDisplacement = std::max(f.maxDisplacement, r.maxDisplacement);
   f.cornerNodes = meshed.mesh->points.size();
   f.nodes = quadratic.points.size();
@@ -87,8 +87,8 @@ int main(int argc, char** argv) {
   auto dir = std::filesystem::temp_directory_path() / ("bench_solve_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   try {
-    Figures plates = solve("bed_analysis", analysis, dir);
-    Figures solids = solve("bed_design", design, dir);
+    Figures plates = meshAndSolve("bed_analysis", analysis, dir);
+    Figures solids = meshAndSolve("bed_design", design, dir);
     std::printf("%-22s %12s %14s %10s %10s %10s %12s\n", "view", "mesh nodes", "deck nodes", "elements",
                 "mesh s", "solve s", "max |u| mm");
     print("analysis (S6 shells)", plates);

@@ -66,7 +66,7 @@ int main() {
     auto start = Clock::now();
     auto edit = session.setDesign("t", std::to_string(4 + (i % 3)));
     design.push_back(millisecondsSince(start));
-    if (!edit.applied) std::fprintf(stderr, "design edit failed: %s\n", edit.message.c_str());
+    if (!edit.applied) std::fprintf(stderr, "design edit failed: %s\n", edit.problem.c_str());
   }
   std::printf("design edit, both views re-derived: median %.1f ms (min %.1f, max %.1f, %zu runs)\n",
               median(design), *std::min_element(design.begin(), design.end()),
@@ -77,7 +77,12 @@ int main() {
     auto start = Clock::now();
     auto edit = session.setAnalysis("b1.width", 150 + 10 * i, std::nullopt);
     analysis.push_back(millisecondsSince(start));
-    std::printf("  %s\n", edit.message.c_str());
+    if (edit.applied)
+      std::printf("  analysis b1.width = %g by %s = %.12g (%s, %d derivations)\n", 150.0 + 10 * i,
+                  edit.solution->designTarget.c_str(), edit.solution->designValue,
+                  edit.solution->exact ? "exact" : "nlopt", edit.solution->evaluations);
+    else
+      std::printf("  analysis edit failed: %s\n", edit.problem.c_str());
   }
   std::printf("analysis edit through nlopt: median %.1f ms (min %.1f, max %.1f, %zu runs)\n",
               median(analysis), *std::min_element(analysis.begin(), analysis.end()),

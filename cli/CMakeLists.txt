@@ -1,9 +1,6 @@
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(featc_cli STATIC
-  calculix_deck.cpp
-  calculix_results.cpp
-  calculix_run.cpp
   commands.cpp
   diff_command.cpp
   mesh_command.cpp
@@ -16,7 +13,7 @@ add_library(featc_cli STATIC
 target_include_directories(featc_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(featc_cli PRIVATE ${FEATC_WARNINGS})
 target_compile_definitions(featc_cli PRIVATE FEATC_VERSION="${PROJECT_VERSION}")
-target_link_libraries(featc_cli PUBLIC featc_session PRIVATE nlohmann_json::nlohmann_json readline)
+target_link_libraries(featc_cli PUBLIC featc_session featc_solve PRIVATE nlohmann_json::nlohmann_json readline)
 
 add_executable(featc main.cpp)
 target_link_libraries(featc PRIVATE featc_cli)

@@ -17,7 +17,4 @@ std::string jsonReport(const session::Evaluation& evaluation, session::View view
 std::string textReport(const session::Evaluation& evaluation, session::View view,
                        Values values = Values::Adjusted);
 
-// Diagnostics as `file:line:col: severity: message` with the source line and a caret.
-std::string formatDiagnostics(const Diagnostics& diagnostics);
-
 }  // namespace featc::cli

@@ -140,10 +140,4 @@ std::string textReport(const session::Evaluation& e, session::View view, Values 
   return out.str();
 }
 
-std::string formatDiagnostics(const Diagnostics& diagnostics) {
-  std::string text;
-  for (const auto& d : diagnostics.all()) text += formatDiagnostic(d);
-  return text;
-}
-
 }  // namespace featc::cli

@@ -7,15 +7,16 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "session/meshing.hpp"
-#include "cli/calculix_deck.hpp"
-#include "cli/calculix_results.hpp"
-#include "cli/calculix_run.hpp"
 #include "cli/commands.hpp"
 #include "cli/mesh_report.hpp"
 #include "cli/json_number.hpp"
 #include "cli/report.hpp"
 #include "base/atomic_file.hpp"
+#include "session/meshing.hpp"
+#include "session/solve_problem.hpp"
+#include "solve/deck.hpp"
+#include "solve/results.hpp"
+#include "solve/run.hpp"
 
 namespace featc::cli {
 
@@ -43,7 +44,7 @@ std::string solverExecutable() {
   return chosen && *chosen ? chosen : "ccx";
 }
 
-nlohmann::ordered_json resultsJson(const std::vector<FeatureResult>& results) {
+nlohmann::ordered_json resultsJson(const std::vector<solve::FeatureResult>& results) {
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const auto& r : results)
     list.push_back({{"feature", r.feature},
@@ -52,7 +53,7 @@ nlohmann::ordered_json resultsJson(const std::vector<FeatureResult>& results) {
   return list;
 }
 
-std::string resultsTable(const std::vector<FeatureResult>& results) {
+std::string resultsTable(const std::vector<solve::FeatureResult>& results) {
   std::size_t width = 7;
   for (const auto& r : results) width = std::max(width, r.feature.size());
   std::ostringstream out;
@@ -76,8 +77,8 @@ int meshAnalysisAndSolve(session::Evaluation& e, const SolveArgs& args, std::ost
         << "' could not be meshed: " << failureText(*meshed.failure) << "\n";
     return kExitScriptError;
   }
-  QuadraticMesh q = quadraticMesh(*meshed.mesh);
-  DeckResult deck = calculixDeck(e, q);
+  solve::QuadraticMesh q = solve::quadraticMesh(*meshed.mesh);
+  solve::DeckResult deck = solve::calculixDeck(session::problemOf(e), q);
   if (!deck.deck) {
     err << formatDiagnostics(deck.diagnostics);
     return kExitScriptError;
@@ -107,7 +108,7 @@ int meshAnalysisAndSolve(session::Evaluation& e, const SolveArgs& args, std::ost
   }
 
   std::string executable = solverExecutable();
-  CalculixRun run = runCalculix(paths.deck, executable);
+  solve::CalculixRun run = solve::runCalculix(paths.deck, executable);
   if (!run.ok) {
     err << "featc: error: the solver failed: " << run.message << "\n"
         << "  the deck (with the mesh) is kept: " << paths.deck.string() << "; the solver's output: "
@@ -115,13 +116,13 @@ int meshAnalysisAndSolve(session::Evaluation& e, const SolveArgs& args, std::ost
     return kExitScriptError;
   }
   std::string problem;
-  auto frd = readFrd(run.frd.string(), problem);
+  auto frd = solve::readFrd(run.frd.string(), problem);
   if (!frd) {
     err << "featc: error: " << problem << "\n";
     return kExitScriptError;
   }
-  auto results = featureResults(*frd, deck.deck->elementFeature, deck.deck->featureNames);
-  if (auto failed = writeResultsVtu(*frd, deck.deck->elementFeature, paths.vtu.string())) {
+  auto results = solve::featureResults(*frd, deck.deck->elementFeature, deck.deck->featureNames);
+  if (auto failed = solve::writeResultsVtu(*frd, deck.deck->elementFeature, paths.vtu.string())) {
     err << "featc: " << *failed << "\n";
     return kExitScriptError;
   }

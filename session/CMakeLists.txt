@@ -8,7 +8,8 @@ add_library(featc_session STATIC
   meshing.cpp
   session.cpp
   solid_domain.cpp
+  solve_problem.cpp
 )
 target_include_directories(featc_session PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(featc_session PRIVATE ${FEATC_WARNINGS})
-target_link_libraries(featc_session PUBLIC featc_views featc_grammar featc_kernel featc_mesh)
+target_link_libraries(featc_session PUBLIC featc_views featc_grammar featc_kernel featc_mesh featc_solve)

@@ -13,13 +13,14 @@
 #include <map>
 #include <sstream>
 
-#include "build_info.hpp"  // generated: the commit it is built from
 #include "bench/mesh/peers.hpp"
-#include "session/heap.hpp"
-#include "session/evaluation.hpp"
+#include "build_info.hpp"  // generated: the commit it is built from
 #include "mesh/mesher.hpp"
 #include "mesh/quality.hpp"
 #include "mesh/vtm.hpp"
+#include "session/evaluation.hpp"
+#include "session/heap.hpp"
+#include "session/solid_domain.hpp"
 
 using namespace featc;
 
@@ -107,9 +108,10 @@ int main(int argc, char** argv) {
     for (std::size_t target : targets) {
       mesh::MeshOptions options;
       options.vtm.nodes = target;
-      auto vtm = mesh::meshSolid(*e.design, e.model, e.placement, options);
+      session::SolidDomain design(*e.design, session::designSubdomains(e.model, e.placement));
+      auto vtm = mesh::meshSolid(design, options);
       if (!vtm.mesh) {
-        std::printf("| %s | %zu | VTM | failed: %s |\n", model.c_str(), target, vtm.error.c_str());
+        std::printf("| %s | %zu | VTM | failed: %s |\n", model.c_str(), target, vtm.failure->message.c_str());
         continue;
       }
       row(model, target, "VTM 10 it.", vtm.mesh->points, vtm.mesh->tets, vtm.stats.seconds, volume);
@@ -124,7 +126,7 @@ int main(int argc, char** argv) {
       floors.push_back(line);
 
       double h = vtm.stats.spacing;
-      auto boundary = kernel::triangulateBoundary(*e.design, options.deflection * h, options.angularDeflection);
+      auto boundary = design.boundary(h);
       if (!boundary.boundary) continue;
       const auto& b = *boundary.boundary;
       // TetGen gets VTM's boundary triangles, a surface mesh at spacing h
@@ -157,7 +159,7 @@ int main(int argc, char** argv) {
       std::size_t cgalNodes = c.optimised.points.size();
       if (std::abs(static_cast<double>(cgalNodes) / static_cast<double>(target) - 1) > kSameCount) {
         options.vtm.nodes = cgalNodes;
-        auto again = mesh::meshSolid(*e.design, e.model, e.placement, options);
+        auto again = mesh::meshSolid(design, options);
         if (again.mesh)
           row(model, target, "VTM 10 it. at CGAL's count", again.mesh->points, again.mesh->tets, again.stats.seconds,
               volume);

@@ -5,4 +5,4 @@ target_include_directories(bench_remesh PRIVATE ${PROJECT_SOURCE_DIR} ${FEATC_BE
 add_dependencies(bench_remesh bench_build_info)
 target_compile_options(bench_remesh PRIVATE ${FEATC_WARNINGS})
 target_compile_definitions(bench_remesh PRIVATE FEATC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(bench_remesh PRIVATE featc_cli featc_mesh)
+target_link_libraries(bench_remesh PRIVATE featc_session)

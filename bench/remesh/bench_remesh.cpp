@@ -21,10 +21,11 @@
 #include <sstream>
 
 #include "build_info.hpp"  // generated: the commit it is built from
-#include "session/heap.hpp"
-#include "session/evaluation.hpp"
 #include "mesh/mesher.hpp"
 #include "mesh/remesh.hpp"
+#include "session/evaluation.hpp"
+#include "session/heap.hpp"
+#include "session/solid_domain.hpp"
 
 using namespace featc;
 
@@ -136,9 +137,13 @@ int main(int argc, char** argv) {
       auto a = evaluated(c->original);
       auto b = evaluated(c->modified);
       for (int k : iterations) {
-        auto previous = mesh::meshSolid(*a.design, a.model, a.placement, optionsFor(target, k));
+        session::SolidDomain original(*a.design, session::designSubdomains(a.model, a.placement));
+        session::SolidDomain modified(*b.design, session::designSubdomains(b.model, b.placement));
+        auto change = session::designChange(a.model, a.placement, b.model, b.placement);
+        auto previous = mesh::meshSolid(original, optionsFor(target, k));
         if (!previous.mesh) {
-          std::printf("| %s | %zu | %d | original failed: %s |\n", name.c_str(), target, k, previous.error.c_str());
+          std::printf("| %s | %zu | %d | original failed: %s |\n", name.c_str(), target, k,
+                      previous.failure->message.c_str());
           continue;
         }
         // At the previous density, as the thesis remeshes (tool3's base grows
@@ -146,17 +151,17 @@ int main(int argc, char** argv) {
         auto same = optionsFor(target, k);
         same.size = previous.stats.spacing;
         auto [remeshed, remeshCpu] = fastestOf(repeat, [&] {
-          return mesh::remeshSolid(a.model, a.placement, *previous.mesh, *b.design, b.model, b.placement, same);
+          return mesh::remeshSolid(*previous.mesh, modified, change, same);
         });
         if (!remeshed.mesh) {
-          std::printf("| %s | %zu | %d | remesh failed: %s |\n", name.c_str(), target, k, remeshed.error.c_str());
+          std::printf("| %s | %zu | %d | remesh failed: %s |\n", name.c_str(), target, k, remeshed.failure->message.c_str());
           continue;
         }
         auto [full, fullCpu] = fastestOf(repeat, [&] {
-          return mesh::meshSolid(*b.design, b.model, b.placement, optionsFor(remeshed.mesh->points.size(), k));
+          return mesh::meshSolid(modified, optionsFor(remeshed.mesh->points.size(), k));
         });
         if (!full.mesh) {
-          std::printf("| %s | %zu | %d | full mesh failed: %s |\n", name.c_str(), target, k, full.error.c_str());
+          std::printf("| %s | %zu | %d | full mesh failed: %s |\n", name.c_str(), target, k, full.failure->message.c_str());
           continue;
         }
         std::string kept = remeshed.remesh.spliced ? std::to_string(remeshed.remesh.keptTets) + " of " +
@@ -166,15 +171,17 @@ int main(int argc, char** argv) {
                     name.c_str(), target, k, full.mesh->points.size(), full.stats.seconds, fullCpu,
                     remeshed.mesh->points.size(), remeshed.stats.seconds, remeshCpu,
                     100 * remeshed.stats.seconds / full.stats.seconds, 100 * remeshCpu / fullCpu,
-                    remeshed.remesh.reused, remeshed.remesh.moved, remeshed.remesh.fresh, kept.c_str(),
+                    remeshed.remesh.reused, remeshed.remesh.moved, remeshed.remesh.created, kept.c_str(),
                     quality(full.quality).c_str(), quality(remeshed.quality).c_str());
         std::fprintf(stderr, "%s %zu %d remesh stages:", name.c_str(), target, k);
         for (const auto& s : remeshed.stats.stages)
-          std::fprintf(stderr, " %s %.2f%s", s.name.c_str(), s.seconds, s.name == "splice" ? (" (" + s.what + ")").c_str() : "");
+          std::fprintf(stderr, " %s %.2f%s", std::string(mesh::toString(s.stage)).c_str(), s.seconds,
+                       s.stage == mesh::Stage::Splice ? (" (" + s.what + ")").c_str() : "");
         std::fprintf(stderr, " | nodes in the local optimisation per iteration:");
         for (const auto& it : remeshed.stats.iterations) std::fprintf(stderr, " %zu", it.nodes);
         std::fprintf(stderr, " | full stages:");
-        for (const auto& s : full.stats.stages) std::fprintf(stderr, " %s %.2f", s.name.c_str(), s.seconds);
+        for (const auto& s : full.stats.stages)
+          std::fprintf(stderr, " %s %.2f", std::string(mesh::toString(s.stage)).c_str(), s.seconds);
         std::fprintf(stderr, "\n");
         std::fflush(stdout);
       }

@@ -6,4 +6,5 @@ featc_add_test_suite(featc_session_tests
     test_fingerprints.cpp
     test_domain.cpp
     test_subdomains.cpp
+    test_deck.cpp
   LIBS featc_session)

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-namespace featc::cli {
+namespace featc::solve {
 
 struct CalculixRun {
   bool ok = false;
@@ -21,4 +21,4 @@ struct CalculixRun {
 // that a failed run never leaves old results to be read.
 CalculixRun runCalculix(const std::filesystem::path& deck, const std::string& executable = "ccx");
 
-}  // namespace featc::cli
+}  // namespace featc::solve

@@ -12,9 +12,9 @@
 #include <unordered_map>
 #include <vector>
 
-#include "mesh/types.hpp"
+#include "base/geometry.hpp"
 
-namespace featc::cli {
+namespace featc::solve {
 
 struct FrdElement {
   std::uint32_t number = 0;  // the deck's element number
@@ -56,4 +56,4 @@ std::optional<std::string> writeResultsVtu(const FrdResults& results,
                                            const std::vector<std::uint32_t>& elementFeature,
                                            const std::string& path);
 
-}  // namespace featc::cli
+}  // namespace featc::solve

@@ -1,104 +1,17 @@
-#include "cli/calculix_deck.hpp"
+#include "solve/deck.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
+#include <array>
 #include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
-#include <unordered_map>
 
 #include "base/number.hpp"
 
-namespace featc::cli {
+namespace featc::solve {
 
 namespace {
-
-using views::Abstraction;
-
-std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(a) << 32) | b;
-}
-
-// Adds (once per edge) the node in the middle of corner nodes a and b.
-class MidNodes {
- public:
-  explicit MidNodes(std::vector<Vec3>& points) : points_(points) {}
-  std::uint32_t between(std::uint32_t a, std::uint32_t b) {
-    auto [it, added] = index_.try_emplace(edgeKey(a, b), static_cast<std::uint32_t>(points_.size()));
-    if (added) points_.push_back(0.5 * (points_[a] + points_[b]));
-    return it->second;
-  }
-
- private:
-  std::vector<Vec3>& points_;
-  std::unordered_map<std::uint64_t, std::uint32_t> index_;
-};
-
-}  // namespace
-
-QuadraticMesh quadraticMesh(const mesh::MixedMesh& m) {
-  QuadraticMesh q;
-  q.points = m.points;
-  q.cornerCount = m.points.size();
-  q.featureNames = m.featureNames;
-  MidNodes mid(q.points);
-  for (const auto& t : m.tets)
-    q.tets.push_back({t[0], t[1], t[2], t[3], mid.between(t[0], t[1]), mid.between(t[1], t[2]),
-                      mid.between(t[2], t[0]), mid.between(t[0], t[3]), mid.between(t[1], t[3]),
-                      mid.between(t[2], t[3])});
-  for (const auto& t : m.triangles)
-    q.triangles.push_back({t[0], t[1], t[2], mid.between(t[0], t[1]), mid.between(t[1], t[2]),
-                           mid.between(t[2], t[0])});
-  for (const auto& s : m.segments) q.segments.push_back({s[0], mid.between(s[0], s[1]), s[1]});
-  q.tetFeature = m.tetFeature;
-  q.triangleFeature = m.triangleFeature;
-  q.segmentFeature = m.segmentFeature;
-  return q;
-}
-
-namespace {
-
-// Where an entity lies, in its feature's local frame: the analysis box with
-// the entity's axis pinned to one side (a plate's collapsed axis makes its
-// top and bottom the mid-surface, a beam's collapsed cross-section makes its
-// sides the mid-line), and for a cylinder's faces the disc of its radius.
-struct EntityRegion {
-  Box3 box;
-  std::optional<double> radius;  // cylinders' faces: x² + y² <= radius²
-  Frame frame;
-
-  bool contains(const Vec3& world, double tolerance) const {
-    Vec3 d = world - frame.origin, local{0, 0, 0};
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) local[i] += frame.rotation[j][i] * d[j];  // rotation transposed
-    for (int i = 0; i < 3; ++i)
-      if (local[i] < box.min[i] - tolerance || local[i] > box.max[i] + tolerance) return false;
-    return !radius || std::hypot(local[0], local[1]) <= *radius + tolerance;
-  }
-};
-
-EntityRegion regionOf(const session::Evaluation& e, const views::ResolvedEntity& at) {
-  const auto& feature = e.model.feature(at.feature);
-  EntityRegion region{e.analysis.feature(at.feature).local, std::nullopt, e.placement.frame(at.feature)};
-  Box3& box = region.box;
-  if (at.entity == kernel::Entity::Axis) {
-    box.min[0] = box.max[0] = box.min[1] = box.max[1] = 0;  // a cylinder's axis line
-    return region;
-  }
-  int axis = kernel::localAxisOf(at.entity);
-  bool maxSide = at.entity == kernel::Entity::Right || at.entity == kernel::Entity::Back ||
-                 at.entity == kernel::Entity::Top;
-  box.min[axis] = box.max[axis] = maxSide ? box.max[axis] : box.min[axis];
-  if (feature.shape() == kernel::Shape::Cylinder) region.radius = 0.5 * (box.max[0] - box.min[0]);
-  return region;
-}
-
-std::string entityText(const session::Evaluation& e, const views::ResolvedEntity& at) {
-  return e.model.feature(at.feature).name + "." + std::string(kernel::entityName(at.entity));
-}
 
 // A piece of an entity that carries a share of a load spread over it: a
 // boundary face of a tet, a shell triangle, an edge of one, a beam segment or
@@ -151,8 +64,7 @@ std::string elementSetName(std::uint32_t feature, const std::string& name) {
 
 class DeckBuilder {
  public:
-  DeckBuilder(const session::Evaluation& e, const QuadraticMesh& m, DeckResult& result)
-      : e_(e), m_(m), result_(result) {}
+  DeckBuilder(const Problem& p, const QuadraticMesh& m, DeckResult& result) : p_(p), m_(m), result_(result) {}
 
   void build() {
     collectElements();
@@ -162,12 +74,10 @@ class DeckBuilder {
     if (result_.diagnostics.hasErrors()) return;
     orientShells();
     measureElementSizes();
-    for (const auto& s : e_.analysisFeatures.supports) addSupport(s);
-    for (const auto& l : e_.analysisFeatures.loads) addLoad(l);
-    if (e_.analysisFeatures.supports.empty()) {
-      SourceRange at = e_.model.analysis.empty() ? e_.model.features[0].range
-                                                 : e_.model.analysis[0].range;
-      result_.diagnostics.error("no-support", at,
+    for (const auto& s : p_.supports) addSupport(s);
+    for (const auto& l : p_.loads) addLoad(l);
+    if (p_.supports.empty()) {
+      result_.diagnostics.error("no-support", p_.anchor,
                                 "the analysis view has no support: add `fix FEATURE.ENTITY;` so "
                                 "that the structure cannot move freely");
     } else if (!result_.diagnostics.hasErrors()) {
@@ -183,7 +93,7 @@ class DeckBuilder {
   void collectElements() {
     auto add = [&](Kind kind, const std::vector<std::uint32_t>& features) {
       for (std::uint32_t f : features) {
-        if (f >= e_.model.features.size()) throw std::logic_error("a mesh element of an unknown feature");
+        if (f >= p_.parts.size()) throw std::logic_error("a mesh element of an unknown feature");
         elementFeature_.push_back(f);
         elementKind_.push_back(kind);
       }
@@ -192,7 +102,7 @@ class DeckBuilder {
     add(Kind::Triangle, m_.triangleFeature);
     add(Kind::Segment, m_.segmentFeature);
     for (std::uint32_t f : elementFeature_) meshed_.insert(f);
-    nodesOf_.assign(e_.model.features.size(), {});
+    nodesOf_.assign(p_.parts.size(), {});
     for (std::size_t i = 0; i < elementFeature_.size(); ++i)
       for (std::uint32_t n : elementNodes(i)) nodesOf_[elementFeature_[i]].push_back(n);
     for (auto& nodes : nodesOf_) {
@@ -225,19 +135,19 @@ class DeckBuilder {
     for (std::size_t i = 0; i < elementFeature_.size(); ++i) {
       std::uint32_t f = elementFeature_[i];
       Kind kind = elementKind_[i];
-      Abstraction a = e_.analysis.features[f].abstraction.kind;
-      Kind expected = a == Abstraction::Plate ? Kind::Triangle
-                      : a == Abstraction::Beam ? Kind::Segment
-                                               : Kind::Tet;
-      bool carries = a != Abstraction::Omitted && e_.model.features[f].nature() == kernel::Nature::Additive;
+      PartKind a = p_.parts[f].kind;
+      Kind expected = a == PartKind::Plate ? Kind::Triangle
+                      : a == PartKind::Beam ? Kind::Segment
+                                            : Kind::Tet;
+      bool carries = a != PartKind::Omitted && p_.parts[f].additive;
       if ((kind == expected && carries) || !reported.insert({f, kind}).second) continue;
       static constexpr const char* kNames[] = {"tetrahedra", "triangles", "segments"};
-      const auto& feature = e_.model.features[f];
+      const Part& feature = p_.parts[f];
       result_.diagnostics.error(
           "unsupported-element", feature.nameRange,
           "'" + feature.name + "' is " +
-              (carries ? "a " + std::string(views::abstractionName(a))
-                       : std::string(a == Abstraction::Omitted ? "omitted" : "subtractive")) +
+              (carries ? "a " + std::string(toString(a))
+                       : std::string(a == PartKind::Omitted ? "omitted" : "subtractive")) +
               " in the analysis view but its mesh has " + kNames[static_cast<int>(kind)] +
               ": CalculiX has no section for that (solids take tetrahedra, plates triangles, "
               "beams segments)");
@@ -258,8 +168,8 @@ class DeckBuilder {
       if (std::none_of(nodes.begin(), nodes.end(), [&](std::uint32_t n) { return ofTets[n]; }) ||
           !reported.insert(f).second)
         continue;
-      const auto& feature = e_.model.features[f];
-      std::string kind(views::abstractionName(e_.analysis.features[f].abstraction.kind));
+      const Part& feature = p_.parts[f];
+      std::string kind(toString(feature.kind));
       result_.diagnostics.error(
           "unsupported-element", feature.nameRange,
           "'" + feature.name + "' is a " + kind + " meeting a solid: CalculiX joins " + kind +
@@ -270,8 +180,8 @@ class DeckBuilder {
 
   void checkMaterials() {
     for (std::uint32_t f : meshed_) {
-      if (e_.analysisFeatures.materialOf[f]) continue;
-      const auto& feature = e_.model.features[f];
+      if (p_.parts[f].material) continue;
+      const Part& feature = p_.parts[f];
       result_.diagnostics.error("no-material", feature.nameRange,
                                 "'" + feature.name + "' has no material: add `use MATERIAL;` (for "
                                 "every feature) or `use MATERIAL for " + feature.name +
@@ -281,8 +191,8 @@ class DeckBuilder {
 
   Vec3 plateNormal(std::uint32_t f) const {
     Vec3 local{0, 0, 0};
-    local[e_.analysis.features[f].abstraction.axis] = 1;
-    return e_.placement.frame(kernel::FeatureId{f}).directionToWorld(local);
+    local[p_.parts[f].axis] = 1;
+    return p_.parts[f].frame.directionToWorld(local);
   }
 
   // Every shell of a plate with its normal along the plate's local dropped
@@ -318,7 +228,7 @@ class DeckBuilder {
     for (std::size_t i = 0; i < elementFeature_.size(); ++i) {
       std::uint32_t f = elementFeature_[i];
       if (held.count(root(elementNodes(i)[0])) || !reported.insert(f).second) continue;
-      const auto& feature = e_.model.features[f];
+      const Part& feature = p_.parts[f];
       result_.diagnostics.error("unsupported-part", feature.nameRange,
                                 "'" + feature.name + "' is not joined to any support in the analysis "
                                 "view's mesh: nothing holds it (does a gap separate it from the "
@@ -329,7 +239,7 @@ class DeckBuilder {
   // Per feature the median corner-to-corner edge length: the scale of the
   // tolerance with which nodes are found on an entity.
   void measureElementSizes() {
-    std::vector<std::vector<double>> lengths(e_.model.features.size());
+    std::vector<std::vector<double>> lengths(p_.parts.size());
     for (std::size_t i = 0; i < elementFeature_.size(); ++i) {
       auto nodes = elementNodes(i);
       std::size_t corners = elementKind_[i] == Kind::Tet ? 4 : elementKind_[i] == Kind::Triangle ? 3 : 1;
@@ -354,26 +264,25 @@ class DeckBuilder {
   // entity, far above the rounding of nodes placed on it.
   double tolerance(std::uint32_t f) const { return 0.01 * size_[f]; }
 
-  std::vector<std::uint32_t> nodesOn(const views::ResolvedEntity& at) const {
-    EntityRegion region = regionOf(e_, at);
+  std::vector<std::uint32_t> nodesOn(const Entity& at) const {
     std::vector<std::uint32_t> found;
-    for (std::uint32_t n : nodesOf_[at.feature.v])
-      if (region.contains(m_.points[n], tolerance(at.feature.v))) found.push_back(n);
+    for (std::uint32_t n : nodesOf_[at.part])
+      if (at.region.contains(m_.points[n], tolerance(at.part))) found.push_back(n);
     return found;
   }
 
   // The facets of the entity's feature whose corners all lie on the entity.
-  std::vector<Facet> facetsOn(const views::ResolvedEntity& at, const std::vector<std::uint32_t>& on) const {
+  std::vector<Facet> facetsOn(const Entity& at, const std::vector<std::uint32_t>& on) const {
     std::vector<bool> isOn(m_.points.size(), false);
     for (std::uint32_t n : on) isOn[n] = true;
     auto allOn = [&](std::initializer_list<std::uint32_t> nodes) {
       return std::all_of(nodes.begin(), nodes.end(), [&](std::uint32_t n) { return isOn[n]; });
     };
     std::vector<Facet> facets;
-    std::uint32_t f = at.feature.v;
+    std::uint32_t f = at.part;
     std::size_t tets = m_.tets.size(), triangles = m_.triangles.size();
     switch (at.role) {
-      case views::EntityRole::Face:
+      case EntityRole::Face:
         for (std::size_t i = 0; i < tets; ++i) {
           if (m_.tetFeature[i] != f) continue;
           const auto& t = m_.tets[i];
@@ -386,14 +295,14 @@ class DeckBuilder {
           }
         }
         break;
-      case views::EntityRole::MidSurface:
+      case EntityRole::MidSurface:
         for (std::size_t i = 0; i < triangles; ++i) {
           const auto& t = shells_[i];
           if (m_.triangleFeature[i] == f && allOn({t[0], t[1], t[2]}))
             facets.push_back({{t.begin(), t.end()}, static_cast<std::uint32_t>(tets + i + 1), 0});
         }
         break;
-      case views::EntityRole::Edge:
+      case EntityRole::Edge:
         for (std::size_t i = 0; i < triangles; ++i) {
           const auto& t = shells_[i];
           if (m_.triangleFeature[i] != f) continue;
@@ -401,13 +310,13 @@ class DeckBuilder {
             if (allOn({t[k], t[(k + 1) % 3]})) facets.push_back({{t[k], t[(k + 1) % 3], t[3 + k]}, 0, 0});
         }
         break;
-      case views::EntityRole::Axis:
+      case EntityRole::Axis:
         for (std::size_t i = 0; i < m_.segments.size(); ++i) {
           const auto& s = m_.segments[i];
           if (m_.segmentFeature[i] == f && allOn({s[0], s[2]})) facets.push_back({{s[0], s[2], s[1]}, 0, 0});
         }
         break;
-      case views::EntityRole::EndPoint:
+      case EntityRole::EndPoint:
         for (std::uint32_t n : on) facets.push_back({{n}, 0, 0});
         break;
     }
@@ -431,36 +340,36 @@ class DeckBuilder {
       for (const auto& face : kTetFaces) ++faceCount_[faceKey(t[face[0]], t[face[1]], t[face[2]])];
   }
 
-  std::optional<std::vector<Facet>> entityFacets(const views::ResolvedEntity& at, const SourceRange& range,
+  std::optional<std::vector<Facet>> entityFacets(const Entity& at, const SourceRange& range,
                                                  std::vector<std::uint32_t>& on) {
     on = nodesOn(at);
     auto facets = on.empty() ? std::vector<Facet>{} : facetsOn(at, on);
     if (!facets.empty()) return facets;
-    std::string name = entityText(e_, at);
-    if (!meshed_.count(at.feature.v)) {
+    const std::string& name = at.name;
+    if (!meshed_.count(at.part)) {
       result_.diagnostics.error("entity-without-nodes", range,
                                 "'" + name + "': its feature has no elements in the mesh");
     } else {
       result_.diagnostics.error(
           "entity-without-nodes", range,
           "no " + std::string(on.empty() ? "node" : "element face or edge") + " of the mesh lies on '" +
-              name + "' (the " + std::string(views::entityRoleName(at.role)) +
+              name + "' (the " + std::string(toString(at.role)) +
               " in the analysis view); is it covered by another feature?");
     }
     return std::nullopt;
   }
 
-  void addSupport(const views::Support& s) {
+  void addSupport(const Support& s) {
     std::vector<std::uint32_t> on;
     if (!entityFacets(s.at, s.range, on)) return;
     for (std::uint32_t n : on) fixed_.insert(n);
   }
 
-  void addLoad(const views::Load& l) {
+  void addLoad(const Load& l) {
     std::vector<std::uint32_t> on;
     auto facets = entityFacets(l.at, l.range, on);
     if (!facets) return;
-    if (l.kind == views::Load::Kind::Force) {
+    if (l.kind == Load::Kind::Force) {
       for (const auto& [node, w] : evenWeights(*facets, m_.points))
         for (int i = 0; i < 3; ++i) force_[node][i] += w * l.force[i];
       return;
@@ -468,20 +377,14 @@ class DeckBuilder {
     // A tet face's positive pressure pushes into its tet; a shell's along its
     // normal (measured with ccx 2.20, docs/solve.md). The load pushes along
     // the inward normal of the named face.
-    double shellSign = 1;
-    if (l.at.role == views::EntityRole::MidSurface) {
-      bool top = l.at.entity == kernel::Entity::Right || l.at.entity == kernel::Entity::Back ||
-                 l.at.entity == kernel::Entity::Top;
-      shellSign = top ? -1 : 1;
-    }
+    double shellSign = l.at.role == EntityRole::MidSurface && l.at.positiveSide ? -1 : 1;
     for (const auto& f : *facets) pressures_.push_back({f.element, f.face, shellSign * l.pressure});
   }
 
   std::string text() const {
     std::ostringstream out;
-    out << "** CalculiX deck of the analysis view of " << e_.source->path << ", written by featc\n";
-    out << "** units: the script's (" << kernel::unitsName(e_.model.units)
-        << "); material values as given\n";
+    out << "** CalculiX deck of " << p_.title << ", written by featc\n";
+    out << "** units: the script's (" << p_.units << "); material values as given\n";
     out << "*NODE, NSET=NALL\n";
     for (std::size_t i = 0; i < m_.points.size(); ++i) {
       const Vec3& p = m_.points[i];
@@ -517,7 +420,7 @@ class DeckBuilder {
   }
 
   void writeMaterials(std::ostream& out) const {
-    const auto& materials = e_.analysisFeatures.materials;
+    const auto& materials = p_.materials;
     for (std::size_t i = 0; i < materials.size(); ++i) {
       out << "*MATERIAL, NAME=M" << i << "_" << materials[i].name << "\n*ELASTIC\n"
           << number(materials[i].youngsModulus) << ", " << number(materials[i].poissonsRatio) << "\n";
@@ -529,21 +432,19 @@ class DeckBuilder {
   // thickness, a beam's cross-section (its design extent across the axis).
   void writeSections(std::ostream& out) const {
     for (std::uint32_t f : meshed_) {
-      const auto& feature = e_.model.features[f];
-      const auto& a = e_.analysis.features[f].abstraction;
-      std::size_t m = *e_.analysisFeatures.materialOf[f];
+      const Part& feature = p_.parts[f];
+      std::size_t m = *feature.material;
       std::string sets = "ELSET=" + elementSetName(f, feature.name) + ", MATERIAL=M" + std::to_string(m) +
-                         "_" + e_.analysisFeatures.materials[m].name;
-      auto extent = feature.extent();
-      if (a.kind == Abstraction::Plate) {
-        out << "*SHELL SECTION, " << sets << "\n" << number(extent[a.axis]) << "\n";
-      } else if (a.kind == Abstraction::Beam) {
-        int first = a.axis == 0 ? 1 : 0, second = a.axis == 2 ? 1 : 2;
+                         "_" + p_.materials[m].name;
+      const auto& extent = feature.extent;
+      if (feature.kind == PartKind::Plate) {
+        out << "*SHELL SECTION, " << sets << "\n" << number(extent[feature.axis]) << "\n";
+      } else if (feature.kind == PartKind::Beam) {
+        int first = feature.axis == 0 ? 1 : 0, second = feature.axis == 2 ? 1 : 2;
         Vec3 local{0, 0, 0};
         local[first] = 1;
-        Vec3 direction = e_.placement.frame(kernel::FeatureId{f}).directionToWorld(local);
-        bool round = feature.shape() == kernel::Shape::Cylinder;
-        out << "*BEAM SECTION, " << sets << ", SECTION=" << (round ? "CIRC" : "RECT") << "\n"
+        Vec3 direction = feature.frame.directionToWorld(local);
+        out << "*BEAM SECTION, " << sets << ", SECTION=" << (feature.round ? "CIRC" : "RECT") << "\n"
             << number(extent[first]) << ", " << number(extent[second]) << "\n"
             << number(direction[0]) << ", " << number(direction[1]) << ", " << number(direction[2]) << "\n";
       } else {
@@ -580,7 +481,7 @@ class DeckBuilder {
     double value;
   };
 
-  const session::Evaluation& e_;
+  const Problem& p_;
   const QuadraticMesh& m_;
   DeckResult& result_;
   std::vector<std::uint32_t> elementFeature_;
@@ -598,11 +499,11 @@ class DeckBuilder {
 
 }  // namespace
 
-DeckResult calculixDeck(const session::Evaluation& evaluation, const QuadraticMesh& mesh) {
+DeckResult calculixDeck(const Problem& problem, const QuadraticMesh& mesh) {
   DeckResult result;
-  DeckBuilder(evaluation, mesh, result).build();
+  DeckBuilder(problem, mesh, result).build();
   result.diagnostics.sortByLocation();
   return result;
 }
 
-}  // namespace featc::cli
+}  // namespace featc::solve

@@ -1,4 +1,4 @@
-#include "cli/calculix_results.hpp"
+#include "solve/results.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 
 #include "base/vtu.hpp"
 
-namespace featc::cli {
+namespace featc::solve {
 
 namespace {
 
@@ -245,4 +245,4 @@ std::optional<std::string> writeResultsVtu(const FrdResults& r, const std::vecto
   return writeVtu(grid, path);
 }
 
-}  // namespace featc::cli
+}  // namespace featc::solve

@@ -1,4 +1,4 @@
-#include "cli/calculix_run.hpp"
+#include "solve/run.hpp"
 
 #include <fcntl.h>
 #include <sys/wait.h>
@@ -11,7 +11,7 @@
 #include <sstream>
 #include <vector>
 
-namespace featc::cli {
+namespace featc::solve {
 
 namespace {
 
@@ -133,4 +133,4 @@ CalculixRun runCalculix(const std::filesystem::path& deck, const std::string& ex
   return run;
 }
 
-}  // namespace featc::cli
+}  // namespace featc::solve

@@ -1,4 +1,4 @@
-// Verification against closed forms (issue 7): the scripts in tests/solve/
+// Verification against closed forms: the scripts in tests/data/solve/
 // run through the real pipeline — parse, analysis view, mesh, CalculiX deck,
 // ccx, .frd — and the deflection they report is compared with beam theory
 // and Kirchhoff's plate solutions.
@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "cli/calculix_results.hpp"
-#include "cli/calculix_run.hpp"
+#include "solve/results.hpp"
+#include "solve/run.hpp"
 #include "tests/support/cli.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -18,7 +18,7 @@ namespace {
 
 constexpr double kE = 210000, kNu = 0.3;
 
-std::string script(const std::string& name) { return std::string(FEATC_SOURCE_DIR) + "/tests/solve/" + name; }
+std::string script(const std::string& name) { return std::string(FEATC_SOURCE_DIR) + "/tests/data/solve/" + name; }
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -99,7 +99,7 @@ double plateStiffness(double thickness) { return kE * std::pow(thickness, 3) / (
 // The z displacement of largest magnitude in a result file.
 double largestZ(const std::string& frdPath) {
   std::string error;
-  auto frd = cli::readFrd(frdPath, error);
+  auto frd = solve::readFrd(frdPath, error);
   REQUIRE(frd);
   double z = 0;
   for (const auto& u : frd->displacement)
@@ -136,7 +136,7 @@ TEST_CASE("a simply supported square plate under pressure deflects within 5 % of
   }
   REQUIRE(clamps > 0);
   std::ofstream(dir.file("hinged.inp")) << deck;
-  auto run = cli::runCalculix(dir.file("hinged.inp"));
+  auto run = solve::runCalculix(dir.file("hinged.inp"));
   INFO(run.message);
   REQUIRE(run.ok);
   double exact = 0.00406 * 0.01 * std::pow(100.0, 4) / plateStiffness(1);

@@ -1,0 +1,37 @@
+// The CalculiX input deck (.inp) of an analysis view's mesh (docs/solve.md):
+// quadratic elements by feature (C3D10 tets, S6 shells, B32R beams), the
+// sections the abstraction dropped (shell thickness, beam cross-section),
+// materials, and the supports and loads of LANGUAGE.md 5.4 put on the nodes
+// and element faces that lie on their entities.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "base/diagnostics.hpp"
+#include "solve/problem.hpp"
+#include "solve/quadratic.hpp"
+
+namespace featc::solve {
+
+struct Deck {
+  std::string text;  // the .inp file
+  // Per element number - 1 (tets, then triangles, then segments): its feature.
+  std::vector<std::uint32_t> elementFeature;
+  std::vector<std::string> featureNames;
+};
+
+struct DeckResult {
+  std::optional<Deck> deck;  // empty when diagnostics has errors
+  Diagnostics diagnostics;
+};
+
+// The deck of `problem` over the mesh of its analysis view. Errors (at the directive or feature concerned): a meshed feature
+// without a material, elements that do not fit the feature's abstraction (a
+// plate meshed with tets, ...), an entity on which no node of its feature's
+// elements lies, a model without any support.
+DeckResult calculixDeck(const Problem& problem, const QuadraticMesh& mesh);
+
+}  // namespace featc::solve

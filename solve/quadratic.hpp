@@ -1,0 +1,36 @@
+// A mixed mesh made quadratic for CalculiX: a node in the middle of every
+// element edge (C3D10 tets, S6 shells, B32R beams).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "base/geometry.hpp"
+#include "mesh/types.hpp"
+
+namespace featc::solve {
+
+// The mixed mesh with a node in the middle of every element edge: the
+// corners keep their indices, the mid-edge nodes follow. Node orders are
+// CalculiX's: a tet's corners then the middles of 12, 23, 31, 14, 24, 34; a
+// triangle's corners then 12, 23, 31; a segment's ends with the middle
+// between them.
+struct QuadraticMesh {
+  std::vector<Vec3> points;
+  std::size_t cornerCount = 0;  // points[0, cornerCount) are the mixed mesh's nodes
+  std::vector<std::array<std::uint32_t, 10>> tets;
+  std::vector<std::uint32_t> tetFeature;
+  std::vector<std::array<std::uint32_t, 6>> triangles;
+  std::vector<std::uint32_t> triangleFeature;
+  std::vector<std::array<std::uint32_t, 3>> segments;  // end, middle, end
+  std::vector<std::uint32_t> segmentFeature;
+  std::vector<std::string> featureNames;
+
+  std::size_t elementCount() const { return tets.size() + triangles.size() + segments.size(); }
+};
+
+QuadraticMesh quadraticMesh(const mesh::MixedMesh& mesh);
+
+}  // namespace featc::solve

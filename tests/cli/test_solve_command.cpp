@@ -1,0 +1,106 @@
+// featc run --view analysis --mesh [--solve]: the deck's errors as the
+// command line reports them, the bed's deck, a failing solver, and the
+// usage errors.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "tests/support/cli.hpp"
+#include "tests/support/deck.hpp"
+#include "tests/support/temp_dir.hpp"
+
+namespace featc::test {
+
+TEST_CASE("a pressure on a face covered by another feature is an error at its directive", "[solve]") {
+  TempDir dir("featc_deck");
+  std::ofstream(dir.file("two.feat")) << "block a(width = 10, length = 10, height = 10);\n"
+                                         "block b(width = 10, length = 10, height = 10);\n"
+                                         "attach b.left to a.right; position b.front to a.front;\n"
+                                         "position b.bottom to a.bottom;\n"
+                                         "analysis { material m(E = 1000, nu = 0.3); use m; fix a.left;\n"
+                                         "  load a.right pressure 1; mesh size 5; }\n";
+  auto r = runCli({"run", dir.file("two.feat"), "--view", "analysis", "--mesh"});
+  CHECK(r.code == 1);
+  // Whether some node happens to lie on the covered face, inside the solid,
+  // depends on the node placement ("no node" or "no element face or edge").
+  CHECK(r.err.find(dir.file("two.feat") + ":6:3: error: no ") == 0);
+  CHECK(r.err.find(" of the mesh lies on 'a.right' (the face in the analysis view); is it covered by another "
+                   "feature?") != std::string::npos);
+}
+
+TEST_CASE("a plate meeting a solid is refused: CalculiX would join them by a hinge", "[solve]") {
+  TempDir dir("featc_deck");
+  std::ifstream in(std::string(FEATC_SOURCE_DIR) + "/examples/rib.feat");
+  std::string rib((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::ofstream(dir.file("rib.feat")) << rib << "analysis { material m(E = 210000, nu = 0.3); use m;\n"
+                                          "  fix body.bottom; load rib.top force (0, 100, 0); mesh size 6; }\n";
+  auto r = runCli({"run", dir.file("rib.feat"), "--view", "analysis", "--mesh"});
+  CHECK(r.code == 1);
+  CHECK(r.err.find(dir.file("rib.feat") + ":11:7: error: 'rib' is a plate meeting a solid: CalculiX joins plates "
+                   "to solids by their displacements only, a hinge that passes no moment; keep 'rib' 3D "
+                   "(`keep rib;`) to solve this model") == 0);
+}
+
+TEST_CASE("the bed's deck clamps the boards' bottom edges and loads every shell of the base", "[solve]") {
+  TempDir dir("featc_bed");
+  auto r = runCli({"run", std::string(FEATC_SOURCE_DIR) + "/examples/bed.feat", "--view", "analysis", "--mesh",
+                   "-o", dir.file("bed.inp")});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  std::ifstream in(dir.file("bed.inp"));
+  std::string deck((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<Vec3> nodes;
+  for (const auto& line : section(deck, "*NODE, NSET=NALL")) {
+    auto v = numbers(line);
+    nodes.push_back({v[1], v[2], v[3]});
+  }
+  // fix head.bottom, foot.bottom: the plates' edges at z = 0 (y = 10 and 1990), clamped.
+  auto fixed = section(deck, "*BOUNDARY");
+  CHECK(fixed.size() > 2 * 2 * 880 / 25);
+  for (const auto& line : fixed) {
+    auto v = numbers(line);
+    const Vec3& p = nodes[static_cast<std::size_t>(v[0]) - 1];
+    CHECK(p[2] == 0);
+    CHECK((p[1] == Approx(10) || p[1] == Approx(1990)));
+    CHECK(v[2] == 6);
+  }
+  // load base.top pressure 0.002: every shell of the base (feature 4), pushed down.
+  auto base = section(deck, "*ELEMENT, TYPE=S6, ELSET=E4_base");
+  auto pressures = section(deck, "*DLOAD");
+  CHECK(pressures.size() == base.size());
+  for (const auto& line : pressures) CHECK(line.substr(line.find(',')) == ", P, -0.002");
+  CHECK(deck.find("*SHELL SECTION, ELSET=E4_base, MATERIAL=M0_steel\n20\n") != std::string::npos);
+}
+
+TEST_CASE("featc run --solve reports a failing solver, keeps the deck and exits 1", "[solve]") {
+  TempDir dir("featc_ccx");
+  std::ofstream(dir.file("cube.feat")) << "block cube(width = 10, length = 10, height = 10);\n"
+                                          "analysis { material m(E = 1000, nu = 0.3); use m; fix cube.left;\n"
+                                          "  load cube.right force (1, 0, 0); mesh size 5; }\n";
+  ::setenv("FEATC_CCX", "false", 1);
+  auto r = runCli({"run", dir.file("cube.feat"), "--view", "analysis", "--mesh", "--solve"});
+  ::unsetenv("FEATC_CCX");
+  CHECK(r.code == 1);
+  CHECK(r.err.find("featc: error: the solver failed: false failed (exit status 1)") == 0);
+  std::string deck = dir.file("cube.ccx/cube.inp");
+  CHECK(r.err.find("the deck (with the mesh) is kept: " + deck) != std::string::npos);
+  CHECK(std::filesystem::exists(deck));
+  CHECK(r.out.find("wrote " + deck + "\n") != std::string::npos);
+}
+
+TEST_CASE("run --mesh and --solve are usage errors outside the analysis view or without --mesh", "[solve]") {
+  std::string bed = std::string(FEATC_SOURCE_DIR) + "/examples/bed.feat";
+  auto design = runCli({"run", bed, "--mesh"});
+  CHECK(design.code == 2);
+  CHECK(design.err.find("featc: --mesh meshes the analysis view: add --view analysis") == 0);
+  auto solveAlone = runCli({"run", bed, "--view", "analysis", "--solve"});
+  CHECK(solveAlone.code == 2);
+  CHECK(solveAlone.err.find("featc: --solve, -o OUT.inp and -o OUT.vtu go with --mesh") == 0);
+  auto vtuAlone = runCli({"run", bed, "--view", "analysis", "--mesh", "-o", "x.vtu"});
+  CHECK(vtuAlone.code == 2);
+  CHECK(vtuAlone.err.find("featc: -o OUT.vtu holds results: it needs --solve") == 0);
+}
+
+}  // namespace featc::test

@@ -1,0 +1,175 @@
+// The CalculiX deck of evaluated scripts over hand-made meshes: nodes,
+// elements, sections, materials, supports and loads on their entities, the
+// errors at the directives concerned, and a failed ccx run.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "session/evaluation.hpp"
+#include "session/solve_problem.hpp"
+#include "solve/deck.hpp"
+#include "solve/run.hpp"
+#include "tests/support/deck.hpp"
+#include "tests/support/meshes.hpp"
+#include "tests/support/script.hpp"
+#include "tests/support/temp_dir.hpp"
+
+namespace featc::test {
+namespace {
+
+session::Evaluation evaluation(const std::string& text) {
+  auto e = session::evaluateScript(source(text), {.overrides = {}, .buildGeometry = false});
+  INFO(formatDiagnostics(e.diagnostics));
+  REQUIRE(e.analysed);
+  return e;
+}
+
+
+const std::string kCube =
+    "block cube(width = 10, length = 10, height = 10);\n"
+    "analysis {\n"
+    "  material steel(E = 210000, nu = 0.3, density = 7.85e-9);\n"
+    "  use steel;\n"
+    "  fix cube.left;\n"
+    "  load cube.right force (0, 0, -60);\n"
+    "  load cube.top pressure 2;\n"
+    "}\n";
+
+
+}  // namespace
+
+TEST_CASE("the deck holds the nodes, C3D10 elements, material, support and loads on their entities", "[solve]") {
+  auto e = evaluation(kCube);
+  auto q = solve::quadraticMesh(cubeMesh(10));
+  auto result = solve::calculixDeck(session::problemOf(e), q);
+  INFO(formatDiagnostics(result.diagnostics));
+  REQUIRE(result.deck);
+  const std::string& deck = result.deck->text;
+  CHECK(section(deck, "*NODE, NSET=NALL").size() == q.points.size());
+  CHECK(section(deck, "*ELEMENT, TYPE=C3D10, ELSET=E0_cube").size() == 6);
+  CHECK(section(deck, "*ELASTIC") == std::vector<std::string>{"210000, 0.3"});
+  CHECK(section(deck, "*DENSITY") == std::vector<std::string>{"7.85e-09"});
+  CHECK(deck.find("*SOLID SECTION, ELSET=E0_cube, MATERIAL=M0_steel\n") != std::string::npos);
+
+  // fix cube.left: the 4 corners and 5 edge middles of the face x = 0, three DOFs each.
+  auto fixed = section(deck, "*BOUNDARY");
+  CHECK(fixed.size() == 9);
+  for (const auto& line : fixed) {
+    auto v = numbers(line);
+    CHECK(q.points[static_cast<std::size_t>(v[0]) - 1][0] == 0);
+    CHECK((v[1] == 1 && v[2] == 3));
+  }
+  // The force spread evenly over x = 10: a quadratic triangle's share sits
+  // on its edge middles, summing to the total.
+  double total = 0;
+  for (const auto& line : section(deck, "*CLOAD")) {
+    auto v = numbers(line);
+    CHECK(q.points[static_cast<std::size_t>(v[0]) - 1][0] == 10);
+    CHECK(v[1] == 3);
+    total += v[2];
+  }
+  CHECK(total == Approx(-60));
+  // The pressure on the two tet faces at z = 10, pushing into their tets.
+  auto pressures = section(deck, "*DLOAD");
+  REQUIRE(pressures.size() == 2);
+  const int faces[4][3] = {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}};
+  for (const auto& line : pressures) {
+    std::smatch match;
+    REQUIRE(std::regex_match(line, match, std::regex(R"((\d+), P([1-4]), 2)")));
+    const auto& tet = q.tets[std::stoul(match[1]) - 1];
+    for (int k : faces[std::stoi(match[2]) - 1]) CHECK(q.points[tet[k]][2] == 10);
+  }
+  CHECK(deck.find("*STATIC\n") != std::string::npos);
+  CHECK(deck.find("*NODE FILE\nU\n*EL FILE\nS\n*END STEP\n") != std::string::npos);
+  CHECK(result.deck->elementFeature == std::vector<std::uint32_t>(6, 0));
+}
+
+TEST_CASE("an entity on which no node of the mesh lies is an error at its directive", "[solve]") {
+  // The block is 20 wide, the mesh covers only x <= 10: nothing on cube.right.
+  auto e = evaluation(std::regex_replace(kCube, std::regex("width = 10"), "width = 20"));
+  auto result = solve::calculixDeck(session::problemOf(e), solve::quadraticMesh(cubeMesh(10)));
+  REQUIRE(!result.deck);
+  REQUIRE(result.diagnostics.all().size() == 1);
+  const auto& d = result.diagnostics.all()[0];
+  CHECK(d.code == "entity-without-nodes");
+  CHECK(d.message == "no node of the mesh lies on 'cube.right' (the face in the analysis view); is it "
+                     "covered by another feature?");
+  CHECK(at(d) == "6:3");
+}
+
+TEST_CASE("a feature the mesh does not join to any support is an error at its name", "[solve]") {
+  auto e = evaluation("block a(width = 10, length = 10, height = 10);\n"
+                      "block b(width = 10, length = 10, height = 10);\n"
+                      "position b.left to a.right = -10; position b.front to a.front;\n"
+                      "position b.bottom to a.bottom;\n"
+                      "analysis { material m(E = 1, nu = 0); use m; fix a.left; }\n");
+  mesh::MixedMesh m;
+  m.featureNames = {"a", "b"};
+  addCube(m, 0, 10, 0);
+  addCube(m, 20, 10, 1);
+  auto result = solve::calculixDeck(session::problemOf(e), solve::quadraticMesh(m));
+  REQUIRE(!result.deck);
+  const auto& d = only(result.diagnostics, Severity::Error);
+  CHECK(d.code == "unsupported-part");
+  CHECK(at(d) == "2:7");
+  CHECK(d.message == "'b' is not joined to any support in the analysis view's mesh: nothing holds it (does a "
+                     "gap separate it from the rest? add a `fix` on it)");
+}
+
+TEST_CASE("elements that do not fit a feature's abstraction are refused", "[solve]") {
+  auto e = evaluation(kCube);
+  mesh::MixedMesh m;
+  m.featureNames = {"cube"};
+  m.points = {{0, 0, 0}, {10, 0, 0}, {0, 10, 0}};
+  m.triangles = {{0, 1, 2}};
+  m.triangleFeature = {0};
+  auto result = solve::calculixDeck(session::problemOf(e), solve::quadraticMesh(m));
+  REQUIRE(!result.deck);
+  const auto& d = only(result.diagnostics, Severity::Error);
+  CHECK(d.code == "unsupported-element");
+  CHECK(d.message ==
+        "'cube' is a solid in the analysis view but its mesh has triangles: CalculiX has no section for "
+        "that (solids take tetrahedra, plates triangles, beams segments)");
+}
+
+TEST_CASE("a meshed feature without a material, and a model without a support, are errors", "[solve]") {
+  auto noMaterial = evaluation("block cube(width = 10, length = 10, height = 10);\n"
+                               "analysis { fix cube.left; }\n");
+  auto a = solve::calculixDeck(session::problemOf(noMaterial), solve::quadraticMesh(cubeMesh(10)));
+  CHECK(only(a.diagnostics, Severity::Error).code == "no-material");
+  auto noSupport = evaluation("block cube(width = 10, length = 10, height = 10);\n"
+                              "analysis { material m(E = 1, nu = 0); use m; }\n");
+  auto b = solve::calculixDeck(session::problemOf(noSupport), solve::quadraticMesh(cubeMesh(10)));
+  const auto& d = only(b.diagnostics, Severity::Error);
+  CHECK(d.code == "no-support");
+  CHECK(at(d) == "2:1");
+}
+
+TEST_CASE("a failed ccx run is reported in the solver's words and its files are kept", "[solve]") {
+  TempDir dir("featc_ccx");
+  auto e = evaluation(kCube);
+  auto deck = solve::calculixDeck(session::problemOf(e), solve::quadraticMesh(cubeMesh(10))).deck;
+  REQUIRE(deck);
+  std::string broken = std::regex_replace(deck->text, std::regex("MATERIAL=M0_steel"), "MATERIAL=nothing");
+  std::ofstream(dir.file("broken.inp")) << broken;
+  auto run = solve::runCalculix(dir.file("broken.inp"));
+  CHECK(!run.ok);
+  CHECK_THAT(run.message, Catch::StartsWith("ccx failed (exit status 201):\n*ERROR reading *SOLID SECTION: "
+                                            "nonexistent material\n*ERROR reading *SOLID SECTION. Card image:\n"
+                                            "*SOLIDSECTION,ELSET=E0_CUBE,MATERIAL=NOTHING\n"));
+  CHECK_THAT(run.message, Catch::EndsWith("(and 3 more *ERROR lines in " + run.log.string() + ")"));
+  CHECK(std::filesystem::exists(dir.file("broken.inp")));
+  CHECK(std::filesystem::exists(run.log));
+  CHECK(!std::filesystem::exists(dir.file("broken.frd")));
+
+  auto missing = solve::runCalculix(dir.file("broken.inp"), "no-such-ccx");
+  CHECK(!missing.ok);
+  CHECK(missing.message == "cannot run 'no-such-ccx': No such file or directory");
+  auto silent = solve::runCalculix(dir.file("broken.inp"), "true");
+  CHECK(!silent.ok);
+  CHECK_THAT(silent.message, Catch::StartsWith("true wrote no results (" + dir.file("broken.frd") + ")"));
+}
+
+}  // namespace featc::test
