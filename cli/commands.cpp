@@ -13,12 +13,9 @@
 #include <optional>
 #include <sstream>
 
-#include "cli/diff_command.hpp"
-#include "cli/mesh_command.hpp"
 #include "session/evaluation.hpp"
 #include "cli/repl.hpp"
 #include "cli/report.hpp"
-#include "cli/solve_command.hpp"
 #include "grammar/parse.hpp"
 
 namespace featc::cli {

@@ -4,6 +4,7 @@
 
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,5 +36,26 @@ std::shared_ptr<const SourceFile> readScriptArgument(const std::string& path);
 
 // args excludes the program name.
 int runFeatc(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+// The commands, each given its arguments after the command's name.
+// `featc mesh` (cli/mesh_command.cpp, docs/mesh.md), `featc diff`
+// (cli/diff_command.cpp, docs/difference.md).
+int runMesh(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int runDiff(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+// `featc run FILE --view analysis --mesh [--solve]` (cli/solve_command.cpp,
+// docs/solve.md).
+struct SolveArgs {
+  bool solve = false;               // --solve: run ccx on the deck
+  bool json = false;                // --json: the run document with mesh, solve and results
+  std::optional<std::string> deck;  // -o OUT.inp; default FILE-DIR/STEM.ccx/STEM.inp
+  std::optional<std::string> vtu;   // -o OUT.vtu; default beside the deck
+};
+
+// After `run` evaluated the script without errors: meshes the analysis view,
+// writes the deck and, with --solve, solves and reports. The solver is `ccx`,
+// or the program named by the environment variable FEATC_CCX.
+int meshAnalysisAndSolve(session::Evaluation& evaluation, const SolveArgs& args, std::ostream& out,
+                         std::ostream& err);
 
 }  // namespace featc::cli

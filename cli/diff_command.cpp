@@ -1,4 +1,4 @@
-#include "cli/diff_command.hpp"
+#include "cli/commands.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -11,11 +11,9 @@
 #include <sstream>
 
 #include "base/number.hpp"
-#include "cli/commands.hpp"
 #include "cli/json_number.hpp"
-#include "session/evaluation.hpp"
+#include "session/difference.hpp"
 #include "cli/report.hpp"
-#include "kernel/difference.hpp"
 #include "kernel/expression.hpp"
 
 namespace featc::cli {
@@ -186,29 +184,14 @@ std::string textDiff(const DiffOptions& o, const session::Evaluation& modified,
 }
 
 int diff(const DiffOptions& o, std::ostream& out, std::ostream& err) {
-  session::Evaluation original = session::evaluateScript(readScriptArgument(o.original), {.overrides = {}, .buildGeometry = false});
-  session::Evaluation modified = session::evaluateScript(readScriptArgument(o.modified), {.overrides = {}, .buildGeometry = false});
-  err << formatDiagnostics(original.diagnostics) << formatDiagnostics(modified.diagnostics);
-  if (original.diagnostics.hasErrors() || modified.diagnostics.hasErrors()) return kExitScriptError;
-  if (original.model.units != modified.model.units) {
-    err << "featc: the scripts are in different units (" << kernel::unitsName(original.model.units)
-        << " and " << kernel::unitsName(modified.model.units) << "); features cannot be compared\n";
-    return kExitScriptError;
-  }
-  auto computed = kernel::computeDifference(original.model, original.placement, modified.model,
-                                            modified.placement, {.alignment = o.alignment});
-  err << formatDiagnostics(computed.diagnostics);
-  if (!computed.difference) return kExitScriptError;
-  auto combined = kernel::combineModified(*computed.difference, modified.model, modified.placement);
-  err << formatDiagnostics(combined.diagnostics);
-  if (!combined.combined) return kExitScriptError;
-
-  out << (o.json ? jsonDiff(o, modified, *computed.difference, *combined.combined)
-                 : textDiff(o, modified, *computed.difference, *combined.combined));
+  auto d = session::differenceOf(readScriptArgument(o.original), readScriptArgument(o.modified), o.alignment);
+  err << formatDiagnostics(d.diagnostics);
+  if (d.problem) err << "featc: " << *d.problem << "\n";
+  if (!d.difference || !d.combined) return kExitScriptError;
+  out << (o.json ? jsonDiff(o, d.modified, *d.difference, *d.combined)
+                 : textDiff(o, d.modified, *d.difference, *d.combined));
   if (o.output) {
-    if (auto problem = kernel::writeDifferenceVtu(*computed.difference, original.model,
-                                                  original.placement, modified.model,
-                                                  modified.placement, *o.output)) {
+    if (auto problem = session::writeDifferenceVtu(d, *o.output)) {
       err << "featc: " << *problem << "\n";
       return kExitScriptError;
     }

@@ -1,4 +1,4 @@
-#include "cli/mesh_command.hpp"
+#include "cli/commands.hpp"
 
 #include <unistd.h>
 
@@ -10,7 +10,6 @@
 #include <sstream>
 #include <variant>
 
-#include "cli/commands.hpp"
 #include "cli/json_number.hpp"
 #include "cli/mesh_report.hpp"
 #include "cli/report.hpp"

@@ -1,4 +1,4 @@
-#include "cli/solve_command.hpp"
+#include "cli/commands.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -7,37 +7,14 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "cli/commands.hpp"
 #include "cli/mesh_report.hpp"
 #include "cli/json_number.hpp"
 #include "cli/report.hpp"
-#include "base/atomic_file.hpp"
-#include "session/meshing.hpp"
-#include "session/solve_problem.hpp"
-#include "solve/deck.hpp"
-#include "solve/results.hpp"
-#include "solve/run.hpp"
+#include "session/solving.hpp"
 
 namespace featc::cli {
 
 namespace {
-
-namespace fs = std::filesystem;
-
-struct Outputs {
-  fs::path deck, vtu;
-};
-
-// Default: a directory STEM.ccx beside the script holding the deck, what
-// ccx writes beside it, and the VTU.
-Outputs outputsFor(const session::Evaluation& e, const SolveArgs& args) {
-  fs::path script(e.source->path);
-  std::string stem = script.stem().string();
-  Outputs o;
-  o.deck = args.deck ? fs::path(*args.deck) : script.parent_path() / (stem + ".ccx") / (stem + ".inp");
-  o.vtu = args.vtu ? fs::path(*args.vtu) : fs::path(o.deck).replace_extension(".vtu");
-  return o;
-}
 
 std::string solverExecutable() {
   const char* chosen = std::getenv("FEATC_CCX");
@@ -69,74 +46,60 @@ std::string resultsTable(const std::vector<solve::FeatureResult>& results) {
 }  // namespace
 
 int meshAnalysisAndSolve(session::Evaluation& e, const SolveArgs& args, std::ostream& out, std::ostream& err) {
-  Outputs paths = outputsFor(e, args);
-  // The script's `mesh size` or `mesh nodes`, with the mesher's defaults.
-  auto meshed = session::meshAnalysis(e, session::mixedMeshOptions({}, e.abstraction.settings));
-  if (!meshed.mesh) {
+  session::SolveRequest request{args.deck ? std::filesystem::path(*args.deck) : session::defaultDeckPath(e), {},
+                                args.solve, solverExecutable()};
+  request.vtu = args.vtu ? std::filesystem::path(*args.vtu) : std::filesystem::path(request.deck).replace_extension(".vtu");
+  session::SolveOutcome o = session::meshAndSolve(e, request);
+  if (!o.mesh.mesh) {
     err << "featc: error: the analysis view of '" << e.source->path
-        << "' could not be meshed: " << failureText(*meshed.failure) << "\n";
+        << "' could not be meshed: " << failureText(*o.mesh.failure) << "\n";
     return kExitScriptError;
   }
-  solve::QuadraticMesh q = solve::quadraticMesh(*meshed.mesh);
-  solve::DeckResult deck = solve::calculixDeck(session::problemOf(e), q);
-  if (!deck.deck) {
-    err << formatDiagnostics(deck.diagnostics);
+  err << formatDiagnostics(o.deckDiagnostics);
+  if (o.deckDiagnostics.hasErrors()) return kExitScriptError;
+  if (o.deckWriteProblem) {
+    err << "featc: " << *o.deckWriteProblem << "\n";
     return kExitScriptError;
   }
-  std::error_code code;
-  if (!paths.deck.parent_path().empty()) fs::create_directories(paths.deck.parent_path(), code);
-  if (auto problem = writeAtomically(paths.deck.string(), [&](std::ostream& out) { out << deck.deck->text; })) {
-    err << "featc: " << *problem << "\n";
-    return kExitScriptError;
-  }
+  const solve::QuadraticMesh& q = *o.quadratic;
+  std::string deck = request.deck.string();
   nlohmann::ordered_json doc;
   if (args.json) {
     doc = nlohmann::ordered_json::parse(jsonReport(e, session::View::Analysis));
     doc["mesh"] = {{"nodes", q.cornerCount},          {"deck_nodes", q.points.size()},
                    {"tets", q.tets.size()},           {"triangles", q.triangles.size()},
                    {"segments", q.segments.size()},
-                   {"time_s", jsonNumber(meshed.stats.seconds)}, {"deck", paths.deck.string()}};
+                   {"time_s", jsonNumber(o.mesh.stats.seconds)}, {"deck", deck}};
   } else {
     out << "mesh: " << q.cornerCount << " nodes (" << q.points.size() << " with edge middles), " << q.tets.size()
-        << " C3D10 tets, " << q.triangles.size()
-        << " S6 shells, " << q.segments.size() << " B32R beams in " << std::setprecision(3) << meshed.stats.seconds
-        << " s\nwrote " << paths.deck.string() << "\n";
+        << " C3D10 tets, " << q.triangles.size() << " S6 shells, " << q.segments.size() << " B32R beams in "
+        << std::setprecision(3) << o.mesh.stats.seconds << " s\nwrote " << deck << "\n";
   }
-  if (!args.solve) {
+  if (!o.run) {
     if (args.json) out << doc.dump(2) << "\n";
     return kExitOk;
   }
-
-  std::string executable = solverExecutable();
-  solve::CalculixRun run = solve::runCalculix(paths.deck, executable);
+  const solve::CalculixRun& run = *o.run;
   if (!run.ok) {
     err << "featc: error: the solver failed: " << run.message << "\n"
-        << "  the deck (with the mesh) is kept: " << paths.deck.string() << "; the solver's output: "
-        << run.log.string() << "\n";
+        << "  the deck (with the mesh) is kept: " << deck << "; the solver's output: " << run.log.string() << "\n";
     return kExitScriptError;
   }
-  std::string problem;
-  auto frd = solve::readFrd(run.frd.string(), problem);
-  if (!frd) {
-    err << "featc: error: " << problem << "\n";
-    return kExitScriptError;
-  }
-  auto results = solve::featureResults(*frd, deck.deck->elementFeature, deck.deck->featureNames);
-  if (auto failed = solve::writeResultsVtu(*frd, deck.deck->elementFeature, paths.vtu.string())) {
-    err << "featc: " << *failed << "\n";
+  if (o.frdProblem || o.vtuProblem) {
+    err << (o.frdProblem ? "featc: error: " + *o.frdProblem : "featc: " + *o.vtuProblem) << "\n";
     return kExitScriptError;
   }
   if (args.json) {
-    doc["solve"] = {{"solver", executable},
+    doc["solve"] = {{"solver", request.executable},
                     {"time_s", jsonNumber(run.seconds)},
                     {"frd", run.frd.string()},
-                    {"vtu", paths.vtu.string()}};
-    doc["results"] = resultsJson(results);
+                    {"vtu", request.vtu.string()}};
+    doc["results"] = resultsJson(o.results);
     out << doc.dump(2) << "\n";
   } else {
-    out << "solved with " << executable << " in " << std::setprecision(3) << run.seconds << " s: "
+    out << "solved with " << request.executable << " in " << std::setprecision(3) << run.seconds << " s: "
         << run.frd.string() << "\n"
-        << resultsTable(results) << "wrote " << paths.vtu.string() << "\n";
+        << resultsTable(o.results) << "wrote " << request.vtu.string() << "\n";
   }
   return kExitOk;
 }

@@ -2,6 +2,7 @@
 # meshing orchestration over both meshers, the editing session, and where
 # the mesher meets the kernel (solid_domain).
 add_library(featc_session STATIC
+  difference.cpp
   evaluation.cpp
   heap.cpp
   mesh_cache.cpp
@@ -9,6 +10,7 @@ add_library(featc_session STATIC
   session.cpp
   solid_domain.cpp
   solve_problem.cpp
+  solving.cpp
 )
 target_include_directories(featc_session PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(featc_session PRIVATE ${FEATC_WARNINGS})

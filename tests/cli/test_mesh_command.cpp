@@ -6,7 +6,7 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "cli/mesh_command.hpp"
+#include "cli/commands.hpp"
 
 namespace {
 

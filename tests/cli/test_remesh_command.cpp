@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
-#include "cli/mesh_command.hpp"
+#include "cli/commands.hpp"
 #include "session/meshing.hpp"
 #include "cli/repl.hpp"
 #include "session/session.hpp"
