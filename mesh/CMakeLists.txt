@@ -4,20 +4,23 @@ add_library(featc_mesh STATIC
   cache.cpp
   failure.cpp
   stats.cpp
-  control_mesh.cpp
+  detail/control_mesh_tetgen.cpp
   detail/subdomain_query.cpp
   domain.cpp
-  extract.cpp
-  feature_map.cpp
-  improve.cpp
+  detail/extract.cpp
+  detail/feature_map.cpp
+  detail/improve.cpp
   mesher.cpp
   mixed_mesher.cpp
   quality.cpp
   remesh.cpp
-  splice.cpp
-  topology.cpp
+  detail/boundary_seeding.cpp
+  detail/free_set.cpp
+  detail/node_transfer.cpp
+  detail/splice.cpp
+  detail/topology.cpp
   types.cpp
-  vtm.cpp
+  detail/vtm.cpp
   writers.cpp
 )
 target_include_directories(featc_mesh PUBLIC ${PROJECT_SOURCE_DIR})

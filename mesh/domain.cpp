@@ -14,9 +14,9 @@
 #include <cmath>
 #include <limits>
 
-#include "mesh/control_mesh.hpp"
+#include "mesh/detail/control_mesh.hpp"
 #include "mesh/detail/subdomain_query.hpp"
-#include "mesh/morton.hpp"
+#include "mesh/detail/morton.hpp"
 
 namespace featc::mesh {
 

@@ -1,5 +1,5 @@
 #include "mesh/mesher.hpp"
-#include "mesh/stages.hpp"
+#include "mesh/detail/stages.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -14,12 +14,12 @@
 #include "base/number.hpp"
 #include "mesh/detail/subdomain_query.hpp"
 #include "mesh/domain.hpp"
-#include "mesh/extract.hpp"
-#include "mesh/improve.hpp"
-#include "mesh/morton.hpp"
-#include "mesh/node_grid.hpp"
-#include "mesh/splice.hpp"
-#include "mesh/topology.hpp"
+#include "mesh/detail/extract.hpp"
+#include "mesh/detail/improve.hpp"
+#include "mesh/detail/morton.hpp"
+#include "mesh/detail/node_grid.hpp"
+#include "mesh/detail/splice.hpp"
+#include "mesh/detail/topology.hpp"
 
 namespace featc::mesh {
 

@@ -21,7 +21,7 @@
 #include <unordered_map>
 #include <utility>
 
-#include "mesh/feature_map.hpp"
+#include "mesh/detail/feature_map.hpp"
 #include "mesh/quality.hpp"
 
 namespace featc::mesh {

@@ -17,7 +17,7 @@
 #include "build_info.hpp"  // generated: the commit it is built from
 #include "mesh/mesher.hpp"
 #include "mesh/quality.hpp"
-#include "mesh/vtm.hpp"
+#include "mesh/detail/vtm.hpp"
 #include "session/evaluation.hpp"
 #include "session/heap.hpp"
 #include "session/solid_domain.hpp"

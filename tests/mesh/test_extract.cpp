@@ -1,9 +1,9 @@
 // Each rule of the extraction (thesis 4.4) on a small constructed configuration.
 #include <catch2/catch.hpp>
 
-#include "mesh/extract.hpp"
+#include "mesh/detail/extract.hpp"
 #include "mesh/quality.hpp"
-#include "mesh/topology.hpp"
+#include "mesh/detail/topology.hpp"
 
 using namespace featc;
 using namespace featc::mesh;

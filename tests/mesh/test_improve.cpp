@@ -2,7 +2,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "mesh/improve.hpp"
+#include "mesh/detail/improve.hpp"
 #include "mesh/quality.hpp"
 
 using namespace featc;

@@ -7,11 +7,11 @@
 #include <map>
 #include <set>
 
-#include "mesh/extract.hpp"
-#include "mesh/improve.hpp"
-#include "mesh/splice.hpp"
-#include "mesh/topology.hpp"
-#include "mesh/vtm.hpp"
+#include "mesh/detail/extract.hpp"
+#include "mesh/detail/improve.hpp"
+#include "mesh/detail/splice.hpp"
+#include "mesh/detail/topology.hpp"
+#include "mesh/detail/vtm.hpp"
 
 using namespace featc;
 using namespace featc::mesh;

@@ -8,12 +8,12 @@
 #include <set>
 #include <stdexcept>
 
-#include "mesh/control_mesh.hpp"
+#include "mesh/detail/control_mesh.hpp"
 #include "mesh/domain.hpp"
-#include "mesh/topology.hpp"
-#include "mesh/morton.hpp"
-#include "mesh/node_grid.hpp"
-#include "mesh/vtm.hpp"
+#include "mesh/detail/topology.hpp"
+#include "mesh/detail/morton.hpp"
+#include "mesh/detail/node_grid.hpp"
+#include "mesh/detail/vtm.hpp"
 #include "tests/mesh/analytic.hpp"
 
 using namespace featc;

@@ -11,7 +11,7 @@
 #include <optional>
 #include <set>
 
-#include "mesh/topology.hpp"
+#include "mesh/detail/topology.hpp"
 #include "tests/session/helpers.hpp"
 
 namespace featc::test {

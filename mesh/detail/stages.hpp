@@ -13,7 +13,7 @@
 #include "mesh/domain.hpp"
 #include "mesh/mesher.hpp"
 #include "mesh/remesh.hpp"
-#include "mesh/vtm.hpp"
+#include "mesh/detail/vtm.hpp"
 
 namespace featc::mesh {
 

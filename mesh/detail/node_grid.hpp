@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "mesh/types.hpp"
-#include "mesh/vtm.hpp"
+#include "mesh/detail/vtm.hpp"
 
 namespace featc::mesh {
 

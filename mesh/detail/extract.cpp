@@ -1,7 +1,7 @@
-#include "mesh/extract.hpp"
+#include "mesh/detail/extract.hpp"
 
 #include "mesh/quality.hpp"
-#include "mesh/topology.hpp"
+#include "mesh/detail/topology.hpp"
 
 namespace featc::mesh {
 

@@ -1,4 +1,4 @@
-#include "mesh/control_mesh.hpp"
+#include "mesh/detail/control_mesh.hpp"
 
 // The library interface of tetgen.h (tetrahedralize with a switch string,
 // errors thrown as int) is behind this symbol.

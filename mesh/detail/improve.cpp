@@ -1,4 +1,4 @@
-#include "mesh/improve.hpp"
+#include "mesh/detail/improve.hpp"
 
 #include <algorithm>
 #include <array>
@@ -7,7 +7,7 @@
 #include <optional>
 
 #include "mesh/quality.hpp"
-#include "mesh/topology.hpp"
+#include "mesh/detail/topology.hpp"
 
 namespace featc::mesh {
 

@@ -8,14 +8,14 @@
 // every face of a kept tet whose previous neighbour is not kept has an R tet
 // across it or nothing inside the model. Each rule below adds what a face
 // that fails that needs; both sets only grow, so the closure ends.
-#include "mesh/splice.hpp"
+#include "mesh/detail/splice.hpp"
 
 #include <algorithm>
 #include <array>
 
 #include "mesh/quality.hpp"
-#include "mesh/topology.hpp"
-#include "mesh/vtm.hpp"
+#include "mesh/detail/topology.hpp"
+#include "mesh/detail/vtm.hpp"
 
 namespace featc::mesh {
 

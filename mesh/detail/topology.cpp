@@ -1,4 +1,4 @@
-#include "mesh/topology.hpp"
+#include "mesh/detail/topology.hpp"
 
 #include <algorithm>
 

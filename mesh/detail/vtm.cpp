@@ -1,7 +1,7 @@
 // The VTM loop on a CGAL Delaunay triangulation. The triangulation is
 // rebuilt from the nodes after each phase (spatially sorted insertion),
 // which keeps the node array the one source of truth.
-#include "mesh/vtm.hpp"
+#include "mesh/detail/vtm.hpp"
 
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -17,9 +17,9 @@
 #include <random>
 #include <unordered_map>
 
-#include "mesh/node_grid.hpp"
+#include "mesh/detail/node_grid.hpp"
 #include "mesh/quality.hpp"
-#include "mesh/topology.hpp"
+#include "mesh/detail/topology.hpp"
 
 namespace featc::mesh {
 

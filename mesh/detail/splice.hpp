@@ -15,7 +15,7 @@
 #include <optional>
 #include <vector>
 
-#include "mesh/extract.hpp"
+#include "mesh/detail/extract.hpp"
 #include "mesh/types.hpp"
 
 namespace featc::mesh {

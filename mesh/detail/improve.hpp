@@ -12,7 +12,7 @@
 
 #include "mesh/options.hpp"
 #include "mesh/stats.hpp"
-#include "mesh/topology.hpp"
+#include "mesh/detail/topology.hpp"
 #include "mesh/types.hpp"
 
 namespace featc::mesh {

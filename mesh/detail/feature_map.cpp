@@ -1,4 +1,4 @@
-#include "mesh/feature_map.hpp"
+#include "mesh/detail/feature_map.hpp"
 
 namespace featc::mesh {
 
