@@ -12,6 +12,8 @@ add_library(featc_mesh STATIC
   detail/improve.cpp
   mesher.cpp
   mixed_mesher.cpp
+  detail/edge_nodes.cpp
+  detail/plate_face.cpp
   quality.cpp
   remesh.cpp
   detail/boundary_seeding.cpp

@@ -96,6 +96,9 @@ void freeCopiedNodes(const Domain& domain, double spacing, std::vector<Node>& no
 std::vector<std::size_t> layersFrom(const std::vector<Node>& nodes, const std::vector<bool>& start,
                                     const NodeGrid& grid, double spacing, std::size_t layers);
 
+// Per sample (of `nearest`, its nearest node each) whether it pulls in the
+// local optimisation: its nearest node lies within kSampleLayers layers of
+// the free set. Counts the active (layer 0) and border samples in `stats`.
 std::vector<bool> pullingSamples(const std::vector<std::uint32_t>& nearest, const std::vector<std::size_t>& layer,
                                  RemeshStats& stats);
 
