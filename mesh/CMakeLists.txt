@@ -24,6 +24,9 @@ add_library(featc_mesh STATIC
   types.cpp
   detail/vtm.cpp
   writers.cpp
+  write_medit.cpp
+  write_msh.cpp
+  quality_svg.cpp
 )
 target_include_directories(featc_mesh PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(featc_mesh PRIVATE ${FEATC_WARNINGS})
