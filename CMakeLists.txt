@@ -10,11 +10,21 @@ endif()
 
 option(FEATC_FUZZ "Build the parser fuzz target (needs clang with libFuzzer)" OFF)
 
-# Every module includes headers by their path from the project root:
-# #include "grammar/ast.hpp".
 # Designated initializers leave the members they skip at their defaults, as
 # meant: GCC 12's -Wmissing-field-initializers warns about each of them.
 set(FEATC_WARNINGS -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+
+# featc_module_headers(TARGET DIR): the module's headers are included by
+# their path from the project root (#include "mesh/domain.hpp"), through an
+# include root that holds DIR alone. A library sees only the roots of the
+# modules it links, so an include that reaches a module it does not link
+# (mesh/ including kernel/) fails to build.
+function(featc_module_headers target dir)
+  set(root ${PROJECT_BINARY_DIR}/include/${dir})
+  file(MAKE_DIRECTORY ${root})
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${dir} ${root}/${dir} SYMBOLIC)
+  target_include_directories(${target} PUBLIC ${root})
+endfunction()
 
 add_subdirectory(base)
 add_subdirectory(grammar)

@@ -10,5 +10,5 @@ add_library(featc_base STATIC
   source.cpp
   vtu.cpp
 )
-target_include_directories(featc_base PUBLIC ${PROJECT_SOURCE_DIR})
+featc_module_headers(featc_base base)
 target_compile_options(featc_base PRIVATE ${FEATC_WARNINGS})

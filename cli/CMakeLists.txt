@@ -10,7 +10,7 @@ add_library(featc_cli STATIC
   report_text.cpp
   solve_command.cpp
 )
-target_include_directories(featc_cli PUBLIC ${PROJECT_SOURCE_DIR})
+featc_module_headers(featc_cli cli)
 target_compile_options(featc_cli PRIVATE ${FEATC_WARNINGS})
 target_compile_definitions(featc_cli PRIVATE FEATC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(featc_cli PUBLIC featc_session featc_solve PRIVATE nlohmann_json::nlohmann_json readline)

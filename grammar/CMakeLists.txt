@@ -26,7 +26,7 @@ add_library(featc_grammar STATIC
   parse.cpp
   directives.cpp
   $<TARGET_OBJECTS:featc_antlr_generated>)
-target_include_directories(featc_grammar PUBLIC ${PROJECT_SOURCE_DIR})
+featc_module_headers(featc_grammar grammar)
 target_compile_options(featc_grammar PRIVATE ${FEATC_WARNINGS})
 # ANTLR stays private: its types never leave grammar/*.cpp.
 target_include_directories(featc_grammar SYSTEM PRIVATE ${FEATC_ANTLR_DIR} ${ANTLR4_INCLUDE_DIR})

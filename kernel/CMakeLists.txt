@@ -13,7 +13,7 @@ add_library(featc_kernel STATIC
   combined.cpp
   difference_vtu.cpp
 )
-target_include_directories(featc_kernel PUBLIC ${PROJECT_SOURCE_DIR})
+featc_module_headers(featc_kernel kernel)
 target_compile_options(featc_kernel PRIVATE ${FEATC_WARNINGS})
 target_link_libraries(featc_kernel PUBLIC featc_base featc_grammar)
 # OCCT stays private: its headers are included only by kernel/*.cpp.

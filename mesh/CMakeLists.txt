@@ -28,7 +28,7 @@ add_library(featc_mesh STATIC
   write_msh.cpp
   quality_svg.cpp
 )
-target_include_directories(featc_mesh PUBLIC ${PROJECT_SOURCE_DIR})
+featc_module_headers(featc_mesh mesh)
 target_compile_options(featc_mesh PRIVATE ${FEATC_WARNINGS})
 target_link_libraries(featc_mesh PUBLIC featc_base)
 # CGAL and TetGen stay private: only mesh/*.cpp include them, and never in

@@ -12,6 +12,6 @@ add_library(featc_session STATIC
   solve_problem.cpp
   solving.cpp
 )
-target_include_directories(featc_session PUBLIC ${PROJECT_SOURCE_DIR})
+featc_module_headers(featc_session session)
 target_compile_options(featc_session PRIVATE ${FEATC_WARNINGS})
 target_link_libraries(featc_session PUBLIC featc_views featc_grammar featc_kernel featc_mesh featc_solve)

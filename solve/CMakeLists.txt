@@ -8,6 +8,6 @@ add_library(featc_solve STATIC
   results.cpp
   run.cpp
 )
-target_include_directories(featc_solve PUBLIC ${PROJECT_SOURCE_DIR})
+featc_module_headers(featc_solve solve)
 target_compile_options(featc_solve PRIVATE ${FEATC_WARNINGS})
 target_link_libraries(featc_solve PUBLIC featc_mesh featc_base)

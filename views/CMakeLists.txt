@@ -4,7 +4,7 @@ add_library(featc_views STATIC
   analysis_view.cpp
   inverse_edit.cpp
 )
-target_include_directories(featc_views PUBLIC ${PROJECT_SOURCE_DIR})
+featc_module_headers(featc_views views)
 target_compile_options(featc_views PRIVATE ${FEATC_WARNINGS})
 find_package(NLopt REQUIRED)
 target_link_libraries(featc_views PUBLIC featc_kernel PRIVATE NLopt::nlopt)
