@@ -7,4 +7,5 @@ featc_add_test_suite(featc_mesh_tests
     test_cache.cpp
     test_splice.cpp
     test_free_set.cpp
+    test_mesher.cpp
   LIBS featc_mesh)
