@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "session/evaluation.hpp"
+#include "cli/args.hpp"
 #include "cli/repl.hpp"
 #include "cli/report.hpp"
 #include "grammar/parse.hpp"
@@ -73,33 +74,25 @@ Options parseOptions(const std::vector<std::string>& args) {
   Options o;
   o.command = args.at(0);
   bool isRun = o.command == "run";
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](const char* flag) -> std::string {
-      if (i + 1 >= args.size()) throw UsageError{std::string(flag) + " needs a value"};
-      return args[++i];
-    };
-    if (isRun && a == "--view") {
-      o.view = viewNamed(value("--view"));
-    } else if (isRun && a == "--json") {
+  ArgReader a(args, "featc " + o.command, 1);
+  while (a.next()) {
+    if (isRun && a.is("--view")) {
+      o.view = viewNamed(a.value());
+    } else if (isRun && a.is("--json")) {
       o.json = true;
-    } else if (isRun && a == "--set") {
-      o.sets.push_back(value("--set"));
-    } else if (isRun && a == "-o") {
-      std::string path = value("-o");
+    } else if (isRun && a.is("--set")) {
+      o.sets.push_back(a.value());
+    } else if (isRun && a.is("-o")) {
+      std::string path = a.value();
       if (hasExtension(path, ".inp")) o.solve.deck = path;
       else if (hasExtension(path, ".vtu")) o.solve.vtu = path;
       else o.output = path;
-    } else if (isRun && a == "--mesh") {
+    } else if (isRun && a.is("--mesh")) {
       o.mesh = true;
-    } else if (isRun && a == "--solve") {
+    } else if (isRun && a.is("--solve")) {
       o.solve.solve = true;
-    } else if (a.size() > 1 && a[0] == '-') {
-      throw UsageError{"unknown option '" + a + "' for 'featc " + o.command + "'"};
-    } else if (o.file.empty()) {
-      o.file = a;
     } else {
-      throw UsageError{"unexpected argument '" + a + "'"};
+      a.file(o.file);
     }
   }
   if (o.file.empty()) throw UsageError{"'featc " + o.command + "' needs a FILE"};
@@ -174,20 +167,16 @@ int run(const Options& o, std::ostream& out, std::ostream& err) {
 
 }  // namespace
 
-bool readMeshFlag(const std::vector<std::string>& args, std::size_t& i, session::MeshRequest& request) {
-  const std::string& flag = args[i];
-  auto value = [&]() -> std::string {
-    if (i + 1 >= args.size()) throw UsageError{flag + " needs a value"};
-    return args[++i];
-  };
+bool readMeshFlag(ArgReader& args, session::MeshRequest& request) {
+  std::string flag = args.current();
   if (flag == "--nodes") {
-    request.nodes = static_cast<std::size_t>(integerArg(flag, value(), 8, 100000000));
+    request.nodes = static_cast<std::size_t>(integerArg(flag, args.value(), 8, 100000000));
   } else if (flag == "--size") {
-    request.size = positiveArg(flag, value());
+    request.size = positiveArg(flag, args.value());
   } else if (flag == "--iterations") {
-    request.iterations = static_cast<int>(integerArg(flag, value(), 0, 1000));
+    request.iterations = static_cast<int>(integerArg(flag, args.value(), 0, 1000));
   } else if (flag == "--seed") {
-    request.seed = static_cast<std::uint32_t>(integerArg(flag, value(), 0, 4294967295LL));
+    request.seed = static_cast<std::uint32_t>(integerArg(flag, args.value(), 0, 4294967295LL));
   } else if (flag == "--graded") {
     request.graded = true;
   } else {

@@ -26,10 +26,6 @@ struct UsageError {
 // The view a --view value names; UsageError for any other word.
 session::View viewNamed(const std::string& name);
 
-// Reads the sizing flag at args[i] (--nodes N, --size H, --iterations K,
-// --seed S, --graded) into `request`, advancing i past its value. False
-// when args[i] is none of them; UsageError on a bad value.
-bool readMeshFlag(const std::vector<std::string>& args, std::size_t& i, session::MeshRequest& request);
 
 // A script named on the command line; UsageError when it cannot be read.
 std::shared_ptr<const SourceFile> readScriptArgument(const std::string& path);

@@ -1,3 +1,4 @@
+#include "cli/args.hpp"
 #include "cli/commands.hpp"
 
 #include <cerrno>
@@ -49,40 +50,27 @@ struct DiffOptions {
   std::optional<std::string> output;
 };
 
-bool endsWith(const std::string& text, const std::string& suffix) {
-  return text.size() >= suffix.size() &&
-         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 DiffOptions parseDiffOptions(const std::vector<std::string>& args) {
   DiffOptions o;
   std::vector<std::string> files;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](const char* flag) -> std::string {
-      if (i + 1 >= args.size()) throw UsageError{std::string(flag) + " needs a value"};
-      return args[++i];
-    };
-    if (a == "--json") {
+  ArgReader a(args, "featc diff");
+  while (a.next()) {
+    if (a.is("--json")) {
       o.json = true;
-    } else if (a == "-o") {
-      o.output = value("-o");
-      if (!endsWith(*o.output, ".vtu"))
+    } else if (a.is("-o")) {
+      o.output = a.value();
+      if (!o.output->ends_with(".vtu"))
         throw UsageError{"-o: the difference is written as .vtu, not '" + *o.output + "'"};
-    } else if (a == "--align") {
-      std::string v = value("--align");
-      if (v != "origin" && v != "centre")
-        throw UsageError{"--align takes 'origin' or 'centre', not '" + v + "'"};
+    } else if (a.is("--align")) {
+      std::string v = a.value();
+      if (v != "origin" && v != "centre") throw UsageError{"--align takes 'origin' or 'centre', not '" + v + "'"};
       o.alignment = v == "origin" ? kernel::Alignment::Origin : kernel::Alignment::Centre;
-    } else if (a.size() > 1 && a[0] == '-') {
-      throw UsageError{"unknown option '" + a + "' for 'featc diff'"};
     } else {
-      files.push_back(a);
+      files.push_back(a.word());
     }
   }
   if (files.size() != 2)
-    throw UsageError{"'featc diff' needs ORIGINAL and MODIFIED files, got " +
-                         std::to_string(files.size())};
+    throw UsageError{"'featc diff' needs ORIGINAL and MODIFIED files, got " + std::to_string(files.size())};
   o.original = files[0];
   o.modified = files[1];
   return o;

@@ -1,3 +1,4 @@
+#include "cli/args.hpp"
 #include "cli/commands.hpp"
 
 #include <unistd.h>
@@ -38,31 +39,23 @@ struct MeshArgs {
 
 MeshArgs parseMeshArgs(const std::vector<std::string>& args) {
   MeshArgs m;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw UsageError{a + " needs a value"};
-      return args[++i];
-    };
-    if (readMeshFlag(args, i, m.request)) continue;
-    if (a == "--view") {
-      m.view = viewNamed(value());
-    } else if (a == "-o") {
-      m.output = value();
-    } else if (a == "--report") {
-      m.report = value();
-    } else if (a == "--from") {
-      m.from = value();
-    } else if (a == "--full") {
+  ArgReader a(args, "featc mesh");
+  while (a.next()) {
+    if (readMeshFlag(a, m.request)) continue;
+    if (a.is("--view")) {
+      m.view = viewNamed(a.value());
+    } else if (a.is("-o")) {
+      m.output = a.value();
+    } else if (a.is("--report")) {
+      m.report = a.value();
+    } else if (a.is("--from")) {
+      m.from = a.value();
+    } else if (a.is("--full")) {
       m.full = true;
-    } else if (a == "--json") {
+    } else if (a.is("--json")) {
       m.json = true;
-    } else if (a.size() > 1 && a[0] == '-') {
-      throw UsageError{"unknown option '" + a + "' for 'featc mesh'"};
-    } else if (m.file.empty()) {
-      m.file = a;
     } else {
-      throw UsageError{"unexpected argument '" + a + "'"};
+      a.file(m.file);
     }
   }
   if (m.file.empty()) throw UsageError{"'featc mesh' needs a FILE"};

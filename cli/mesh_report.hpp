@@ -6,9 +6,7 @@
 #include <string>
 
 #include "mesh/failure.hpp"
-#include "mesh/mesher.hpp"
-#include "mesh/mixed_mesher.hpp"
-#include "mesh/remesh.hpp"
+#include "mesh/results.hpp"
 
 namespace featc::cli {
 

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "base/number.hpp"
+#include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "cli/mesh_report.hpp"
 #include "cli/report.hpp"
@@ -227,16 +228,13 @@ class Repl {
     session::MeshRequest request;
     std::optional<std::string> output;
     session::View view = session::View::Design;
-    std::vector<std::string> args(w.begin() + 1, w.end());
+    ArgReader args(w, "mesh", 1);
     try {
-      for (std::size_t i = 0; i < args.size(); ++i) {
-        if (readMeshFlag(args, i, request)) continue;
-        if (args[i] == "--view" && i + 1 < args.size()) {
-          view = viewNamed(args[++i]);
-          continue;
-        }
-        if (args[i] != "-o" || i + 1 >= args.size()) throw CommandError{kMeshUsage};
-        output = args[++i];
+      while (args.next()) {
+        if (readMeshFlag(args, request)) continue;
+        if (!args.hasValue() || (!args.is("--view") && !args.is("-o"))) throw CommandError{kMeshUsage};
+        if (args.is("--view")) view = viewNamed(args.value());
+        else output = args.value();
       }
     } catch (const UsageError& e) {
       throw CommandError{e.message};

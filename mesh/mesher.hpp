@@ -12,17 +12,11 @@
 #include "mesh/failure.hpp"
 #include "mesh/options.hpp"
 #include "mesh/quality.hpp"
+#include "mesh/results.hpp"
 #include "mesh/stats.hpp"
 #include "mesh/types.hpp"
 
 namespace featc::mesh {
-
-struct MeshResult {
-  std::optional<TetMesh> mesh;          // empty on failure
-  std::optional<MeshFailure> failure;   // why there is no mesh
-  MeshStats stats;
-  QualityReport quality;
-};
 
 // The mesh of `solid` at options.size, else at the spacing that gives about
 // options.vtm.nodes nodes. Failures: NoMaterial, SizeNotPositive,

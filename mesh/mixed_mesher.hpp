@@ -19,22 +19,11 @@
 #include "mesh/failure.hpp"
 #include "mesh/options.hpp"
 #include "mesh/remesh.hpp"
+#include "mesh/results.hpp"
 #include "mesh/stats.hpp"
 #include "mesh/types.hpp"
 
 namespace featc::mesh {
-
-struct MixedMeshResult {
-  std::optional<MixedMesh> mesh;         // empty on failure
-  std::optional<MeshFailure> failure;    // why there is no mesh, naming the feature where it can
-  MixedMeshStats stats;
-  // Per edge of the geometry: its nodes in order from its first vertex to its
-  // last (a closed edge repeats its first node), shared by every face using it.
-  std::vector<std::vector<std::uint32_t>> edgeNodes;
-  // The solids' tet mesh, whose nodes are the first of `mesh`: what their
-  // next remesh starts from. Empty without solids.
-  std::optional<TetMesh> solids;
-};
 
 // Meshes an analysis view's solids at element size h (model units): from
 // `previous`, their mesh before an edit, by remeshSolid, else by meshSolid
@@ -50,14 +39,6 @@ using SolidMesher = std::function<RemeshResult(double spacing, const TetMesh* pr
 // Without `size`, h is the size that gives about `nodes` nodes in all.
 MixedMeshResult meshAnalysisView(const AnalysisGeometry& geometry, const MixedMeshOptions& options,
                                  const SolidMesher& meshSolids = {});
-
-struct MixedRemeshResult : MixedMeshResult {
-  // reused: copied plate interior nodes kept fixed, and the solids' reused
-  // nodes; moved: copied ones the ODT sweeps or VTM moved; created: the
-  // rest (every edge node, new interior nodes, the solids' new nodes). As
-  // for solids, `unchanged` and `fromScratch` (RemeshStats).
-  RemeshStats remesh;
-};
 
 // The mesh of `geometry` (the modified analysis view) from `previous`:
 // meshAnalysisView's or this function's result for `previousGeometry`.

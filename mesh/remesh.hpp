@@ -15,6 +15,7 @@
 #include "base/geometry.hpp"
 #include "mesh/domain.hpp"
 #include "mesh/mesher.hpp"
+#include "mesh/results.hpp"
 #include "mesh/subdomains.hpp"
 
 namespace featc::mesh {
@@ -43,25 +44,6 @@ struct DomainChange {
   // beams owning no points).
   Subdomains before, after;
 };
-
-struct RemeshResult : MeshResult {
-  RemeshStats remesh;
-};
-
-// A mesh made from scratch as a remesh's result (a RemeshResult of a
-// MeshResult, a MixedRemeshResult of a MixedMeshResult): every node new.
-// With `why` it stands in for a remesh that did not copy
-// (RemeshStats::fromScratch).
-template <class Remeshed, class Meshed>
-Remeshed fromScratch(Meshed meshed, std::string why = {}) {
-  Remeshed result;
-  static_cast<Meshed&>(result) = std::move(meshed);
-  if (result.mesh) result.remesh.created = result.mesh->points.size();
-  result.remesh.fromScratch = !why.empty();
-  result.remesh.whyFromScratch = std::move(why);
-  result.remesh.seconds = result.stats.seconds;
-  return result;
-}
 
 // Relative change of the node spacing (the previous mesh's against the one
 // `options` asks for: options.size, else options.vtm.nodes over the modified

@@ -11,8 +11,8 @@
 #include <string>
 
 #include "mesh/mesher.hpp"
-#include "mesh/types.hpp"
 #include "mesh/quality.hpp"
+#include "mesh/types.hpp"
 
 namespace featc::mesh {
 

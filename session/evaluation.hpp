@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "grammar/ast.hpp"
+#include "kernel/analysis_brep.hpp"
 #include "kernel/model.hpp"
 #include "kernel/placement.hpp"
 #include "kernel/solid.hpp"
-#include "kernel/analysis_brep.hpp"
 #include "views/abstraction.hpp"
 #include "views/analysis_features.hpp"
 #include "views/analysis_view.hpp"

@@ -10,9 +10,9 @@
 #include <optional>
 #include <vector>
 
+#include "mesh/detail/topology.hpp"
 #include "mesh/options.hpp"
 #include "mesh/stats.hpp"
-#include "mesh/detail/topology.hpp"
 #include "mesh/types.hpp"
 
 namespace featc::mesh {

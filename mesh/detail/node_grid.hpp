@@ -13,8 +13,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include "mesh/types.hpp"
 #include "mesh/detail/vtm.hpp"
+#include "mesh/types.hpp"
 
 namespace featc::mesh {
 

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "mesh/detail/vtm.hpp"
 #include "mesh/domain.hpp"
 #include "mesh/mesher.hpp"
 #include "mesh/remesh.hpp"
-#include "mesh/detail/vtm.hpp"
 
 namespace featc::mesh {
 
