@@ -20,6 +20,8 @@
 #include "mesh/detail/subdomain_query.hpp"
 #include "session/solid_domain.hpp"
 
+#include "build_info.hpp"  // generated: the commit it is built from
+
 using namespace featc;
 using namespace featc::kernel;
 
@@ -155,6 +157,7 @@ void benchPointQuery(const Placed& modified) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::printf("bench_difference, built from %s\n\n", kBuiltFrom);
   int features = argc > 1 ? std::atoi(argv[1]) : 100;
   if (features < 2) {
     std::fprintf(stderr, "usage: bench_difference [FEATURES >= 2]\n");

@@ -25,6 +25,8 @@
 #include "solve/results.hpp"
 #include "solve/run.hpp"
 
+#include "build_info.hpp"  // generated: the commit it is built from
+
 namespace {
 
 using namespace featc;
@@ -71,6 +73,7 @@ void print(const char* view, const Figures& f) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::printf("bench_solve, built from %s\n\n", kBuiltFrom);
   std::string path = argc > 1 ? argv[1] : std::string(FEATC_SOURCE_DIR) + "/examples/bed.feat";
   std::ifstream in(path);
   std::ostringstream text;

@@ -11,6 +11,8 @@
 
 #include "session/session.hpp"
 
+#include "build_info.hpp"  // generated: the commit it is built from
+
 namespace {
 
 // Rows of boards standing on a floor plate, each board a plate abstraction
@@ -47,6 +49,7 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main() {
+  std::printf("bench_views, built from %s\n\n", kBuiltFrom);
   using Clock = std::chrono::steady_clock;
   auto source = std::make_shared<const featc::SourceFile>(
       featc::SourceFile{"boards300.feat", boardModel(300)});
