@@ -1,8 +1,8 @@
-// The mesh cache that `featc mesh` keeps beside its output (issue 6): the
-// script text the mesh was made from, the settings it was made with, and
-// the mesh itself, so that meshing an edited script again can remesh from
-// it. A binary file with a magic line and a version; written through a
-// temporary file and a rename.
+// The mesh cache that `featc mesh` keeps beside its output (its policy is
+// session/mesh_cache.hpp, docs/session.md): the script text the mesh was
+// made from, the settings it was made with, and the mesh itself, so that
+// meshing an edited script again can remesh from it. A binary file with a
+// magic line and a version; written through a temporary file and a rename.
 #pragma once
 
 #include <optional>

@@ -24,9 +24,8 @@ namespace {
 
 // The AABB tree's kernel. Its predicates only steer the closest-point
 // search (a wrong one in a tie names another of the equally close
-// triangles), so plain doubles. With exact (filtered) predicates the
-// queries took a third longer: tool1-ab's remesh at 100,000 nodes spent
-// 0.24 s against 0.18 s in its free stage, for the same mesh.
+// triangles), so plain doubles: exact (filtered) predicates make the
+// queries a third slower and give the same mesh.
 using K = CGAL::Simple_cartesian<double>;
 using Triangles = std::vector<K::Triangle_3>;
 using Primitive = CGAL::AABB_triangle_primitive<K, Triangles::const_iterator>;
@@ -45,7 +44,7 @@ bool collinear(const Vec3& a, const Vec3& b, const Vec3& c) {
 // spacing merge into one, at their area-weighted centroid with their summed
 // area: BRepMesh's long thin triangles would otherwise crowd the samples.
 // At 100,000 nodes a boundary gives some two million pieces, and finding
-// their cells was the domain's slowest part. The cells are found through
+// their cells is the domain's costliest step. The cells are found through
 // blocks of 4³ of them: a triangle's consecutive pieces mostly fall in the
 // block of the piece before, and only a new block is looked up in an
 // open-addressed table.

@@ -85,8 +85,8 @@ Loop loopOf(const BoundaryTriangulation& b, const BoundaryTriangulation::Curve& 
 // closed model edge of length L (radius about L/2π) bounding a hole needs a
 // spacing of at most L/6, the side of the inscribed hexagon. A rod (the
 // material inside the loop) needs more: the mesh's inscribed polygon loses
-// about (h/r)²/6 of its cross-section, 10 % at 8 nodes per turn (the table's
-// legs at 15,000 nodes: 0.7 % of the table's volume), 4.6 % at L/12.
+// about (h/r)²/6 of its cross-section, 10 % at 8 nodes per turn, 4.6 % at
+// L/12 (docs/decisions/0026).
 std::optional<MeshFailure> tooFine(const BoundaryTriangulation& b, double spacing, double volume,
                                    std::size_t nodes, const SubdomainQuery& material, const Subdomains& features) {
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>> edgeTriangles;

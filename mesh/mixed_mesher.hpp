@@ -6,7 +6,7 @@
 // Delaunay triangulation of its discretised loops (cut-outs as holes) and of
 // interior nodes seeded on a lattice at the element size, then moved by ODT
 // sweeps (VTM in two dimensions, thesis 4.1) while the boundary nodes stay
-// where they are. CGAL stays in mixed_mesher.cpp.
+// where they are. CGAL stays in mesh/detail/plate_face.cpp.
 #pragma once
 
 #include <cstdint>

@@ -22,8 +22,6 @@ std::string featureName(const std::vector<std::string>& names, std::uint32_t fea
   return feature < names.size() ? names[feature] : "feature_" + std::to_string(feature);
 }
 
-// The elements of one kind (tets, triangles or segments) in their array
-
 // Tets: the volume-length ratio; triangles: triangleQuality; segments: 1.
 double cellQuality(const std::vector<Vec3>& points, const ElementBlock& b, const std::uint32_t* e) {
   if (b.nodesPer == 4) return volumeLengthRatio(points[e[0]], points[e[1]], points[e[2]], points[e[3]]);

@@ -15,8 +15,7 @@ namespace {
 // `seedDepth` of a new seed, as a mesh from scratch starts its interior
 // nodes behind its boundary seeds (not of a node the seeds took: the thin
 // newcell beside a face that moved out keeps its fill, which the count
-// would otherwise replace at random; the table's legs 2 -> 2.5 in radius
-// then remeshed with q min 0.139 against the full mesh's 0.200); then,
+// would otherwise replace at random; docs/decisions/0018); then,
 // while the count is above `target` by more than kCountTolerance, the
 // interior copies nearest the seeds (a wall that thinned keeps the
 // interior layers it had beside its new boundary layer).

@@ -64,9 +64,8 @@ double boundaryArea(const TetMesh& mesh);
 // than kCountTolerance. A mesh from scratch fills boards thinner than about
 // a spacing with their boundary seeds and little else, so its count
 // depends on the boards, and then the previous mesh's density is the
-// target (thesis 6.5): aiming at the volume's count added nodes squeezed
-// between the seeds of the bed's boards 0.98 spacings thick (docs/mesh.md,
-// *Copies on a face that moved, and thin boards' count*). Otherwise the
+// target (thesis 6.5): aiming at the volume's count would squeeze nodes
+// between the seeds of such boards (docs/decisions/0020). Otherwise the
 // volume's count: each remesh's count may miss by kCountTolerance, and a
 // chain of edits would add up the misses.
 std::size_t countTarget(double volume, double previousVolume, std::size_t previousNodes, double spacing);

@@ -1,6 +1,6 @@
 // Private to mesh/: the control mesh (thesis 4.1), TetGen's constrained
 // tetrahedralisation of the boundary triangulation, with a bucket grid for
-// point-in-mesh tests. TetGen's types stay in control_mesh.cpp.
+// point-in-mesh tests. TetGen's types stay in control_mesh_tetgen.cpp.
 #pragma once
 
 #include <optional>

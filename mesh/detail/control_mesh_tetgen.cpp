@@ -92,8 +92,8 @@ bool ControlMesh::inTet(const Tet& t, const Vec3& p) const {
   const Vec3 &a = points_[t[0]], &b = points_[t[1]], &c = points_[t[2]], &d = points_[t[3]];
   // The tet's box first: for a nearly degenerate tet (TetGen leaves some
   // almost flat ones along curved boundaries) every signed volume with a far
-  // point is within the volume tolerance, which made it "contain" points
-  // centimetres away in the air.
+  // point is within the volume tolerance, which would make it "contain"
+  // points centimetres away in the air (docs/decisions/0026).
   for (int j = 0; j < 3; ++j) {
     double lo = std::min({a[j], b[j], c[j], d[j]}), hi = std::max({a[j], b[j], c[j], d[j]});
     if (p[j] < lo - lengthTolerance_ || p[j] > hi + lengthTolerance_) return false;

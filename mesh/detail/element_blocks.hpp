@@ -15,6 +15,7 @@
 
 namespace featc::mesh {
 
+// The elements of one kind (tets, triangles or segments) in their array
 // order, each with its tag: a feature or a design face.
 struct ElementBlock {
   int dimension = 3;

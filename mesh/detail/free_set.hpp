@@ -30,8 +30,7 @@ struct NearestNodes {
   // `firstNew` on are new, the `taken` ones moved, and `newIndex` maps each
   // node before to its index now (kDropped: gone). A sample keeps its nearest
   // node unless that node moved or went, or a changed node lies as near:
-  // the answers of a new search for every sample, which cost 0.012 s more
-  // in simple's free stage at 100,000 nodes (0.059 s against 0.047 s).
+  // the answers of a new search for every sample, at less cost.
   void follow(const Domain& domain, const NodeGrid& grid, const std::vector<Node>& nodes,
               const std::vector<std::uint32_t>& newIndex, std::size_t firstNew,
               const std::vector<std::uint32_t>& taken, double spacing) {
@@ -83,8 +82,8 @@ struct BareSamples {
 // their face or curve within a neighbour's step, go into `bare`, and so do
 // the copied boundary nodes no longer on the boundary: the newcells'
 // boundary is seeded as a mesh from scratch's is (filled alone, a face or
-// edge took the fill nodes nearest it from both sides: the rib's junction
-// 33 % denser than a full mesh's after its body grew by 3 spacings).
+// edge would take the fill nodes nearest it from both sides;
+// docs/decisions/0018).
 // `closest`: each boundary copy's closest boundary point, from
 // snapCopiesOntoBoundary.
 void freeCopiedNodes(const Domain& domain, double spacing, std::vector<Node>& nodes,

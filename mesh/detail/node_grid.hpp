@@ -1,5 +1,6 @@
 // Uniform bucket grids of points, shared by the optimisation loop
-// (mesh/vtm.cpp) and remeshing (mesh/remesh.cpp). Internal to mesh/.
+// (mesh/detail/vtm.cpp) and remeshing (mesh/remesh.cpp and its stages in
+// mesh/detail/). Internal to mesh/.
 #pragma once
 
 #include <algorithm>

@@ -107,10 +107,10 @@ std::vector<Node> fillNewCells(const Domain& domain, const Correspondence& c, co
 // goes onto it, as a mesh from scratch projects its boundary nodes: a face
 // node to its closest boundary point, an edge node to the closest point of
 // the model edge whose sample lies nearest. Left where they were, the copies
-// of a face that moved by less than kTolerance lay that far inside it, beside
-// the seeds and free nodes projected onto it: the bed's boards 20 -> 21 thick
-// at 12,000 nodes remeshed with 2,671 tets below q 0.1. Returns each boundary
-// copy's closest boundary point from where it was (for freeCopiedNodes).
+// of a face that moved by less than kTolerance would lie that far inside it,
+// beside the seeds and free nodes projected onto it, and make slivers
+// (docs/decisions/0019). Returns each boundary copy's closest boundary point
+// from where it was (for freeCopiedNodes).
 std::vector<BoundaryPoint> snapCopiesOntoBoundary(const Domain& domain, double spacing, std::vector<Node>& copied);
 
 // The corners of the modified model: a copied corner at one stays (fixed);

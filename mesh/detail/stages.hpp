@@ -1,4 +1,4 @@
-// The stages of meshSolid that remeshing (mesh/remesh.cpp) shares: the node
+// The stages of meshSolid that remeshSolid (mesh/remesh.cpp) shares: the node
 // target, the boundary and domain, and everything after the optimisation
 // (extraction, boundary check, improvement, attributes, quality).
 #pragma once
@@ -60,8 +60,8 @@ bool finishStages(const Domain& domain, const OptimisedNodes& optimised, const M
                   MeshResult& result, StageTimer& timer);
 
 // What a remesh reused of the previous mesh (thesis 6.8), for
-// finishSplicedStages: see SpliceInput (mesh/splice.hpp). Indices of the
-// optimised nodes.
+// finishSplicedStages: see SpliceInput (mesh/detail/splice.hpp). Indices
+// of the optimised nodes.
 struct ReusedConnectivity {
   const TetMesh& previous;
   std::vector<Tet> mapped;                // per previous tet

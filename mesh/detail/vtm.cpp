@@ -279,9 +279,9 @@ double spacingOf(const Domain& domain, const VtmOptions& options) {
 
 // The uniform distribution seeds the boundary (see distributeNodes). Greedy
 // Poisson-disk seeds at radius r are denser than a triangular lattice of
-// spacing r; of 0.78, 0.85 and 0.9 times a, 0.85 gave the bed's best mean
-// (docs/mesh.md, *Thin plates*). Interior nodes start 0.8·r deep where a
-// cell allows: every sample lies within r of a seed, so few samples find an
+// spacing r; 0.85a keeps a thin wall's middle layer best
+// (docs/decisions/0001). Interior nodes start 0.8·r deep where a cell
+// allows: every sample lies within r of a seed, so few samples find an
 // interior node nearer, and the seeds rather than random interior nodes
 // become the boundary nodes.
 constexpr double kSeedRadius = 0.85;  // seed radius over the surface spacing
