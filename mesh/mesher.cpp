@@ -25,12 +25,14 @@ namespace featc::mesh {
 
 namespace {
 
+// Nodes per turn of a hole and of a rod (docs/decisions/0026).
 constexpr double kHoleSegments = 6;   // nodes per turn of a hole
 constexpr double kRodSegments = 12;   // nodes per turn of a rod
 constexpr std::size_t kMaxNodes = 100000000;
 // Of h: how far in front of a spliced boundary triangle the material is looked for.
 constexpr double kCrackProbe = 0.2;
-// Rounds of peelFaultyBoundaryTets: each uncovers one layer of tets.
+// Rounds of peelFaultyBoundaryTets: each uncovers one layer of tets
+// (docs/decisions/0027).
 constexpr int kPeelRounds = 4;
 
 std::string pointText(const Vec3& p) {

@@ -18,7 +18,7 @@ inline constexpr double kSamePoint = 1e-3;
 inline constexpr std::array<int, 2> kExpansions{1, 4};
 // Nodes closer than this are neighbours when the free set is marked and its
 // surroundings are layered: about a Delaunay edge, without building the
-// Delaunay triangulation of every node.
+// Delaunay triangulation of every node (docs/decisions/0012).
 inline constexpr double kNeighbourhood = 1.25;
 // Samples whose nearest node lies within kSampleLayers layers of the free
 // set pull (active: layer 0; border-active: the rest, which covers the two
@@ -31,17 +31,19 @@ inline constexpr std::size_t kHaloLayers = 1;
 // layer already (docs/decisions/0013).
 inline constexpr double kFillClearance = 0.6;
 // A seed on a bare face takes a copy off the boundary this close: the
-// boundary node of a face that moved out by less than that.
+// boundary node of a face that moved out by less than that
+// (docs/decisions/0015).
 inline constexpr double kSnap = 0.6;
 // How far (of the count) a remesh's nodes may miss a mesh from scratch's
-// count before matchNodeCount corrects them.
+// count before matchNodeCount corrects them (docs/decisions/0015, 0020).
 inline constexpr double kCountTolerance = 0.01;
 // When fewer than this share of the nodes lie beyond the free set's
 // expansions, the local optimisation would be a whole one from a worse
-// start: the model is meshed from scratch.
+// start: the model is meshed from scratch (docs/decisions/0016).
 inline constexpr double kLeastBeyond = 0.1;
 // A remesh whose worst element has a lower volume-length ratio than this is
-// meshed from scratch instead: full meshes of our models stay above it.
+// meshed from scratch instead: meshes from scratch of our models stay
+// above it (docs/decisions/0019).
 inline constexpr double kLeastWorstQuality = 0.1;
 // A node matchNodeCount adds lies half a spacing from a free node, and no
 // nearer than this to any other.

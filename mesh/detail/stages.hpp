@@ -74,7 +74,8 @@ struct ReusedConnectivity {
 };
 
 // The zones finishSplicedStages tries, in layers: the Delaunay
-// triangulation over the nodes within `zone`, new tets within `core`.
+// triangulation over the nodes within `zone`, new tets within `core`
+// (docs/decisions/0011); then the whole mesh.
 struct SpliceZone {
   std::size_t zone, core;
 };

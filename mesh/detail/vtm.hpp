@@ -73,7 +73,8 @@ double surfaceSpacing(const Domain& domain, std::size_t nodes);
 // faces that a change left bare with the same).
 double boundarySeedRadius(const Domain& domain, std::size_t freeNodes);
 // Interior nodes start this deep (of the seed radius) behind the boundary
-// seeds, so that the seeds rather than interior nodes become boundary nodes.
+// seeds, so that the seeds rather than interior nodes become boundary nodes
+// (docs/decisions/0001).
 constexpr double kSeedDepth = 0.8;
 
 // The corners as fixed nodes, then options.nodes minus that many free nodes.
