@@ -22,7 +22,7 @@ constexpr std::uintptr_t kHugePage = 2 * kMiB;
 // which the kernel gives only on request ("madvise" mode). glibc would do
 // the same with GLIBC_TUNABLES=glibc.malloc.hugetlb=1, but reads that only
 // from the environment at start-up. Beyond the reserve the heap grows as
-// before, on 4 KB pages.
+// usual, on 4 KB pages.
 void reserveHeapOnHugePages(int reserve) {
   mallopt(M_TOP_PAD, reserve);
   void* probe = std::malloc(16 * kMiB);  // below the mapping threshold: from the heap, which grows
@@ -38,13 +38,11 @@ void reserveHeapOnHugePages(int reserve) {
 // The mesher allocates and frees arrays the size of the mesh again and again
 // (a Delaunay triangulation per VTM iteration, the tets of each stage).
 // glibc maps such blocks afresh and unmaps them when freed, and trims the
-// heap's top, so every new one faults its pages in again. A full mesh of
-// 100,000 nodes took 149,000 page faults; with the blocks up to 32 MB taken
-// from the heap and the heap kept, it takes 25,000 and 15-19 % less time
-// (for 9 % more peak memory). Larger blocks are still mapped on their own.
-// On huge pages a full mesh of 100,000 nodes takes some 1,500 faults and a
-// remesh 6 % less time (tool2-bc: 1.25 against 1.34 s, 24,600 faults
-// against 1,500-2,200, peak memory 132 against 128 MB).
+// heap's top, so every new one faults its pages in again. Here blocks up to
+// 32 MB come from the heap and the heap is kept; larger blocks are still
+// mapped on their own. Far fewer page faults, on huge pages fewer still,
+// make meshing and remeshing faster for a little more peak memory
+// (docs/decisions/0007).
 void setUpHeapForMeshing() {
   mallopt(M_MMAP_THRESHOLD, 32 * kMiB);
   mallopt(M_TRIM_THRESHOLD, 1024 * kMiB);

@@ -338,7 +338,8 @@ MeshOutcome Session::meshCurrent(const MeshRequest& request, const std::optional
 
 // Edits remesh at the new mesh's density, as the thesis remeshes: a node
 // count asked for holds for this design, and an edit that changes the
-// volume (or area) by more than some 16 % would otherwise mesh from scratch.
+// volume (or area) by more than some 16 % would otherwise mesh from scratch
+// (docs/decisions/0030).
 MeshOutcome Session::meshDesignView(const MeshRequest& request, const std::optional<std::string>& output,
                                     bool analysis) {
   auto options = meshOptions(request, current_.abstraction.settings);
