@@ -1,7 +1,7 @@
 // Text output for large files (meshes, VTU grids): numbers through
-// std::to_chars into a buffer, since iostream formatting took most of the
-// time to write a mesh. Doubles are written in the shortest form that reads
-// back to the same value.
+// std::to_chars into a buffer, since iostream formatting takes most of the
+// time to write a mesh (docs/decisions/0028). Doubles are written in the
+// shortest form that reads back to the same value.
 #pragma once
 
 #include <algorithm>

@@ -1,7 +1,7 @@
-// describeAnalysisBrep (kernel/analysis_brep.hpp) over the fused analysis BRep: faces not on a
-// solid (the plates' mid-surfaces) with their wires split into loops and
-// internal edges, the edges they use and the free edges (beams), each tagged
-// by the piece that contains it.
+// describeAnalysisBrep (kernel/analysis_brep.hpp) over the fused analysis
+// BRep: faces not on a solid (the plates' mid-surfaces) with their wires
+// split into loops and internal edges, the edges they use and the free edges
+// (beams), each tagged by the piece that contains it.
 #include "kernel/analysis_brep.hpp"
 
 #include <algorithm>
