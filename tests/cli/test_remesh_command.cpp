@@ -1,4 +1,4 @@
-// Remeshing from the command line (issue 6): `featc mesh` keeps its model
+// Remeshing from the command line: `featc mesh` keeps its model
 // and mesh in a cache beside the output and remeshes from it when the
 // script was edited; --from OLD.feat remeshes from another script; --full
 // meshes from scratch. The REPL remeshes after every edit once it meshed.
@@ -126,9 +126,9 @@ TEST_CASE("meshing an edited script again remeshes from the cache beside the out
 TEST_CASE("a remesh whose worst element is below q 0.1 is meshed from scratch instead", "[remesh][cli]") {
   // A cache whose mesh has one tet turned inside out, far from the edit (a
   // damaged cache, as a reader could not tell): the remesh keeps that tet,
-  // and its worst element sends it to the mesher from scratch. (The bed's
-  // boards 20 -> 21 thick at 12,000 nodes remeshed with tets below q 0.0002
-  // until the copies near a face that moved went onto it.)
+  // and its worst element sends it to the mesher from scratch. (No edit of
+  // the examples reaches this fallback since copies near a face that moved
+  // go onto it: docs/decisions/0019.)
   test::TempDir dir("featc_remesh_fallback");
   std::string script = dir.file("simple.feat"), out = dir.file("simple.msh"), full = dir.file("full.msh");
   std::string simple = readFile(std::string(FEATC_SOURCE_DIR) + "/examples/remesh/simple_a.feat");

@@ -141,9 +141,10 @@ TEST_CASE("nodes are distributed with the corners fixed, the same for the same s
 }
 
 TEST_CASE("a plate under two spacings thick keeps a layer of interior nodes", "[mesh]") {
-  // 1.8 spacings thick (the bed's boards at 73,000 nodes): seeded from random
-  // interior nodes alone, the sample pulls made 88 % of the nodes boundary
-  // nodes and the middle layer nearly empty; the ideal is three equal layers.
+  // 1.8 spacings thick (the bed's boards at 73,000 nodes): without boundary
+  // seeds the sample pulls would make most nodes boundary nodes and leave
+  // the middle layer nearly empty; the ideal is three equal layers
+  // (docs/decisions/0001).
   Domain d = boxDomain(300, 300, 20, 11);
   VtmOptions o;
   o.nodes = 2700;

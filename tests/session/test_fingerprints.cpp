@@ -1,7 +1,7 @@
 // Every example's mesh, design and analysis view at the script's own sizing
 // and the default seed, pinned by its fingerprint in
 // tests/golden/fingerprints.txt: a change meant to move code, not to change
-// meshes, leaves every line as it is. `FEATC_BLESS=1 ctest -R fingerprints`
+// meshes, leaves every line as it is. `FEATC_BLESS=1 ctest -R fingerprint`
 // rewrites the file after an intended change of the meshes.
 #include <catch2/catch.hpp>
 

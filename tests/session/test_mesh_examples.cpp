@@ -1,5 +1,6 @@
-// The acceptance checks of issue 4 on the examples: volume, corners, model
-// edges, positive volumes, worst element, determinism, and the errors.
+// The examples' design meshes against the checks every mesh must pass
+// (tests/session/checks.hpp): volume, corners, model edges, positive
+// volumes, worst element; determinism, graded sizing, and the errors.
 #include <catch2/catch.hpp>
 #include <charconv>
 #include <filesystem>
@@ -186,7 +187,8 @@ TEST_CASE("table: above the hinted count, tets spanning the air where the stretc
           "[mesh][slow]") {
   // At 50,000 nodes rule 3 keeps tets of four boundary nodes in the concave
   // corners of the stretcher and leg1 (their centroids lie just inside the
-  // leg); their exposed faces face the material, and the check failed there.
+  // leg); their exposed faces face the material and fail the check until
+  // they are peeled (docs/decisions/0027).
   auto d = test::designOf(test::example("table"));
   auto r = test::meshOf(d, 50000);
   REQUIRE(r.mesh);

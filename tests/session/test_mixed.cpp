@@ -650,11 +650,10 @@ TEST_CASE("an edit of the rib's analysis view remeshes the body's tets from thei
 TEST_CASE("a rib whose body grows by three spacings keeps the full mesh's junction spacing and triangle quality",
           "[mesh][mixed][remesh]") {
   // The body 20 -> 30 high: its top and the rib's junction move up by 3.1 h
-  // into a newcell. Filled without seeds, its faces and edges took the
-  // nodes nearest them from both sides: 48 junction nodes against the full
-  // mesh's 36, triangle q min 0.61 against 0.74 and mean 0.9609 against
-  // 0.9698 (6,000 nodes). They are seeded now as a mesh from scratch seeds
-  // its boundary, and the fill keeps the seeds' depth.
+  // into a newcell. Its faces and edges are seeded as a mesh from scratch
+  // seeds its boundary, and the fill keeps the seeds' depth; filled alone,
+  // they would take the nodes nearest them from both sides
+  // (docs/decisions/0018).
   auto [previous, remeshed, edited, options] = ribEdited(6000, "param t = 20;", "param t = 30;");
   INFO(test::messageOf(remeshed.result));
   REQUIRE(remeshed.result.mesh);
@@ -842,9 +841,9 @@ TEST_CASE("remeshing the bed after W changes keeps most plate nodes and still co
 TEST_CASE("an edit of the table's legs remeshes its top with a worst triangle near the full mesh's",
           "[mesh][mixed][remesh]") {
   // The legs' radius 2 -> 2.1 leaves the top in place, but every edge is
-  // discretised afresh and the copies near the edges are freed. Within
-  // 1.5h only, the band between the edge nodes and the fixed copies was too
-  // narrow for the sweeps: triangle q min 0.579 against the full mesh's 0.745.
+  // discretised afresh and the copies within 2h of an edge are freed: a
+  // narrower band between the edge nodes and the fixed copies leaves the
+  // sweeps too little room (docs/decisions/0022).
   std::string text = test::example("table");
   auto e = evaluationOf(text);
   Geometry g = geometryOf(e);

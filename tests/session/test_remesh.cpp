@@ -1,4 +1,5 @@
-// Remeshing after an edit (issue 6): an unchanged model gives the same mesh,
+// Remeshing after an edit (thesis chapter 6, mesh::remeshSolid over the
+// domains session/ builds): an unchanged model gives the same mesh,
 // a translated feature's nodes are reused in its new place, the remeshed
 // mesh passes every check of a full mesh, the free-set expansion rule, and
 // the density change and error paths.
@@ -172,10 +173,9 @@ void checkCountAndMean(const RemeshResult& r, const MeshResult& fresh) {
 TEST_CASE("a face moved out by half a spacing keeps the full mesh's boundary density and quality",
           "[mesh][remesh]") {
   // The bracket's walls 10 -> 11.5 thick: the foot's top and the leg's back
-  // move out by 0.51 h. Their copied boundary nodes now lie just inside, and
-  // the thin newcells beside them are filled only away from them: filled
-  // throughout, the remesh had 31 % more boundary triangles than the full
-  // mesh and a q mean 0.021 below its.
+  // move out by 0.51 h. Their copied boundary nodes lie just inside, and the
+  // thin newcells beside them are filled only away from them, so the new
+  // faces do not crowd (docs/decisions/0013).
   auto [r, fresh] = editAtSpacing(test::example("bracket"), "param t = 10;", "param t = 11.5;", 6000);
   CHECK(r.mesh->boundaryTriangles.size() < 1.1 * fresh.mesh->boundaryTriangles.size());
   CHECK(r.quality.qMean > fresh.quality.qMean - 0.01);
@@ -185,19 +185,17 @@ TEST_CASE("a face moved out by half a spacing keeps the full mesh's boundary den
 TEST_CASE("a hole enlarged by a tenth of a spacing keeps the full mesh's node count and quality",
           "[mesh][remesh]") {
   // The pins' holes 3 -> 3.3 in radius: their walls move into the material
-  // by 0.11 h, which cuts away the copied boundary nodes they had. Pulling
-  // the next layer onto the walls left the remesh 3 % short of the full
-  // mesh's nodes and its q mean 0.015 below; the walls are seeded now, and
-  // the interior copies beside the seeds dropped to the full mesh's count.
+  // by 0.11 h, which cuts away the copied boundary nodes they had. The bare
+  // walls are seeded, and the interior copies beside the seeds dropped to a
+  // mesh from scratch's count (docs/decisions/0015).
   auto [r, fresh] = editAtSpacing(test::example("pins"), "param rh = 3;", "param rh = 3.3;", 12000);
   checkCountAndMean(r, fresh);
 }
 
 TEST_CASE("a block grown by three spacings gets its new top at the full mesh's density", "[mesh][remesh]") {
   // 20 -> 30 high at 4,000 nodes (h = 3.59): the top 10 is a newcell. Its
-  // faces were left to the fill, whose nearest nodes the samples pulled
-  // onto them: the new top face had 636 nodes against the full mesh's 553.
-  // They are seeded now, as a mesh from scratch seeds its boundary.
+  // faces are seeded as a mesh from scratch seeds its boundary, not left to
+  // the fill nodes the samples would pull onto them (docs/decisions/0018).
   auto [r, fresh] = editAtSpacing("units mm;\nparam t = 20;\nblock body(width = 100, length = 60, height = t);\n",
                                   "param t = 20;", "param t = 30;", 4000);
   auto onTop = [](const TetMesh& m) {
@@ -211,20 +209,20 @@ TEST_CASE("the bed's rails and base, moved, keep the previous mesh's node count 
           "than a spacing",
           "[mesh][remesh]") {
   // At 12,000 nodes (h = 20.35) the boards are 0.98 h thick, and a mesh from
-  // scratch fills them with their boundary seeds: 11,230 nodes. The rails and
-  // base 15 lower leave the volume as it was. Aiming at the volume's count,
-  // the remesh added 314 nodes between the seeds: 11,635 nodes against the
-  // full mesh's 11,291, and a q mean 0.0145 below its.
+  // scratch fills them with their boundary seeds, short of the volume's
+  // count. The rails and base 15 lower leave the volume as it was; the
+  // remesh aims at the previous mesh's density, not the volume's count,
+  // which would squeeze nodes between the seeds (docs/decisions/0020).
   auto [r, fresh] = editAtSpacing(test::example("bed"), "param z0 = 150;", "param z0 = 135;", 12000);
   checkCountAndMean(r, fresh);
 }
 
 TEST_CASE("boards thickened by a twentieth of a spacing remesh without slivers", "[mesh][remesh]") {
   // The bed's boards 20 -> 21 at 12,000 nodes (h = 20.35): the faces that
-  // moved by 1 (0.049 h) kept their copies, within kTolerance of the new
-  // faces, 1 inside them, beside seeds and free nodes projected onto them.
-  // That remesh had 2,671 tets below q 0.1 (q min 0.0001); the copies now go
-  // onto the boundary.
+  // moved by 1 (0.049 h) keep their copies, within kTolerance of the new
+  // faces, 1 inside them. Those copies go onto the boundary; left inside,
+  // beside seeds and free nodes projected onto the faces, they would make
+  // slivers (docs/decisions/0019).
   auto [r, fresh] = editAtSpacing(test::example("bed"), "param t  = 20;", "param t  = 21;", 12000);
   CHECK(r.quality.qMin > 0.25);
   CHECK(r.quality.qMean > fresh.quality.qMean - 0.01);
@@ -278,9 +276,8 @@ TEST_CASE("a chain of edits, each remeshed from the last, keeps the density aske
           "[mesh][remesh]") {
   // The bracket's leg shortened from 70 to 50 and grown back, 4 at a time,
   // at 6,000 nodes: each growth fills a newcell only 0.6h away from the
-  // copies. When each remesh took the spacing its previous mesh's node
-  // count gave, the misses added up: 4 % fewer nodes than the full mesh at
-  // the end, and a spacing 1.2 % above the one asked for.
+  // copies. Every remesh keeps the spacing the first mesh was made at, so
+  // the misses of each remesh's count do not add up (docs/decisions/0017).
   std::string text = test::example("bracket");
   auto legOf = [&text](int b) {
     return test::designOf(test::edited(text, "param b = 70;", "param b = " + std::to_string(b) + ";"));
