@@ -137,7 +137,8 @@ struct CombinedModel {
   std::vector<std::size_t> copycells, newcells;
   double copyVolume = 0, newVolume = 0;
   // Per DifferenceModel::features entry: its persistent-identical additive
-  // volume, which orders the copying of mesh nodes (thesis 6.4).
+  // volume, the order in which thesis 6.4 copies mesh nodes (the remesher
+  // counts the same volume in the original's nodes: mesh/detail/feature_map).
   std::vector<double> persistentAdditive;
 };
 
