@@ -25,12 +25,14 @@ namespace featc::mesh {
 
 namespace {
 
+// Nodes per turn of a hole and of a rod (docs/decisions/0026).
 constexpr double kHoleSegments = 6;   // nodes per turn of a hole
 constexpr double kRodSegments = 12;   // nodes per turn of a rod
 constexpr std::size_t kMaxNodes = 100000000;
 // Of h: how far in front of a spliced boundary triangle the material is looked for.
 constexpr double kCrackProbe = 0.2;
-// Rounds of peelFaultyBoundaryTets: each uncovers one layer of tets.
+// Rounds of peelFaultyBoundaryTets: each uncovers one layer of tets
+// (docs/decisions/0027).
 constexpr int kPeelRounds = 4;
 
 std::string pointText(const Vec3& p) {
@@ -85,8 +87,8 @@ Loop loopOf(const BoundaryTriangulation& b, const BoundaryTriangulation::Curve& 
 // closed model edge of length L (radius about L/2π) bounding a hole needs a
 // spacing of at most L/6, the side of the inscribed hexagon. A rod (the
 // material inside the loop) needs more: the mesh's inscribed polygon loses
-// about (h/r)²/6 of its cross-section, 10 % at 8 nodes per turn (the table's
-// legs at 15,000 nodes: 0.7 % of the table's volume), 4.6 % at L/12.
+// about (h/r)²/6 of its cross-section, 10 % at 8 nodes per turn, 4.6 % at
+// L/12 (docs/decisions/0026).
 std::optional<MeshFailure> tooFine(const BoundaryTriangulation& b, double spacing, double volume,
                                    std::size_t nodes, const SubdomainQuery& material, const Subdomains& features) {
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>> edgeTriangles;
