@@ -1,4 +1,4 @@
-// Benchmark (issue 3): on a generated 300-feature model, the time to
+// Benchmark: on a generated 300-feature model, the time to
 // re-derive both views after a design edit (goal: median under 50 ms) and
 // to solve an analysis edit through nlopt (goal: under 200 ms).
 //

@@ -50,6 +50,10 @@ int meshAnalysisAndSolve(session::Evaluation& e, const SolveArgs& args, std::ost
                                 args.solve, solverExecutable()};
   request.vtu = args.vtu ? std::filesystem::path(*args.vtu) : std::filesystem::path(request.deck).replace_extension(".vtu");
   session::SolveOutcome o = session::meshAndSolve(e, request);
+  if (o.refusal) {
+    err << formatDiagnostic(*o.refusal);
+    return kExitScriptError;
+  }
   if (!o.mesh.mesh) {
     err << "featc: error: the analysis view of '" << e.source->path
         << "' could not be meshed: " << failureText(*o.mesh.failure) << "\n";

@@ -14,7 +14,7 @@ namespace {
 
 // Model, placement, abstractions and adjustments; stops at the first stage
 // with errors.
-void deriveViews(Evaluation& e, const PipelineOptions& options) {
+void deriveViews(Evaluation& e, const EvaluationOptions& options) {
   auto built = kernel::buildModel(e.script, options.overrides);
   e.model = std::move(built.model);
   e.diagnostics.append(built.diagnostics);
@@ -42,7 +42,7 @@ void deriveViews(Evaluation& e, const PipelineOptions& options) {
   e.analysed = true;
 }
 
-void finish(Evaluation& e, const PipelineOptions& options) {
+void finish(Evaluation& e, const EvaluationOptions& options) {
   if (e.analysed && options.buildGeometry) buildDesignGeometry(e);
   e.diagnostics.sortByLocation();
 }
@@ -67,7 +67,7 @@ std::optional<std::shared_ptr<const SourceFile>> readScriptFile(const std::strin
 }
 
 Evaluation evaluateScript(std::shared_ptr<const SourceFile> source,
-                          const PipelineOptions& options) {
+                          const EvaluationOptions& options) {
   Evaluation e;
   e.source = source;
   auto parsed = grammar::parseScript(source);
@@ -78,7 +78,7 @@ Evaluation evaluateScript(std::shared_ptr<const SourceFile> source,
   return e;
 }
 
-Evaluation evaluateParsed(const grammar::Script& script, const PipelineOptions& options) {
+Evaluation evaluateParsed(const grammar::Script& script, const EvaluationOptions& options) {
   Evaluation e;
   e.source = script.source;
   e.script = script;

@@ -22,7 +22,7 @@ namespace featc::session {
 
 enum class View { Design, Analysis };
 
-struct PipelineOptions {
+struct EvaluationOptions {
   std::vector<kernel::Override> overrides;  // --set NAME=VALUE
   bool buildGeometry = true;                     // false for `featc check`
 };
@@ -48,11 +48,11 @@ std::optional<std::shared_ptr<const SourceFile>> readScriptFile(const std::strin
                                                                 std::string& error);
 
 Evaluation evaluateScript(std::shared_ptr<const SourceFile> source,
-                          const PipelineOptions& options);
+                          const EvaluationOptions& options);
 
 // The same from an already parsed script (without syntax errors), as the
 // REPL re-derives both views after every edit.
-Evaluation evaluateParsed(const grammar::Script& script, const PipelineOptions& options);
+Evaluation evaluateParsed(const grammar::Script& script, const EvaluationOptions& options);
 
 // Builds the design BRep of an evaluation that has none yet.
 void buildDesignGeometry(Evaluation& evaluation);

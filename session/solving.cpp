@@ -16,6 +16,7 @@ fs::path defaultDeckPath(const Evaluation& e) {
 
 SolveOutcome meshAndSolve(Evaluation& e, const SolveRequest& request) {
   SolveOutcome o;
+  if (!hasPlatesOrBeams(e) && (o.refusal = omittedFromSolidView(e))) return o;
   o.mesh = meshAnalysis(e, mixedMeshOptions({}, e.abstraction.settings));
   if (!o.mesh.mesh) return o;
   o.quadratic = solve::quadraticMesh(*o.mesh.mesh);

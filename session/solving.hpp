@@ -26,6 +26,7 @@ struct SolveRequest {
 };
 
 struct SolveOutcome {
+  std::optional<Diagnostic> refusal;           // the view cannot be meshed (a limitation of the model)
   mesh::MixedMeshResult mesh;                  // the view's mesh, or its failure
   std::optional<solve::QuadraticMesh> quadratic;
   Diagnostics deckDiagnostics;                 // errors at the directives the deck could not honour

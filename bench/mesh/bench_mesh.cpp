@@ -1,4 +1,4 @@
-// VTM against its peers (issue 4): TetGen -pq1.2 without and with its
+// VTM against its peers: TetGen -pq1.2 without and with its
 // optimisation, CGAL Mesh_3 plain and with ODT + perturb + exude, on the same
 // boundary triangulation, for `simple`, `tool1` (examples/pins.feat) and the
 // 3D bed, at about 15,000 and 100,000 nodes. Prints a markdown table, and

@@ -1,4 +1,4 @@
-// Remeshing against meshing from scratch (issue 6, thesis Table 6.1) on the
+// Remeshing against meshing from scratch (thesis Table 6.1) on the
 // six cases of Figure 6.7 (examples/remesh/): for each case, node target and
 // iteration count, the original is meshed, the modified model is remeshed
 // from it at the same density, and then meshed from scratch aiming at the
@@ -6,11 +6,11 @@
 // reused / moved / new, the previous elements kept (thesis 6.8; "-" when the
 // whole mesh had to be extracted again), and both meshes' quality. Times are wall seconds and
 // processor seconds (std::clock): the machine is shared, and the processor
-// time is the steadier measure of the work. With --repeat N both are run N
-// times and each reports its fastest run (the meshes are the same every
+// time is the steadier measure of the work. With --repeat K each is timed K
+// times and reports its fastest run (the meshes are the same every
 // time): a slower run measures the other work on the machine as well.
 //
-//   bench_remesh [--targets 15000,100000] [--iterations 5,10] [--cases simple,tool1-ab,...] [--repeat N]
+//   bench_remesh [--targets 15000,100000] [--iterations 5,10] [--cases simple,tool1-ab,...] [--repeat K]
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>

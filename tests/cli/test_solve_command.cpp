@@ -103,4 +103,17 @@ TEST_CASE("run --mesh and --solve are usage errors outside the analysis view or 
   CHECK(vtuAlone.err.find("featc: -o OUT.vtu holds results: it needs --solve") == 0);
 }
 
+TEST_CASE("run --mesh refuses an analysis view of solids that omits a feature, at the feature", "[solve]") {
+  TempDir dir("featc_solve_omit");
+  std::string script = dir.file("omit.feat");
+  std::ofstream(script) << "block a(width = 10, length = 10, height = 10);\n"
+                           "block b(width = 2, length = 2, height = 2);\nattach b.bottom to a.top;\n"
+                           "analysis { omit b; }\n";
+  auto r = runCli({"run", script, "--view", "analysis", "--mesh"});
+  CHECK(r.code == 1);
+  CHECK_THAT(r.err, Catch::Contains(script + ":2:7: error: the analysis view") &&
+                        Catch::Contains("omitted feature 'b' and has no plates or beams"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("omit.ccx")));
+}
+
 }  // namespace featc::test

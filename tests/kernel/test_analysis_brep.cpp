@@ -86,7 +86,7 @@ Solid built(const Analysis& analysis) {
 
 // Each test's scratch directory.
 struct TempDir : test::TempDir {
-  TempDir() : test::TempDir("featc_test_analysis_shape") {}
+  TempDir() : test::TempDir("featc_test_analysis_brep") {}
 };
 
 TopoDS_Shape exportedThroughBrep(const Solid& shape) {
