@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -42,16 +43,36 @@ double positiveArg(const std::string& flag, const std::string& text) {
 }
 
 
-constexpr const char* kUsage =
-    "usage: featc check FILE\n"
-    "       featc run FILE [--view design|analysis] [--json] [--set NAME=VALUE ...]\n"
-    "                      [-o OUT.step|OUT.stl|OUT.brep]\n"
-    "                      [--mesh [--solve] [-o OUT.inp] [-o OUT.vtu]]   (with --view analysis)\n"
-    "       featc mesh FILE [--view design|analysis] [--nodes N | --size H] [--iterations K]\n"
-    "                       [--seed S] [--graded] -o OUT.msh|OUT.vtu|OUT.mesh [--report OUT.svg] [--json]\n"
-    "       featc diff ORIGINAL.feat MODIFIED.feat [--align origin|centre] [--json] [-o DIFF.vtu]\n"
-    "       featc repl FILE\n"
-    "       featc --help | --version\n";
+// Each command's usage, printed by `featc COMMAND --help`; all of them by `featc --help`.
+const std::vector<std::pair<std::string, std::string>> kUsages{
+    {"check", "featc check FILE\n"},
+    {"run",
+     "featc run FILE [--view design|analysis] [--json] [--set NAME=VALUE ...]\n"
+     "                      [-o OUT.step|OUT.stl|OUT.brep]\n"
+     "                      [--mesh [--solve] [-o OUT.inp] [-o OUT.vtu]]   (with --view analysis)\n"},
+    {"mesh",
+     "featc mesh FILE [--view design|analysis] [--nodes N | --size H] [--iterations K]\n"
+     "                       [--seed S] [--graded] [--from OLD.feat | --full]\n"
+     "                       -o OUT.msh|OUT.vtu|OUT.mesh [--report OUT.svg] [--json]\n"},
+    {"diff", "featc diff ORIGINAL.feat MODIFIED.feat [--align origin|centre] [--json] [-o DIFF.vtu]\n"},
+    {"repl", "featc repl FILE\n"},
+};
+
+std::string usage() {
+  std::string text;
+  for (const auto& [command, line] : kUsages) text += (text.empty() ? "usage: " : "       ") + line;
+  return text + "       featc --help | --version | COMMAND --help\n";
+}
+
+const std::string* usageOf(const std::string& command) {
+  for (const auto& [name, line] : kUsages)
+    if (name == command) return &line;
+  return nullptr;
+}
+
+bool asksForHelp(const std::vector<std::string>& args) {
+  return std::any_of(args.begin() + 1, args.end(), [](const std::string& a) { return a == "--help" || a == "-h"; });
+}
 
 struct Options {
   std::string command;
@@ -201,30 +222,36 @@ std::shared_ptr<const SourceFile> readScriptArgument(const std::string& path) {
 
 int runFeatc(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   if (args.empty()) {
-    err << kUsage;
+    err << usage();
     return kExitUsage;
   }
   if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-    out << kUsage;
+    out << usage();
     return kExitOk;
   }
   if (args[0] == "--version") {
     out << "featc " FEATC_VERSION "\n";
     return kExitOk;
   }
+  const std::string* commandUsage = usageOf(args[0]);
+  if (commandUsage && asksForHelp(args)) {
+    out << "usage: " << *commandUsage;
+    return kExitOk;
+  }
   try {
+    if (!commandUsage) throw UsageError{"unknown command '" + args[0] + "'"};
     if (args[0] == "mesh") return runMesh({args.begin() + 1, args.end()}, out, err);
     if (args[0] == "diff") return runDiff({args.begin() + 1, args.end()}, out, err);
     if (args[0] == "repl") {
       if (args.size() != 2) throw UsageError{"'featc repl' takes one FILE"};
       return runRepl(args[1], std::cin, out, err, ::isatty(STDIN_FILENO) != 0);
     }
-    if (args[0] != "check" && args[0] != "run")
-      throw UsageError{"unknown command '" + args[0] + "'"};
     Options o = parseOptions(args);
     return o.command == "check" ? check(o, out, err) : run(o, out, err);
   } catch (const UsageError& e) {
-    err << "featc: " << e.message << "\n" << kUsage;
+    // One line and where to look, not the whole usage text.
+    err << "featc: " << e.message << "\n"
+        << "Try 'featc " << (commandUsage ? args[0] + " " : std::string()) << "--help'.\n";
     return kExitUsage;
   }
 }

@@ -33,7 +33,8 @@ std::shared_ptr<const SourceFile> readScriptArgument(const std::string& path);
 // args excludes the program name.
 int runFeatc(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
-// The commands, each given its arguments after the command's name.
+// The commands, each given its arguments after the command's name; a bad
+// command line throws UsageError, which runFeatc reports.
 // `featc mesh` (cli/mesh_command.cpp, docs/mesh.md), `featc diff`
 // (cli/diff_command.cpp, docs/difference.md).
 int runMesh(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);

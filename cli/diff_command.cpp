@@ -26,10 +26,6 @@ using kernel::Classification;
 using kernel::Dimension;
 using nlohmann::ordered_json;
 
-constexpr const char* kDiffUsage =
-    "usage: featc diff ORIGINAL.feat MODIFIED.feat [--align origin|centre] [--json]\n"
-    "                  [-o DIFF.vtu]\n";
-
 constexpr std::array<Change, 4> kChanges{Change::PersistentIdentical, Change::PersistentDifferent,
                                          Change::New, Change::Old};
 
@@ -191,12 +187,7 @@ int diff(const DiffOptions& o, std::ostream& out, std::ostream& err) {
 }  // namespace
 
 int runDiff(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  try {
-    return diff(parseDiffOptions(args), out, err);
-  } catch (const UsageError& e) {
-    err << "featc: " << e.message << "\n" << kDiffUsage;
-    return kExitUsage;
-  }
+  return diff(parseDiffOptions(args), out, err);
 }
 
 }  // namespace featc::cli

@@ -21,11 +21,6 @@ namespace featc::cli {
 
 namespace {
 
-constexpr const char* kMeshUsage =
-    "usage: featc mesh FILE [--view design|analysis] [--nodes N | --size H] [--iterations K]\n"
-    "                  [--seed S] [--graded] [--from OLD.feat | --full]\n"
-    "                  -o OUT.msh|OUT.vtu|OUT.mesh [--report OUT.svg] [--json]\n";
-
 struct MeshArgs {
   std::string file;
   session::View view = session::View::Design;
@@ -260,12 +255,7 @@ int meshCommand(const MeshArgs& m, std::ostream& out, std::ostream& err) {
 }  // namespace
 
 int runMesh(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  try {
-    return meshCommand(parseMeshArgs(args), out, err);
-  } catch (const UsageError& e) {
-    err << "featc: " << e.message << "\n" << kMeshUsage;
-    return kExitUsage;
-  }
+  return meshCommand(parseMeshArgs(args), out, err);
 }
 
 }  // namespace featc::cli

@@ -175,8 +175,11 @@ class Repl {
     std::optional<std::string> via;
     auto words = featc::cli::words(value);
     if (words.size() >= 2 && words[words.size() - 2] == "via") {
+      // The value is what comes before the word "via" that precedes the
+      // last word: a name may hold "via" too (`via via_h`).
       via = words.back();
-      value = trim(value.substr(0, value.rfind("via")));
+      std::string before = trim(value.substr(0, value.rfind(*via)));
+      value = trim(before.substr(0, before.size() - std::string("via").size()));
     }
     auto source = std::make_shared<const SourceFile>(SourceFile{"set analysis " + target, value});
     auto parsed = grammar::parseExpression(source);

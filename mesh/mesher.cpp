@@ -351,13 +351,15 @@ std::optional<std::size_t> nodeTarget(const MeshOptions& options, MeshResult& re
     fail(result, {.code = MeshError::SizeNotPositive, .message = "the mesh size must be positive"});
     return std::nullopt;
   }
-  std::size_t nodes = options.size ? nodesForSpacing(stats.modelVolume, *options.size) : options.vtm.nodes;
-  if (nodes > kMaxNodes) {
+  double count = options.size ? nodeCountFor(stats.modelVolume, *options.size) : options.vtm.nodes;
+  if (!(count <= static_cast<double>(kMaxNodes))) {
+    std::string asked = options.size ? "the mesh size " + formatNumber(*options.size, 3) + " asks" : "the mesh asks";
     fail(result, {.code = MeshError::TooManyNodes,
-                  .message = "the mesh asks for " + std::to_string(nodes) + " nodes, more than " +
-                             std::to_string(kMaxNodes)});
+                  .message = asked + " for about " + countInWords(count) + " nodes, more than " +
+                             countInWords(static_cast<double>(kMaxNodes))});
     return std::nullopt;
   }
+  std::size_t nodes = static_cast<std::size_t>(std::llround(count));
   return nodes;
 }
 

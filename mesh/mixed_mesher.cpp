@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "base/number.hpp"
 #include "mesh/detail/edge_nodes.hpp"
 #include "mesh/detail/feature_map.hpp"
 #include "mesh/detail/plate_face.hpp"
@@ -57,9 +58,15 @@ double solidsVolume(const Geometry& g) {
 
 // About 2/√3·A/h² nodes cover an area A with equilateral triangles of side h,
 // L/h a beam of length L, and VTM's nodesForSpacing a volume V.
+// About the nodes of `g` at element size h: plates' triangles, beams'
+// segments and solids' tets. Only the parts `g` has count, so that a size
+// whose powers underflow gives infinity, never 0/0.
 double nodesForSpacing(const Geometry& g, double h) {
-  return 2 * facesArea(g) / (std::sqrt(3.0) * h * h) + freeEdgesLength(g) / h +
-         6 * std::numbers::sqrt2 * solidsVolume(g) / (5.5 * h * h * h);
+  double nodes = 0;
+  if (double area = facesArea(g); area > 0) nodes += 2 * area / (std::sqrt(3.0) * h * h);
+  if (double length = freeEdgesLength(g); length > 0) nodes += length / h;
+  if (double volume = solidsVolume(g); volume > 0) nodes += 6 * std::numbers::sqrt2 * volume / (5.5 * h * h * h);
+  return nodes;
 }
 
 // The h for which they add up to `nodes` (they fall as h grows): bisection.
@@ -131,11 +138,10 @@ std::optional<double> spacingOf(const Geometry& g, const MixedMeshOptions& optio
   if (auto refused = refusal(g, meshesSolids)) return fail(std::move(*refused));
   double h = options.size ? *options.size : spacingForNodes(g, options.nodes);
   double expected = nodesForSpacing(g, h);
-  if (expected > kMaxNodes)
+  if (!(expected <= kMaxNodes))
     return fail({.code = MeshError::TooManyNodes,
-                 .message = "element size " + std::to_string(h) + " gives about " +
-                            std::to_string(std::llround(expected)) + " nodes, more than " +
-                            std::to_string(std::llround(kMaxNodes))});
+                 .message = "element size " + formatNumber(h, 3) + " gives about " + countInWords(expected) +
+                            " nodes, more than " + countInWords(kMaxNodes)});
   return h;
 }
 

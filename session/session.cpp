@@ -380,7 +380,7 @@ MeshOutcome Session::meshMixedView(const MeshRequest& request, const std::option
 }
 
 MeshOutcome Session::remeshCurrent() {
-  MeshOutcome outcome = remeshKept();
+  MeshOutcome outcome = mesh_ ? remeshKept() : refusedBecause("there is no mesh to remesh: mesh the view first");
   outcome.afterEdit = true;
   return outcome;
 }

@@ -374,8 +374,12 @@ double nodeSpacing(double volume, std::size_t nodes) {
   return std::cbrt(6.0 * std::numbers::sqrt2 * volume / (5.5 * static_cast<double>(std::max<std::size_t>(nodes, 1))));
 }
 
+double nodeCountFor(double volume, double spacing) {
+  return 6.0 * std::numbers::sqrt2 * volume / (5.5 * spacing * spacing * spacing);
+}
+
 std::size_t nodesForSpacing(double volume, double spacing) {
-  return static_cast<std::size_t>(std::llround(6.0 * std::numbers::sqrt2 * volume / (5.5 * spacing * spacing * spacing)));
+  return static_cast<std::size_t>(std::llround(nodeCountFor(volume, spacing)));
 }
 
 double surfaceSpacing(double volume, double area, std::size_t nodes) {

@@ -54,8 +54,11 @@ class Sizing {
 // The node spacing h that `nodes` nodes give a uniform mesh of `volume`:
 // about 5.5 regular tets of edge h per node (model units).
 double nodeSpacing(double volume, std::size_t nodes);
-// The inverse: nodes for spacing h.
+// The inverse: nodes for spacing h; nodeCountFor without rounding, which
+// stays finite (or infinite) however small h is, to be checked before it
+// is taken for a count.
 std::size_t nodesForSpacing(double volume, double spacing);
+double nodeCountFor(double volume, double spacing);
 
 // The spacing a of a uniform mesh of `nodes` nodes that counts its boundary:
 // interior nodes take the volume per node of nodeSpacing (c·a³), a boundary

@@ -123,3 +123,25 @@ TEST_CASE("option -o into a missing directory fails with 1 and leaves nothing", 
   CHECK(r.code == cli::kExitScriptError);
   CHECK(r.err.find("cannot write '/nonexistent/dir/rib.step'") != std::string::npos);
 }
+
+TEST_CASE("every command prints its own usage with --help or -h and exits 0", "[cli]") {
+  for (std::string command : {"check", "run", "mesh", "diff", "repl"})
+    for (std::string flag : {"--help", "-h"}) {
+      auto r = runCli({command, flag});
+      INFO(command << " " << flag << ": " << r.err);
+      CHECK(r.code == 0);
+      CHECK(r.out.rfind("usage: featc " + command + " ", 0) == 0);
+      CHECK(r.err.empty());
+    }
+  // With a file too, and the REPL opens nothing called --help.
+  CHECK(runCli({"run", example("bed.feat"), "--help"}).out.rfind("usage: featc run ", 0) == 0);
+  CHECK(runCli({"--help"}).out.find("featc mesh FILE") != std::string::npos);
+}
+
+TEST_CASE("a usage error is one line and a pointer to the command's --help", "[cli]") {
+  auto r = runCli({"run", example("bed.feat"), "--fast"});
+  CHECK(r.code == cli::kExitUsage);
+  CHECK(r.err == "featc: unknown option '--fast' for 'featc run'\nTry 'featc run --help'.\n");
+  auto unknown = runCli({"frobnicate"});
+  CHECK(unknown.err == "featc: unknown command 'frobnicate'\nTry 'featc --help'.\n");
+}

@@ -126,7 +126,7 @@ TEST_CASE("featc diff usage errors exit with 2, script errors with 1", "[cli]") 
     Run r = runCli(c.args);
     CHECK(r.code == 2);
     CHECK(r.err.find(c.says) != std::string::npos);
-    CHECK(r.err.find("usage: featc diff") != std::string::npos);
+    CHECK(r.err.find("Try 'featc diff --help'.") != std::string::npos);
   }
   auto broken = temporary("broken.feat");
   std::ofstream(broken) << "block a(width = 1, length = 1, height = 0);\n";

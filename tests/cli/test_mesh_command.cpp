@@ -1,4 +1,4 @@
-// `featc mesh` through cli::runMesh.
+// `featc mesh` through the command line, in process.
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -17,7 +17,8 @@ struct Run {
 
 Run mesh(std::vector<std::string> args) {
   std::ostringstream out, err;
-  int code = featc::cli::runMesh(args, out, err);
+  args.insert(args.begin(), "mesh");
+  int code = featc::cli::runFeatc(args, out, err);
   return {code, out.str(), err.str()};
 }
 
@@ -134,4 +135,22 @@ TEST_CASE("featc mesh --graded exits with 0 and writes the mesh", "[mesh][cli]")
   CHECK(std::abs(j["volume"].get<double>() - j["model_volume"].get<double>()) < 0.005 * j["model_volume"].get<double>());
   CHECK(std::filesystem::exists(out));
   std::filesystem::remove(out);
+}
+
+TEST_CASE("a mesh size too small for any mesh is refused with the node count it implies, in every mesher",
+          "[mesh][cli]") {
+  // A plate alone (the mixed mesher), the bed's analysis view and its design (the tet mesher).
+  std::string plate = temporary("_tiny.feat");
+  std::ofstream(plate) << "units mm; plate p(width = 100, length = 100, thickness = 1); analysis { mesh size 1e-200; }\n";
+  Run r = mesh({plate, "--view", "analysis", "-o", temporary("_tiny.msh")});
+  CHECK(r.code == 1);
+  CHECK_THAT(r.err, Catch::Contains("element size 1e-200 gives about 10^308 or more nodes, more than 10 million"));
+  Run bed = mesh({example("bed"), "--view", "analysis", "--size", "1e-130", "-o", temporary("_tiny.msh")});
+  CHECK(bed.code == 1);
+  CHECK_THAT(bed.err, Catch::Contains("gives about 10^266 nodes, more than 10 million"));
+  Run design = mesh({example("bed"), "--size", "1e-30", "-o", temporary("_tiny.msh")});
+  CHECK(design.code == 1);
+  CHECK_THAT(design.err, Catch::Contains("the mesh size 1e-30 asks for about 10^") &&
+                             Catch::Contains("nodes, more than 100 million") && !Catch::Contains("9223372036854775808"));
+  std::filesystem::remove(plate);
 }

@@ -32,7 +32,8 @@ struct Run {
 
 Run featcMesh(std::vector<std::string> args) {
   std::ostringstream out, err;
-  int code = cli::runMesh(args, out, err);
+  args.insert(args.begin(), "mesh");
+  int code = cli::runFeatc(args, out, err);
   return {code, out.str(), err.str()};
 }
 

@@ -222,3 +222,21 @@ TEST_CASE("an edit that creates conflicting adjustments changes nothing", "[cli]
   CHECK(s.setDesign("tb", "20").applied == false);
   REQUIRE(s.setAnalysis("b.height", 12, std::nullopt).applied == false);  // tb alone: conflict too
 }
+
+TEST_CASE("set analysis ... via NAME takes a parameter whose name holds 'via'", "[cli][repl]") {
+  std::string script = test::processScratch().file("via.feat");
+  std::ofstream(script) << "param via_h = 10;\nparam w = 20;\nblock b(width = w, length = 10, height = via_h * 2);\n";
+  auto t = repl(script, "set analysis b.height = 30 via via_h\nparams\n");
+  INFO(t.err);
+  CHECK(t.code == 0);
+  CHECK(t.out.find("by via_h = 15 (exact") != std::string::npos);
+  CHECK(t.out.find("via_h = 15\n") != std::string::npos);
+}
+
+TEST_CASE("a remesh without a kept mesh says so and changes nothing", "[cli][repl]") {
+  session::Session s(exampleSource("rib.feat"));
+  REQUIRE(s.loaded());
+  auto outcome = s.remeshCurrent();
+  CHECK_FALSE(outcome.applied);
+  CHECK(cli::meshOutcomeText(outcome, "rib.feat") == "there is no mesh to remesh: mesh the view first");
+}

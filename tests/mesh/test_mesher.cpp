@@ -86,3 +86,21 @@ TEST_CASE("failures are typed: what failed and what would work", "[mesh]") {
   negative.size = -1;
   CHECK(meshSolid(test::TwoBoxes(kSize), negative).failure->code == MeshError::SizeNotPositive);
 }
+
+TEST_CASE("a mesh size that asks for more nodes than the mesher takes is refused before anything is allocated",
+          "[mesh]") {
+  for (double size : {1e-200, 1e-130, 1e-10, 1e-3}) {
+    MeshOptions tiny;
+    tiny.size = size;
+    auto r = meshSolid(test::TwoBoxes(kSize), tiny);
+    INFO("size " << size);
+    REQUIRE(r.failure);
+    CHECK(r.failure->code == MeshError::TooManyNodes);
+    CHECK_THAT(r.failure->message, Catch::Contains("nodes, more than 100 million"));
+    CHECK_THAT(r.failure->message, !Catch::Contains("-9223372036854775808") && !Catch::Contains("18446744"));
+  }
+  MeshOptions tiny;
+  tiny.size = 1e-3;
+  CHECK(meshSolid(test::TwoBoxes(kSize), tiny).failure->message ==
+        "the mesh size 0.001 asks for about 12.3 trillion nodes, more than 100 million");
+}

@@ -719,7 +719,7 @@ TEST_CASE("the mixed mesher refuses what it cannot mesh, with a reason", "[mesh]
   SECTION("an element size that asks for too many nodes") {
     auto r = mesh::meshAnalysisView(g, sized(0.01));
     CHECK_FALSE(r.mesh);
-    CHECK(test::messageOf(r).find("gives about 46188022 nodes, more than 10000000") != std::string::npos);
+    CHECK(test::messageOf(r).find("element size 0.01 gives about 46.2 million nodes, more than 10 million") != std::string::npos);
     CHECK(r.failure->code == mesh::MeshError::TooManyNodes);
   }
   SECTION("nothing to mesh") {
