@@ -1,5 +1,7 @@
 #include "base/atomic_file.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -10,15 +12,56 @@
 
 namespace featc {
 
+namespace {
+
+namespace fs = std::filesystem;
+
+// The file a path names after its symlinks: a write through a link replaces
+// the file it points at, and the link stays.
+fs::path realTarget(fs::path path) {
+  for (int hops = 0; hops < 40 && fs::is_symlink(path); ++hops) {
+    fs::path next = fs::read_symlink(path);
+    path = next.is_absolute() ? next : path.parent_path() / next;
+  }
+  return path;
+}
+
+// Flushes a written file to the disk, so that the rename publishes complete
+// contents even if the machine stops right after it.
+std::optional<std::string> syncFile(const std::string& path) {
+  int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) return std::strerror(errno);
+  bool synced = ::fsync(fd) == 0;
+  int error = errno;
+  ::close(fd);
+  if (!synced) return std::strerror(error);
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::optional<std::string> writeThroughTemporary(
     const std::string& path, const std::function<std::optional<std::string>(const std::string&)>& write) {
-  std::string temporary = path + ".tmp-" + std::to_string(::getpid());
+  auto cannot = [&](const std::string& why) { return "cannot write '" + path + "': " + why; };
+  fs::path target = realTarget(path);
+  struct stat existing {};
+  bool exists = ::stat(target.c_str(), &existing) == 0;
+  // A file without write permission is kept as it is, whoever runs featc.
+  if (exists && (existing.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0) return cannot("it is read-only");
+  std::string temporary = target.string() + ".tmp-" + std::to_string(::getpid());
   std::optional<std::string> failure = write(temporary);
-  if (!failure && std::rename(temporary.c_str(), path.c_str()) != 0) failure = std::strerror(errno);
+  if (!failure && exists) {
+    // The file keeps its mode and, where featc may set it, its owner.
+    if (::chmod(temporary.c_str(), existing.st_mode & 07777) != 0) failure = std::strerror(errno);
+    if (!failure && ::chown(temporary.c_str(), existing.st_uid, existing.st_gid) != 0 && errno != EPERM)
+      failure = std::strerror(errno);
+  }
+  if (!failure) failure = syncFile(temporary);
+  if (!failure && std::rename(temporary.c_str(), target.c_str()) != 0) failure = std::strerror(errno);
   if (!failure) return std::nullopt;
   std::error_code ignored;
-  std::filesystem::remove(temporary, ignored);
-  return "cannot write '" + path + "': " + *failure;
+  fs::remove(temporary, ignored);
+  return cannot(*failure);
 }
 
 std::optional<std::string> writeAtomically(const std::string& path,
@@ -28,7 +71,7 @@ std::optional<std::string> writeAtomically(const std::string& path,
     if (!out) return std::strerror(errno);
     out.precision(17);
     write(out);
-    out.flush();
+    out.close();
     if (!out) return "the write failed";
     return std::nullopt;
   });

@@ -1,6 +1,9 @@
 // Writing a result file so that an interrupted or failed write never leaves
 // half a file under its name, nor damages a good file that was there: the
-// content goes to a temporary file beside it, renamed over it when complete.
+// content goes to a temporary file beside it, flushed to the disk and renamed
+// over it when complete. A path through symlinks writes the file they point
+// at (the links stay); an existing file keeps its mode and owner; a file
+// without write permission is refused, whoever runs featc.
 #pragma once
 
 #include <functional>

@@ -18,6 +18,7 @@ function(featc_add_test_suite name)
   catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
 
+add_subdirectory(base)
 add_subdirectory(grammar)
 add_subdirectory(kernel)
 add_subdirectory(views)
