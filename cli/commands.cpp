@@ -80,7 +80,7 @@ struct Options {
   session::View view = session::View::Design;
   bool json = false;
   std::vector<std::string> sets;  // NAME=VALUE, as given
-  std::optional<std::string> output;  // -o OUT.step|.stl|.brep
+  std::vector<std::string> outputs;  // -o OUT.step|.stl|.brep, each written
   bool mesh = false;                  // --mesh: the analysis view's CalculiX deck
   SolveArgs solve;                    // --solve, -o OUT.inp, -o OUT.vtu
 };
@@ -105,9 +105,15 @@ Options parseOptions(const std::vector<std::string>& args) {
       o.sets.push_back(a.value());
     } else if (isRun && a.is("-o")) {
       std::string path = a.value();
-      if (hasExtension(path, ".inp")) o.solve.deck = path;
-      else if (hasExtension(path, ".vtu")) o.solve.vtu = path;
-      else o.output = path;
+      std::optional<std::string>& solveOutput = hasExtension(path, ".inp") ? o.solve.deck : o.solve.vtu;
+      if (!hasExtension(path, ".inp") && !hasExtension(path, ".vtu")) {
+        o.outputs.push_back(path);
+      } else if (solveOutput) {
+        throw UsageError{"-o " + path + ": a second " + (hasExtension(path, ".inp") ? "deck" : "results VTU") +
+                         " (the first is '" + *solveOutput + "')"};
+      } else {
+        solveOutput = path;
+      }
     } else if (isRun && a.is("--mesh")) {
       o.mesh = true;
     } else if (isRun && a.is("--solve")) {
@@ -161,8 +167,9 @@ int check(const Options& o, std::ostream& out, std::ostream& err) {
 
 int run(const Options& o, std::ostream& out, std::ostream& err) {
   auto source = readScriptArgument(o.file);
-  if (o.output && !kernel::exportFormatFor(*o.output))
-    throw UsageError{"-o: unknown format of '" + *o.output + "' (use .step, .stl or .brep)"};
+  for (const std::string& output : o.outputs)
+    if (!kernel::exportFormatFor(output))
+      throw UsageError{"-o: unknown format of '" + output + "' (use .step, .stl or .brep)"};
   // Checked against the parsed script before anything else, so that a
   // misspelt --set is a usage error, not a script error.
   auto overrides = parseOverrides(o.sets, grammar::parseScript(source).script, err);
@@ -175,12 +182,13 @@ int run(const Options& o, std::ostream& out, std::ostream& err) {
     out << jsonReport(e, o.view);
   if (e.diagnostics.hasErrors()) return kExitScriptError;
   if (!o.json) out << textReport(e, o.view);
-  if (o.output) {
-    if (auto problem = session::exportView(e, o.view, *o.output)) {
+  for (const std::string& output : o.outputs) {
+    if (auto omitted = session::exportOmissions(e, o.view, output)) err << "featc: warning: " << *omitted << "\n";
+    if (auto problem = session::exportView(e, o.view, output)) {
       err << "featc: " << *problem << "\n";
       return kExitScriptError;
     }
-    if (!o.json) out << "wrote " << *o.output << "\n";
+    if (!o.json) out << "wrote " << output << "\n";
   }
   if (o.mesh) return meshAnalysisAndSolve(e, o.solve, out, err);
   return kExitOk;

@@ -40,6 +40,7 @@ MeshArgs parseMeshArgs(const std::vector<std::string>& args) {
     if (a.is("--view")) {
       m.view = viewNamed(a.value());
     } else if (a.is("-o")) {
+      if (!m.output.empty()) throw UsageError{"-o given twice: a mesh is written to one file ('" + m.output + "')"};
       m.output = a.value();
     } else if (a.is("--report")) {
       m.report = a.value();

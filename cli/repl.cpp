@@ -222,8 +222,8 @@ class Repl {
     } catch (const UsageError& e) {
       throw CommandError{e.message};
     }
-    if (auto problem = session::exportView(session_.withShape(view), view, w[1]))
-      throw CommandError{*problem};
+    if (auto problem = session::exportView(session_.withShape(view), view, w[1])) throw CommandError{*problem};
+    if (auto omitted = session::exportOmissions(session_.current(), view, w[1])) out_ << "warning: " << *omitted << "\n";
     out_ << "wrote " << w[1] << "\n";
   }
 

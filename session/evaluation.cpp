@@ -136,4 +136,14 @@ std::optional<std::string> exportView(Evaluation& e, View view, const std::strin
   return kernel::exportSolid(*shape, path, *format, e.model.units);
 }
 
+std::optional<std::string> exportOmissions(const Evaluation& e, View view, const std::string& path) {
+  if (view != View::Analysis || kernel::exportFormatFor(path) != kernel::ExportFormat::Stl) return std::nullopt;
+  std::string beams;
+  for (std::size_t i = 0; i < e.analysis.features.size(); ++i)
+    if (e.analysis.features[i].abstraction.kind == views::Abstraction::Beam)
+      beams += (beams.empty() ? "'" : ", '") + e.model.features[i].name + "'";
+  if (beams.empty()) return std::nullopt;
+  return "an STL holds surfaces only: the beams " + beams + " are not in '" + path + "'";
+}
+
 }  // namespace featc::session

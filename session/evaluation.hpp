@@ -71,4 +71,9 @@ const kernel::Solid* viewShape(Evaluation& evaluation, View view);
 // an error message on failure.
 std::optional<std::string> exportView(Evaluation& evaluation, View view, const std::string& path);
 
+// What an export of `view` to `path` leaves out that the view has: an STL
+// holds surfaces only, so the beams of an analysis view are not in it.
+// Empty when nothing is left out.
+std::optional<std::string> exportOmissions(const Evaluation& evaluation, View view, const std::string& path);
+
 }  // namespace featc::session

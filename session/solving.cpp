@@ -29,6 +29,7 @@ SolveOutcome meshAndSolve(Evaluation& e, const SolveRequest& request) {
       writeAtomically(request.deck.string(), [&](std::ostream& out) { out << deck.deck->text; });
   if (o.deckWriteProblem || !request.solve) return o;
 
+  fs::remove(request.vtu, ignored);  // an earlier solve's results, which this one replaces
   o.run = solve::runCalculix(request.deck, request.executable);
   if (!o.run->ok) return o;
   std::string problem;

@@ -105,8 +105,10 @@ CalculixRun runCalculix(const std::filesystem::path& deck, const std::string& ex
   std::string job = deck.stem().string();
   run.log = directory / (job + ".log");
   run.frd = directory / (job + ".frd");
+  // An earlier run's results must not pass for this run's.
   std::error_code ignored;
-  std::filesystem::remove(run.frd, ignored);
+  for (const char* results : {".frd", ".dat", ".sta", ".cvg"})
+    std::filesystem::remove(directory / (job + results), ignored);
 
   auto start = std::chrono::steady_clock::now();
   Status status = runIn(directory, executable, job, run.log);

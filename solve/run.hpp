@@ -17,8 +17,9 @@ struct CalculixRun {
 };
 
 // Runs `executable -i JOB` in the deck's directory (JOB: the deck's name
-// without .inp), output to JOB.log there. A stale JOB.frd is removed first so
-// that a failed run never leaves old results to be read.
+// without .inp), output to JOB.log there. An earlier run's results (JOB.frd,
+// .dat, .sta, .cvg) are removed first, so that a failed run never leaves old
+// results to be read as its own.
 CalculixRun runCalculix(const std::filesystem::path& deck, const std::string& executable = "ccx");
 
 }  // namespace featc::solve

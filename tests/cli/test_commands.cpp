@@ -145,3 +145,23 @@ TEST_CASE("a usage error is one line and a pointer to the command's --help", "[c
   auto unknown = runCli({"frobnicate"});
   CHECK(unknown.err == "featc: unknown command 'frobnicate'\nTry 'featc --help'.\n");
 }
+
+TEST_CASE("every -o of run is written, and an STL says which beams it cannot hold", "[cli]") {
+  std::string step = test::processScratch().file("table.step"), stl = test::processScratch().file("table.stl");
+  auto r = runCli({"run", example("table.feat"), "--view", "analysis", "-o", step, "-o", stl});
+  INFO(r.err);
+  CHECK(r.code == 0);
+  CHECK(std::filesystem::exists(step));
+  CHECK(std::filesystem::exists(stl));
+  CHECK(r.out.find("wrote " + step + "\n") != std::string::npos);
+  CHECK(r.out.find("wrote " + stl + "\n") != std::string::npos);
+  CHECK(r.err.find("featc: warning: an STL holds surfaces only: the beams 'leg1', 'leg2', 'leg3', 'leg4', "
+                   "'stretcher' are not in '" + stl + "'") != std::string::npos);
+  // One deck, one mesh file: a second one is a usage error, not a silent choice.
+  auto decks = runCli({"run", example("bed.feat"), "--view", "analysis", "--mesh", "-o", "a.inp", "-o", "b.inp"});
+  CHECK(decks.code == cli::kExitUsage);
+  CHECK(decks.err.find("a second deck (the first is 'a.inp')") != std::string::npos);
+  auto meshes = runCli({"mesh", example("rib.feat"), "-o", "a.msh", "-o", "b.msh"});
+  CHECK(meshes.code == cli::kExitUsage);
+  CHECK(meshes.err.find("-o given twice") != std::string::npos);
+}

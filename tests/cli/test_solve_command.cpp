@@ -116,4 +116,21 @@ TEST_CASE("run --mesh refuses an analysis view of solids that omits a feature, a
   CHECK_FALSE(std::filesystem::exists(dir.file("omit.ccx")));
 }
 
+TEST_CASE("a failed --solve leaves no earlier solve's results beside its deck", "[solve]") {
+  TempDir dir("featc_ccx_stale");
+  std::ofstream(dir.file("cube.feat")) << "block cube(width = 10, length = 10, height = 10);\n"
+                                          "analysis { material m(E = 1000, nu = 0.3); use m; fix cube.left;\n"
+                                          "  load cube.right force (1, 0, 0); mesh size 5; }\n";
+  std::filesystem::create_directories(dir.file("cube.ccx"));
+  for (const char* old : {"cube.ccx/cube.frd", "cube.ccx/cube.dat", "cube.ccx/cube.vtu"})
+    std::ofstream(dir.file(old)) << "from an earlier solve\n";
+  ::setenv("FEATC_CCX", "false", 1);
+  auto r = runCli({"run", dir.file("cube.feat"), "--view", "analysis", "--mesh", "--solve"});
+  ::unsetenv("FEATC_CCX");
+  CHECK(r.code == 1);
+  CHECK(std::filesystem::exists(dir.file("cube.ccx/cube.inp")));
+  for (const char* old : {"cube.ccx/cube.frd", "cube.ccx/cube.dat", "cube.ccx/cube.vtu"})
+    CHECK_FALSE(std::filesystem::exists(dir.file(old)));
+}
+
 }  // namespace featc::test
