@@ -3,6 +3,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(featc_cli STATIC
   commands.cpp
   diff_command.cpp
+  json.cpp
   mesh_command.cpp
   mesh_report.cpp
   repl.cpp

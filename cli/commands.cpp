@@ -16,6 +16,7 @@
 
 #include "session/evaluation.hpp"
 #include "cli/args.hpp"
+#include "cli/json.hpp"
 #include "cli/repl.hpp"
 #include "cli/report.hpp"
 #include "grammar/parse.hpp"
@@ -260,6 +261,8 @@ int runFeatc(const std::vector<std::string>& args, std::ostream& out, std::ostre
     // One line and where to look, not the whole usage text.
     err << "featc: " << e.message << "\n"
         << "Try 'featc " << (commandUsage ? args[0] + " " : std::string()) << "--help'.\n";
+    if (std::find(args.begin(), args.end(), "--json") != args.end())
+      out << nlohmann::ordered_json{{"error", errorJson("usage", e.message)}}.dump(2) << "\n";
     return kExitUsage;
   }
 }

@@ -12,7 +12,7 @@
 #include <sstream>
 
 #include "base/number.hpp"
-#include "cli/json_number.hpp"
+#include "cli/json.hpp"
 #include "session/difference.hpp"
 #include "cli/report.hpp"
 #include "kernel/expression.hpp"
@@ -171,7 +171,14 @@ int diff(const DiffOptions& o, std::ostream& out, std::ostream& err) {
   auto d = session::differenceOf(readScriptArgument(o.original), readScriptArgument(o.modified), o.alignment);
   err << formatDiagnostics(d.diagnostics);
   if (d.problem) err << "featc: " << *d.problem << "\n";
-  if (!d.difference || !d.combined) return kExitScriptError;
+  if (!d.difference || !d.combined) {
+    if (o.json) {
+      ordered_json doc{{"original", o.original}, {"modified", o.modified}, {"diagnostics", diagnosticsJson(d.diagnostics)}};
+      if (d.problem) doc["error"] = errorJson("different-units", *d.problem);
+      out << doc.dump(2) << "\n";
+    }
+    return kExitScriptError;
+  }
   out << (o.json ? jsonDiff(o, d.modified, *d.difference, *d.combined)
                  : textDiff(o, d.modified, *d.difference, *d.combined));
   if (o.output) {

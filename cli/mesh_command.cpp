@@ -11,7 +11,7 @@
 #include <sstream>
 #include <variant>
 
-#include "cli/json_number.hpp"
+#include "cli/json.hpp"
 #include "cli/mesh_report.hpp"
 #include "cli/report.hpp"
 #include "mesh/writers.hpp"
@@ -72,12 +72,27 @@ void reportWarnings(const std::vector<std::string>& warnings, std::ostream& err)
   for (const auto& warning : warnings) err << "featc: warning: " << warning << "\n";
 }
 
-// What a job's --from OLD said, and whether it failed (then nothing else is reported).
+// A failed mesh: exit 1, and with --json its document, the diagnostics
+// and the error in it (the words went to standard error already).
+int failed(const MeshArgs& m, std::ostream& out, const Diagnostics& diagnostics,
+           const nlohmann::ordered_json& error = nullptr) {
+  if (m.json) {
+    nlohmann::ordered_json j{{"file", m.file}, {"output", m.output}, {"diagnostics", diagnosticsJson(diagnostics)}};
+    if (!error.is_null()) j["error"] = error;
+    out << j.dump(2) << "\n";
+  }
+  return kExitScriptError;
+}
+
+// What a job's --from OLD said; when it failed, the failure (then nothing
+// else is done).
 template <class Meshed>
-bool reportOld(const MeshArgs& m, const Meshed& meshed, std::ostream& err) {
+std::optional<int> reportOld(const MeshArgs& m, const Meshed& meshed, std::ostream& out, std::ostream& err) {
   err << formatDiagnostics(meshed.oldDiagnostics);
   if (meshed.oldFailure) reportFailure(*m.from, *meshed.oldFailure, err);
-  return meshed.oldFailed;
+  if (!meshed.oldFailed) return std::nullopt;
+  return failed(m, out, meshed.oldDiagnostics,
+                meshed.oldFailure ? errorJson(*meshed.oldFailure) : nlohmann::ordered_json(nullptr));
 }
 
 // The cache is a convenience: failing to write it is only a warning.
@@ -171,12 +186,10 @@ std::string jsonDocument(const MeshArgs& m, const mesh::RemeshResult& r, const s
   return j.dump(2) + "\n";
 }
 
-bool writeMeshFile(const MeshArgs& m, const auto& mesh, std::ostream& err) {
-  if (auto problem = mesh::writeMesh(mesh, m.output, *mesh::meshFormatFor(m.output))) {
-    err << "featc: " << *problem << "\n";
-    return false;
-  }
-  return true;
+// A write that failed: reported, and the failure.
+int writeFailed(const MeshArgs& m, const std::string& problem, std::ostream& out, std::ostream& err) {
+  err << "featc: " << problem << "\n";
+  return failed(m, out, {}, errorJson("write-failed", problem));
 }
 
 // An analysis view with plates or beams, by the mixed mesher.
@@ -188,13 +201,14 @@ int mixedMeshCommand(const MeshArgs& m, const session::MeshJob& job, session::Ev
                                  "' has plates or beams"};
   auto meshed = session::mixedMeshForJob(job, e);
   reportWarnings(meshed.warnings, err);
-  if (reportOld(m, meshed, err)) return kExitScriptError;
+  if (auto old = reportOld(m, meshed, out, err)) return *old;
   const auto& result = meshed.result;
   if (!result.mesh) {
     reportFailure(m.file, *result.failure, err);
-    return kExitScriptError;
+    return failed(m, out, e.diagnostics, errorJson(*result.failure));
   }
-  if (!writeMeshFile(m, *result.mesh, err)) return kExitScriptError;
+  if (auto problem = mesh::writeMesh(*result.mesh, m.output, *mesh::meshFormatFor(m.output)))
+    return writeFailed(m, *problem, out, err);
   writeCache(job, static_cast<const mesh::MixedMeshResult&>(result), err);
   std::ostringstream text;
   text << mixedMeshSummary(m.file, result);
@@ -204,18 +218,15 @@ int mixedMeshCommand(const MeshArgs& m, const session::MeshJob& job, session::Ev
   return kExitOk;
 }
 
-// The outputs of a tet mesh: the mesh file, the report, then the cache.
-bool writeOutputs(const MeshArgs& m, const session::MeshJob& job, const mesh::RemeshResult& result,
-                  std::ostream& err) {
-  if (!writeMeshFile(m, *result.mesh, err)) return false;
-  if (m.report) {
-    if (auto problem = mesh::writeQualitySvg(result.quality, m.file, *m.report)) {
-      err << "featc: " << *problem << "\n";
-      return false;
-    }
-  }
+// The outputs of a tet mesh: the mesh file, the report, then the cache; the
+// first that could not be written.
+std::optional<std::string> writeOutputs(const MeshArgs& m, const session::MeshJob& job,
+                                        const mesh::RemeshResult& result, std::ostream& err) {
+  if (auto problem = mesh::writeMesh(*result.mesh, m.output, *mesh::meshFormatFor(m.output))) return problem;
+  if (m.report)
+    if (auto problem = mesh::writeQualitySvg(result.quality, m.file, *m.report)) return problem;
   writeCache(job, *result.mesh, err);
-  return true;
+  return std::nullopt;
 }
 
 int meshCommand(const MeshArgs& m, std::ostream& out, std::ostream& err) {
@@ -225,24 +236,26 @@ int meshCommand(const MeshArgs& m, std::ostream& out, std::ostream& err) {
   bool mixed = !e.diagnostics.hasErrors() && m.view == session::View::Analysis && session::hasPlatesOrBeams(e);
   if (mixed) session::viewShape(e, session::View::Analysis);  // its warnings are the script's: reported with them, once
   err << formatDiagnostics(e.diagnostics);
-  if (e.diagnostics.hasErrors()) return kExitScriptError;
+  if (e.diagnostics.hasErrors()) return failed(m, out, e.diagnostics);
   if (mixed) return mixedMeshCommand(m, job, e, out, err);
   if (m.view == session::View::Analysis)
     if (auto refusal = session::omittedFromSolidView(e)) {
       err << formatDiagnostic(*refusal);
-      return kExitScriptError;
+      Diagnostics diagnostics = e.diagnostics;
+      diagnostics.error(refusal->code, refusal->range, refusal->message);
+      return failed(m, out, diagnostics);
     }
   bool terminal = &err == &std::cerr && ::isatty(STDERR_FILENO);
   auto meshed = session::meshForJob(job, e, terminal ? mesh::ProgressFn(drawProgress) : mesh::ProgressFn());
   if (terminal) std::fputs("\n", stderr);
   reportWarnings(meshed.warnings, err);
-  if (reportOld(m, meshed, err)) return kExitScriptError;
+  if (auto old = reportOld(m, meshed, out, err)) return *old;
   const auto& result = meshed.result;
   if (!result.mesh) {
     reportFailure(m.file, *result.failure, err);
-    return kExitScriptError;
+    return failed(m, out, e.diagnostics, errorJson(*result.failure));
   }
-  if (!writeOutputs(m, job, result, err)) return kExitScriptError;
+  if (auto problem = writeOutputs(m, job, result, err)) return writeFailed(m, *problem, out, err);
   if (m.json) {
     out << jsonDocument(m, result, meshed.remeshedFrom);
   } else {

@@ -2,7 +2,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
-#include "cli/json_number.hpp"
+#include "cli/json.hpp"
 #include "cli/report.hpp"
 
 namespace featc::cli {
@@ -64,26 +64,6 @@ ordered_json featureJson(const session::Evaluation& e, kernel::FeatureId id, ses
   return j;
 }
 
-ordered_json diagnosticJson(const Diagnostic& d) {
-  ordered_json j;
-  j["severity"] = severityName(d.severity);
-  j["code"] = d.code;
-  j["file"] = d.range.path();
-  j["line"] = d.range.begin.line;
-  j["col"] = d.range.begin.col;
-  j["message"] = d.message;
-  if (!d.notes.empty()) {
-    ordered_json notes = ordered_json::array();
-    for (const auto& n : d.notes)
-      notes.push_back({{"file", n.range.path()},
-                       {"line", n.range.begin.line},
-                       {"col", n.range.begin.col},
-                       {"message", n.message}});
-    j["notes"] = notes;
-  }
-  return j;
-}
-
 ordered_json entityJson(const session::Evaluation& e, const views::ResolvedEntity& at) {
   return {{"feature", e.model.feature(at.feature).name},
           {"entity", kernel::entityName(at.entity)},
@@ -142,9 +122,7 @@ std::string jsonReport(const session::Evaluation& e, session::View view) {
     doc["volume"] = jsonNumber(shape->volume());
     doc["area"] = jsonNumber(shape->area());
   }
-  ordered_json diagnostics = ordered_json::array();
-  for (const auto& d : e.diagnostics.all()) diagnostics.push_back(diagnosticJson(d));
-  doc["diagnostics"] = diagnostics;
+  doc["diagnostics"] = diagnosticsJson(e.diagnostics);
   return doc.dump(2) + "\n";
 }
 

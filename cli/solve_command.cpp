@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "cli/mesh_report.hpp"
-#include "cli/json_number.hpp"
+#include "cli/json.hpp"
 #include "cli/report.hpp"
 #include "session/solving.hpp"
 
@@ -50,26 +50,34 @@ int meshAnalysisAndSolve(session::Evaluation& e, const SolveArgs& args, std::ost
                                 args.solve, solverExecutable()};
   request.vtu = args.vtu ? std::filesystem::path(*args.vtu) : std::filesystem::path(request.deck).replace_extension(".vtu");
   session::SolveOutcome o = session::meshAndSolve(e, request);
+  nlohmann::ordered_json doc;
+  if (args.json) doc = nlohmann::ordered_json::parse(jsonReport(e, session::View::Analysis));
+  // The failure in words, and with --json in the document.
+  auto failed = [&](const nlohmann::ordered_json& error, const std::string& words) {
+    err << words;
+    if (args.json) {
+      doc["diagnostics"] = diagnosticsJson(e.diagnostics);
+      if (!error.is_null()) doc["error"] = error;
+      out << doc.dump(2) << "\n";
+    }
+    return kExitScriptError;
+  };
   if (o.refusal) {
-    err << formatDiagnostic(*o.refusal);
-    return kExitScriptError;
+    e.diagnostics.error(o.refusal->code, o.refusal->range, o.refusal->message);
+    return failed(nullptr, formatDiagnostic(*o.refusal));
   }
-  if (!o.mesh.mesh) {
-    err << "featc: error: the analysis view of '" << e.source->path
-        << "' could not be meshed: " << failureText(*o.mesh.failure) << "\n";
-    return kExitScriptError;
+  if (!o.mesh.mesh)
+    return failed(errorJson(*o.mesh.failure), "featc: error: the analysis view of '" + e.source->path +
+                                                 "' could not be meshed: " + failureText(*o.mesh.failure) + "\n");
+  if (o.deckDiagnostics.hasErrors()) {
+    e.diagnostics.append(o.deckDiagnostics);
+    return failed(nullptr, formatDiagnostics(o.deckDiagnostics));
   }
   err << formatDiagnostics(o.deckDiagnostics);
-  if (o.deckDiagnostics.hasErrors()) return kExitScriptError;
-  if (o.deckWriteProblem) {
-    err << "featc: " << *o.deckWriteProblem << "\n";
-    return kExitScriptError;
-  }
+  if (o.deckWriteProblem) return failed(errorJson("write-failed", *o.deckWriteProblem), "featc: " + *o.deckWriteProblem + "\n");
   const solve::QuadraticMesh& q = *o.quadratic;
   std::string deck = request.deck.string();
-  nlohmann::ordered_json doc;
   if (args.json) {
-    doc = nlohmann::ordered_json::parse(jsonReport(e, session::View::Analysis));
     doc["mesh"] = {{"nodes", q.cornerCount},          {"deck_nodes", q.points.size()},
                    {"tets", q.tets.size()},           {"triangles", q.triangles.size()},
                    {"segments", q.segments.size()},
@@ -84,15 +92,12 @@ int meshAnalysisAndSolve(session::Evaluation& e, const SolveArgs& args, std::ost
     return kExitOk;
   }
   const solve::CalculixRun& run = *o.run;
-  if (!run.ok) {
-    err << "featc: error: the solver failed: " << run.message << "\n"
-        << "  the deck (with the mesh) is kept: " << deck << "; the solver's output: " << run.log.string() << "\n";
-    return kExitScriptError;
-  }
-  if (o.frdProblem || o.vtuProblem) {
-    err << (o.frdProblem ? "featc: error: " + *o.frdProblem : "featc: " + *o.vtuProblem) << "\n";
-    return kExitScriptError;
-  }
+  if (!run.ok)
+    return failed(errorJson("solver-failed", run.message),
+                  "featc: error: the solver failed: " + run.message + "\n  the deck (with the mesh) is kept: " +
+                      deck + "; the solver's output: " + run.log.string() + "\n");
+  if (o.frdProblem) return failed(errorJson("results-unreadable", *o.frdProblem), "featc: error: " + *o.frdProblem + "\n");
+  if (o.vtuProblem) return failed(errorJson("write-failed", *o.vtuProblem), "featc: " + *o.vtuProblem + "\n");
   if (args.json) {
     doc["solve"] = {{"solver", request.executable},
                     {"time_s", jsonNumber(run.seconds)},

@@ -1,7 +1,10 @@
 #include <catch2/catch.hpp>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
 #include "tests/support/cli.hpp"
@@ -164,4 +167,44 @@ TEST_CASE("every -o of run is written, and an STL says which beams it cannot hol
   auto meshes = runCli({"mesh", example("rib.feat"), "-o", "a.msh", "-o", "b.msh"});
   CHECK(meshes.code == cli::kExitUsage);
   CHECK(meshes.err.find("-o given twice") != std::string::npos);
+}
+
+TEST_CASE("every command given --json prints a document on failure too, with the same exit code", "[cli]") {
+  std::string broken = writeScript("broken.feat", "block a(width = 1, length = 1, height = 0);\n");
+  std::string metres = writeScript("metres.feat", "units m;\nblock a(width = 1, length = 1, height = 1);\n");
+  std::string millimetres = writeScript("mm.feat", "units mm;\nblock a(width = 1, length = 1, height = 1);\n");
+  std::string cube = writeScript("cube.feat", "block cube(width = 10, length = 10, height = 10);\n"
+                                              "analysis { material m(E = 1000, nu = 0.3); use m; fix cube.left;\n"
+                                              "  load cube.right force (1, 0, 0); mesh size 5; }\n");
+  struct Case {
+    std::vector<std::string> args;
+    int code;
+    std::string error;  // the document's error code; empty: the errors are in its diagnostics
+  };
+  ::setenv("FEATC_CCX", "false", 1);
+  for (const auto& c : std::vector<Case>{
+           {{"mesh", example("bed.feat"), "-o", test::processScratch().file("bed.msh"), "--json"}, 1,
+            "boundary-not-recovered"},
+           {{"mesh", broken, "-o", test::processScratch().file("broken.msh"), "--json"}, 1, ""},
+           {{"diff", metres, millimetres, "--json"}, 1, "different-units"},
+           {{"diff", broken, metres, "--json"}, 1, ""},
+           {{"run", broken, "--json"}, 1, ""},
+           {{"run", cube, "--view", "analysis", "--mesh", "--solve", "--json", "-o",
+             test::processScratch().file("cube.inp")},
+            1, "solver-failed"},
+           {{"mesh", example("rib.feat"), "-o", "x.stl", "--json"}, 2, "usage"},
+       }) {
+    auto r = runCli(c.args);
+    INFO(c.args[0] << " " << c.args[1] << ": " << r.err);
+    CHECK(r.code == c.code);
+    auto doc = nlohmann::json::parse(r.out);
+    if (c.error.empty()) {
+      CHECK_FALSE(doc.at("diagnostics").empty());
+      CHECK(doc.at("diagnostics")[0].at("severity") == "error");
+    } else {
+      CHECK(doc.at("error").at("code") == c.error);
+      CHECK_FALSE(doc.at("error").at("message").get<std::string>().empty());
+    }
+  }
+  ::unsetenv("FEATC_CCX");
 }
