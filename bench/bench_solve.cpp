@@ -39,7 +39,7 @@ struct Figures {
 Figures meshAndSolve(const std::string& name, const std::string& text, const std::filesystem::path& dir) {
   auto source = std::make_shared<const SourceFile>(SourceFile{name + ".feat", text});
   auto e = session::evaluateScript(source, {.overrides = {}, .buildGeometry = false});
-  if (!e.analysed) throw std::runtime_error(formatDiagnostics(e.diagnostics));
+  if (!e.analysed) throw std::runtime_error(formatDiagnostics(session::diagnosticsOf(e, session::View::Analysis)));
   mesh::MixedMeshOptions defaults;
   auto start = std::chrono::steady_clock::now();
   auto meshed = session::meshAnalysis(e, session::mixedMeshOptions({.iterations = defaults.iterations, .seed = defaults.seed}, e.abstraction.settings));

@@ -159,8 +159,9 @@ std::vector<kernel::Override> parseOverrides(const std::vector<std::string>& set
 int check(const Options& o, std::ostream& out, std::ostream& err) {
   auto source = readScriptArgument(o.file);
   auto e = session::evaluateScript(source, {.overrides = {}, .buildGeometry = false});
-  err << formatDiagnostics(e.diagnostics);
-  if (e.diagnostics.hasErrors()) return kExitScriptError;
+  Diagnostics diagnostics = session::diagnosticsOf(e, session::View::Analysis);
+  err << formatDiagnostics(diagnostics);
+  if (diagnostics.hasErrors()) return kExitScriptError;
   out << o.file << ": ok, " << e.model.features.size() << " features, "
       << e.model.constraints.size() << " constraints\n";
   return kExitOk;
@@ -175,13 +176,14 @@ int run(const Options& o, std::ostream& out, std::ostream& err) {
   // misspelt --set is a usage error, not a script error.
   auto overrides = parseOverrides(o.sets, grammar::parseScript(source).script, err);
   auto e = session::evaluateScript(source, {.overrides = overrides, .buildGeometry = false});
-  if (e.analysed) session::viewShape(e, o.view);
+  if (o.view == session::View::Design ? e.placed : e.analysed) session::viewShape(e, o.view);
+  Diagnostics diagnostics = session::diagnosticsOf(e, o.view);
   // With --mesh the document is printed once the mesh (and results) are there.
   if (!o.json)
-    err << formatDiagnostics(e.diagnostics);
-  else if (!o.mesh || e.diagnostics.hasErrors())
+    err << formatDiagnostics(diagnostics);
+  else if (!o.mesh || diagnostics.hasErrors())
     out << jsonReport(e, o.view);
-  if (e.diagnostics.hasErrors()) return kExitScriptError;
+  if (diagnostics.hasErrors()) return kExitScriptError;
   if (!o.json) out << textReport(e, o.view);
   for (const std::string& output : o.outputs) {
     if (auto omitted = session::exportOmissions(e, o.view, output)) err << "featc: warning: " << *omitted << "\n";

@@ -205,7 +205,7 @@ int mixedMeshCommand(const MeshArgs& m, const session::MeshJob& job, session::Ev
   const auto& result = meshed.result;
   if (!result.mesh) {
     reportFailure(m.file, *result.failure, err);
-    return failed(m, out, e.diagnostics, errorJson(*result.failure));
+    return failed(m, out, session::diagnosticsOf(e, session::View::Analysis), errorJson(*result.failure));
   }
   if (auto problem = mesh::writeMesh(*result.mesh, m.output, *mesh::meshFormatFor(m.output)))
     return writeFailed(m, *problem, out, err);
@@ -233,15 +233,15 @@ int meshCommand(const MeshArgs& m, std::ostream& out, std::ostream& err) {
   session::MeshJob job{readScriptArgument(m.file), m.view, m.request, m.output,
                        m.from ? readScriptArgument(*m.from) : nullptr, m.full};
   auto e = session::evaluateScript(job.script, {.overrides = {}, .buildGeometry = true});
-  bool mixed = !e.diagnostics.hasErrors() && m.view == session::View::Analysis && session::hasPlatesOrBeams(e);
+  bool mixed = m.view == session::View::Analysis && e.analysed && session::hasPlatesOrBeams(e);
   if (mixed) session::viewShape(e, session::View::Analysis);  // its warnings are the script's: reported with them, once
-  err << formatDiagnostics(e.diagnostics);
-  if (e.diagnostics.hasErrors()) return failed(m, out, e.diagnostics);
+  Diagnostics diagnostics = session::diagnosticsOf(e, m.view);
+  err << formatDiagnostics(diagnostics);
+  if (diagnostics.hasErrors()) return failed(m, out, diagnostics);
   if (mixed) return mixedMeshCommand(m, job, e, out, err);
   if (m.view == session::View::Analysis)
     if (auto refusal = session::omittedFromSolidView(e)) {
       err << formatDiagnostic(*refusal);
-      Diagnostics diagnostics = e.diagnostics;
       diagnostics.error(refusal->code, refusal->range, refusal->message);
       return failed(m, out, diagnostics);
     }
@@ -253,7 +253,7 @@ int meshCommand(const MeshArgs& m, std::ostream& out, std::ostream& err) {
   const auto& result = meshed.result;
   if (!result.mesh) {
     reportFailure(m.file, *result.failure, err);
-    return failed(m, out, e.diagnostics, errorJson(*result.failure));
+    return failed(m, out, diagnostics, errorJson(*result.failure));
   }
   if (auto problem = writeOutputs(m, job, result, err)) return writeFailed(m, *problem, out, err);
   if (m.json) {

@@ -350,7 +350,7 @@ int runRepl(const std::string& path, std::istream& in, std::ostream& out, std::o
     return kExitUsage;
   }
   session::Session session(*source);
-  err << formatDiagnostics(session.current().diagnostics);
+  err << formatDiagnostics(session::diagnosticsOf(session.current(), session::View::Analysis));
   if (!session.loaded()) return kExitScriptError;
   if (interactive) out << "featc repl on " << path << " ('help' lists the commands)\n";
 

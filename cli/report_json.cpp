@@ -122,7 +122,7 @@ std::string jsonReport(const session::Evaluation& e, session::View view) {
     doc["volume"] = jsonNumber(shape->volume());
     doc["area"] = jsonNumber(shape->area());
   }
-  doc["diagnostics"] = diagnosticsJson(e.diagnostics);
+  doc["diagnostics"] = diagnosticsJson(session::diagnosticsOf(e, view));
   return doc.dump(2) + "\n";
 }
 

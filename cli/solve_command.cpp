@@ -52,25 +52,26 @@ int meshAnalysisAndSolve(session::Evaluation& e, const SolveArgs& args, std::ost
   session::SolveOutcome o = session::meshAndSolve(e, request);
   nlohmann::ordered_json doc;
   if (args.json) doc = nlohmann::ordered_json::parse(jsonReport(e, session::View::Analysis));
+  Diagnostics diagnostics = session::diagnosticsOf(e, session::View::Analysis);
   // The failure in words, and with --json in the document.
   auto failed = [&](const nlohmann::ordered_json& error, const std::string& words) {
     err << words;
     if (args.json) {
-      doc["diagnostics"] = diagnosticsJson(e.diagnostics);
+      doc["diagnostics"] = diagnosticsJson(diagnostics);
       if (!error.is_null()) doc["error"] = error;
       out << doc.dump(2) << "\n";
     }
     return kExitScriptError;
   };
   if (o.refusal) {
-    e.diagnostics.error(o.refusal->code, o.refusal->range, o.refusal->message);
+    diagnostics.error(o.refusal->code, o.refusal->range, o.refusal->message);
     return failed(nullptr, formatDiagnostic(*o.refusal));
   }
   if (!o.mesh.mesh)
     return failed(errorJson(*o.mesh.failure), "featc: error: the analysis view of '" + e.source->path +
                                                  "' could not be meshed: " + failureText(*o.mesh.failure) + "\n");
   if (o.deckDiagnostics.hasErrors()) {
-    e.diagnostics.append(o.deckDiagnostics);
+    diagnostics.append(o.deckDiagnostics);
     return failed(nullptr, formatDiagnostics(o.deckDiagnostics));
   }
   err << formatDiagnostics(o.deckDiagnostics);

@@ -7,8 +7,8 @@ ScriptDifference differenceOf(std::shared_ptr<const SourceFile> original, std::s
   ScriptDifference d;
   d.original = evaluateScript(std::move(original), {.overrides = {}, .buildGeometry = false});
   d.modified = evaluateScript(std::move(modified), {.overrides = {}, .buildGeometry = false});
-  d.diagnostics.append(d.original.diagnostics);
-  d.diagnostics.append(d.modified.diagnostics);
+  d.diagnostics.append(diagnosticsOf(d.original, View::Design));
+  d.diagnostics.append(diagnosticsOf(d.modified, View::Design));
   if (d.diagnostics.hasErrors()) return d;
   if (d.original.model.units != d.modified.model.units) {
     d.problem = "the scripts are in different units (" + std::string(kernel::unitsName(d.original.model.units)) +

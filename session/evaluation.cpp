@@ -12,39 +12,38 @@ namespace featc::session {
 
 namespace {
 
-// Model, placement, abstractions and adjustments; stops at the first stage
-// with errors.
+// Model and placement, then abstractions and adjustments; stops at the first
+// stage with errors.
 void deriveViews(Evaluation& e, const EvaluationOptions& options) {
   auto built = kernel::buildModel(e.script, options.overrides);
   e.model = std::move(built.model);
-  e.diagnostics.append(built.diagnostics);
-  if (e.diagnostics.hasErrors()) return;
+  e.designDiagnostics.append(built.diagnostics);
+  if (e.designDiagnostics.hasErrors()) return;
 
   auto placed = kernel::solvePlacement(e.model);
   e.placement = std::move(placed.placement);
-  e.diagnostics.append(placed.diagnostics);
-  if (e.diagnostics.hasErrors()) return;
+  e.designDiagnostics.append(placed.diagnostics);
+  if (e.designDiagnostics.hasErrors()) return;
   e.placed = true;
 
   e.abstraction = views::chooseAbstractions(e.model);
-  e.diagnostics.append(e.abstraction.diagnostics);
-  if (e.diagnostics.hasErrors()) return;
+  e.analysisDiagnostics.append(e.abstraction.diagnostics);
+  if (e.analysisDiagnostics.hasErrors()) return;
 
   auto analysis = views::deriveAnalysisView(e.model, e.placement, e.abstraction);
-  e.diagnostics.append(analysis.diagnostics);
-  if (e.diagnostics.hasErrors()) return;
+  e.analysisDiagnostics.append(analysis.diagnostics);
+  if (e.analysisDiagnostics.hasErrors()) return;
   e.analysis = std::move(analysis.view);
 
   auto features = views::resolveAnalysisFeatures(e.model, e.analysis);
-  e.diagnostics.append(features.diagnostics);
-  if (e.diagnostics.hasErrors()) return;
+  e.analysisDiagnostics.append(features.diagnostics);
+  if (e.analysisDiagnostics.hasErrors()) return;
   e.analysisFeatures = std::move(features.features);
   e.analysed = true;
 }
 
 void finish(Evaluation& e, const EvaluationOptions& options) {
-  if (e.analysed && options.buildGeometry) buildDesignGeometry(e);
-  e.diagnostics.sortByLocation();
+  if (e.placed && options.buildGeometry) buildDesignGeometry(e);
 }
 
 }  // namespace
@@ -72,8 +71,8 @@ Evaluation evaluateScript(std::shared_ptr<const SourceFile> source,
   e.source = source;
   auto parsed = grammar::parseScript(source);
   e.script = std::move(parsed.script);
-  e.diagnostics.append(parsed.diagnostics);
-  if (!e.diagnostics.hasErrors()) deriveViews(e, options);
+  e.designDiagnostics.append(parsed.diagnostics);
+  if (!e.designDiagnostics.hasErrors()) deriveViews(e, options);
   finish(e, options);
   return e;
 }
@@ -87,10 +86,24 @@ Evaluation evaluateParsed(const grammar::Script& script, const EvaluationOptions
   return e;
 }
 
+Diagnostics diagnosticsOf(const Evaluation& e, View view) {
+  Diagnostics diagnostics = e.designDiagnostics;
+  if (view == View::Analysis) {
+    diagnostics.append(e.analysisDiagnostics);
+  } else {
+    for (const Diagnostic& d : e.analysisDiagnostics.all()) {
+      std::string message = d.severity == Severity::Error ? "the analysis view cannot be derived: " + d.message : d.message;
+      diagnostics.warning(d.code, d.range, message).notes = d.notes;
+    }
+  }
+  diagnostics.sortByLocation();
+  return diagnostics;
+}
+
 void buildDesignGeometry(Evaluation& e) {
   if (e.design) return;
   auto solid = kernel::buildDesignSolid(e.model, e.placement);
-  e.diagnostics.append(solid.diagnostics);
+  e.designDiagnostics.append(solid.diagnostics);
   e.design = std::move(solid.solid);
 }
 
@@ -114,7 +127,7 @@ std::vector<kernel::AnalysisPiece> analysisPieces(const Evaluation& e) {
 void buildAnalysisGeometry(Evaluation& e) {
   if (e.analysisShape || !e.analysed) return;
   auto shape = kernel::buildAnalysisBrep(e.model, e.placement, analysisPieces(e));
-  e.diagnostics.append(shape.diagnostics);
+  e.analysisDiagnostics.append(shape.diagnostics);
   e.analysisShape = std::move(shape.solid);
 }
 

@@ -37,10 +37,18 @@ struct Evaluation {
   views::AnalysisFeatures analysisFeatures;  // materials, supports, loads
   std::optional<kernel::Solid> design;  // the design BRep, when built
   std::optional<kernel::Solid> analysisShape;  // plates, beams and solids, when built
-  Diagnostics diagnostics;              // of every stage that ran
+  // Of every stage that ran: syntax, model, placement and the design BRep;
+  // then abstractions, adjustments, analysis features and the analysis shape.
+  Diagnostics designDiagnostics;
+  Diagnostics analysisDiagnostics;
   bool placed = false;                  // model and placement are complete
   bool analysed = false;                // the analysis view is complete
 };
+
+// What a user of `view` is told, sorted by location. The design view is
+// shown even when the analysis view cannot be derived (conflicting
+// adjustments, say), so for it the analysis stages' errors are warnings.
+Diagnostics diagnosticsOf(const Evaluation& evaluation, View view);
 
 // A script file's text; nullopt with `error` set when it cannot be read (a
 // missing file, a directory, no permission).

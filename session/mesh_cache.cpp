@@ -31,7 +31,7 @@ Evaluation evaluateCached(const mesh::MeshCache& cache, bool buildGeometry) {
 // The cached script's model and placement with its tet mesh, to remesh from.
 std::optional<MeshedDesign> cachedDesign(mesh::MeshCache cache) {
   auto e = evaluateCached(cache, false);
-  if (e.diagnostics.hasErrors() || !e.placed) return std::nullopt;
+  if (e.designDiagnostics.hasErrors() || !e.placed) return std::nullopt;
   return MeshedDesign{std::move(e.model), std::move(e.placement), std::get<mesh::TetMesh>(std::move(cache.mesh))};
 }
 
@@ -43,8 +43,8 @@ std::optional<MeshedDesign> designOrigin(const MeshJob& job, const mesh::MeshOpt
   if (job.from) {
     // No BRep yet: a cached mesh needs none, and meshDesign builds it otherwise.
     auto old = evaluateScript(job.from, {.overrides = {}, .buildGeometry = false});
-    meshed.oldDiagnostics = old.diagnostics;
-    if (old.diagnostics.hasErrors()) {
+    meshed.oldDiagnostics = diagnosticsOf(old, View::Design);
+    if (meshed.oldDiagnostics.hasErrors()) {
       meshed.oldFailed = true;
       return std::nullopt;
     }
@@ -89,7 +89,7 @@ std::optional<MeshedAnalysis> cachedAnalysisOfScript(const MeshJob& job, Evaluat
     return std::nullopt;
   if (cache->sourceText == e.source->text) return cachedAnalysis(std::move(cache), e);
   auto cached = evaluateCached(*cache, true);
-  if (cached.diagnostics.hasErrors() || !cached.placed) return std::nullopt;
+  if (diagnosticsOf(cached, View::Analysis).hasErrors() || !cached.analysed) return std::nullopt;
   return cachedAnalysis(std::move(cache), cached);
 }
 
@@ -98,8 +98,8 @@ std::optional<MeshedAnalysis> cachedAnalysisOfScript(const MeshJob& job, Evaluat
 void remeshFromOld(const MeshJob& job, Evaluation& e, const mesh::MixedMeshOptions& options, MixedMeshed& meshed) {
   meshed.remeshedFrom = job.from->path;
   auto old = evaluateScript(job.from, {.overrides = {}, .buildGeometry = true});
-  meshed.oldDiagnostics = old.diagnostics;
-  if (old.diagnostics.hasErrors()) {
+  meshed.oldDiagnostics = diagnosticsOf(old, View::Analysis);
+  if (meshed.oldDiagnostics.hasErrors()) {
     meshed.oldFailed = true;
     return;
   }

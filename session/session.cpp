@@ -79,9 +79,10 @@ std::optional<Evaluation> Session::evaluateWith(const Edits& edits, EditOutcome&
     overrides.push_back({target, expr});
   }
   auto e = evaluateParsed(script_, {.overrides = overrides, .buildGeometry = false});
-  if (e.diagnostics.hasErrors()) {
+  Diagnostics diagnostics = diagnosticsOf(e, View::Analysis);
+  if (diagnostics.hasErrors()) {
     outcome.problem = "the edit was not made:";
-    outcome.diagnostics = std::move(e.diagnostics);
+    outcome.diagnostics = std::move(diagnostics);
     return std::nullopt;
   }
   return e;

@@ -208,3 +208,33 @@ TEST_CASE("every command given --json prints a document on failure too, with the
   }
   ::unsetenv("FEATC_CCX");
 }
+
+TEST_CASE("the design view is shown and exported when only the analysis view has conflicting adjustments", "[cli]") {
+  // Two plates of different thicknesses on one block pull its top two ways.
+  std::string script = writeScript(
+      "conflict.feat",
+      "block a(width = 100, length = 40, height = 20);\n"
+      "block b(width = 30, length = 40, height = 10);\n"
+      "attach b.bottom to a.top; position b.left to a.left = 0; position b.front to a.front = 0;\n"
+      "block c(width = 30, length = 40, height = 20);\n"
+      "attach c.bottom to a.top; position c.right to a.right = 0; position c.front to a.front = 0;\n"
+      "analysis { plate b; plate c; }\n");
+  std::string step = test::processScratch().file("conflict.step");
+  auto design = runCli({"run", script, "--view", "design", "-o", step});
+  INFO(design.err);
+  CHECK(design.code == 0);
+  CHECK(design.err.find("warning: the analysis view cannot be derived: conflicting adjustments of 'a.top'") !=
+        std::string::npos);
+  CHECK(design.out.find("volume 116000 mm^3") != std::string::npos);
+  CHECK(std::filesystem::exists(step));
+  auto json = runCli({"run", script, "--json"});
+  CHECK(json.code == 0);
+  CHECK(nlohmann::json::parse(json.out)["diagnostics"][0]["severity"] == "warning");
+
+  auto analysis = runCli({"run", script, "--view", "analysis"});
+  CHECK(analysis.code == 1);
+  CHECK(analysis.err.find("error: conflicting adjustments of 'a.top'") != std::string::npos);
+  auto check = runCli({"check", script});
+  CHECK(check.code == 1);
+  CHECK(check.err.find("error: conflicting adjustments of 'a.top'") != std::string::npos);
+}

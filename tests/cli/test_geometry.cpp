@@ -19,8 +19,8 @@ namespace {
 session::Evaluation evaluateText(const std::string& text) {
   auto e = session::evaluateScript(test::source(text), {});
   INFO(text);
-  for (const auto& d : e.diagnostics.all()) UNSCOPED_INFO(d.message);
-  REQUIRE_FALSE(e.diagnostics.hasErrors());
+  for (const auto& d : session::diagnosticsOf(e, session::View::Analysis).all()) UNSCOPED_INFO(d.message);
+  REQUIRE_FALSE(session::diagnosticsOf(e, session::View::Analysis).hasErrors());
   REQUIRE(e.design);
   return e;
 }

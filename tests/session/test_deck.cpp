@@ -21,7 +21,7 @@ namespace {
 
 session::Evaluation evaluation(const std::string& text) {
   auto e = session::evaluateScript(source(text), {.overrides = {}, .buildGeometry = false});
-  INFO(formatDiagnostics(e.diagnostics));
+  INFO(formatDiagnostics(session::diagnosticsOf(e, session::View::Analysis)));
   REQUIRE(e.analysed);
   return e;
 }

@@ -70,7 +70,7 @@ std::shared_ptr<const SourceFile> exampleSource(const std::string& name) {
 std::string meshLine(const std::string& name, session::View view) {
   std::string prefix = name + (view == session::View::Design ? " design " : " analysis ");
   auto e = session::evaluateScript(exampleSource(name), {.overrides = {}, .buildGeometry = true});
-  REQUIRE_FALSE(e.diagnostics.hasErrors());
+  REQUIRE_FALSE(session::diagnosticsOf(e, session::View::Analysis).hasErrors());
   session::MeshRequest request;
   if (view == session::View::Analysis && session::hasPlatesOrBeams(e)) {
     auto options = session::mixedMeshOptions({.nodes = request.nodes, .size = request.size, .iterations = request.iterations, .seed = request.seed}, e.abstraction.settings);

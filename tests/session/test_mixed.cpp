@@ -31,9 +31,9 @@ namespace {
 session::Evaluation evaluationOf(const std::string& text) {
   auto e = session::evaluateScript(test::source(text), {.overrides = {}, .buildGeometry = false});
   std::string messages;
-  for (const auto& d : e.diagnostics.all()) messages += d.message + "\n";
+  for (const auto& d : session::diagnosticsOf(e, session::View::Analysis).all()) messages += d.message + "\n";
   INFO(messages);
-  REQUIRE_FALSE(e.diagnostics.hasErrors());
+  REQUIRE_FALSE(session::diagnosticsOf(e, session::View::Analysis).hasErrors());
   REQUIRE(e.analysed);
   return e;
 }
