@@ -146,9 +146,11 @@ class Repl {
     out_ << (json ? jsonReport(e, view) : textReport(e, view, values));
   }
 
+  // Values with the digits an edit keeps (session/session.cpp), so that a
+  // solved value reads as it is saved.
   void params(const std::string&, const std::vector<std::string>&) {
     for (const auto& p : session_.current().model.params)
-      out_ << p.name << " = " << formatNumber(p.value) << "\n";
+      out_ << p.name << " = " << formatNumber(p.value, session::kEditDigits) << "\n";
   }
 
   void set(const std::string& line, const std::vector<std::string>& w) {
@@ -280,19 +282,29 @@ std::string rejectionText(const session::EditOutcome& outcome) {
 
 std::string analysisEditText(const std::string& target, double value, const session::AnalysisSolution& solution) {
   return "analysis " + target + " = " + formatNumber(value) + " by " + solution.designTarget + " = " +
-         formatNumber(solution.designValue, 12) + " (" + (solution.exact ? "exact" : "nlopt") + ", " +
-         std::to_string(solution.evaluations) + " derivations)";
+         formatNumber(solution.designValue, session::kEditDigits) + " (" + (solution.exact ? "exact" : "nlopt") +
+         ", " + std::to_string(solution.evaluations) + " derivations)";
 }
+
+namespace {
+
+std::string analysisValueText(const session::AnalysisValue& v) {
+  return formatNumber(v.value, session::kEditDigits) + (v.dropped ? " (dropped)" : "");
+}
+
+}  // namespace
 
 std::string changesText(const std::vector<session::Change>& changes) {
   std::string text;
   for (const auto& c : changes) {
+    std::string design =
+        formatNumber(c.designBefore, session::kEditDigits) + " -> " + formatNumber(c.designAfter, session::kEditDigits);
     if (c.parameter) {
-      text += "  param " + c.name + ": " + formatNumber(c.designBefore) + " -> " + formatNumber(c.designAfter) + "\n";
-    } else {
-      text += "  " + c.name + ": design " + formatNumber(c.designBefore) + " -> " + formatNumber(c.designAfter) +
-              ", analysis " + formatNumber(c.analysisBefore) + " -> " + formatNumber(c.analysisAfter) + "\n";
+      text += "  param " + c.name + ": " + design + "\n";
+      continue;
     }
+    text += "  " + c.name + ": design " + design + ", analysis " + analysisValueText(c.analysisBefore) + " -> " +
+            analysisValueText(c.analysisAfter) + "\n";
   }
   return text.empty() ? "no changes\n" : text;
 }

@@ -33,9 +33,7 @@ void collectParams(const grammar::Expr& e, std::set<std::string>& names) {
   for (const auto& arg : e.args) collectParams(*arg, names);
 }
 
-// Twelve significant digits: what a person would type, and well inside the
-// precision the edits are solved to.
-std::string formatEditValue(double v) { return formatNumber(v, 12); }
+std::string formatEditValue(double v) { return formatNumber(v, kEditDigits); }
 
 std::size_t offsetOf(const SourceFile& file, SourceLoc loc) {
   std::size_t offset = 0;
@@ -43,17 +41,22 @@ std::size_t offsetOf(const SourceFile& file, SourceLoc loc) {
   return offset + loc.col - 1;
 }
 
-// The arguments of feature i that the edits changed, in either view.
-void featureChanges(const Evaluation& before, const Evaluation& after, std::uint32_t i, std::vector<Change>& out) {
-  const auto& was = before.model.features[i];
-  const auto& is = after.model.features[i];
-  auto wasAnalysis = views::analysisDims(was, before.analysis.features[i]);
-  auto isAnalysis = views::analysisDims(is, after.analysis.features[i]);
+// The analysis view's value of feature `f`'s argument `a`; analysisDims
+// gives a dropped dimension as 0.
+AnalysisValue analysisValueOf(const Evaluation& e, std::uint32_t f, std::size_t a) {
+  const kernel::Feature& feature = e.model.features[f];
+  double value = views::analysisDims(feature, e.analysis.features[f])[a].second;
+  return value == 0 ? AnalysisValue{feature.args[a].value, true} : AnalysisValue{value, false};
+}
+
+// The arguments of feature f that the edits changed, in either view.
+void featureChanges(const Evaluation& before, const Evaluation& after, std::uint32_t f, std::vector<Change>& out) {
+  const auto& is = after.model.features[f];
   for (std::size_t a = 0; a < is.args.size(); ++a) {
-    double d0 = was.args[a].value, d1 = is.args[a].value;
-    double a0 = wasAnalysis[a].second, a1 = isAnalysis[a].second;
-    if (d0 == d1 && a0 == a1) continue;
-    out.push_back({is.name + "." + is.args[a].name, false, d0, d1, a0, a1});
+    Change change{is.name + "." + is.args[a].name, false, before.model.features[f].args[a].value, is.args[a].value,
+                  analysisValueOf(before, f, a), analysisValueOf(after, f, a)};
+    if (change.designBefore != change.designAfter || change.analysisBefore != change.analysisAfter)
+      out.push_back(std::move(change));
   }
 }
 
@@ -220,7 +223,7 @@ std::vector<Change> Session::changes() const {
   std::vector<Change> changes;
   for (std::size_t p = 0; p < current_.model.params.size(); ++p) {
     double was = original_.model.params[p].value, is = current_.model.params[p].value;
-    if (was != is) changes.push_back({current_.model.params[p].name, true, was, is, 0, 0});
+    if (was != is) changes.push_back({current_.model.params[p].name, true, was, is, {}, {}});
   }
   for (std::uint32_t f = 0; f < current_.model.features.size(); ++f) featureChanges(original_, current_, f, changes);
   return changes;

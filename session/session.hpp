@@ -19,6 +19,11 @@
 
 namespace featc::session {
 
+// The significant digits of a value an edit writes into the script: what a
+// person would type, and well inside the precision edits are solved to.
+// What shows an edited value uses them too, so that it reads as saved.
+constexpr int kEditDigits = 12;
+
 // An analysis edit's solution: the design value it set, and how it was found.
 struct AnalysisSolution {
   std::string designTarget;  // the parameter or feature argument changed
@@ -36,13 +41,22 @@ struct EditOutcome {
   std::optional<AnalysisSolution> solution;  // an applied analysis edit's
 };
 
+// A feature argument's value in the analysis view: its adjusted extent, or
+// for a dimension the view drops (a plate's thickness) the design value,
+// which the analysis keeps as an input.
+struct AnalysisValue {
+  double value = 0;
+  bool dropped = false;
+  friend bool operator==(const AnalysisValue&, const AnalysisValue&) = default;
+};
+
 // A value the edits since loading (or the last save) changed: a parameter's,
 // or a feature argument's in both views.
 struct Change {
   std::string name;  // "t", or "rail.height"
   bool parameter = false;
   double designBefore = 0, designAfter = 0;
-  double analysisBefore = 0, analysisAfter = 0;  // feature arguments only
+  AnalysisValue analysisBefore, analysisAfter;  // feature arguments only
 };
 
 // What a mesh or remesh did, or why it made none.

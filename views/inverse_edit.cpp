@@ -1,6 +1,7 @@
 #include "views/inverse_edit.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <nlopt.hpp>
 
 #include "base/number.hpp"
@@ -92,8 +93,21 @@ class InverseSolver {
     return g ? *g * *g : HUGE_VAL;
   }
 
+  // The solution as the decimal with the fewest significant digits whose
+  // analysis value is still within the tolerance: the value a person would
+  // have typed, which the edit then holds, shows and saves as it is.
   InverseSolution done(double x, InverseSolution::Method method) {
-    return {x, method, evaluations_, {}};
+    return {shortestDecimalWithinTolerance(x), method, evaluations_, {}};
+  }
+
+  double shortestDecimalWithinTolerance(double x) {
+    constexpr int kRoundTripDigits = 17;  // a double's every digit: x itself
+    for (int digits = 1; digits < kRoundTripDigits; ++digits) {
+      double decimal = std::strtod(formatNumber(x, digits).c_str(), nullptr);
+      auto g = residual(decimal);
+      if (g && closeEnough(*g)) return decimal;
+    }
+    return x;
   }
   InverseSolution fail(std::string why) {
     if (flat_) why = "the analysis value does not depend on the value being edited";

@@ -240,3 +240,39 @@ TEST_CASE("a remesh without a kept mesh says so and changes nothing", "[cli][rep
   CHECK_FALSE(outcome.applied);
   CHECK(cli::meshOutcomeText(outcome, "rib.feat") == "there is no mesh to remesh: mesh the view first");
 }
+
+TEST_CASE("an exactly solved value is saved as params and changes show it", "[cli][repl]") {
+  // The linear solve lands a hair off 100010; the value kept is the one a
+  // person would type, which gives the analysis height exactly.
+  std::string path = copyOfExample("bed.feat");
+  auto t = repl(path, "set analysis rail_l.height = 100000\nparams\nchanges\nsave\n");
+  INFO(t.err);
+  REQUIRE(t.code == 0);
+  CHECK_THAT(t.out, Catch::StartsWith("analysis rail_l.height = 100000 by h = 100010 (exact, ") &&
+                        Catch::Contains("\nh = 100010\n") && Catch::Contains("  param h: 200 -> 100010\n") &&
+                        Catch::Contains("  rail_l.height: design 200 -> 100010, analysis 190 -> 100000\n"));
+  CHECK(readFile(path).find("param h  = 100010;    # side rail height") != std::string::npos);
+}
+
+TEST_CASE("a solved value reads the same in params, changes and the saved script", "[cli][repl]") {
+  // The analysis value w^2/10 is not linear in w: the optimiser solves it,
+  // and w is saved as the shortest decimal that still gives 30.
+  std::string path = test::processScratch().file("square.feat");
+  std::ofstream(path) << "param w = 20;\nblock b(width = w, length = 10, height = w * w / 10);\n";
+  auto t = repl(path, "set analysis b.height = 30\nparams\nchanges\nsave\n");
+  INFO(t.err);
+  REQUIRE(t.code == 0);
+  std::string saved = readFile(path);
+  auto begin = saved.find("param w = ") + 10;
+  std::string value = saved.substr(begin, saved.find(';') - begin);
+  CHECK(value.size() < 13);  // fewer than the 12 digits of the optimiser's value
+  CHECK(std::abs(std::stod(value) * std::stod(value) / 10 - 30) <= 1e-9 * 30);
+  CHECK_THAT(t.out, Catch::Contains("by w = " + value + " (nlopt") && Catch::Contains("\nw = " + value + "\n") &&
+                        Catch::Contains("  param w: 20 -> " + value + "\n"));
+}
+
+TEST_CASE("changes shows a dropped dimension set in the analysis view", "[cli][repl]") {
+  auto t = repl(copyOfExample("bed.feat"), "set analysis base.height = 25\nchanges\n");
+  CHECK_THAT(t.out, Catch::Contains("  base.height: design 20 -> 25, analysis 20 (dropped) -> 25 (dropped)\n") &&
+                        Catch::Contains("  base.width: design 860 -> 850, analysis 880 -> 875\n"));
+}

@@ -1,6 +1,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <string>
 
+#include "base/number.hpp"
 #include "views/inverse_edit.hpp"
 
 using featc::views::InverseProblem;
@@ -40,4 +42,17 @@ TEST_CASE("an unreachable or independent value is refused with the reason", "[vi
   auto flat = solveInverse({[](double) { return std::optional(7.0); }, 3, 8});
   CHECK_FALSE(flat.x);
   CHECK(flat.failure == "the analysis value does not depend on the value being edited");
+}
+
+TEST_CASE("a solution is the shortest decimal within the solver's tolerance", "[views]") {
+  // The optimiser's 12.000000001 or so is 12, and sqrt(300) keeps only the
+  // digits that hold the analysis value to 1e-9 of it.
+  auto twelve = solveInverse({[](double p) { return std::optional(p * p + 2); }, 10, 146});
+  REQUIRE(twelve.x);
+  CHECK(*twelve.x == 12);
+  auto root = solveInverse({[](double p) { return std::optional(p * p); }, 20, 300});
+  REQUIRE(root.x);
+  CHECK(std::abs(*root.x * *root.x - 300) <= 1e-9 * 300);
+  CHECK(*root.x == std::stod(featc::formatNumber(*root.x, 10)));
+  CHECK(*root.x != std::stod(featc::formatNumber(*root.x, 9)));
 }
