@@ -93,7 +93,8 @@ class LineReader {
 
 class Repl {
  public:
-  Repl(session::Session& session, std::ostream& out) : session_(session), out_(out) {}
+  Repl(session::Session& session, std::ostream& out, std::ostream& err)
+      : session_(session), out_(out), err_(err) {}
 
   // On a terminal VTM's iterations are drawn on one line of standard error
   // while a mesh or remesh runs, as featc mesh draws them; the line is
@@ -123,6 +124,15 @@ class Repl {
   }
 
  private:
+  // A view the current state cannot derive (a script with errors) is
+  // refused with those errors.
+  void requireView(session::View view) const {
+    if (session_.hasView(view)) return;
+    throw CommandError{std::string("the ") + (view == session::View::Design ? "design" : "analysis") +
+                       " view cannot be derived; the script's errors:\n" +
+                       formatDiagnostics(session::diagnosticsOf(session_.current(), view))};
+  }
+
   void show(const std::string&, const std::vector<std::string>& w) {
     if (w.size() < 2 || (w[1] != "design" && w[1] != "analysis"))
       throw CommandError{"show design|analysis [--values adjusted|annotated|design] [--json]"};
@@ -142,6 +152,7 @@ class Repl {
         throw CommandError{"unknown option '" + w[i] + "' for show"};
       }
     }
+    requireView(view);
     const session::Evaluation& e = session_.withShape(view);
     out_ << (json ? jsonReport(e, view) : textReport(e, view, values));
   }
@@ -149,6 +160,7 @@ class Repl {
   // Values with the digits an edit keeps (session/session.cpp), so that a
   // solved value reads as it is saved.
   void params(const std::string&, const std::vector<std::string>&) {
+    requireView(session::View::Design);
     for (const auto& p : session_.current().model.params)
       out_ << p.name << " = " << formatNumber(p.value, session::kEditDigits) << "\n";
   }
@@ -163,12 +175,15 @@ class Repl {
                                   : "set NAME = EXPR, or set FEATURE.ARG = EXPR"};
     std::string target = trim(rest.substr(0, eq));
     std::string value = trim(rest.substr(eq + 1));
+    bool hadErrors = !session_.loaded();
     if (analysis) {
       setAnalysis(target, value);
     } else {
       session::EditOutcome outcome = session_.setDesign(target, value);
       if (!outcome.applied) throw CommandError{rejectionText(outcome)};
       out_ << target << " = " << value << "\n";
+      if (!session_.loaded()) err_ << "the script still has errors:\n" << formatDiagnostics(outcome.diagnostics);
+      else if (hadErrors) out_ << "the script has no errors now\n";
     }
     remeshAfterEdit();
   }
@@ -224,6 +239,7 @@ class Repl {
     } catch (const UsageError& e) {
       throw CommandError{e.message};
     }
+    requireView(view);
     if (auto problem = session::exportView(session_.withShape(view), view, w[1])) throw CommandError{*problem};
     if (auto omitted = session::exportOmissions(session_.current(), view, w[1])) out_ << "warning: " << *omitted << "\n";
     out_ << "wrote " << w[1] << "\n";
@@ -270,6 +286,7 @@ class Repl {
 
   session::Session& session_;
   std::ostream& out_;
+  std::ostream& err_;
   bool progressDrawn_ = false;
 };
 
@@ -303,8 +320,10 @@ std::string changesText(const std::vector<session::Change>& changes) {
       text += "  param " + c.name + ": " + design + "\n";
       continue;
     }
-    text += "  " + c.name + ": design " + design + ", analysis " + analysisValueText(c.analysisBefore) + " -> " +
-            analysisValueText(c.analysisAfter) + "\n";
+    text += "  " + c.name + ": design " + design;
+    if (c.analysisBefore && c.analysisAfter)
+      text += ", analysis " + analysisValueText(*c.analysisBefore) + " -> " + analysisValueText(*c.analysisAfter);
+    text += "\n";
   }
   return text.empty() ? "no changes\n" : text;
 }
@@ -363,10 +382,17 @@ int runRepl(const std::string& path, std::istream& in, std::ostream& out, std::o
   }
   session::Session session(*source);
   err << formatDiagnostics(session::diagnosticsOf(session.current(), session::View::Analysis));
-  if (!session.loaded()) return kExitScriptError;
+  if (!session.parsed()) {
+    // `set` replaces the expressions of a parsed script; a syntax error can
+    // lie anywhere (a missing ';'), so it is fixed in an editor.
+    err << "featc: " << path << " has syntax errors; the REPL edits a script that parses: fix them in an editor\n";
+    return kExitScriptError;
+  }
+  if (!session.loaded())
+    err << "note: 'set' can repair the errors above; a view that has errors is not shown, exported or meshed\n";
   if (interactive) out << "featc repl on " << path << " ('help' lists the commands)\n";
 
-  Repl repl(session, out);
+  Repl repl(session, out, err);
   if (interactive && ::isatty(STDERR_FILENO)) repl.drawProgressOnTerminal();
   LineReader reader(in, interactive);
   bool failed = false;

@@ -72,7 +72,8 @@ Evaluation evaluateScript(std::shared_ptr<const SourceFile> source,
   auto parsed = grammar::parseScript(source);
   e.script = std::move(parsed.script);
   e.designDiagnostics.append(parsed.diagnostics);
-  if (!e.designDiagnostics.hasErrors()) deriveViews(e, options);
+  e.parsed = !e.designDiagnostics.hasErrors();
+  if (e.parsed) deriveViews(e, options);
   finish(e, options);
   return e;
 }
@@ -81,6 +82,7 @@ Evaluation evaluateParsed(const grammar::Script& script, const EvaluationOptions
   Evaluation e;
   e.source = script.source;
   e.script = script;
+  e.parsed = true;
   deriveViews(e, options);
   finish(e, options);
   return e;

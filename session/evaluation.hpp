@@ -41,6 +41,7 @@ struct Evaluation {
   // then abstractions, adjustments, analysis features and the analysis shape.
   Diagnostics designDiagnostics;
   Diagnostics analysisDiagnostics;
+  bool parsed = false;                  // the script has no syntax errors
   bool placed = false;                  // model and placement are complete
   bool analysed = false;                // the analysis view is complete
 };

@@ -28,6 +28,19 @@ grammar::ExprPtr parseEditExpression(const std::string& target, const std::strin
 
 EditOutcome rejected(std::string problem) { return {false, std::move(problem), {}, std::nullopt}; }
 
+// The script with `edits` as overrides; none when an edit does not parse,
+// with its syntax errors in `diagnostics`.
+std::optional<Evaluation> evaluateEdits(const grammar::Script& script, const std::map<std::string, std::string>& edits,
+                                        Diagnostics& diagnostics) {
+  std::vector<kernel::Override> overrides;
+  for (const auto& [target, text] : edits) {
+    auto expr = parseEditExpression(target, text, diagnostics);
+    if (!expr) return std::nullopt;
+    overrides.push_back({target, expr});
+  }
+  return evaluateParsed(script, {.overrides = overrides, .buildGeometry = false});
+}
+
 void collectParams(const grammar::Expr& e, std::set<std::string>& names) {
   if (e.kind == grammar::Expr::Kind::Param) names.insert(e.name);
   for (const auto& arg : e.args) collectParams(*arg, names);
@@ -49,21 +62,33 @@ AnalysisValue analysisValueOf(const Evaluation& e, std::uint32_t f, std::size_t 
   return value == 0 ? AnalysisValue{feature.args[a].value, true} : AnalysisValue{value, false};
 }
 
-// The arguments of feature f that the edits changed, in either view.
+// The arguments of feature f that the edits changed, in either view (in
+// the analysis view when both states have one).
 void featureChanges(const Evaluation& before, const Evaluation& after, std::uint32_t f, std::vector<Change>& out) {
   const auto& is = after.model.features[f];
+  bool analysed = before.analysed && after.analysed;
   for (std::size_t a = 0; a < is.args.size(); ++a) {
-    Change change{is.name + "." + is.args[a].name, false, before.model.features[f].args[a].value, is.args[a].value,
-                  analysisValueOf(before, f, a), analysisValueOf(after, f, a)};
+    Change change{is.name + "." + is.args[a].name, false, before.model.features[f].args[a].value, is.args[a].value};
+    if (analysed) {
+      change.analysisBefore = analysisValueOf(before, f, a);
+      change.analysisAfter = analysisValueOf(after, f, a);
+    }
     if (change.designBefore != change.designAfter || change.analysisBefore != change.analysisAfter)
       out.push_back(std::move(change));
   }
+}
+
+MeshOutcome refusedBecause(std::string problem) {
+  MeshOutcome outcome;
+  outcome.problem = std::move(problem);
+  return outcome;
 }
 
 }  // namespace
 
 Session::Session(std::shared_ptr<const SourceFile> source)
     : source_(source), original_(evaluateScript(source, {.overrides = {}, .buildGeometry = false})) {
+  parsed_ = original_.parsed;
   script_ = original_.script;
   current_ = original_;
 }
@@ -73,31 +98,27 @@ Evaluation& Session::withShape(View view) {
   return current_;
 }
 
-// The script with `edits`; none when it has errors, which `outcome` then holds.
+// The script with `edits`; none when an edit does not parse, or when it
+// leaves errors in a state that had none, which `outcome` then holds. In a
+// state with errors (a script opened with them, repaired one edit at a
+// time) the edit is made, and `outcome` holds the errors left.
 std::optional<Evaluation> Session::evaluateWith(const Edits& edits, EditOutcome& outcome) const {
-  std::vector<kernel::Override> overrides;
-  for (const auto& [target, text] : edits) {
-    auto expr = parseEditExpression(target, text, outcome.diagnostics);
-    if (!expr) return std::nullopt;
-    overrides.push_back({target, expr});
-  }
-  auto e = evaluateParsed(script_, {.overrides = overrides, .buildGeometry = false});
-  Diagnostics diagnostics = diagnosticsOf(e, View::Analysis);
-  if (diagnostics.hasErrors()) {
-    outcome.problem = "the edit was not made:";
-    outcome.diagnostics = std::move(diagnostics);
-    return std::nullopt;
-  }
-  return e;
+  auto e = evaluateEdits(script_, edits, outcome.diagnostics);
+  if (!e || e->analysed) return e;
+  outcome.diagnostics = diagnosticsOf(*e, View::Analysis);
+  if (!current_.analysed) return e;
+  outcome.problem = "the edit was not made:";
+  return std::nullopt;
 }
 
-EditOutcome Session::commit(Edits edits, Evaluation evaluation, std::optional<AnalysisSolution> solution) {
+EditOutcome Session::commit(Edits edits, Evaluation evaluation, EditOutcome outcome) {
   undo_.push_back(leave());
   redo_.clear();
   forgetOldMeshes();
   edits_ = std::move(edits);
   current_ = std::move(evaluation);
-  return {true, {}, {}, std::move(solution)};
+  outcome.applied = true;
+  return outcome;
 }
 
 Session::State Session::leave() const { return {edits_, mesh_ ? mesh_->from : Remeshable{}}; }
@@ -124,7 +145,7 @@ EditOutcome Session::setDesign(const std::string& target, const std::string& exp
   edits[target] = expression;
   auto e = evaluateWith(edits, outcome);
   if (!e) return outcome;
-  return commit(std::move(edits), std::move(*e));
+  return commit(std::move(edits), std::move(*e), std::move(outcome));
 }
 
 // The design value an analysis edit changes: `via NAME`, the feature
@@ -158,6 +179,8 @@ std::optional<std::string> Session::designTargetFor(const std::string& target,
 
 EditOutcome Session::setAnalysis(const std::string& target, double value,
                                  const std::optional<std::string>& via) {
+  if (!current_.analysed)
+    return rejected("the edit was not made: the analysis view cannot be derived, the script has errors");
   auto dot = target.find('.');
   auto feature = dot == std::string::npos ? std::nullopt
                                           : current_.model.findFeature(target.substr(0, dot));
@@ -189,17 +212,18 @@ EditOutcome Session::setAnalysis(const std::string& target, double value,
   EditOutcome outcome;
   auto e = evaluateWith(edits, outcome);
   if (!e) return outcome;
-  return commit(std::move(edits), std::move(*e),
-                AnalysisSolution{*design, *solution.x,
-                                 solution.method == views::InverseSolution::Method::Exact,
-                                 solution.evaluations});
+  outcome.solution = AnalysisSolution{*design, *solution.x, solution.method == views::InverseSolution::Method::Exact,
+                                      solution.evaluations};
+  return commit(std::move(edits), std::move(*e), std::move(outcome));
 }
 
+// Each state in the history parsed when it was made, and is entered as it
+// was, errors and all: undo goes back to a script opened with errors too.
 bool Session::undo() {
   if (undo_.empty()) return false;
-  EditOutcome ignored;
-  auto e = evaluateWith(undo_.back().edits, ignored);
-  if (!e) return false;  // every state in the history was valid when made
+  Diagnostics ignored;
+  auto e = evaluateEdits(script_, undo_.back().edits, ignored);
+  if (!e) return false;
   redo_.push_back(leave());
   State state = std::move(undo_.back());
   undo_.pop_back();
@@ -209,8 +233,8 @@ bool Session::undo() {
 
 bool Session::redo() {
   if (redo_.empty()) return false;
-  EditOutcome ignored;
-  auto e = evaluateWith(redo_.back().edits, ignored);
+  Diagnostics ignored;
+  auto e = evaluateEdits(script_, redo_.back().edits, ignored);
   if (!e) return false;
   undo_.push_back(leave());
   State state = std::move(redo_.back());
@@ -223,7 +247,7 @@ std::vector<Change> Session::changes() const {
   std::vector<Change> changes;
   for (std::size_t p = 0; p < current_.model.params.size(); ++p) {
     double was = original_.model.params[p].value, is = current_.model.params[p].value;
-    if (was != is) changes.push_back({current_.model.params[p].name, true, was, is, {}, {}});
+    if (was != is) changes.push_back({current_.model.params[p].name, true, was, is});
   }
   for (std::uint32_t f = 0; f < current_.model.features.size(); ++f) featureChanges(original_, current_, f, changes);
   return changes;
@@ -311,19 +335,16 @@ bool Session::writeKept(const Mesh& mesh, mesh::CachedMesh cached, MeshOutcome& 
   return true;
 }
 
-namespace {
-
-MeshOutcome refusedBecause(std::string problem) {
-  MeshOutcome outcome;
-  outcome.problem = std::move(problem);
-  return outcome;
+std::optional<std::string> Session::viewErrors(View view) const {
+  if (hasView(view)) return std::nullopt;
+  return std::string("the ") + (view == View::Design ? "design" : "analysis") + " view of '" + source_->path +
+         "' cannot be derived: the script has errors";
 }
-
-}  // namespace
 
 MeshOutcome Session::meshCurrent(const MeshRequest& request, const std::optional<std::string>& output, View view) {
   if (output && !mesh::meshFormatFor(*output))
     return refusedBecause("unknown mesh format of '" + *output + "' (use .msh, .vtu or .mesh)");
+  if (auto errors = viewErrors(view)) return refusedBecause(*errors);
   bool mixed = view == View::Analysis && hasPlatesOrBeams(current_);
   if (view == View::Analysis && !mixed)
     if (auto refusal = omittedFromSolidView(current_)) {
@@ -384,7 +405,10 @@ MeshOutcome Session::meshMixedView(const MeshRequest& request, const std::option
 }
 
 MeshOutcome Session::remeshCurrent() {
-  MeshOutcome outcome = mesh_ ? remeshKept() : refusedBecause("there is no mesh to remesh: mesh the view first");
+  MeshOutcome outcome;
+  if (!mesh_) outcome = refusedBecause("there is no mesh to remesh: mesh the view first");
+  else if (auto errors = viewErrors(mesh_->analysis ? View::Analysis : View::Design)) outcome = refusedBecause(*errors);
+  else outcome = remeshKept();
   outcome.afterEdit = true;
   return outcome;
 }

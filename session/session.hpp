@@ -56,7 +56,8 @@ struct Change {
   std::string name;  // "t", or "rail.height"
   bool parameter = false;
   double designBefore = 0, designAfter = 0;
-  AnalysisValue analysisBefore, analysisAfter;  // feature arguments only
+  // Feature arguments of states that both have an analysis view.
+  std::optional<AnalysisValue> analysisBefore, analysisAfter;
 };
 
 // What a mesh or remesh did, or why it made none.
@@ -81,17 +82,28 @@ struct MeshOutcome {
 
 class Session {
  public:
-  // Evaluates the script; `loaded()` tells whether it had no errors.
+  // Evaluates the script. A script with errors in its model (a bad
+  // dimension, an unknown face, a cycle of parameters) opens too, so that
+  // edits can repair it; one with syntax errors does not (`parsed()`): the
+  // edits replace the script's expressions, which takes a parsed script.
   explicit Session(std::shared_ptr<const SourceFile> source);
 
+  bool parsed() const { return parsed_; }
+  // Both views derived without errors.
   bool loaded() const { return current_.analysed; }
+  // Whether the current state has `view`: the design view once the model is
+  // placed, the analysis view once it is derived too.
+  bool hasView(View view) const { return view == View::Design ? current_.placed : current_.analysed; }
   const Evaluation& current() const { return current_; }
-  // The current evaluation with the BRep of `view` built (show, export).
+  // The current evaluation with the BRep of `view` built (show, export), of
+  // a state that has the view.
   Evaluation& withShape(View view);
 
-  // set NAME = EXPR | set FEATURE.ARG = EXPR
+  // set NAME = EXPR | set FEATURE.ARG = EXPR. An edit that leaves errors is
+  // made only in a state that has errors already (a script opened with
+  // them), whose remaining errors the outcome's diagnostics then hold.
   EditOutcome setDesign(const std::string& target, const std::string& expression);
-  // set analysis FEATURE.ARG = VALUE [via NAME]
+  // set analysis FEATURE.ARG = VALUE [via NAME], in a state with an analysis view.
   EditOutcome setAnalysis(const std::string& target, double value, const std::optional<std::string>& via);
 
   bool undo();
@@ -125,7 +137,9 @@ class Session {
   using Edits = std::map<std::string, std::string>;  // target -> expression text
 
   std::optional<Evaluation> evaluateWith(const Edits& edits, EditOutcome& outcome) const;
-  EditOutcome commit(Edits edits, Evaluation evaluation, std::optional<AnalysisSolution> solution = {});
+  // Why `view` cannot be meshed: the current state does not have it.
+  std::optional<std::string> viewErrors(View view) const;
+  EditOutcome commit(Edits edits, Evaluation evaluation, EditOutcome outcome);
   std::optional<std::string> designTargetFor(const std::string& target, const std::optional<std::string>& via,
                                              std::string& problem) const;
   std::string editedText() const;
@@ -170,6 +184,7 @@ class Session {
   void forgetOldMeshes();
 
   std::shared_ptr<const SourceFile> source_;
+  bool parsed_ = false;
   grammar::Script script_;
   Evaluation original_, current_;
   Edits edits_;

@@ -191,13 +191,58 @@ TEST_CASE("show --json prints the featc run --json document", "[cli][repl]") {
   CHECK(t.out == out.str());
 }
 
-TEST_CASE("a script with errors does not start a session", "[cli][repl]") {
-  auto path = test::processScratch().file("broken.feat");
-  std::ofstream(path) << "block a(width = -1, length = 1, height = 1);\n";
+TEST_CASE("a script with syntax errors does not start a session", "[cli][repl]") {
+  auto path = test::processScratch().file("unparsed.feat");
+  std::ofstream(path) << "block a(width = 1 length = 1, height = 1);\n";
   auto t = repl(path, "params\n");
   CHECK(t.code == cli::kExitScriptError);
-  CHECK(t.err.find("must be positive") != std::string::npos);
+  CHECK(t.out.empty());
+  CHECK_THAT(t.err, Catch::Contains("unparsed.feat:1:19: error: ") &&
+                        Catch::Contains("has syntax errors; the REPL edits a script that parses: fix them in an "
+                                        "editor"));
   CHECK(repl("/nonexistent.feat", "").code == cli::kExitUsage);
+}
+
+TEST_CASE("a script with a bad dimension opens, shows it, and set repairs it", "[cli][repl]") {
+  auto path = test::processScratch().file("bad_dimension.feat");
+  std::ofstream(path) << "block a(width = -1, length = 0, height = 1);\n";
+  auto t = repl(path, "set a.width = 2\nset a.length = 3\nshow design\nsave\n");
+  INFO(t.err);
+  CHECK(t.code == 0);
+  // The errors at opening, each edit's errors left, then none.
+  CHECK_THAT(t.err, Catch::Contains("bad_dimension.feat:1:9: error: 'a.width' must be positive, got -1"));
+  CHECK_THAT(t.err, Catch::Contains("note: 'set' can repair the errors above"));
+  CHECK_THAT(t.err, Catch::Contains("the script still has errors:\n") &&
+                        Catch::Contains("'a.length' must be positive, got 0"));
+  CHECK_THAT(t.out, Catch::Contains("a.length = 3\nthe script has no errors now\n") &&
+                        Catch::Contains("volume 6"));
+  CHECK(readFile(path) == "block a(width = 2, length = 3, height = 1);\n");
+}
+
+TEST_CASE("a script with a cycle of parameters opens and set breaks the cycle", "[cli][repl]") {
+  auto path = test::processScratch().file("cycle.feat");
+  std::ofstream(path) << "param a = b;\nparam b = a;\nblock x(width = a, length = 1, height = 1);\n";
+  auto t = repl(path, "params\nset b = 3\nparams\n");
+  CHECK(t.code == cli::kExitScriptError);  // the first params is refused
+  CHECK_THAT(t.err, Catch::Contains("cycle") && Catch::Contains("error: the design view cannot be derived; the "
+                                                                 "script's errors:\n"));
+  CHECK_THAT(t.out, Catch::EndsWith("b = 3\nthe script has no errors now\na = 3\nb = 3\n"));
+}
+
+TEST_CASE("a script with an unknown face opens; what needs a view says why it cannot", "[cli][repl]") {
+  auto path = test::processScratch().file("unknown_face.feat");
+  std::ofstream(path) << "block a(width = 10, length = 10, height = 10);\n"
+                         "block b(width = 5, length = 5, height = 5);\nattach b.bottom to a.roof;\n";
+  auto t = repl(path, "show design\nexport x.step\nmesh\nset analysis a.width = 3\nchanges\nset a.width = 12\n"
+                      "changes\n");
+  CHECK(t.code == cli::kExitScriptError);
+  CHECK_THAT(t.err, Catch::Contains("unknown_face.feat:3:22: error: ") && Catch::Contains("roof"));
+  CHECK_THAT(t.err, Catch::Contains("error: the design view cannot be derived; the script's errors:\n"));
+  CHECK_THAT(t.err,
+             Catch::Contains("error: the design view of '" + path + "' cannot be derived: the script has errors"));
+  CHECK_THAT(t.err, Catch::Contains("error: the edit was not made: the analysis view cannot be derived"));
+  CHECK_THAT(t.out, Catch::StartsWith("no changes\na.width = 12\n") &&
+                        Catch::EndsWith("  a.width: design 10 -> 12\n"));
 }
 
 TEST_CASE("an edit that creates conflicting adjustments changes nothing", "[cli][repl]") {
