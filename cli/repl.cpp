@@ -210,14 +210,16 @@ class Repl {
   }
 
   void undo(const std::string&, const std::vector<std::string>&) {
-    if (!session_.undo()) throw CommandError{"nothing to undo"};
-    out_ << "undone\n";
+    auto steps = session_.undo();
+    if (!steps) throw CommandError{"nothing to undo"};
+    out_ << "undone: " << stepsText(*steps, /*undone=*/true) << "\n";
     remeshAfterEdit();
   }
 
   void redo(const std::string&, const std::vector<std::string>&) {
-    if (!session_.redo()) throw CommandError{"nothing to redo"};
-    out_ << "redone\n";
+    auto steps = session_.redo();
+    if (!steps) throw CommandError{"nothing to redo"};
+    out_ << "redone: " << stepsText(*steps, /*undone=*/false) << "\n";
     remeshAfterEdit();
   }
 
@@ -326,6 +328,16 @@ std::string changesText(const std::vector<session::Change>& changes) {
     text += "\n";
   }
   return text.empty() ? "no changes\n" : text;
+}
+
+std::string stepsText(const std::vector<session::Step>& steps, bool undone) {
+  std::string text;
+  for (const auto& step : steps) {
+    std::string edit = step.target + " = " + (undone ? step.from : step.to);
+    std::string other = undone ? "now " + step.to : "was " + step.from;
+    text += (text.empty() ? "" : "; ") + edit + " (" + other + ")";
+  }
+  return text;
 }
 
 namespace {

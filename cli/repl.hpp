@@ -17,6 +17,9 @@ std::string rejectionText(const session::EditOutcome& outcome);
 std::string analysisEditText(const std::string& target, double value, const session::AnalysisSolution& solution);
 // One line per change, or "no changes".
 std::string changesText(const std::vector<session::Change>& changes);
+// The edits an undo or redo changed: undone "t = 25 (now 20)", redone
+// "t = 25 (was 20)".
+std::string stepsText(const std::vector<session::Step>& steps, bool undone);
 // A mesh's or remesh's report, or why it made none.
 std::string meshOutcomeText(const session::MeshOutcome& outcome, const std::string& script);
 

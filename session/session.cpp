@@ -54,6 +54,16 @@ std::size_t offsetOf(const SourceFile& file, SourceLoc loc) {
   return offset + loc.col - 1;
 }
 
+// Where an expression's text lies in its script: [begin, end).
+std::pair<std::size_t, std::size_t> extentOf(const SourceFile& file, const grammar::Expr& expr) {
+  return {offsetOf(file, expr.range.begin), offsetOf(file, expr.range.end) + 1};
+}
+
+std::string expressionText(const SourceFile& file, const grammar::Expr& expr) {
+  auto [begin, end] = extentOf(file, expr);
+  return file.text.substr(begin, end - begin);
+}
+
 // The analysis view's value of feature `f`'s argument `a`; analysisDims
 // gives a dropped dimension as 0.
 AnalysisValue analysisValueOf(const Evaluation& e, std::uint32_t f, std::size_t a) {
@@ -76,6 +86,12 @@ void featureChanges(const Evaluation& before, const Evaluation& after, std::uint
     if (change.designBefore != change.designAfter || change.analysisBefore != change.analysisAfter)
       out.push_back(std::move(change));
   }
+}
+
+std::optional<std::string> editOf(const std::map<std::string, std::string>& edits, const std::string& target) {
+  auto it = edits.find(target);
+  if (it == edits.end()) return std::nullopt;
+  return it->second;
 }
 
 MeshOutcome refusedBecause(std::string problem) {
@@ -217,30 +233,46 @@ EditOutcome Session::setAnalysis(const std::string& target, double value,
   return commit(std::move(edits), std::move(*e), std::move(outcome));
 }
 
+// The edited values that differ between the current edits and `edits`.
+std::vector<Step> Session::stepsTo(const Edits& edits) const {
+  std::set<std::string> targets;
+  for (const Edits* each : {&edits_, &edits})
+    for (const auto& [target, text] : *each) targets.insert(target);
+  std::vector<Step> steps;
+  for (const auto& target : targets) {
+    auto from = editOf(edits_, target), to = editOf(edits, target);
+    if (from != to)
+      steps.push_back({target, from.value_or(scriptExpression(target)), to.value_or(scriptExpression(target))});
+  }
+  return steps;
+}
+
 // Each state in the history parsed when it was made, and is entered as it
 // was, errors and all: undo goes back to a script opened with errors too.
-bool Session::undo() {
-  if (undo_.empty()) return false;
+std::optional<std::vector<Step>> Session::undo() {
+  if (undo_.empty()) return std::nullopt;
   Diagnostics ignored;
   auto e = evaluateEdits(script_, undo_.back().edits, ignored);
-  if (!e) return false;
+  if (!e) return std::nullopt;
+  auto steps = stepsTo(undo_.back().edits);
   redo_.push_back(leave());
   State state = std::move(undo_.back());
   undo_.pop_back();
   enter(std::move(state), std::move(*e));
-  return true;
+  return steps;
 }
 
-bool Session::redo() {
-  if (redo_.empty()) return false;
+std::optional<std::vector<Step>> Session::redo() {
+  if (redo_.empty()) return std::nullopt;
   Diagnostics ignored;
   auto e = evaluateEdits(script_, redo_.back().edits, ignored);
-  if (!e) return false;
+  if (!e) return std::nullopt;
+  auto steps = stepsTo(redo_.back().edits);
   undo_.push_back(leave());
   State state = std::move(redo_.back());
   redo_.pop_back();
   enter(std::move(state), std::move(*e));
-  return true;
+  return steps;
 }
 
 std::vector<Change> Session::changes() const {
@@ -253,12 +285,14 @@ std::vector<Change> Session::changes() const {
   return changes;
 }
 
+std::string Session::scriptExpression(const std::string& target) const {
+  return expressionText(*source_, *kernel::findOverrideTarget(script_, target));
+}
+
 std::string Session::editedText() const {
   std::vector<std::pair<std::size_t, std::pair<std::size_t, std::string>>> replacements;
   for (const auto& [target, text] : edits_) {
-    const grammar::Expr* expr = kernel::findOverrideTarget(script_, target);
-    std::size_t begin = offsetOf(*source_, expr->range.begin);
-    std::size_t end = offsetOf(*source_, expr->range.end) + 1;
+    auto [begin, end] = extentOf(*source_, *kernel::findOverrideTarget(script_, target));
     replacements.push_back({begin, {end, text}});
   }
   std::sort(replacements.rbegin(), replacements.rend());

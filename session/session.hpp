@@ -60,6 +60,13 @@ struct Change {
   std::optional<AnalysisValue> analysisBefore, analysisAfter;
 };
 
+// An edited value that undo or redo changed: its expression before and
+// after the step (the script's own where no edit held it).
+struct Step {
+  std::string target;
+  std::string from, to;
+};
+
 // What a mesh or remesh did, or why it made none.
 struct MeshOutcome {
   bool applied = false;
@@ -106,8 +113,9 @@ class Session {
   // set analysis FEATURE.ARG = VALUE [via NAME], in a state with an analysis view.
   EditOutcome setAnalysis(const std::string& target, double value, const std::optional<std::string>& via);
 
-  bool undo();
-  bool redo();
+  // The edited values each step changed; none when there is nothing to undo or redo.
+  std::optional<std::vector<Step>> undo();
+  std::optional<std::vector<Step>> redo();
 
   std::vector<Change> changes() const;
   bool hasUnsavedEdits() const { return !edits_.empty(); }
@@ -137,6 +145,8 @@ class Session {
   using Edits = std::map<std::string, std::string>;  // target -> expression text
 
   std::optional<Evaluation> evaluateWith(const Edits& edits, EditOutcome& outcome) const;
+  std::vector<Step> stepsTo(const Edits& edits) const;
+  std::string scriptExpression(const std::string& target) const;
   // Why `view` cannot be meshed: the current state does not have it.
   std::optional<std::string> viewErrors(View view) const;
   EditOutcome commit(Edits edits, Evaluation evaluation, EditOutcome outcome);

@@ -111,7 +111,8 @@ TEST_CASE("featc repl remeshes after an edit, driven through standard input", "[
   CHECK(out.code == 0);
   INFO(out.text);
   CHECK_THAT(out.text, Catch::StartsWith("examples/rib.feat: ") && Catch::Contains("rib_h = 20\nremeshed: ") &&
-                           Catch::Contains("undone\nremeshed: ") && Catch::Contains("the last full mesh took "));
+                           Catch::Contains("undone: rib_h = 20 (now 25)\nremeshed: ") &&
+                           Catch::Contains("the last full mesh took "));
 }
 
 TEST_CASE("featc repl reads its commands from standard input", "[cli][golden]") {
@@ -135,7 +136,7 @@ TEST_CASE("featc repl reads its commands from standard input", "[cli][golden]") 
         "  base.width: design 860 -> 870, analysis 880 -> 895\n"
         "  base.length: design 1960 -> 1950, analysis 1980 -> 1975\n"
         "  base.height: design 20 -> 25, analysis 20 (dropped) -> 25 (dropped)\n"
-        "undone\n"
+        "undone: t = 25 (now 20)\n"
         "t = 20\nh = 200\nH = 450\nL = 2000\nW = 920\nz0 = 150\n"
         "error: the edit was not made: 'nope' is not a model parameter\n");
 }

@@ -286,6 +286,17 @@ TEST_CASE("a remesh without a kept mesh says so and changes nothing", "[cli][rep
   CHECK(cli::meshOutcomeText(outcome, "rib.feat") == "there is no mesh to remesh: mesh the view first");
 }
 
+TEST_CASE("undo and redo say which edit they undid or redid", "[cli][repl]") {
+  auto t = repl(copyOfExample("bed.feat"),
+                "set t = 25\nset head.height = H + 50\nset analysis head.width = 900\nundo\nundo\nundo\nredo\n");
+  INFO(t.err);
+  CHECK_THAT(t.out, Catch::EndsWith("undone: W = 925 (now 900)\n"
+                                    "undone: head.height = H + 50 (now H)\n"
+                                    "undone: t = 25 (now 20)\n"
+                                    "redone: t = 25 (was 20)\n"));
+}
+
+
 TEST_CASE("an exactly solved value is saved as params and changes show it", "[cli][repl]") {
   // The linear solve lands a hair off 100010; the value kept is the one a
   // person would type, which gives the analysis height exactly.
