@@ -35,7 +35,8 @@ constexpr const char* kHelp =
     "                                           make an analysis value VALUE\n"
     "  undo | redo                              step through the edits\n"
     "  changes                                  what the edits changed in both views\n"
-    "  save [FILE]                              write the edits into the script (or FILE)\n"
+    "  save [--force] [FILE]                    write the edits into the script (or FILE)\n"
+    "  reload                                   read the script again, re-applying the edits\n"
     "  export FILE [--view design|analysis]     write STEP, STL or BREP\n"
     "  mesh [--view design|analysis] [--nodes N | --size H] [--iterations K] [--seed S] [--graded] [-o OUT]\n"
     "                                           mesh a view; after that every edit remeshes\n"
@@ -115,8 +116,8 @@ class Repl {
     static const std::map<std::string, void (Repl::*)(const std::string&, const std::vector<std::string>&)>
         commands{{"show", &Repl::show},       {"params", &Repl::params},   {"set", &Repl::set},
                  {"undo", &Repl::undo},       {"redo", &Repl::redo},       {"changes", &Repl::changes},
-                 {"save", &Repl::save},       {"export", &Repl::exportTo}, {"mesh", &Repl::mesh},
-                 {"help", &Repl::help}};
+                 {"save", &Repl::save},       {"reload", &Repl::reload},   {"export", &Repl::exportTo},
+                 {"mesh", &Repl::mesh},       {"help", &Repl::help}};
     auto it = commands.find(command);
     if (it == commands.end()) throw CommandError{"unknown command '" + command + "' (try 'help')"};
     (this->*it->second)(line, w);
@@ -227,9 +228,25 @@ class Repl {
 
   void save(const std::string&, const std::vector<std::string>& w) {
     std::optional<std::string> path;
-    if (w.size() > 1) path = w[1];
-    if (auto problem = session_.save(path)) throw CommandError{*problem};
+    bool force = false;
+    for (std::size_t i = 1; i < w.size(); ++i) {
+      if (w[i] == "--force") force = true;
+      else if (!path) path = w[i];
+      else throw CommandError{"save [--force] [FILE]"};
+    }
+    session::SaveOutcome outcome = session_.save(path, force);
+    if (outcome.conflict) throw CommandError{conflictText(*outcome.conflict)};
+    if (outcome.problem) throw CommandError{*outcome.problem};
     out_ << "saved " << path.value_or(session_.current().source->path) << "\n";
+  }
+
+  void reload(const std::string&, const std::vector<std::string>& w) {
+    if (w.size() != 1) throw CommandError{"reload takes no arguments"};
+    session::ReloadOutcome outcome = session_.reload();
+    if (!outcome.reloaded) throw CommandError{rejectionText({false, outcome.problem, outcome.diagnostics, {}})};
+    err_ << formatDiagnostics(outcome.diagnostics);
+    out_ << reloadText(session_.current().source->path, outcome);
+    remeshAfterEdit();
   }
 
   void exportTo(const std::string&, const std::vector<std::string>& w) {
@@ -328,6 +345,39 @@ std::string changesText(const std::vector<session::Change>& changes) {
     text += "\n";
   }
   return text.empty() ? "no changes\n" : text;
+}
+
+namespace {
+
+// A line of a conflict, quoted, or where a text ends before it.
+std::string conflictLine(const std::optional<std::string>& line) {
+  return line ? "'" + *line + "'" : "the end of the file";
+}
+
+}  // namespace
+
+std::string conflictText(const session::SaveConflict& conflict) {
+  return "'" + conflict.path + "' was changed by another editor since the REPL read it (line " +
+         std::to_string(conflict.line) + ": " + conflictLine(conflict.diskLine) + " on disk, " +
+         conflictLine(conflict.readLine) + " when read); nothing was written. 'save --force' overwrites that "
+         "change, 'reload' reads it and re-applies this session's edits, 'save FILE' writes elsewhere";
+}
+
+std::string reloadText(const std::string& script, const session::ReloadOutcome& outcome) {
+  std::string text = "reloaded " + script;
+  for (std::size_t i = 0; i < outcome.reapplied.size(); ++i)
+    text += (i == 0 ? "; re-applied " : ", ") + outcome.reapplied[i];
+  text += "\n";
+  using Reason = session::UnappliedEdit::Reason;
+  for (const auto& edit : outcome.unapplied) {
+    text += "not re-applied: " + edit.target + " = " + edit.expression + " (";
+    switch (edit.reason) {
+      case Reason::Gone: text += "the script has no '" + edit.target + "' now)\n"; break;
+      case Reason::ChangedOnDisk: text += "the other editor made it " + edit.now + ")\n"; break;
+      case Reason::Errors: text += "it gives the errors below)\n" + formatDiagnostics(edit.diagnostics); break;
+    }
+  }
+  return text;
 }
 
 std::string stepsText(const std::vector<session::Step>& steps, bool undone) {

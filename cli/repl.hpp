@@ -20,6 +20,10 @@ std::string changesText(const std::vector<session::Change>& changes);
 // The edits an undo or redo changed: undone "t = 25 (now 20)", redone
 // "t = 25 (was 20)".
 std::string stepsText(const std::vector<session::Step>& steps, bool undone);
+// Why save refused to write over the script.
+std::string conflictText(const session::SaveConflict& conflict);
+// What reload re-applied, and each edit it did not with the reason.
+std::string reloadText(const std::string& script, const session::ReloadOutcome& outcome);
 // A mesh's or remesh's report, or why it made none.
 std::string meshOutcomeText(const session::MeshOutcome& outcome, const std::string& script);
 

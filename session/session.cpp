@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <set>
 #include <sstream>
@@ -86,6 +87,14 @@ void featureChanges(const Evaluation& before, const Evaluation& after, std::uint
     if (change.designBefore != change.designAfter || change.analysisBefore != change.analysisAfter)
       out.push_back(std::move(change));
   }
+}
+
+// The script's text when it can be read; none for a missing file.
+std::optional<std::string> textOnDisk(const std::string& path) {
+  std::string ignored;
+  auto source = readScriptFile(path, ignored);
+  if (!source) return std::nullopt;
+  return (*source)->text;
 }
 
 std::optional<std::string> editOf(const std::map<std::string, std::string>& edits, const std::string& target) {
@@ -302,18 +311,90 @@ std::string Session::editedText() const {
   return result;
 }
 
-std::optional<std::string> Session::save(const std::optional<std::string>& path) {
+bool Session::savesOverScript(const std::string& path) const {
+  std::error_code ignored;  // a file that does not exist is not the script
+  return path == source_->path || std::filesystem::equivalent(path, source_->path, ignored);
+}
+
+// The script on disk against the text the session read. A file removed
+// since holds nothing that saving would lose.
+std::optional<SaveConflict> Session::conflictOnDisk() const {
+  auto disk = textOnDisk(source_->path);
+  if (!disk || *disk == source_->text) return std::nullopt;
+  std::istringstream read(source_->text), onDisk(*disk);
+  SaveConflict conflict{source_->path};
+  for (;;) {
+    ++conflict.line;
+    std::string a, b;
+    bool hasA = static_cast<bool>(std::getline(read, a)), hasB = static_cast<bool>(std::getline(onDisk, b));
+    if (hasA && hasB && a == b) continue;
+    if (hasA) conflict.readLine = a;
+    if (hasB) conflict.diskLine = b;
+    return conflict;
+  }
+}
+
+// `source` becomes the new start: no edits, an empty history. The kept mesh
+// stays, so that the next edit (or the remesh after a reload) remeshes it.
+void Session::restartFrom(std::shared_ptr<const SourceFile> source) {
+  Session restarted(std::move(source));
+  restarted.mesh_ = std::move(mesh_);
+  restarted.progress_ = std::move(progress_);
+  *this = std::move(restarted);
+}
+
+SaveOutcome Session::save(const std::optional<std::string>& path, bool force) {
   std::string target = path.value_or(source_->path);
+  bool overScript = savesOverScript(target);
+  if (overScript && !force)
+    if (auto conflict = conflictOnDisk()) return {std::nullopt, std::move(conflict)};
   std::string text = editedText();
-  if (auto problem = writeAtomically(target, [&](std::ostream& out) { out << text; })) return problem;
-  if (target != source_->path) return std::nullopt;
-  // The saved script is the new start: its text holds the edits now. The
-  // kept mesh is the mesh of the same design, so edits go on remeshing it.
-  Session reloaded(std::make_shared<const SourceFile>(SourceFile{source_->path, text}));
-  reloaded.mesh_ = std::move(mesh_);
-  reloaded.progress_ = std::move(progress_);
-  *this = std::move(reloaded);
-  return std::nullopt;
+  if (auto problem = writeAtomically(target, [&](std::ostream& out) { out << text; })) return {problem, {}};
+  // Saved over the script, its text holds the edits now.
+  if (overScript) restartFrom(std::make_shared<const SourceFile>(SourceFile{source_->path, text}));
+  return {};
+}
+
+ReloadOutcome Session::reload() {
+  ReloadOutcome outcome;
+  auto source = readScriptFile(source_->path, outcome.problem);
+  if (!source) return outcome;
+  Evaluation fresh = evaluateScript(*source, {.overrides = {}, .buildGeometry = false});
+  if (!fresh.parsed) {
+    outcome.problem = "'" + source_->path + "' has syntax errors now; the session is as it was";
+    outcome.diagnostics = diagnosticsOf(fresh, View::Analysis);
+    return outcome;
+  }
+  Edits kept;
+  for (const auto& [target, text] : edits_) {
+    const grammar::Expr* there = kernel::findOverrideTarget(fresh.script, target);
+    if (!there) {
+      outcome.unapplied.push_back({target, text, UnappliedEdit::Reason::Gone});
+      continue;
+    }
+    if (std::string now = expressionText(**source, *there); now != scriptExpression(target)) {
+      outcome.unapplied.push_back({target, text, UnappliedEdit::Reason::ChangedOnDisk, now});
+      continue;
+    }
+    Edits trial = kept;
+    trial[target] = text;
+    UnappliedEdit unapplied{target, text, UnappliedEdit::Reason::Errors};
+    auto e = evaluateEdits(fresh.script, trial, unapplied.diagnostics);
+    if (!e || (!e->analysed && fresh.analysed)) {
+      if (e) unapplied.diagnostics = diagnosticsOf(*e, View::Analysis);
+      outcome.unapplied.push_back(std::move(unapplied));
+      continue;
+    }
+    kept = std::move(trial);
+    fresh = std::move(*e);
+    outcome.reapplied.push_back(target);
+  }
+  restartFrom(*source);
+  edits_ = std::move(kept);
+  current_ = std::move(fresh);
+  outcome.reloaded = true;
+  outcome.diagnostics = diagnosticsOf(current_, View::Analysis);
+  return outcome;
 }
 
 namespace {

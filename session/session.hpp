@@ -67,6 +67,44 @@ struct Step {
   std::string from, to;
 };
 
+// The script on disk is not the text the session read: another editor
+// changed it, and saving over it would lose that change. Named by the first
+// line that differs, as each text has it (none past a text's end).
+struct SaveConflict {
+  std::string path;
+  std::size_t line = 0;  // 1-based
+  std::optional<std::string> readLine, diskLine;
+};
+
+struct SaveOutcome {
+  std::optional<std::string> problem;    // the file could not be written
+  std::optional<SaveConflict> conflict;  // refused, nothing written
+  bool saved() const { return !problem && !conflict; }
+};
+
+// An edit that reload did not re-apply to the script read again, and why.
+struct UnappliedEdit {
+  enum class Reason {
+    Gone,           // the script has no such parameter or argument now
+    ChangedOnDisk,  // the other editor changed the same expression: theirs is kept
+    Errors,         // with the script read again, the edit gives errors
+  };
+  std::string target, expression;
+  Reason reason = Reason::Gone;
+  std::string now;          // ChangedOnDisk: the script's expression now
+  Diagnostics diagnostics;  // Errors: the errors it gives
+};
+
+struct ReloadOutcome {
+  bool reloaded = false;
+  // Not reloaded, the session unchanged: why (the file cannot be read, or
+  // has syntax errors, which `diagnostics` holds).
+  std::string problem;
+  Diagnostics diagnostics;
+  std::vector<std::string> reapplied;  // the edits' targets
+  std::vector<UnappliedEdit> unapplied;
+};
+
 // What a mesh or remesh did, or why it made none.
 struct MeshOutcome {
   bool applied = false;
@@ -122,8 +160,15 @@ class Session {
 
   // Writes the edited values into the script text, keeping everything else
   // of it (comments, layout), through a temporary file renamed into place.
-  // Saving over the script itself makes the saved text the new start.
-  std::optional<std::string> save(const std::optional<std::string>& path);
+  // Saving over the script itself makes the saved text the new start; it is
+  // refused when another editor changed the file since the session read it,
+  // unless `force`d.
+  SaveOutcome save(const std::optional<std::string>& path, bool force = false);
+  // Reads the script again and re-applies the edits that still apply: their
+  // target is still there, with the expression the session read (the other
+  // editor's change wins), and they give no errors. The reloaded text is
+  // the new start, with an empty history; the kept mesh stays, to remesh.
+  ReloadOutcome reload();
 
   // Meshes the current design, or its analysis view, from scratch and keeps
   // the mesh (written to `output` when given, with the cache `featc mesh`
@@ -147,6 +192,9 @@ class Session {
   std::optional<Evaluation> evaluateWith(const Edits& edits, EditOutcome& outcome) const;
   std::vector<Step> stepsTo(const Edits& edits) const;
   std::string scriptExpression(const std::string& target) const;
+  std::optional<SaveConflict> conflictOnDisk() const;
+  bool savesOverScript(const std::string& path) const;
+  void restartFrom(std::shared_ptr<const SourceFile> source);
   // Why `view` cannot be meshed: the current state does not have it.
   std::optional<std::string> viewErrors(View view) const;
   EditOutcome commit(Edits edits, Evaluation evaluation, EditOutcome outcome);

@@ -398,7 +398,7 @@ TEST_CASE("undo and redo bring back each state's mesh as it was, and a saved ses
   CHECK(readFile(out) == afterEdit);
 
   // Saving over the script makes it the new start; the mesh stays kept.
-  REQUIRE_FALSE(session.save(std::nullopt));
+  REQUIRE(session.save(std::nullopt).saved());
   REQUIRE(session.hasMesh());
   REQUIRE(session.setDesign("rib_h", "25").applied);
   auto afterSave = session.remeshCurrent();
@@ -425,7 +425,7 @@ TEST_CASE("the session reports each VTM iteration of a mesh and of the remeshes 
 
   // Saving over the script keeps the session's progress report with its mesh.
   iterations.clear();
-  REQUIRE_FALSE(session.save(std::nullopt));
+  REQUIRE(session.save(std::nullopt).saved());
   REQUIRE(session.setDesign("rib_h", "25").applied);
   REQUIRE(session.remeshCurrent().applied);
   CHECK(iterations.size() == 6);
@@ -541,7 +541,7 @@ TEST_CASE("the REPL's mesh -o keeps the cache that featc mesh of the same output
   std::string edited = readFile(out);
 
   SECTION("the cache holds the edited script: saved, it is unchanged") {
-    REQUIRE_FALSE(session.save(std::nullopt));
+    REQUIRE(session.save(std::nullopt).saved());
     json again = meshJson({script, "--nodes", "2000", "-o", out});
     REQUIRE(again.contains("remesh"));
     CHECK(again["remesh"]["from"] == mesh::meshCachePath(out));

@@ -47,9 +47,12 @@ double designValue(const session::Session& s, const std::string& feature, const 
   return s.current().model.feature(*s.current().model.findFeature(feature)).arg(arg);
 }
 
-std::shared_ptr<const SourceFile> exampleSource(const std::string& name) {
-  std::string path = std::string(FEATC_SOURCE_DIR) + "/examples/" + name;
+std::shared_ptr<const SourceFile> sourceOf(const std::string& path) {
   return std::make_shared<const SourceFile>(SourceFile{path, readFile(path)});
+}
+
+std::shared_ptr<const SourceFile> exampleSource(const std::string& name) {
+  return sourceOf(std::string(FEATC_SOURCE_DIR) + "/examples/" + name);
 }
 
 }  // namespace
@@ -243,6 +246,17 @@ TEST_CASE("a script with an unknown face opens; what needs a view says why it ca
   CHECK_THAT(t.err, Catch::Contains("error: the edit was not made: the analysis view cannot be derived"));
   CHECK_THAT(t.out, Catch::StartsWith("no changes\na.width = 12\n") &&
                         Catch::EndsWith("  a.width: design 10 -> 12\n"));
+  // `set` cannot rename a face: the script fixed in an editor is read again, with the edit.
+  session::Session s(sourceOf(path));
+  REQUIRE(s.setDesign("a.width", "12").applied);
+  CHECK_FALSE(s.loaded());
+  std::ofstream(path) << "block a(width = 10, length = 10, height = 10);\n"
+                         "block b(width = 5, length = 5, height = 5);\nattach b.bottom to a.top;\n";
+  auto reloaded = s.reload();
+  REQUIRE(reloaded.reloaded);
+  CHECK(s.loaded());
+  CHECK(reloaded.reapplied == std::vector<std::string>{"a.width"});
+  CHECK(designValue(s, "a", "width") == 12);
 }
 
 TEST_CASE("an edit that creates conflicting adjustments changes nothing", "[cli][repl]") {
@@ -331,4 +345,97 @@ TEST_CASE("changes shows a dropped dimension set in the analysis view", "[cli][r
   auto t = repl(copyOfExample("bed.feat"), "set analysis base.height = 25\nchanges\n");
   CHECK_THAT(t.out, Catch::Contains("  base.height: design 20 -> 25, analysis 20 (dropped) -> 25 (dropped)\n") &&
                         Catch::Contains("  base.width: design 860 -> 850, analysis 880 -> 875\n"));
+}
+
+TEST_CASE("save refuses to overwrite a change another editor made, unless forced", "[cli][repl]") {
+  std::string path = copyOfExample("bed.feat");
+  session::Session s(sourceOf(path));
+  REQUIRE(s.setDesign("t", "25").applied);
+  std::string read = readFile(path);
+  std::string theirs = test::edited(read, "param L  = 2000;", "param L  = 20000;");
+  std::ofstream(path) << theirs;
+  auto refused = s.save(std::nullopt);
+  REQUIRE(refused.conflict);
+  CHECK_FALSE(refused.saved());
+  CHECK(readFile(path) == theirs);
+  CHECK(s.hasUnsavedEdits());
+  std::string text = cli::conflictText(*refused.conflict);
+  // The first line that differs, as each text has it.
+  CHECK(text == "'" + path + "' was changed by another editor since the REPL read it (line 6: 'param L  = 20000;   "
+                "# outer length' on disk, 'param L  = 2000;   # outer length' when read); nothing was written. "
+                "'save --force' overwrites that change, 'reload' reads it and re-applies this session's edits, "
+                "'save FILE' writes elsewhere");
+  // A line added at the end differs from the end of the text read.
+  std::ofstream(path) << read << "# and one more line\n";
+  auto appended = s.save(std::nullopt);
+  REQUIRE(appended.conflict);
+  CHECK_THAT(cli::conflictText(*appended.conflict),
+             Catch::Contains("(line 45: '# and one more line' on disk, the end of the file when read)"));
+  std::ofstream(path) << theirs;
+  // Elsewhere is no conflict; --force writes over their change.
+  std::string other = test::processScratch().file("bed_elsewhere.feat");
+  CHECK(s.save(other).saved());
+  REQUIRE(s.save(std::nullopt, /*force=*/true).saved());
+  CHECK(readFile(path).find("param t  = 25;") != std::string::npos);
+  CHECK(readFile(path).find("param L  = 2000;") != std::string::npos);
+  CHECK_FALSE(s.hasUnsavedEdits());
+}
+
+TEST_CASE("reload re-applies the edits that still apply and says why the others do not", "[cli][repl]") {
+  std::string path = copyOfExample("bed.feat");
+  session::Session s(sourceOf(path));
+  for (auto [target, value] : {std::pair{"t", "25"}, {"head.height", "H + 50"}, {"z0", "160"}, {"L", "2100"}})
+    REQUIRE(s.setDesign(target, value).applied);
+  // Another editor renames z0, changes the head's height and makes the
+  // foot's height 0 at t = 25.
+  std::string theirs = readFile(path);
+  for (auto [from, to] : {std::pair{"param z0 = 150;", "param zb = 150;"}, {"= z0;", "= zb;"}, {"= z0;", "= zb;"},
+                          {"block head(width = W, length = t, height = H);",
+                           "block head(width = W, length = t, height = 400);"},
+                          {"param H  = 450;", "param H  = 450 - 18*t;"}})
+    theirs = test::edited(theirs, from, to);
+  std::ofstream(path) << theirs;
+  auto outcome = s.reload();
+  INFO(outcome.problem);
+  REQUIRE(outcome.reloaded);
+  CHECK(outcome.reapplied == std::vector<std::string>{"L"});
+  std::string text = cli::reloadText(path, outcome);
+  CHECK_THAT(text, Catch::StartsWith("reloaded " + path + "; re-applied L\n") &&
+                       Catch::Contains("not re-applied: head.height = H + 50 (the other editor made it 400)\n") &&
+                       Catch::Contains("not re-applied: t = 25 (it gives the errors below)\n") &&
+                       Catch::Contains("'foot.height' must be positive, got 0") &&
+                       Catch::Contains("not re-applied: z0 = 160 (the script has no 'z0' now)\n"));
+  CHECK(designValue(s, "head", "height") == 400);
+  CHECK(s.current().model.params[0].value == 20);  // t as the file has it
+  CHECK(cli::changesText(s.changes()).find("  param L: 2000 -> 2100\n") == 0);
+  // The reloaded text is the new start: saving finds no conflict.
+  CHECK(s.save(std::nullopt).saved());
+}
+
+TEST_CASE("reload of a file that no longer reads or parses changes nothing", "[cli][repl]") {
+  std::string path = copyOfExample("rib.feat");
+  session::Session s(sourceOf(path));
+  REQUIRE(s.setDesign("w", "120").applied);
+  std::ofstream(path) << "param w = ;\n";
+  auto unparsed = s.reload();
+  CHECK_FALSE(unparsed.reloaded);
+  CHECK(unparsed.problem == "'" + path + "' has syntax errors now; the session is as it was");
+  CHECK(unparsed.diagnostics.hasErrors());
+  std::filesystem::remove(path);
+  auto missing = s.reload();
+  CHECK_FALSE(missing.reloaded);
+  CHECK_THAT(missing.problem, Catch::StartsWith("cannot read '" + path + "'"));
+  CHECK(s.hasUnsavedEdits());
+  CHECK(s.current().model.params[s.current().model.findParam("w")->v].value == 120);
+}
+
+TEST_CASE("save and reload with the wrong arguments say how they are used", "[cli][repl]") {
+  std::string path = copyOfExample("rib.feat");
+  std::string before = readFile(path);
+  auto t = repl(path, "set w = 120\nsave a.feat b.feat\nreload now\nparams\n");
+  CHECK(t.code == cli::kExitScriptError);
+  CHECK_THAT(t.err, Catch::StartsWith("error: save [--force] [FILE]\nerror: reload takes no arguments\n"));
+  CHECK_THAT(t.out, Catch::Contains("w = 120\n"));  // the session went on, with its edit
+  CHECK(readFile(path) == before);
+  CHECK_FALSE(fs::exists("a.feat"));
 }
