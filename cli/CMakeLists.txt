@@ -7,6 +7,7 @@ add_library(featc_cli STATIC
   mesh_command.cpp
   mesh_report.cpp
   repl.cpp
+  terminal_reader.cpp
   report_json.cpp
   report_text.cpp
   solve_command.cpp

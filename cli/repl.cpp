@@ -2,11 +2,7 @@
 
 #include <unistd.h>
 
-#include <readline/history.h>
-#include <readline/readline.h>
-
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -18,6 +14,7 @@
 #include "cli/commands.hpp"
 #include "cli/mesh_report.hpp"
 #include "cli/report.hpp"
+#include "cli/terminal_reader.hpp"
 #include "grammar/parse.hpp"
 #include "kernel/expression.hpp"
 
@@ -40,7 +37,7 @@ constexpr const char* kHelp =
     "  export FILE [--view design|analysis]     write STEP, STL or BREP\n"
     "  mesh [--view design|analysis] [--nodes N | --size H] [--iterations K] [--seed S] [--graded] [-o OUT]\n"
     "                                           mesh a view; after that every edit remeshes\n"
-    "  help | quit\n";
+    "  help | quit | quit!                      quit! discards unsaved edits\n";
 
 constexpr const char* kMeshUsage =
     "mesh [--view design|analysis] [--nodes N | --size H] [--iterations K] [--seed S] [--graded] [-o OUT]";
@@ -63,33 +60,11 @@ struct CommandError {
   std::string message;
 };
 
-// Reads lines from a terminal with readline, or from a stream as they are.
-class LineReader {
- public:
-  LineReader(std::istream& in, bool interactive) : in_(in), interactive_(interactive) {}
-
-  bool next(std::string& line) {
-    if (!interactive_) return static_cast<bool>(std::getline(in_, line));
-    char* raw = readline("featc> ");
-    if (!raw) return false;
-    line = raw;
-    std::free(raw);
-    if (!trim(line).empty()) add_history(line.c_str());
-    return true;
-  }
-
-  // Asks a yes/no question on the terminal; "no" unless the answer starts with y.
-  bool confirm(const std::string& question) {
-    std::string answer;
-    char* raw = readline((question + " [y/N] ").c_str());
-    if (raw) answer = raw;
-    std::free(raw);
-    return !answer.empty() && (answer[0] == 'y' || answer[0] == 'Y');
-  }
-
- private:
-  std::istream& in_;
-  bool interactive_;
+// What a command line asks of the session's loop.
+enum class Next {
+  Continue,
+  Quit,            // quit, or the end of the input: not with unsaved edits
+  QuitDiscarding,  // quit!: unsaved edits are dropped
 };
 
 class Repl {
@@ -107,12 +82,28 @@ class Repl {
     });
   }
 
-  // False when the command ends the session.
-  bool execute(const std::string& line) {
+  // Runs one command line; an error is printed and the session goes on.
+  Next run(const std::string& line) {
+    try {
+      return execute(line);
+    } catch (const CommandError& e) {
+      err_ << "error: " << e.message << (e.message.ends_with('\n') ? "" : "\n");
+    } catch (const std::exception& e) {
+      err_ << "error: " << e.what() << "\n";
+    }
+    failed_ = true;
+    return Next::Continue;
+  }
+
+  bool failed() const { return failed_; }
+
+ private:
+  Next execute(const std::string& line) {
     auto w = words(line);
-    if (w.empty() || w[0][0] == '#') return true;
+    if (w.empty() || w[0][0] == '#') return Next::Continue;
     const std::string& command = w[0];
-    if (command == "quit" || command == "exit") return false;
+    if (command == "quit" || command == "exit") return Next::Quit;
+    if (command == "quit!") return Next::QuitDiscarding;
     static const std::map<std::string, void (Repl::*)(const std::string&, const std::vector<std::string>&)>
         commands{{"show", &Repl::show},       {"params", &Repl::params},   {"set", &Repl::set},
                  {"undo", &Repl::undo},       {"redo", &Repl::redo},       {"changes", &Repl::changes},
@@ -121,10 +112,9 @@ class Repl {
     auto it = commands.find(command);
     if (it == commands.end()) throw CommandError{"unknown command '" + command + "' (try 'help')"};
     (this->*it->second)(line, w);
-    return true;
+    return Next::Continue;
   }
 
- private:
   // A view the current state cannot derive (a script with errors) is
   // refused with those errors.
   void requireView(session::View view) const {
@@ -307,7 +297,50 @@ class Repl {
   std::ostream& out_;
   std::ostream& err_;
   bool progressDrawn_ = false;
+  bool failed_ = false;
 };
+
+std::string unsavedEditsText(const std::string& script) {
+  return "the edits are not saved: 'save' writes them into " + script + ", 'quit!' discards them";
+}
+
+// From a stream, a quit (or the end of the input) with unsaved edits fails,
+// the script untouched: nothing a script of commands did is dropped
+// unnoticed. A script of commands that failed somewhere fails as a whole,
+// once all of it ran.
+int runFromStream(Repl& repl, const session::Session& session, std::istream& in, std::ostream& out,
+                  std::ostream& err) {
+  Next next = Next::Continue;
+  // Flushed after every command: a program driving the session through a
+  // pipe gets each answer before it sends the next command.
+  for (std::string line; next == Next::Continue && std::getline(in, line); out.flush()) next = repl.run(line);
+  if (next != Next::QuitDiscarding && session.hasUnsavedEdits()) {
+    err << "error: " << unsavedEditsText(session.current().source->path) << "\n";
+    return kExitScriptError;
+  }
+  return repl.failed() ? kExitScriptError : kExitOk;
+}
+
+// At a terminal Ctrl-D is a quit, which asks before it drops unsaved edits;
+// Ctrl-C cancels the line being typed, or the mesh being made. The person
+// saw each error as it came: the exit code is 0.
+int runAtTerminal(Repl& repl, session::Session& session, std::ostream& out) {
+  TerminalReader reader;
+  session.setInterruption(&TerminalReader::interrupted);
+  out << "featc repl on " << session.current().source->path << " ('help' lists the commands)\n";
+  for (std::string line;;) {
+    out.flush();
+    TerminalReader::Read read = reader.next("featc> ", line);
+    if (read == TerminalReader::Read::Cancelled) continue;
+    if (read == TerminalReader::Read::End) out << "\n";
+    Next next = read == TerminalReader::Read::End ? Next::Quit : repl.run(line);
+    if (next == Next::QuitDiscarding) break;
+    if (next == Next::Quit &&
+        (!session.hasUnsavedEdits() || reader.confirm("the edits are not saved; quit anyway?")))
+      break;
+  }
+  return kExitOk;
+}
 
 }  // namespace
 
@@ -420,6 +453,9 @@ std::string remeshReport(const session::MeshOutcome& o) {
 }  // namespace
 
 std::string meshOutcomeText(const session::MeshOutcome& o, const std::string& script) {
+  if (o.cancelled)
+    return o.afterEdit ? "the remesh was cancelled; the edit stays, and the next remesh starts from the last mesh"
+                       : "the mesh was cancelled; the kept mesh is as it was";
   std::string failed = o.afterEdit ? "the remesh failed: " : "";
   if (!o.applied) {
     if (o.refusal) return failed + o.refusal->message;
@@ -452,33 +488,11 @@ int runRepl(const std::string& path, std::istream& in, std::ostream& out, std::o
   }
   if (!session.loaded())
     err << "note: 'set' can repair the errors above; a view that has errors is not shown, exported or meshed\n";
-  if (interactive) out << "featc repl on " << path << " ('help' lists the commands)\n";
 
   Repl repl(session, out, err);
-  if (interactive && ::isatty(STDERR_FILENO)) repl.drawProgressOnTerminal();
-  LineReader reader(in, interactive);
-  bool failed = false;
-  for (std::string line; reader.next(line); out.flush()) {
-    // Flushed after every command: a program driving the session through a
-    // pipe gets each answer before it sends the next command.
-    try {
-      if (repl.execute(line)) continue;
-    } catch (const CommandError& e) {
-      err << "error: " << e.message << (e.message.ends_with('\n') ? "" : "\n");
-      failed = true;
-      continue;
-    } catch (const std::exception& e) {
-      err << "error: " << e.what() << "\n";
-      failed = true;
-      continue;
-    }
-    if (!interactive || !session.hasUnsavedEdits() ||
-        reader.confirm("the edits are not saved; quit anyway?"))
-      break;
-  }
-  // A script of commands that failed somewhere fails as a whole, once all
-  // of it ran; at a terminal the person saw each error as it came.
-  return failed && !interactive ? kExitScriptError : kExitOk;
+  if (!interactive) return runFromStream(repl, session, in, out, err);
+  if (::isatty(STDERR_FILENO)) repl.drawProgressOnTerminal();
+  return runAtTerminal(repl, session, out);
 }
 
 }  // namespace featc::cli

@@ -103,9 +103,17 @@ std::optional<std::string> editOf(const std::map<std::string, std::string>& edit
   return it->second;
 }
 
+struct MeshCancelled {};
+
 MeshOutcome refusedBecause(std::string problem) {
   MeshOutcome outcome;
   outcome.problem = std::move(problem);
+  return outcome;
+}
+
+MeshOutcome cancelledOutcome() {
+  MeshOutcome outcome;
+  outcome.cancelled = true;
   return outcome;
 }
 
@@ -340,6 +348,7 @@ void Session::restartFrom(std::shared_ptr<const SourceFile> source) {
   Session restarted(std::move(source));
   restarted.mesh_ = std::move(mesh_);
   restarted.progress_ = std::move(progress_);
+  restarted.interrupted_ = std::move(interrupted_);
   *this = std::move(restarted);
 }
 
@@ -450,6 +459,17 @@ bool Session::writeKept(const Mesh& mesh, mesh::CachedMesh cached, MeshOutcome& 
   return true;
 }
 
+// The meshers call it after every VTM iteration: it draws the progress,
+// then stops the mesh when the interruption asks, by unwinding out of it.
+// The meshers keep nothing beyond a call, so nothing is left half made.
+mesh::ProgressFn Session::iterationCallback() const {
+  if (!interrupted_) return progress_;
+  return [this](const mesh::IterationStats& stats) {
+    if (progress_) progress_(stats);
+    if (interrupted_()) throw MeshCancelled{};
+  };
+}
+
 std::optional<std::string> Session::viewErrors(View view) const {
   if (hasView(view)) return std::nullopt;
   return std::string("the ") + (view == View::Design ? "design" : "analysis") + " view of '" + source_->path +
@@ -467,8 +487,12 @@ MeshOutcome Session::meshCurrent(const MeshRequest& request, const std::optional
       outcome.refusal = std::move(refusal);
       return outcome;
     }
-  MeshOutcome outcome =
-      mixed ? meshMixedView(request, output) : meshDesignView(request, output, view == View::Analysis);
+  MeshOutcome outcome;
+  try {
+    outcome = mixed ? meshMixedView(request, output) : meshDesignView(request, output, view == View::Analysis);
+  } catch (const MeshCancelled&) {
+    return cancelledOutcome();
+  }
   if (!outcome.applied) return outcome;
   // The history's meshes were made with other options, or by another mesh.
   for (std::vector<State>* history : {&undo_, &redo_})
@@ -484,7 +508,7 @@ MeshOutcome Session::meshDesignView(const MeshRequest& request, const std::optio
                                     bool analysis) {
   auto options = meshOptions(request, current_.abstraction.settings);
   MeshOutcome outcome;
-  auto result = meshDesign(current_, options, nullptr, progress_);
+  auto result = meshDesign(current_, options, nullptr, iterationCallback());
   if (!result.mesh) {
     outcome.failure = std::move(result.failure);
     return outcome;
@@ -523,7 +547,13 @@ MeshOutcome Session::remeshCurrent() {
   MeshOutcome outcome;
   if (!mesh_) outcome = refusedBecause("there is no mesh to remesh: mesh the view first");
   else if (auto errors = viewErrors(mesh_->analysis ? View::Analysis : View::Design)) outcome = refusedBecause(*errors);
-  else outcome = remeshKept();
+  else {
+    try {
+      outcome = remeshKept();
+    } catch (const MeshCancelled&) {
+      outcome = cancelledOutcome();
+    }
+  }
   outcome.afterEdit = true;
   return outcome;
 }
@@ -543,7 +573,7 @@ MeshOutcome Session::remeshKept() {
 
 MeshOutcome Session::remeshDesign(const MeshedDesign* previous) {
   MeshOutcome outcome;
-  auto result = meshDesign(current_, mesh_->options, previous, progress_);
+  auto result = meshDesign(current_, mesh_->options, previous, iterationCallback());
   if (!result.mesh) {
     outcome.failure = std::move(result.failure);
     return outcome;

@@ -5,6 +5,7 @@
 // (cli/repl.cpp) words it.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -123,6 +124,9 @@ struct MeshOutcome {
   double fullSeconds = 0;            // how long the last mesh from scratch took
   std::optional<std::string> wrote;  // the output written
   std::optional<std::string> cacheWarning;  // the cache beside it could not be written
+  // Stopped by the interruption (setInterruption): nothing was meshed and
+  // the kept mesh is as it was.
+  bool cancelled = false;
 };
 
 class Session {
@@ -182,6 +186,10 @@ class Session {
   // analysis view of solids) is meshed or remeshed; the mixed mesher reports
   // none.
   void setProgress(mesh::ProgressFn progress) { progress_ = std::move(progress); }
+  // Asked after every such iteration: true stops the mesh or remesh, which
+  // then makes nothing (MeshOutcome::cancelled). The mixed mesher's plates
+  // and beams are meshed without a stop.
+  void setInterruption(std::function<bool()> interrupted) { interrupted_ = std::move(interrupted); }
   // Remeshes the kept mesh to the current design; on failure the kept mesh
   // stays, and remains what the next remesh starts from.
   MeshOutcome remeshCurrent();
@@ -195,6 +203,7 @@ class Session {
   std::optional<SaveConflict> conflictOnDisk() const;
   bool savesOverScript(const std::string& path) const;
   void restartFrom(std::shared_ptr<const SourceFile> source);
+  mesh::ProgressFn iterationCallback() const;
   // Why `view` cannot be meshed: the current state does not have it.
   std::optional<std::string> viewErrors(View view) const;
   EditOutcome commit(Edits edits, Evaluation evaluation, EditOutcome outcome);
@@ -249,6 +258,7 @@ class Session {
   std::vector<State> undo_, redo_;
   std::optional<KeptMesh> mesh_;
   mesh::ProgressFn progress_;
+  std::function<bool()> interrupted_;
 };
 
 }  // namespace featc::session

@@ -635,3 +635,36 @@ TEST_CASE("the REPL meshes the bed's analysis view and remeshes its plates after
                                   Catch::Contains("triangle q min "));
   }
 }
+
+TEST_CASE("an interruption stops a mesh or a remesh, and the kept mesh is as it was", "[remesh][repl]") {
+  test::TempDir dir("featc_remesh_interrupted");
+  std::string script = dir.file("rib.feat"), out = dir.file("rib.msh");
+  session::Session session = ribSession(script);
+  bool interrupt = true;
+  session.setInterruption([&interrupt] { return interrupt; });
+  session::MeshRequest request;
+  request.nodes = 2000;
+  auto stopped = session.meshCurrent(request, out);
+  CHECK(stopped.cancelled);
+  CHECK_FALSE(stopped.applied);
+  CHECK_FALSE(session.hasMesh());
+  CHECK_FALSE(std::filesystem::exists(out));
+  CHECK(cli::meshOutcomeText(stopped, script) == "the mesh was cancelled; the kept mesh is as it was");
+
+  interrupt = false;
+  REQUIRE(session.meshCurrent(request, out).applied);
+  std::string kept = readFile(out);
+  REQUIRE(session.setDesign("rib_h", "20").applied);
+  interrupt = true;
+  auto remesh = session.remeshCurrent();
+  CHECK(remesh.cancelled);
+  CHECK(cli::meshOutcomeText(remesh, script) ==
+        "the remesh was cancelled; the edit stays, and the next remesh starts from the last mesh");
+  CHECK(readFile(out) == kept);
+  // The next remesh starts from the last mesh and brings it to the edit.
+  interrupt = false;
+  auto next = session.remeshCurrent();
+  REQUIRE(next.applied);
+  CHECK_THAT(said(next), Catch::Contains(" moved, "));
+  CHECK(readFile(out) != kept);
+}

@@ -58,7 +58,7 @@ std::shared_ptr<const SourceFile> exampleSource(const std::string& name) {
 }  // namespace
 
 TEST_CASE("a design edit re-derives both views", "[cli][repl]") {
-  auto t = repl(copyOfExample("bed.feat"), "set t = 30\nshow analysis --json\n");
+  auto t = repl(copyOfExample("bed.feat"), "set t = 30\nshow analysis --json\nquit!\n");
   INFO(t.err);
   CHECK(t.err.empty());
   // The base plate's mid-surface moves up with half the new thickness.
@@ -126,7 +126,7 @@ TEST_CASE("an analysis edit and its inverse restore every design value", "[cli][
 
 TEST_CASE("undo and redo step through the edits", "[cli][repl]") {
   auto t = repl(copyOfExample("bed.feat"),
-                "set W = 1000\nset t = 25\nundo\nparams\nundo\nundo\nredo\nredo\nredo\nparams\n");
+                "set W = 1000\nset t = 25\nundo\nparams\nundo\nundo\nredo\nredo\nredo\nparams\nquit!\n");
   CHECK(t.out.find("t = 20\nh = 200\nH = 450\nL = 2000\nW = 1000\n") != std::string::npos);
   CHECK(t.out.find("t = 25\nh = 200\nH = 450\nL = 2000\nW = 1000\n") != std::string::npos);
   CHECK(t.err == "error: nothing to undo\nerror: nothing to redo\n");
@@ -172,7 +172,7 @@ TEST_CASE("save FILE writes elsewhere and leaves the script alone", "[cli][repl]
   std::string path = copyOfExample("rib.feat");
   std::string before = readFile(path);
   std::string other = test::processScratch().file("rib_copy.feat");
-  auto t = repl(path, "set w = 120\nsave " + other + "\n");
+  auto t = repl(path, "set w = 120\nsave " + other + "\nquit!\n");
   REQUIRE(t.err.empty());
   CHECK(readFile(path) == before);
   CHECK(readFile(other).find("param w = 120;      # block width (x)") != std::string::npos);
@@ -225,7 +225,7 @@ TEST_CASE("a script with a bad dimension opens, shows it, and set repairs it", "
 TEST_CASE("a script with a cycle of parameters opens and set breaks the cycle", "[cli][repl]") {
   auto path = test::processScratch().file("cycle.feat");
   std::ofstream(path) << "param a = b;\nparam b = a;\nblock x(width = a, length = 1, height = 1);\n";
-  auto t = repl(path, "params\nset b = 3\nparams\n");
+  auto t = repl(path, "params\nset b = 3\nparams\nquit!\n");
   CHECK(t.code == cli::kExitScriptError);  // the first params is refused
   CHECK_THAT(t.err, Catch::Contains("cycle") && Catch::Contains("error: the design view cannot be derived; the "
                                                                  "script's errors:\n"));
@@ -237,7 +237,7 @@ TEST_CASE("a script with an unknown face opens; what needs a view says why it ca
   std::ofstream(path) << "block a(width = 10, length = 10, height = 10);\n"
                          "block b(width = 5, length = 5, height = 5);\nattach b.bottom to a.roof;\n";
   auto t = repl(path, "show design\nexport x.step\nmesh\nset analysis a.width = 3\nchanges\nset a.width = 12\n"
-                      "changes\n");
+                      "changes\nquit!\n");
   CHECK(t.code == cli::kExitScriptError);
   CHECK_THAT(t.err, Catch::Contains("unknown_face.feat:3:22: error: ") && Catch::Contains("roof"));
   CHECK_THAT(t.err, Catch::Contains("error: the design view cannot be derived; the script's errors:\n"));
@@ -285,7 +285,7 @@ TEST_CASE("an edit that creates conflicting adjustments changes nothing", "[cli]
 TEST_CASE("set analysis ... via NAME takes a parameter whose name holds 'via'", "[cli][repl]") {
   std::string script = test::processScratch().file("via.feat");
   std::ofstream(script) << "param via_h = 10;\nparam w = 20;\nblock b(width = w, length = 10, height = via_h * 2);\n";
-  auto t = repl(script, "set analysis b.height = 30 via via_h\nparams\n");
+  auto t = repl(script, "set analysis b.height = 30 via via_h\nparams\nquit!\n");
   INFO(t.err);
   CHECK(t.code == 0);
   CHECK(t.out.find("by via_h = 15 (exact") != std::string::npos);
@@ -300,16 +300,49 @@ TEST_CASE("a remesh without a kept mesh says so and changes nothing", "[cli][rep
   CHECK(cli::meshOutcomeText(outcome, "rib.feat") == "there is no mesh to remesh: mesh the view first");
 }
 
+TEST_CASE("from standard input, the end of the input with unsaved edits fails and leaves the script",
+          "[cli][repl]") {
+  std::string path = copyOfExample("bed.feat");
+  std::string before = readFile(path);
+  auto t = repl(path, "set t = 25\n");
+  CHECK(t.code == cli::kExitScriptError);
+  CHECK(t.err == "error: the edits are not saved: 'save' writes them into " + path + ", 'quit!' discards them\n");
+  CHECK(readFile(path) == before);
+}
+
+TEST_CASE("from standard input, quit with unsaved edits fails and runs nothing after it", "[cli][repl]") {
+  std::string path = copyOfExample("bed.feat");
+  std::string before = readFile(path);
+  auto t = repl(path, "set t = 25\nquit\nparams\n");
+  CHECK(t.code == cli::kExitScriptError);
+  CHECK(t.out == "t = 25\n");
+  CHECK_THAT(t.err, Catch::Contains("the edits are not saved"));
+  CHECK(readFile(path) == before);
+  // Saved, or with nothing edited, quit exits 0.
+  CHECK(repl(path, "set t = 25\nsave\nquit\nparams\n").code == 0);
+  CHECK(repl(path, "params\nquit\n").code == 0);
+}
+
+TEST_CASE("quit! discards unsaved edits and exits 0", "[cli][repl]") {
+  std::string path = copyOfExample("bed.feat");
+  std::string before = readFile(path);
+  auto t = repl(path, "set t = 25\nquit!\nparams\n");
+  CHECK(t.code == 0);
+  CHECK(t.err.empty());
+  CHECK(t.out == "t = 25\n");
+  CHECK(readFile(path) == before);
+}
+
 TEST_CASE("undo and redo say which edit they undid or redid", "[cli][repl]") {
   auto t = repl(copyOfExample("bed.feat"),
-                "set t = 25\nset head.height = H + 50\nset analysis head.width = 900\nundo\nundo\nundo\nredo\n");
+                "set t = 25\nset head.height = H + 50\nset analysis head.width = 900\nundo\nundo\nundo\nredo\n"
+                "quit!\n");
   INFO(t.err);
   CHECK_THAT(t.out, Catch::EndsWith("undone: W = 925 (now 900)\n"
                                     "undone: head.height = H + 50 (now H)\n"
                                     "undone: t = 25 (now 20)\n"
                                     "redone: t = 25 (was 20)\n"));
 }
-
 
 TEST_CASE("an exactly solved value is saved as params and changes show it", "[cli][repl]") {
   // The linear solve lands a hair off 100010; the value kept is the one a
@@ -342,7 +375,7 @@ TEST_CASE("a solved value reads the same in params, changes and the saved script
 }
 
 TEST_CASE("changes shows a dropped dimension set in the analysis view", "[cli][repl]") {
-  auto t = repl(copyOfExample("bed.feat"), "set analysis base.height = 25\nchanges\n");
+  auto t = repl(copyOfExample("bed.feat"), "set analysis base.height = 25\nchanges\nquit!\n");
   CHECK_THAT(t.out, Catch::Contains("  base.height: design 20 -> 25, analysis 20 (dropped) -> 25 (dropped)\n") &&
                         Catch::Contains("  base.width: design 860 -> 850, analysis 880 -> 875\n"));
 }

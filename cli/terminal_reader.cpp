@@ -1,0 +1,116 @@
+#include "cli/terminal_reader.hpp"
+
+#include <sys/select.h>
+#include <unistd.h>
+
+#include <readline/history.h>
+#include <readline/readline.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+
+namespace featc::cli {
+
+namespace {
+
+volatile std::sig_atomic_t gInterrupted = 0;
+
+void onInterrupt(int) { gInterrupted = 1; }
+
+// Readline's callback is a plain function: what it fills in.
+struct PendingLine {
+  bool done = false, end = false;
+  std::string text;
+};
+PendingLine* gPending = nullptr;
+
+void onLine(char* raw) {
+  gPending->done = true;
+  gPending->end = raw == nullptr;
+  if (raw) gPending->text = raw;
+  std::free(raw);
+  // Removed before readline would draw the prompt again for the next line.
+  rl_callback_handler_remove();
+}
+
+// Ctrl-C while a line is typed: readline forgets the line and gives the
+// terminal back; the next prompt starts on a fresh line.
+void cancelLine() {
+  rl_free_line_state();
+  rl_callback_sigcleanup();
+  rl_replace_line("", 1);
+  rl_callback_handler_remove();
+  std::fputs("\n", stdout);
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+TerminalReader::TerminalReader() {
+  // Our handler, not readline's: readline's ends the process once the line
+  // is cleaned up. Without SA_RESTART the wait for a key returns.
+  struct sigaction action {};
+  action.sa_handler = onInterrupt;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, &previousInterrupt_);
+  rl_catch_signals = 0;
+  rl_readline_name = "featc";  // for $if featc in ~/.inputrc
+}
+
+TerminalReader::~TerminalReader() { sigaction(SIGINT, &previousInterrupt_, nullptr); }
+
+bool TerminalReader::interrupted() { return gInterrupted != 0; }
+
+// SIGINT is held back while readline handles a key and let through only
+// while the loop waits for the next one (pselect), so that a Ctrl-C never
+// arrives just before the wait and leaves it waiting.
+TerminalReader::Read TerminalReader::readLine(const std::string& prompt, std::string& line) {
+  sigset_t interrupt, waiting;
+  sigemptyset(&interrupt);
+  sigaddset(&interrupt, SIGINT);
+  sigprocmask(SIG_BLOCK, &interrupt, &waiting);
+  sigdelset(&waiting, SIGINT);
+  PendingLine pending;
+  gPending = &pending;
+  gInterrupted = 0;
+  rl_callback_handler_install(prompt.c_str(), onLine);
+  bool cancelled = false;
+  while (!pending.done && !cancelled) {
+    fd_set keys;
+    FD_ZERO(&keys);
+    FD_SET(STDIN_FILENO, &keys);
+    int ready = ::pselect(STDIN_FILENO + 1, &keys, nullptr, nullptr, nullptr, &waiting);
+    if (gInterrupted) {
+      cancelLine();
+      cancelled = true;
+    } else if (ready > 0) {
+      rl_callback_read_char();
+    } else if (ready < 0 && errno != EINTR) {
+      rl_callback_handler_remove();
+      pending.done = pending.end = true;
+    }
+  }
+  gPending = nullptr;
+  gInterrupted = 0;
+  sigprocmask(SIG_UNBLOCK, &interrupt, nullptr);
+  if (cancelled) return Read::Cancelled;
+  if (pending.end) return Read::End;
+  line = std::move(pending.text);
+  return Read::Line;
+}
+
+TerminalReader::Read TerminalReader::next(const std::string& prompt, std::string& line) {
+  Read read = readLine(prompt, line);
+  if (read != Read::Line || line.find_first_not_of(" \t") == std::string::npos) return read;
+  add_history(line.c_str());
+  return read;
+}
+
+bool TerminalReader::confirm(const std::string& question) {
+  std::string answer;
+  return readLine(question + " [y/N] ", answer) == Read::Line && !answer.empty() &&
+         (answer[0] == 'y' || answer[0] == 'Y');
+}
+
+}  // namespace featc::cli

@@ -1,0 +1,130 @@
+// The REPL at a terminal: featc driven through a pseudo-terminal, keys in
+// and its screen read back, for what a pipe cannot show (readline, Ctrl-C,
+// Ctrl-D).
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tests/support/temp_dir.hpp"
+#include "tests/support/terminal.hpp"
+#include "tests/support/text.hpp"
+
+using namespace featc;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kCtrlC = "\x03";
+constexpr const char* kCtrlD = "\x04";
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A scratch copy of an example in `dir`.
+std::string copyOfExample(const test::TempDir& dir, const std::string& name) {
+  fs::copy_file(fs::path(FEATC_SOURCE_DIR) / "examples" / name, dir.file(name));
+  return dir.file(name);
+}
+
+// Waits for featc to draw `text`; on failure, shows what it drew.
+void expectShown(test::Terminal& terminal, const std::string& text) {
+  bool shown = terminal.waitFor(text);
+  INFO("featc drew:\n" << terminal.output());
+  REQUIRE(shown);
+}
+
+}  // namespace
+
+TEST_CASE("at a terminal Ctrl-C cancels the line being typed, not the session", "[cli][repl][terminal]") {
+  test::TempDir dir("featc_terminal_ctrl_c");
+  test::Terminal terminal({"repl", copyOfExample(dir, "bed.feat")}, dir.path.string());
+  expectShown(terminal, "featc> ");
+  terminal.type("set t = 99");
+  terminal.type(kCtrlC);
+  expectShown(terminal, "featc> ");
+  terminal.type("params\n");
+  expectShown(terminal, "t = 20\r\n");
+  terminal.type("quit\n");
+  CHECK(terminal.exitCode() == 0);
+}
+
+TEST_CASE("at a terminal Ctrl-D with unsaved edits asks as quit does", "[cli][repl][terminal]") {
+  test::TempDir dir("featc_terminal_ctrl_d");
+  std::string script = copyOfExample(dir, "bed.feat");
+  std::string before = readFile(script);
+  test::Terminal terminal({"repl", script}, dir.path.string());
+  expectShown(terminal, "featc> ");
+  terminal.type("set t = 25\n");
+  expectShown(terminal, "featc> ");
+  terminal.type(kCtrlD);
+  expectShown(terminal, "the edits are not saved; quit anyway? [y/N] ");
+  terminal.type("n\n");
+  expectShown(terminal, "featc> ");
+  terminal.type("params\n");
+  expectShown(terminal, "t = 25\r\n");  // the session went on, with its edit
+  terminal.type("quit\n");
+  expectShown(terminal, "the edits are not saved; quit anyway? [y/N] ");
+  terminal.type("y\n");
+  CHECK(terminal.exitCode() == 0);
+  CHECK(readFile(script) == before);
+}
+
+TEST_CASE("at a terminal Ctrl-D without edits and quit! end the session at once", "[cli][repl][terminal]") {
+  test::TempDir dir("featc_terminal_quit");
+  std::string script = copyOfExample(dir, "rib.feat");
+  {
+    test::Terminal terminal({"repl", script}, dir.path.string());
+    expectShown(terminal, "featc> ");
+    terminal.type(kCtrlD);
+    CHECK(terminal.exitCode() == 0);
+  }
+  test::Terminal terminal({"repl", script}, dir.path.string());
+  expectShown(terminal, "featc> ");
+  terminal.type("set w = 120\nquit!\n");
+  CHECK(terminal.exitCode() == 0);
+  CHECK(terminal.output().find("quit anyway?") == std::string::npos);
+}
+
+TEST_CASE("at a terminal Ctrl-C stops a running mesh and the session goes on", "[cli][repl][terminal]") {
+  test::TempDir dir("featc_terminal_mesh");
+  test::Terminal terminal({"repl", copyOfExample(dir, "rib.feat")}, dir.path.string());
+  expectShown(terminal, "featc> ");
+  terminal.type("mesh --nodes 60000 --iterations 1000\n");
+  expectShown(terminal, "iteration 2: ");  // VTM's loop is running
+  terminal.type(kCtrlC);
+  expectShown(terminal, "error: the mesh was cancelled; the kept mesh is as it was");
+  expectShown(terminal, "featc> ");
+  terminal.type("set w = 120\n");
+  expectShown(terminal, "w = 120\r\n");
+  CHECK(terminal.output().find("remeshed") == std::string::npos);  // no mesh was kept
+  terminal.type("quit!\n");
+  CHECK(terminal.exitCode() == 0);
+}
+
+TEST_CASE("save at a terminal refuses another editor's change until reload", "[cli][repl][terminal]") {
+  test::TempDir dir("featc_terminal_save");
+  std::string script = copyOfExample(dir, "bed.feat");
+  test::Terminal terminal({"repl", script}, dir.path.string());
+  expectShown(terminal, "featc> ");
+  terminal.type("set t = 25\n");
+  expectShown(terminal, "featc> ");
+  std::string theirs = test::edited(readFile(script), "param L  = 2000;", "param L  = 2100;");
+  std::ofstream(script) << theirs;
+  terminal.type("save\n");
+  expectShown(terminal, "error: '" + script + "' was changed by another editor since the REPL read it");
+  CHECK(readFile(script).find("param t  = 20;") != std::string::npos);
+  terminal.type("reload\n");
+  expectShown(terminal, "reloaded " + script + "; re-applied t\r\n");
+  terminal.type("save\n");
+  expectShown(terminal, "saved " + script);
+  terminal.type("quit\n");
+  CHECK(terminal.exitCode() == 0);
+  std::string saved = readFile(script);
+  CHECK(saved.find("param t  = 25;") != std::string::npos);
+  CHECK(saved.find("param L  = 2100;") != std::string::npos);
+}
