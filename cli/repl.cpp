@@ -97,20 +97,45 @@ class Repl {
 
   bool failed() const { return failed_; }
 
+  // What completes the word typed after `before`: a command, a view, a file
+  // name, or a name `set` edits (in expressions too).
+  std::optional<std::vector<std::string>> completions(const std::string& before) const {
+    auto w = words(before);
+    if (w.empty()) return commandNames();
+    if (w.back() == "--view") return std::vector<std::string>{"design", "analysis"};
+    if (w[0] == "save" || w[0] == "export" || w.back() == "-o") return std::nullopt;
+    if (w[0] == "show" && w.size() == 1) return std::vector<std::string>{"design", "analysis"};
+    std::vector<std::string> names = session_.editTargets();
+    if (w[0] == "set" && w.size() == 1) names.insert(names.begin(), "analysis");
+    return names;
+  }
+
  private:
+  using Command = void (Repl::*)(const std::string&, const std::vector<std::string>&);
+
+  static const std::map<std::string, Command>& commands() {
+    static const std::map<std::string, Command> table{
+        {"show", &Repl::show},       {"params", &Repl::params},   {"set", &Repl::set},
+        {"undo", &Repl::undo},       {"redo", &Repl::redo},       {"changes", &Repl::changes},
+        {"save", &Repl::save},       {"reload", &Repl::reload},   {"export", &Repl::exportTo},
+        {"mesh", &Repl::mesh},       {"help", &Repl::help}};
+    return table;
+  }
+
+  static std::vector<std::string> commandNames() {
+    std::vector<std::string> names{"quit", "quit!", "exit"};
+    for (const auto& [name, command] : commands()) names.push_back(name);
+    return names;
+  }
+
   Next execute(const std::string& line) {
     auto w = words(line);
     if (w.empty() || w[0][0] == '#') return Next::Continue;
     const std::string& command = w[0];
     if (command == "quit" || command == "exit") return Next::Quit;
     if (command == "quit!") return Next::QuitDiscarding;
-    static const std::map<std::string, void (Repl::*)(const std::string&, const std::vector<std::string>&)>
-        commands{{"show", &Repl::show},       {"params", &Repl::params},   {"set", &Repl::set},
-                 {"undo", &Repl::undo},       {"redo", &Repl::redo},       {"changes", &Repl::changes},
-                 {"save", &Repl::save},       {"reload", &Repl::reload},   {"export", &Repl::exportTo},
-                 {"mesh", &Repl::mesh},       {"help", &Repl::help}};
-    auto it = commands.find(command);
-    if (it == commands.end()) throw CommandError{"unknown command '" + command + "' (try 'help')"};
+    auto it = commands().find(command);
+    if (it == commands().end()) throw CommandError{"unknown command '" + command + "' (try 'help')"};
     (this->*it->second)(line, w);
     return Next::Continue;
   }
@@ -324,8 +349,9 @@ int runFromStream(Repl& repl, const session::Session& session, std::istream& in,
 // At a terminal Ctrl-D is a quit, which asks before it drops unsaved edits;
 // Ctrl-C cancels the line being typed, or the mesh being made. The person
 // saw each error as it came: the exit code is 0.
-int runAtTerminal(Repl& repl, session::Session& session, std::ostream& out) {
-  TerminalReader reader;
+int runAtTerminal(Repl& repl, session::Session& session, std::ostream& out, std::ostream& err) {
+  TerminalReader reader(historyFile(), [&repl](const std::string& before) { return repl.completions(before); });
+  if (reader.historyProblem()) err << "warning: " << *reader.historyProblem() << "\n";
   session.setInterruption(&TerminalReader::interrupted);
   out << "featc repl on " << session.current().source->path << " ('help' lists the commands)\n";
   for (std::string line;;) {
@@ -492,7 +518,7 @@ int runRepl(const std::string& path, std::istream& in, std::ostream& out, std::o
   Repl repl(session, out, err);
   if (!interactive) return runFromStream(repl, session, in, out, err);
   if (::isatty(STDERR_FILENO)) repl.drawProgressOnTerminal();
-  return runAtTerminal(repl, session, out);
+  return runAtTerminal(repl, session, out, err);
 }
 
 }  // namespace featc::cli

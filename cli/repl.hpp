@@ -28,11 +28,11 @@ std::string reloadText(const std::string& script, const session::ReloadOutcome& 
 std::string meshOutcomeText(const session::MeshOutcome& outcome, const std::string& script);
 
 // Runs the session until `quit` or the end of the input. On a terminal
-// (`interactive`) lines are read with line editing; quitting with unsaved
-// edits asks first (Ctrl-D too), and Ctrl-C cancels a line or a mesh.
-// Otherwise lines come from `in` as they are, so that scripts and tests can
-// drive it, and quitting with unsaved edits fails unless it is `quit!`.
-// Returns the process exit code.
+// (`interactive`) lines are read with line editing, a history kept across
+// sessions and completion; quitting with unsaved edits asks first (Ctrl-D
+// too), and Ctrl-C cancels a line or a mesh. Otherwise lines come from `in`
+// as they are, so that scripts and tests can drive it, and quitting with
+// unsaved edits fails unless it is `quit!`. Returns the process exit code.
 int runRepl(const std::string& path, std::istream& in, std::ostream& out, std::ostream& err,
             bool interactive);
 

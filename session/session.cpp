@@ -292,6 +292,16 @@ std::optional<std::vector<Step>> Session::redo() {
   return steps;
 }
 
+std::vector<std::string> Session::editTargets() const {
+  std::vector<std::string> targets;
+  for (const auto& statement : script_.statements) {
+    if (auto* p = std::get_if<grammar::ParamStmt>(&statement)) targets.push_back(p->name.text);
+    if (auto* f = std::get_if<grammar::FeatureStmt>(&statement))
+      for (const auto& a : f->args) targets.push_back(f->name.text + "." + a.name.text);
+  }
+  return targets;
+}
+
 std::vector<Change> Session::changes() const {
   std::vector<Change> changes;
   for (std::size_t p = 0; p < current_.model.params.size(); ++p) {

@@ -161,6 +161,8 @@ class Session {
 
   std::vector<Change> changes() const;
   bool hasUnsavedEdits() const { return !edits_.empty(); }
+  // What `set` can edit: the script's parameters and FEATURE.ARG names.
+  std::vector<std::string> editTargets() const;
 
   // Writes the edited values into the script text, keeping everything else
   // of it (comments, layout), through a temporary file renamed into place.

@@ -1,6 +1,6 @@
 // The REPL at a terminal: featc driven through a pseudo-terminal, keys in
 // and its screen read back, for what a pipe cannot show (readline, Ctrl-C,
-// Ctrl-D).
+// Ctrl-D, history, completion).
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +17,7 @@ namespace {
 
 constexpr const char* kCtrlC = "\x03";
 constexpr const char* kCtrlD = "\x04";
+constexpr const char* kUp = "\x1b[A";
 
 std::string readFile(const fs::path& path) {
   std::ifstream in(path);
@@ -25,7 +26,7 @@ std::string readFile(const fs::path& path) {
   return text.str();
 }
 
-// A scratch copy of an example in `dir`.
+// A scratch copy of an example in `dir`, and a home for the history.
 std::string copyOfExample(const test::TempDir& dir, const std::string& name) {
   fs::copy_file(fs::path(FEATC_SOURCE_DIR) / "examples" / name, dir.file(name));
   return dir.file(name);
@@ -127,4 +128,64 @@ TEST_CASE("save at a terminal refuses another editor's change until reload", "[c
   std::string saved = readFile(script);
   CHECK(saved.find("param t  = 25;") != std::string::npos);
   CHECK(saved.find("param L  = 2100;") != std::string::npos);
+}
+
+TEST_CASE("the command history is kept across sessions in ~/.featc_history", "[cli][repl][terminal]") {
+  test::TempDir dir("featc_terminal_history");
+  std::string script = copyOfExample(dir, "rib.feat");
+  {
+    test::Terminal terminal({"repl", script}, dir.path.string());
+    expectShown(terminal, "featc> ");
+    terminal.type("params\nquit\n");
+    CHECK(terminal.exitCode() == 0);
+  }
+  CHECK(readFile(dir.path / ".featc_history") == "params\nquit\n");
+  CHECK((fs::status(dir.path / ".featc_history").permissions() & fs::perms::group_read) == fs::perms::none);
+  test::Terminal terminal({"repl", script}, dir.path.string());
+  expectShown(terminal, "featc> ");
+  terminal.type(std::string(kUp) + kUp + "\n");  // the last session's params
+  expectShown(terminal, "w = 100\r\n");
+  terminal.type("quit\n");
+  CHECK(terminal.exitCode() == 0);
+}
+
+TEST_CASE("a history that cannot be kept is a warning, and the session goes on", "[cli][repl][terminal]") {
+  test::TempDir dir("featc_terminal_no_history");
+  test::Terminal terminal({"repl", copyOfExample(dir, "rib.feat")}, (dir.path / "no" / "home").string());
+  expectShown(terminal, "warning: the command history cannot be kept in '" +
+                           (dir.path / "no" / "home" / ".featc_history").string() + "': No such file or directory");
+  expectShown(terminal, "featc> ");
+  terminal.type("params\n");
+  expectShown(terminal, "w = 100\r\n");
+  terminal.type("quit\n");
+  CHECK(terminal.exitCode() == 0);
+}
+
+TEST_CASE("without HOME no history is kept, and nothing warns", "[cli][repl][terminal]") {
+  test::TempDir dir("featc_terminal_no_home");
+  test::Terminal terminal({"repl", copyOfExample(dir, "rib.feat")}, "");
+  expectShown(terminal, "featc> ");
+  terminal.type("params\n");
+  expectShown(terminal, "w = 100\r\n");
+  terminal.type("quit\n");
+  CHECK(terminal.exitCode() == 0);
+  CHECK(terminal.output().find("warning") == std::string::npos);
+  CHECK_FALSE(fs::exists(dir.path / ".featc_history"));
+}
+
+TEST_CASE("Tab completes commands, parameter names and FEATURE.ARG names", "[cli][repl][terminal]") {
+  test::TempDir dir("featc_terminal_completion");
+  std::string script = copyOfExample(dir, "bed.feat");
+  test::Terminal terminal({"repl", script}, dir.path.string());
+  expectShown(terminal, "featc> ");
+  terminal.type("par\t\n");
+  expectShown(terminal, "z0 = 150\r\n");
+  terminal.type("set hea\tle\t= 25\n");  // head. is the common prefix, then head.length
+  expectShown(terminal, "head.length = 25\r\n");
+  terminal.type("set h = 2*z\t\n");  // in the expression too
+  expectShown(terminal, "h = 2*z0\r\n");
+  terminal.type("show an\t\n");
+  expectShown(terminal, "plate");
+  terminal.type("quit!\n");
+  CHECK(terminal.exitCode() == 0);
 }
