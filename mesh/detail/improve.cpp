@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "mesh/quality.hpp"
+#include "mesh/detail/scramble.hpp"
 #include "mesh/detail/topology.hpp"
 
 namespace featc::mesh {
@@ -309,17 +310,6 @@ double shortestEdge(const std::vector<Vec3>& p, const std::vector<Tet>& tets, co
   return shortest;
 }
 
-// A deterministic direction on the unit sphere for (node, pass, trial).
-Vec3 direction(std::uint64_t seed) {
-  auto next = [&seed] {
-    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
-    return static_cast<double>(seed >> 11) / static_cast<double>(1ULL << 53);
-  };
-  double z = 2 * next() - 1, phi = 2 * M_PI * next();
-  double r = std::sqrt(std::max(0.0, 1 - z * z));
-  return {r * std::cos(phi), r * std::sin(phi), z};
-}
-
 // Passes over the movable nodes of the tets below `target`.
 std::size_t movePasses(std::vector<Vec3>& points, const std::vector<Tet>& tets, const NodeRings& rings,
                        const std::vector<bool>& movable, const Placement& place, const MoveOptions& options,
@@ -341,7 +331,7 @@ std::size_t movePasses(std::vector<Vec3>& points, const std::vector<Tet>& tets, 
       double step = 0.2 * shortestEdge(points, tets, rings, v);
       for (int trial = 0; trial < options.trials; ++trial) {
         double scale = step / (1 + trial / 8);
-        Vec3 candidate = original + scale * direction((static_cast<std::uint64_t>(v) << 20) ^ (pass << 8) ^ trial);
+        Vec3 candidate = original + scale * randomDirection((static_cast<std::uint64_t>(v) << 20) ^ (pass << 8) ^ trial, 0);
         if (place) {
           auto placed = place(v, candidate);
           if (!placed) continue;

@@ -8,11 +8,12 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
-#include <random>
 #include <set>
 #include <stdexcept>
 #include <unordered_map>
 #include <utility>
+
+#include "mesh/detail/scramble.hpp"
 
 namespace featc::mesh {
 
@@ -275,20 +276,21 @@ void moveFreeVertices(Cdt& cdt, const PlanarFace& planar, std::vector<Cdt::Verte
 // where they lie inside the face, clear of its edges and of `occupied`
 // (the copies of a remesh).
 std::vector<Point2> latticeNodes(const Cdt& cdt, const PlanarFace& planar, const SegmentGrid& grid, double h,
-                                 std::mt19937& random, const PointGrid& occupied) {
+                                 UnitRandom& random, const PointGrid& occupied) {
   double xMin = planar.points[0].x(), xMax = xMin, yMin = planar.points[0].y(), yMax = yMin;
   for (const Point2& p : planar.points) {
     xMin = std::min(xMin, p.x()), xMax = std::max(xMax, p.x());
     yMin = std::min(yMin, p.y()), yMax = std::max(yMax, p.y());
   }
-  std::uniform_real_distribution<double> jitter(-kJitter * h, kJitter * h);
+  auto jitter = [&random, h] { return (2 * random() - 1) * kJitter * h; };
   double rowStep = h * std::sqrt(3.0) / 2;
   std::vector<Point2> nodes;
   Cdt::Face_handle hint;  // the last node's face: the lattice walks row by row
   int row = 0;
   for (double y = yMin + rowStep / 2; y < yMax; y += rowStep, ++row)
     for (double x = xMin + (row % 2 == 0 ? h / 2 : h); x < xMax; x += h) {
-      Point2 p(x + jitter(random), y + jitter(random));
+      double dx = jitter(), dy = jitter();  // in this order: a call's arguments have none
+      Point2 p(x + dx, y + dy);
       if (grid.near(p, kLatticeClearance * h) || occupied.near(p)) continue;
       hint = cdt.locate(p, hint);
       if (!cdt.is_infinite(hint) && hint->info().inDomain()) nodes.push_back(p);
@@ -373,7 +375,7 @@ std::pair<std::vector<Copy>, std::vector<Point2>> splitCopies(const PlanarFace& 
 void meshFace(const Geometry::Face& face, PlanarFace planar, const MixedMeshOptions& options, double h,
               const std::vector<Vec3>& candidates, MixedMesh& mesh, RemeshStats& remesh) {
   SegmentGrid grid(planar, h);
-  std::mt19937 random(options.seed);
+  UnitRandom random(options.seed);
   Cdt cdt;
   triangulate(cdt, planar, {});
   std::vector<Copy> copies = copiesInFace(cdt, face, grid, candidates, h);

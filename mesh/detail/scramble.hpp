@@ -1,12 +1,14 @@
 // Random numbers drawn from a hash of an index and the seed: the remesher's
 // fill and count matching draw them for points they may never keep, which a
 // generator's state would make cost as much as the tests of those points.
+// They use integer arithmetic, IEEE division and sqrt alone, so that a seed
+// gives the same mesh with every compiler and library (the algorithms of
+// std::uniform_real_distribution and of std::cos are the library's to choose).
 #pragma once
 
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <numbers>
 
 #include "base/geometry.hpp"
 
@@ -31,13 +33,28 @@ inline std::array<double, 3> cellFractions(std::uint64_t cell, std::uint32_t see
           static_cast<double>((z >> 1) & kBits) * kScale};
 }
 
-// A unit vector drawn from a hash of i and `seed`: of `scrambled(i, seed)`
-// hashed again, as that orders the nodes it is drawn for.
+// A unit vector drawn from a hash of i and `seed`: the first point of the
+// cube [-1, 1)^3 that lies in the unit ball (and not at its centre), of
+// `scrambled(i, seed)` hashed again, as that orders the nodes it is drawn for.
 inline Vec3 randomDirection(std::uint64_t i, std::uint32_t seed) {
-  std::array<double, 3> f = cellFractions(scrambled(i, seed), seed);
-  double z = 2 * f[0] - 1, angle = 2 * std::numbers::pi * f[1];
-  double r = std::sqrt(1 - z * z);
-  return {r * std::cos(angle), r * std::sin(angle), z};
+  for (std::uint64_t draw = scrambled(i, seed);; draw = scrambled(draw, seed)) {
+    std::array<double, 3> f = cellFractions(draw, seed);
+    Vec3 v{2 * f[0] - 1, 2 * f[1] - 1, 2 * f[2] - 1};
+    double squared = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    if (squared > 1e-6 && squared <= 1) return (1 / std::sqrt(squared)) * v;
+  }
 }
+
+// A stream of numbers in [0, 1) from a seed: the k-th is the top 53 bits of
+// `scrambled(k, seed)`.
+class UnitRandom {
+ public:
+  explicit UnitRandom(std::uint32_t seed) : seed_(seed) {}
+  double operator()() { return static_cast<double>(scrambled(next_++, seed_) >> 11) * 0x1.0p-53; }
+
+ private:
+  std::uint32_t seed_;
+  std::uint64_t next_ = 0;
+};
 
 }  // namespace featc::mesh

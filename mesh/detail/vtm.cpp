@@ -14,10 +14,10 @@
 #include <limits>
 #include <numbers>
 #include <optional>
-#include <random>
 #include <unordered_map>
 
 #include "mesh/detail/node_grid.hpp"
+#include "mesh/detail/scramble.hpp"
 #include "mesh/quality.hpp"
 #include "mesh/detail/topology.hpp"
 
@@ -439,8 +439,7 @@ std::vector<Node> distributeNodes(const Domain& domain, const VtmOptions& option
       }
     }
   if (cells.empty()) return nodes;
-  std::mt19937 random(options.seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  UnitRandom unit(options.seed);
   double perCell = static_cast<double>(free) / static_cast<double>(cells.size());
   std::vector<double> share;  // graded: nodes per cell ∝ 1/μ³ at its centre
   if (options.graded) {
@@ -467,7 +466,7 @@ std::vector<Node> distributeNodes(const Domain& domain, const VtmOptions& option
       Vec3 span = depth > 0 ? 2.0 * size : size;
       double deepest = -1;
       for (int attempt = 0; attempt < 8 && deepest < depth; ++attempt) {
-        Vec3 q{from[0] + unit(random) * span[0], from[1] + unit(random) * span[1], from[2] + unit(random) * span[2]};
+        Vec3 q{from[0] + unit() * span[0], from[1] + unit() * span[1], from[2] + unit() * span[2]};
         if (!domain.inside(q)) continue;
         double d = depth > 0 ? domain.closestBoundaryPoint(q).distance : 0;
         if (d > deepest) {

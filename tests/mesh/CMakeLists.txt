@@ -7,5 +7,6 @@ featc_add_test_suite(featc_mesh_tests
     test_cache.cpp
     test_splice.cpp
     test_free_set.cpp
+    test_random.cpp
     test_mesher.cpp
   LIBS featc_mesh)
