@@ -79,6 +79,14 @@ void Diagnostics::append(const Diagnostics& other) {
   items_.insert(items_.end(), other.items_.begin(), other.items_.end());
 }
 
+void Diagnostics::appendAsWarnings(const Diagnostics& other, const std::string& prefix) {
+  for (Diagnostic d : other.items_) {
+    if (d.severity == Severity::Error) d.message = prefix + d.message;
+    d.severity = Severity::Warning;
+    items_.push_back(std::move(d));
+  }
+}
+
 void Diagnostics::sortByLocation() {
   std::stable_sort(items_.begin(), items_.end(), [](const Diagnostic& a, const Diagnostic& b) {
     return std::tuple(a.range.path(), a.range.begin.line, a.range.begin.col) <

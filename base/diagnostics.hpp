@@ -41,6 +41,9 @@ class Diagnostics {
   Diagnostic& error(std::string code, SourceRange range, std::string message);
   Diagnostic& warning(std::string code, SourceRange range, std::string message);
   void append(const Diagnostics& other);
+  // `other`'s errors as warnings, their messages after `prefix`: for a
+  // problem that stops one command but not this one.
+  void appendAsWarnings(const Diagnostics& other, const std::string& prefix);
   // Orders by file, line and column, keeping the order of equal locations,
   // so that a user reads the problems from the top of the script down.
   void sortByLocation();

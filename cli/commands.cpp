@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "session/evaluation.hpp"
+#include "session/solving.hpp"
 #include "cli/args.hpp"
 #include "cli/json.hpp"
 #include "cli/repl.hpp"
@@ -160,6 +161,10 @@ int check(const Options& o, std::ostream& out, std::ostream& err) {
   auto source = readScriptArgument(o.file);
   auto e = session::evaluateScript(source, {.overrides = {}, .buildGeometry = false});
   Diagnostics diagnostics = session::diagnosticsOf(e, session::View::Analysis);
+  if (e.analysed) {
+    diagnostics.appendAsWarnings(session::missingForSolve(e), "for --solve: ");
+    diagnostics.sortByLocation();
+  }
   err << formatDiagnostics(diagnostics);
   if (diagnostics.hasErrors()) return kExitScriptError;
   out << o.file << ": ok, " << e.model.features.size() << " features, "

@@ -67,6 +67,10 @@ int meshAnalysisAndSolve(session::Evaluation& e, const SolveArgs& args, std::ost
     diagnostics.error(o.refusal->code, o.refusal->range, o.refusal->message);
     return failed(nullptr, formatDiagnostic(*o.refusal));
   }
+  if (o.missing.hasErrors()) {
+    diagnostics.append(o.missing);
+    return failed(nullptr, formatDiagnostics(o.missing));
+  }
   if (!o.mesh.mesh)
     return failed(errorJson(*o.mesh.failure), "featc: error: the analysis view of '" + e.source->path +
                                                  "' could not be meshed: " + failureText(*o.mesh.failure) + "\n");

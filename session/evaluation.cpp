@@ -88,14 +88,10 @@ Evaluation evaluateParsed(const grammar::Script& script, const EvaluationOptions
 
 Diagnostics diagnosticsOf(const Evaluation& e, View view) {
   Diagnostics diagnostics = e.designDiagnostics;
-  if (view == View::Analysis) {
+  if (view == View::Analysis)
     diagnostics.append(e.analysisDiagnostics);
-  } else {
-    for (const Diagnostic& d : e.analysisDiagnostics.all()) {
-      std::string message = d.severity == Severity::Error ? "the analysis view cannot be derived: " + d.message : d.message;
-      diagnostics.warning(d.code, d.range, message).notes = d.notes;
-    }
-  }
+  else
+    diagnostics.appendAsWarnings(e.analysisDiagnostics, "the analysis view cannot be derived: ");
   diagnostics.sortByLocation();
   return diagnostics;
 }

@@ -14,9 +14,13 @@ fs::path defaultDeckPath(const Evaluation& e) {
   return script.parent_path() / (stem + ".ccx") / (stem + ".inp");
 }
 
+Diagnostics missingForSolve(const Evaluation& e) { return solve::missingForSolve(problemOf(e)); }
+
 SolveOutcome meshAndSolve(Evaluation& e, const SolveRequest& request) {
   SolveOutcome o;
   if (!hasPlatesOrBeams(e) && (o.refusal = omittedFromSolidView(e))) return o;
+  o.missing = missingForSolve(e);
+  if (o.missing.hasErrors()) return o;
   o.mesh = meshAnalysis(e, mixedMeshOptions({}, e.abstraction.settings));
   if (!o.mesh.mesh) return o;
   o.quadratic = solve::quadraticMesh(*o.mesh.mesh);

@@ -27,6 +27,7 @@ struct SolveRequest {
 
 struct SolveOutcome {
   std::optional<Diagnostic> refusal;           // the view cannot be meshed (a limitation of the model)
+  Diagnostics missing;                         // a material, support or load the deck needs: nothing meshed
   mesh::MixedMeshResult mesh;                  // the view's mesh, or its failure
   std::optional<solve::QuadraticMesh> quadratic;
   Diagnostics deckDiagnostics;                 // errors at the directives the deck could not honour
@@ -40,8 +41,14 @@ struct SolveOutcome {
 // The default deck of a script: STEM.ccx/STEM.inp beside it.
 std::filesystem::path defaultDeckPath(const Evaluation& evaluation);
 
+// What a solve of an evaluation whose analysis view is complete lacks
+// (solve::missingForSolve): errors for `--mesh` and `--solve`, warnings for
+// `featc check`.
+Diagnostics missingForSolve(const Evaluation& evaluation);
+
 // Of an evaluation whose analysis view is complete, at the script's `mesh
-// size` or `mesh nodes` (else the mesher's defaults).
+// size` or `mesh nodes` (else the mesher's defaults); nothing is meshed when
+// the deck would lack a material, a support or a load.
 SolveOutcome meshAndSolve(Evaluation& evaluation, const SolveRequest& request);
 
 }  // namespace featc::session

@@ -69,20 +69,14 @@ class DeckBuilder {
   void build() {
     collectElements();
     checkAbstractions();
-    checkMaterials();
+    result_.diagnostics.append(missingForSolve(p_));
     checkNoShellOnSolid();
     if (result_.diagnostics.hasErrors()) return;
     orientShells();
     measureElementSizes();
     for (const auto& s : p_.supports) addSupport(s);
     for (const auto& l : p_.loads) addLoad(l);
-    if (p_.supports.empty()) {
-      result_.diagnostics.error("no-support", p_.anchor,
-                                "the analysis view has no support: add `fix FEATURE.ENTITY;` so "
-                                "that the structure cannot move freely");
-    } else if (!result_.diagnostics.hasErrors()) {
-      checkEveryPartHeld();
-    }
+    if (!result_.diagnostics.hasErrors()) checkEveryPartHeld();
     if (result_.diagnostics.hasErrors()) return;
     result_.deck = Deck{text(), elementFeature_, m_.featureNames};
   }
@@ -175,17 +169,6 @@ class DeckBuilder {
           "'" + feature.name + "' is a " + kind + " meeting a solid: CalculiX joins " + kind +
               "s to solids by their displacements only, a hinge that passes no moment; keep '" +
               feature.name + "' 3D (`keep " + feature.name + ";`) to solve this model");
-    }
-  }
-
-  void checkMaterials() {
-    for (std::uint32_t f : meshed_) {
-      if (p_.parts[f].material) continue;
-      const Part& feature = p_.parts[f];
-      result_.diagnostics.error("no-material", feature.nameRange,
-                                "'" + feature.name + "' has no material: add `use MATERIAL;` (for "
-                                "every feature) or `use MATERIAL for " + feature.name +
-                                    ";` to the analysis block");
     }
   }
 

@@ -25,6 +25,38 @@ std::string_view toString(EntityRole role) {
   return "face";
 }
 
+namespace {
+
+bool carries(const Part& part) { return part.additive && part.kind != PartKind::Omitted; }
+
+}  // namespace
+
+Diagnostics missingForSolve(const Problem& p) {
+  Diagnostics missing;
+  bool anyMaterial = false;
+  for (const Part& part : p.parts) anyMaterial = anyMaterial || (carries(part) && part.material);
+  if (!anyMaterial) {
+    missing.error("no-material", p.anchor,
+                  "the analysis view has no material: add `material NAME(E = .., nu = ..);` and `use NAME;` "
+                  "to the analysis block");
+  } else {
+    for (const Part& part : p.parts)
+      if (carries(part) && !part.material)
+        missing.error("no-material", part.nameRange,
+                      "'" + part.name + "' has no material: add `use MATERIAL;` (for every feature) or "
+                      "`use MATERIAL for " + part.name + ";` to the analysis block");
+  }
+  if (p.supports.empty())
+    missing.error("no-support", p.anchor,
+                  "the analysis view has no support: add `fix FEATURE.ENTITY;` so that the structure "
+                  "cannot move freely");
+  if (p.loads.empty())
+    missing.error("no-load", p.anchor,
+                  "the analysis view has no load: add `load FEATURE.ENTITY pressure P;` or `load "
+                  "FEATURE.ENTITY force (X, Y, Z);`, else every displacement is zero");
+  return missing;
+}
+
 bool EntityRegion::contains(const Vec3& world, double tolerance) const {
   Vec3 d = world - frame.origin, local{0, 0, 0};
   for (int i = 0; i < 3; ++i)

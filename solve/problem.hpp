@@ -86,4 +86,9 @@ struct Problem {
   std::vector<Load> loads;
 };
 
+// What a static solve of `problem` lacks, as errors: a material for each
+// part that carries load (one error at the analysis block when none has
+// one), a support, a load. Known before any meshing.
+Diagnostics missingForSolve(const Problem& problem);
+
 }  // namespace featc::solve

@@ -308,10 +308,13 @@ TEST_CASE("a cache of a tet mesh is not used for a mixed mesh, nor one of a mixe
 }
 
 TEST_CASE("the analysis view's warnings are reported once", "[cli][mixed]") {
-  // examples/table.feat: the lamp stands on the top's mid-surface, a gap the view cannot close.
+  // A small plate stacked on a large one: its mid-surface floats above the
+  // other's, a gap the view cannot close.
   test::TempDir dir("featc_mixed_warnings");
-  Run r = featcMesh({std::string(FEATC_SOURCE_DIR) + "/examples/table.feat", "--view", "analysis", "--nodes", "3000",
-                     "-o", dir.file("table.vtu")});
+  writeFile(dir.file("stacked.feat"), "plate a(width = 100, length = 100, thickness = 4);\n"
+                                      "plate b(width = 20, length = 20, thickness = 2);\nattach b.bottom to a.top;\n"
+                                      "position b.left to a.left = 10; position b.front to a.front = 10;\n");
+  Run r = featcMesh({dir.file("stacked.feat"), "--view", "analysis", "--nodes", "3000", "-o", dir.file("stacked.vtu")});
   REQUIRE(r.code == 0);
   const std::string warning = "the analysis view cannot keep this constraint";
   auto first = r.err.find(warning);

@@ -31,14 +31,11 @@ TEST_CASE("a pressure on a face covered by another feature is an error at its di
 }
 
 TEST_CASE("a plate meeting a solid is refused: CalculiX would join them by a hinge", "[solve]") {
+  std::string rib = std::string(FEATC_SOURCE_DIR) + "/examples/rib.feat";
   TempDir dir("featc_deck");
-  std::ifstream in(std::string(FEATC_SOURCE_DIR) + "/examples/rib.feat");
-  std::string rib((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::ofstream(dir.file("rib.feat")) << rib << "analysis { material m(E = 210000, nu = 0.3); use m;\n"
-                                          "  fix body.bottom; load rib.top force (0, 100, 0); mesh size 6; }\n";
-  auto r = runCli({"run", dir.file("rib.feat"), "--view", "analysis", "--mesh"});
+  auto r = runCli({"run", rib, "--view", "analysis", "--mesh", "-o", dir.file("rib.inp")});
   CHECK(r.code == 1);
-  CHECK(r.err.find(dir.file("rib.feat") + ":11:7: error: 'rib' is a plate meeting a solid: CalculiX joins plates "
+  CHECK(r.err.find(rib + ":11:7: error: 'rib' is a plate meeting a solid: CalculiX joins plates "
                    "to solids by their displacements only, a hinge that passes no moment; keep 'rib' 3D "
                    "(`keep rib;`) to solve this model") == 0);
 }
@@ -131,6 +128,33 @@ TEST_CASE("a failed --solve leaves no earlier solve's results beside its deck", 
   CHECK(std::filesystem::exists(dir.file("cube.ccx/cube.inp")));
   for (const char* old : {"cube.ccx/cube.frd", "cube.ccx/cube.dat", "cube.ccx/cube.vtu"})
     CHECK_FALSE(std::filesystem::exists(dir.file(old)));
+}
+
+TEST_CASE("every example but the rib writes its deck from its own analysis block", "[solve][slow]") {
+  TempDir dir("featc_examples_decks");
+  for (const std::string name : {"bed", "bracket", "pins", "table"}) {
+    std::string deck = dir.file(name + ".inp");
+    auto r = runCli({"run", std::string(FEATC_SOURCE_DIR) + "/examples/" + name + ".feat", "--view", "analysis",
+                     "--mesh", "-o", deck});
+    INFO(name << ": " << r.err);
+    CHECK(r.code == 0);
+    CHECK(std::filesystem::file_size(deck) > 0);
+  }
+}
+
+TEST_CASE("a missing material, support or load warns in check and stops --solve before meshing", "[solve]") {
+  TempDir dir("featc_missing");
+  std::string script = dir.file("cube.feat");
+  std::ofstream(script) << "block cube(width = 10, length = 10, height = 10);\n"
+                           "analysis { material m(E = 1, nu = 0); use m; fix cube.bottom; }\n";
+  auto check = runCli({"check", script});
+  CHECK(check.code == 0);
+  CHECK(check.err.find(script + ":2:1: warning: for --solve: the analysis view has no load") == 0);
+  auto solve = runCli({"run", script, "--view", "analysis", "--mesh", "--solve", "-o", dir.file("cube.inp")});
+  CHECK(solve.code == 1);
+  CHECK(solve.err.find(script + ":2:1: error: the analysis view has no load") != std::string::npos);
+  CHECK(solve.out.find("mesh:") == std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir.file("cube.inp")));
 }
 
 }  // namespace featc::test

@@ -104,7 +104,7 @@ TEST_CASE("a feature the mesh does not join to any support is an error at its na
                       "block b(width = 10, length = 10, height = 10);\n"
                       "position b.left to a.right = -10; position b.front to a.front;\n"
                       "position b.bottom to a.bottom;\n"
-                      "analysis { material m(E = 1, nu = 0); use m; fix a.left; }\n");
+                      "analysis { material m(E = 1, nu = 0); use m; fix a.left; load a.top pressure 1; }\n");
   mesh::MixedMesh m;
   m.featureNames = {"a", "b"};
   addCube(m, 0, 10, 0);
@@ -134,17 +134,26 @@ TEST_CASE("elements that do not fit a feature's abstraction are refused", "[solv
         "that (solids take tetrahedra, plates triangles, beams segments)");
 }
 
-TEST_CASE("a meshed feature without a material, and a model without a support, are errors", "[solve]") {
-  auto noMaterial = evaluation("block cube(width = 10, length = 10, height = 10);\n"
-                               "analysis { fix cube.left; }\n");
-  auto a = solve::calculixDeck(session::problemOf(noMaterial), solve::quadraticMesh(cubeMesh(10)));
-  CHECK(only(a.diagnostics, Severity::Error).code == "no-material");
-  auto noSupport = evaluation("block cube(width = 10, length = 10, height = 10);\n"
-                              "analysis { material m(E = 1, nu = 0); use m; }\n");
-  auto b = solve::calculixDeck(session::problemOf(noSupport), solve::quadraticMesh(cubeMesh(10)));
-  const auto& d = only(b.diagnostics, Severity::Error);
-  CHECK(d.code == "no-support");
-  CHECK(at(d) == "2:1");
+TEST_CASE("a feature without a material, and a model without a material, a support or a load, are errors",
+          "[solve]") {
+  auto lacks = [](const std::string& analysis) {
+    auto e = evaluation("block cube(width = 10, length = 10, height = 10);\n"
+                        "block top(width = 10, length = 10, height = 1);\nattach top.bottom to cube.top;\n"
+                        "analysis {\n" + analysis + "}\n");
+    auto deck = solve::calculixDeck(session::problemOf(e), solve::quadraticMesh(cubeMesh(10)));
+    CHECK_FALSE(deck.deck);
+    Diagnostics missing = solve::missingForSolve(session::problemOf(e));
+    std::vector<std::string> found;
+    for (const Diagnostic& d : missing.all()) found.push_back(d.code + " " + at(d));
+    return found;
+  };
+  using Found = std::vector<std::string>;
+  const std::string material = "material m(E = 1, nu = 0);\n", fix = "fix cube.left;\n", load = "load cube.top pressure 1;\n";
+  CHECK(lacks(fix + load) == Found{"no-material 4:1"});  // one error for the view, not one per feature
+  CHECK(lacks(material + "use m for cube;\n" + fix + load) == Found{"no-material 2:7"});
+  CHECK(lacks(material + "use m;\n" + load) == Found{"no-support 4:1"});
+  CHECK(lacks(material + "use m;\n" + fix) == Found{"no-load 4:1"});
+  CHECK(lacks("") == Found{"no-material 4:1", "no-support 4:1", "no-load 4:1"});
 }
 
 TEST_CASE("a failed ccx run is reported in the solver's words and its files are kept", "[solve]") {

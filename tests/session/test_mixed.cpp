@@ -400,13 +400,14 @@ TEST_CASE("a mixed mesh is written as MSH 4.1, VTU and Medit with a group per fe
   std::string msh = (dir / "t.msh").string(), vtu = (dir / "t.vtu").string(), medit = (dir / "t.mesh").string();
   for (const auto& path : {msh, vtu, medit}) REQUIRE_FALSE(mesh::writeMesh(m, path, *mesh::meshFormatFor(path)));
 
-  // Features: top 0, leg1..leg4 1..4, stretcher 5, lamp 6 (tags feature + 1).
+  // Features: top 0, leg1..leg4 1..4, stretcher 5 (tags feature + 1); the
+  // lamp is omitted.
   std::string text = fileText(msh);
-  CHECK_THAT(text, Catch::Contains("$PhysicalNames\n7\n2 1 \"top\"\n2 7 \"lamp\"\n1 2 \"leg1\"\n1 3 \"leg2\"\n"
+  CHECK_THAT(text, Catch::Contains("$PhysicalNames\n6\n2 1 \"top\"\n1 2 \"leg1\"\n1 3 \"leg2\"\n"
                                    "1 4 \"leg3\"\n1 5 \"leg4\"\n1 6 \"stretcher\"\n$EndPhysicalNames"));
-  CHECK_THAT(text, Catch::Contains("$Entities\n0 5 2 0\n"));
+  CHECK_THAT(text, Catch::Contains("$Entities\n0 5 1 0\n"));
   std::size_t elements = m.triangles.size() + m.segments.size();
-  CHECK_THAT(text, Catch::Contains("$Elements\n7 " + std::to_string(elements) + " 1 " + std::to_string(elements)));
+  CHECK_THAT(text, Catch::Contains("$Elements\n6 " + std::to_string(elements) + " 1 " + std::to_string(elements)));
   CHECK_THAT(text, Catch::Contains("$Nodes\n1 " + std::to_string(m.points.size()) + " 1 "));
 
   text = fileText(vtu);
@@ -466,14 +467,14 @@ TEST_CASE("an analysis view of solids only is meshed by VTM into tets with their
 }
 
 TEST_CASE("session::meshAnalysis meshes plates and beams and leaves omitted features out", "[mesh][mixed]") {
-  auto e = evaluationOf(test::example("table") + "analysis { omit lamp; }\n");
+  auto e = evaluationOf(test::example("table") + "analysis { omit stretcher; }\n");  // and the lamp
   auto r = session::meshAnalysis(e, session::mixedMeshOptions({.size = 10.0}, e.abstraction.settings));
   INFO(test::messageOf(r));
   REQUIRE(r.mesh);
   std::set<std::string> meshed;
   for (std::uint32_t f : r.mesh->triangleFeature) meshed.insert(r.mesh->featureNames[f]);
   for (std::uint32_t f : r.mesh->segmentFeature) meshed.insert(r.mesh->featureNames[f]);
-  CHECK(meshed == std::set<std::string>{"top", "leg1", "leg2", "leg3", "leg4", "stretcher"});
+  CHECK(meshed == std::set<std::string>{"top", "leg1", "leg2", "leg3", "leg4"});
   CHECK(r.stats.spacing == 10);
 }
 
