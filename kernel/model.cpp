@@ -186,6 +186,33 @@ class ValueGraph {
                            node.label + " must be positive, got " + formatNumber(*node.value));
   }
 
+  // Sizes outside what featc models, and a largest size too many times the
+  // smallest (of the positive ones: the others have their error already).
+  void reportUnmodelledSizes(std::string_view units) {
+    const Node* smallest = nullptr;
+    const Node* largest = nullptr;
+    auto withUnits = [&](double v) { return formatNumber(v) + " " + std::string(units); };
+    for (const auto& node : nodes_) {
+      if (!node.isSize || node.state != State::Done || *node.value <= 0) continue;
+      double v = *node.value;
+      if (v < kSmallestSize || v > kLargestSize) {
+        diagnostics_.error("size-out-of-range", node.range,
+                           node.label + " = " + withUnits(v) + " is " + (v < kSmallestSize ? "below the smallest" : "above the largest") +
+                               " size featc models (" + withUnits(kSmallestSize) + " to " + withUnits(kLargestSize) + ")");
+        continue;
+      }
+      if (!smallest || v < *smallest->value) smallest = &node;
+      if (!largest || v > *largest->value) largest = &node;
+    }
+    if (smallest && *largest->value > kLargestSizeRatio * *smallest->value)
+      diagnostics_.error("size-ratio", smallest->range,
+                         smallest->label + " = " + withUnits(*smallest->value) + " is less than 1/" +
+                             formatNumber(kLargestSizeRatio) + " of " + largest->label + " = " +
+                             withUnits(*largest->value) + ": a model's sizes may span a factor of " +
+                             formatNumber(kLargestSizeRatio) + " at most")
+          .notes.push_back({largest->range, "the largest size"});
+  }
+
   std::optional<double> resolve(const grammar::Expr& ref) {
     if (ref.kind == grammar::Expr::Kind::Param) {
       auto it = paramNode_.find(ref.name);
@@ -289,6 +316,7 @@ class ModelBuilder {
     ValueGraph graph(model_, diagnostics_);
     graph.evaluateAll();
     graph.reportNonPositiveSizes();
+    graph.reportUnmodelledSizes(unitsName(model_.units));
     for (const auto& statement : script_.statements)
       if (auto* c = std::get_if<grammar::ConstraintStmt>(&statement)) addConstraint(*c, graph);
     evaluateAtClauses(graph);
@@ -428,6 +456,7 @@ class ModelBuilder {
       at[i] = *v;
     }
     model_.features[0].at = at;
+    model_.features[0].atRange = featureStmts_[0]->atRange;
   }
 
   std::optional<FeatureId> resolveFeature(const grammar::Name& name) {

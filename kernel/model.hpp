@@ -61,6 +61,7 @@ struct Feature {
   SourceRange range;                       // the whole statement
   std::vector<FeatureArg> args;            // in argumentNames(kind) order
   std::optional<std::array<double, 3>> at;  // the root's `at (...)`
+  SourceRange atRange;                      // where it is written
   Shape shape() const { return shapeOf(kind); }
   Nature nature() const { return natureOf(kind); }
   // The evaluated argument `name` ("height" also finds a plate's thickness).
@@ -80,6 +81,17 @@ struct Constraint {
   double offset = 0;  // position's `= EXPR`, 0 for attach
   SourceRange range;  // the whole statement
 };
+
+// The sizes featc models (docs/language.md, *Limits*), in the script's units:
+// OpenCASCADE's booleans work to an absolute 1e-7, so a size must be well
+// above it; beyond the largest size or ratio a double's 16 digits no longer
+// hold the smallest features to that tolerance. A coordinate may lie
+// kLargestCoordinateRatio times the smallest size from the origin, which
+// keeps eight digits for the smallest feature, and kLargestSize at most.
+constexpr double kSmallestSize = 1e-5;
+constexpr double kLargestSize = 1e7;
+constexpr double kLargestSizeRatio = 1e6;
+constexpr double kLargestCoordinateRatio = 1e8;
 
 struct Model {
   std::shared_ptr<const SourceFile> source;

@@ -130,6 +130,8 @@ class PlacementSolver {
     constraintsOf_.resize(model.features.size());
     for (std::uint32_t c = 0; c < model.constraints.size(); ++c)
       constraintsOf_[model.constraints[c].a.v].push_back(c);
+    tooFar_.assign(model.features.size(), false);
+    findSmallestSize();
   }
 
   void solve() {
@@ -137,6 +139,8 @@ class PlacementSolver {
     const Feature& root = model_.features[0];
     if (root.at) frames_[0].origin = *root.at;
     state_[0] = State::Placed;
+    const SourceRange& rootSource = root.at ? root.atRange : root.nameRange;
+    checkPrecision(FeatureId{0}, {rootSource, rootSource, rootSource}, {});
     for (std::uint32_t f = 1; f < model_.features.size(); ++f) place(FeatureId{f});
   }
 
@@ -255,6 +259,8 @@ class PlacementSolver {
     Frame& frame = frames_[f.v];
     const Feature& feature = model_.feature(f);
     std::array<std::optional<std::uint32_t>, 3> fixedBy{};
+    std::array<SourceRange, 3> sourceOf{};
+    std::array<FeatureId, 3> referenceOf{};
     bool ok = true;
     for (auto c : constraintsOf_[f.v]) {
       const Constraint& constraint = model_.constraints[c];
@@ -268,6 +274,8 @@ class PlacementSolver {
       if (!fixedBy[axis]) {
         frame.origin[axis] = origin;
         fixedBy[axis] = c;
+        sourceOf[axis] = constraint.range;
+        referenceOf[axis] = constraint.b;
         continue;
       }
       double fixed = frame.origin[axis];
@@ -285,6 +293,8 @@ class PlacementSolver {
     for (int axis = 0; axis < 3; ++axis) {
       if (fixedBy[axis]) continue;
       frame.origin[axis] = frames_[parent.v].origin[axis];
+      sourceOf[axis] = feature.nameRange;
+      referenceOf[axis] = parent;
       diagnostics_.warning("free-direction", feature.nameRange,
                            "the position of '" + feature.name + "' along world " +
                                kAxisNames[axis] + " is not constrained; it takes the " +
@@ -292,7 +302,52 @@ class PlacementSolver {
                                model_.feature(parent).name + "' (" +
                                formatNumber(frame.origin[axis]) + ")");
     }
+    if (ok) checkPrecision(f, sourceOf, referenceOf);
     return ok;
+  }
+
+  void findSmallestSize() {
+    for (const Feature& feature : model_.features)
+      for (const FeatureArg& arg : feature.args)
+        if (!smallestSize_ || arg.value < smallestSize_->value) {
+          smallestSize_ = &arg;
+          smallestSizeOwner_ = &feature;
+        }
+  }
+
+  // A coordinate far from the origin for the model's sizes leaves too few of
+  // a double's digits for its smallest feature (docs/language.md, *Limits*).
+  // Reported once, where the distance comes in: at the `at`, or at the
+  // constraint whose reference was still within range.
+  void checkPrecision(FeatureId f, const std::array<SourceRange, 3>& sourceOf,
+                      const std::array<FeatureId, 3>& referenceOf) {
+    if (!smallestSize_) return;
+    double limit = std::min(kLargestSize, kLargestCoordinateRatio * smallestSize_->value);
+    const Feature& feature = model_.feature(f);
+    Box3 box = worldBox(feature, frames_[f.v]);
+    for (int axis = 0; axis < 3; ++axis) {
+      double far = std::max(std::abs(box.min[axis]), std::abs(box.max[axis]));
+      if (!(far > limit)) continue;
+      tooFar_[f.v] = true;
+      if (f.v != 0 && tooFar_[referenceOf[axis].v]) return;
+      diagnostics_.error("coordinate-precision", sourceOf[axis],
+                         "this puts '" + feature.name + "' " + withUnits(far) +
+                             " from the origin along " + kAxisNames[axis] +
+                             ", farther than featc holds its sizes to precision: " +
+                             precisionLimitText(limit));
+      return;
+    }
+  }
+
+  std::string precisionLimitText(double limit) const {
+    if (limit == kLargestSize) return "at most " + withUnits(kLargestSize);
+    return "at most " + withUnits(limit) + ", " + formatNumber(kLargestCoordinateRatio) +
+           " times the smallest size ('" + smallestSizeOwner_->name + "." + smallestSize_->name +
+           "' = " + withUnits(smallestSize_->value) + ")";
+  }
+
+  std::string withUnits(double value) const {
+    return formatNumber(value) + " " + std::string(unitsName(model_.units));
   }
 
   const Model& model_;
@@ -301,6 +356,9 @@ class PlacementSolver {
   std::vector<State> state_;
   std::vector<std::vector<std::uint32_t>> constraintsOf_;
   std::vector<FeatureId> chain_;
+  const FeatureArg* smallestSize_ = nullptr;
+  const Feature* smallestSizeOwner_ = nullptr;
+  std::vector<bool> tooFar_;  // by FeatureId: beyond the precision limit
 };
 
 }  // namespace

@@ -80,6 +80,37 @@ TEST_CASE("constraint errors point at the reference", "[kernel]") {
     checkSingleError(c);
 }
 
+TEST_CASE("sizes outside what featc models are errors at the argument, before any geometry",
+          "[kernel]") {
+  auto tiny = test::build("block b(width = 1e-8, length = 11, height = 13);\n");
+  const auto& t = test::only(tiny.diagnostics, Severity::Error);
+  CHECK(t.code == "size-out-of-range");
+  CHECK(test::at(t) == "1:9");
+  CHECK(t.message == "'b.width' = 1e-08 mm is below the smallest size featc models (1e-05 mm to "
+                     "1e+07 mm)");
+
+  auto huge = test::build("units m;\nparam w = 1e150;\nblock b(width = 7, length = w, height = 13);\n");
+  const auto& h = test::only(huge.diagnostics, Severity::Error);
+  CHECK(h.code == "size-out-of-range");
+  CHECK(test::at(h) == "3:20");
+  CHECK(h.message.find("'b.length' = 1e+150 m is above the largest size") != std::string::npos);
+
+  auto spread = test::build(
+      "block plate(width = 2e6, length = 10, height = 10);\n"
+      "block wire(width = 1, length = 1, height = 1);\nattach wire.bottom to plate.top;\n");
+  const auto& r = test::only(spread.diagnostics, Severity::Error);
+  CHECK(r.code == "size-ratio");
+  CHECK(r.message.find("'wire.width' = 1 mm is less than 1/1e+06 of 'plate.width' = 2e+06 mm") !=
+        std::string::npos);
+  REQUIRE(r.notes.size() == 1);
+  CHECK(r.notes[0].range.begin.col == 13);
+
+  CHECK(test::build("block plate(width = 1e6, length = 10, height = 10);\n"
+                    "block wire(width = 1, length = 1, height = 1);\n"
+                    "attach wire.bottom to plate.top;\n")
+            .placed);
+}
+
 TEST_CASE("the root may be placed by 'at'", "[kernel]") {
   auto b = test::build("param z = 4;\nblock a(width = 1, length = 1, height = 1) at (1, 2, z);\n");
   REQUIRE(b.placed);

@@ -174,3 +174,34 @@ TEST_CASE("placement is deterministic", "[kernel]") {
   CHECK(first.placement.frames[1].rotation == second.placement.frames[1].rotation);
   CHECK(first.placement.frames[1].origin == second.placement.frames[1].origin);
 }
+
+TEST_CASE("a coordinate that leaves the smallest size too few digits is an error where it comes in",
+          "[kernel]") {
+  const std::string block = "block b(width = 7, length = 11, height = 13)";
+  for (const char* far : {"1e16", "1e300", "-2e7"}) {
+    auto root = test::build(block + " at (" + far + ", 0, 0);\n");
+    const auto& e = test::only(root.diagnostics, Severity::Error);
+    CHECK(e.code == "coordinate-precision");
+    CHECK(test::at(e) == "1:46");
+    CHECK(e.message.find("from the origin along x") != std::string::npos);
+  }
+
+  // Placed far by a constraint's offset: reported at that constraint only,
+  // not again for the feature placed on it.
+  auto chain = test::build(kCube + kSmall + "block c(width = 5, length = 5, height = 5);\n" +
+                           "attach b.bottom to a.top;\nposition b.left to a.left = -1e9;\n" +
+                           "position b.front to a.front = 0;\n" +
+                           "attach c.bottom to b.top;\nposition c.left to b.left = 0;\n" +
+                           "position c.front to b.front = 0;\n");
+  const auto& e = test::only(chain.diagnostics, Severity::Error);
+  CHECK(test::at(e) == "5:1");
+  CHECK(e.message.find("this puts 'b' 1e+09 mm from the origin along x") != std::string::npos);
+
+  // The limit is 1e8 times the smallest size when that is below 1e7.
+  auto fine = test::build("block b(width = 0.001, length = 1, height = 1) at (0, 2e5, 0);\n");
+  CHECK(test::only(fine.diagnostics, Severity::Error).message.find(
+            "at most 100000 mm, 1e+08 times the smallest size ('b.width' = 0.001 mm)") !=
+        std::string::npos);
+  CHECK(test::build("block b(width = 0.001, length = 1, height = 1) at (0, 9e4, 0);\n").placed);
+  CHECK(test::build(block + " at (9.9e6, 0, 0);\n").placed);
+}
