@@ -170,11 +170,11 @@ std::string textDiff(const DiffOptions& o, const session::Evaluation& modified,
 int diff(const DiffOptions& o, std::ostream& out, std::ostream& err) {
   auto d = session::differenceOf(readScriptArgument(o.original), readScriptArgument(o.modified), o.alignment);
   err << formatDiagnostics(d.diagnostics);
-  if (d.problem) err << "featc: " << *d.problem << "\n";
+  if (d.problem) err << "featc: " << d.problem->message << "\n";
   if (!d.difference || !d.combined) {
     if (o.json) {
       ordered_json doc{{"original", o.original}, {"modified", o.modified}, {"diagnostics", diagnosticsJson(d.diagnostics)}};
-      if (d.problem) doc["error"] = errorJson("different-units", *d.problem);
+      if (d.problem) doc["error"] = errorJson(d.problem->code, d.problem->message);
       out << doc.dump(2) << "\n";
     }
     return kExitScriptError;

@@ -12,16 +12,22 @@
 
 namespace featc::session {
 
+// Why two valid scripts have no difference: `code` as --json names it.
+struct DifferenceRefusal {
+  std::string code, message;
+};
+
 struct ScriptDifference {
   Evaluation original, modified;
   Diagnostics diagnostics;  // of both scripts and of the difference
-  std::optional<std::string> problem;  // why there is no difference besides the diagnostics
+  std::optional<DifferenceRefusal> problem;  // why there is no difference besides the diagnostics
   std::optional<kernel::DifferenceModel> difference;
   std::optional<kernel::CombinedModel> combined;
 };
 
-// Both scripts evaluated and, when they have no errors and the same units,
-// their difference with features aligned by `alignment`.
+// Both scripts evaluated and, when they have no errors, the same units and
+// a feature name in common (else they are not one model before and after an
+// edit; an empty script has every name in common), their difference with features aligned by `alignment`.
 ScriptDifference differenceOf(std::shared_ptr<const SourceFile> original, std::shared_ptr<const SourceFile> modified,
                               kernel::Alignment alignment);
 

@@ -60,7 +60,9 @@ solve::Problem problemOf(const Evaluation& e) {
   solve::Problem p;
   p.title = "the analysis view of " + e.source->path;
   p.units = std::string(kernel::unitsName(e.model.units));
-  p.anchor = e.model.analysis.empty() ? e.model.features[0].range : e.model.analysis[0].range;
+  p.anchor = !e.model.analysis.empty()  ? e.model.analysis[0].range
+             : !e.model.features.empty() ? e.model.features[0].range
+                                         : SourceRange{e.source, {1, 1}, {1, 1}};
   for (std::uint32_t i = 0; i < e.model.features.size(); ++i) {
     const kernel::Feature& f = e.model.features[i];
     const views::FeatureAbstraction& a = e.analysis.features[i].abstraction;

@@ -33,6 +33,10 @@ bool carries(const Part& part) { return part.additive && part.kind != PartKind::
 
 Diagnostics missingForSolve(const Problem& p) {
   Diagnostics missing;
+  if (p.parts.empty()) {
+    missing.error("no-features", p.anchor, "the script defines no features: there is nothing to solve");
+    return missing;
+  }
   bool anyMaterial = false;
   for (const Part& part : p.parts) anyMaterial = anyMaterial || (carries(part) && part.material);
   if (!anyMaterial) {
