@@ -18,9 +18,9 @@ namespace fs = std::filesystem;
 namespace {
 
 struct File {
-  enum class Kind { Text, ReadOnly, Directory, Example };
+  enum class Kind { Text, ReadOnly, Directory, Example, Symlink };
   std::string name;
-  std::string text;  // the content; for an Example, the file under examples/ to copy
+  std::string text;  // the content; for an Example, the file under examples/ to copy; for a Symlink, its target
   Kind kind = Kind::Text;
 };
 
@@ -31,6 +31,8 @@ struct BadInput {
   int exitCode;
   std::string phrase;       // in standard output or standard error
   std::string input = "";   // standard input: the REPL's commands
+  std::string environment = "";          // NAME=VALUE words before the command
+  std::string mayChange = "";            // a directory a failure may write into (a deck's)
 };
 
 const std::string kBlock = "units mm;\nblock b(width = 7, length = 11, height = 13);\n";
@@ -164,6 +166,16 @@ const std::vector<BadInput>& badInputs() {
        {script("block b(width = 70, length = 11, height = 13);\nanalysis { fix b.left; load b.right force (0, 0, 1); }\n")},
        "run s.feat --view analysis --mesh --solve", 1, "the analysis view has no material"},
 
+      {"-o through a symlink onto a read-only file",
+       {script(kBlock), {"kept.step", "not featc's\n", File::Kind::ReadOnly}, {"link.step", "kept.step", File::Kind::Symlink}},
+       "run s.feat -o link.step", 1, "cannot write 'link.step': it is read-only"},
+      {"a failed solve keeps its deck and removes an earlier solve's results",
+       {{"cube.feat", "block cube(width = 10, length = 10, height = 10);\nanalysis { material m(E = 1000, nu = 0.3); "
+                      "use m; fix cube.left;\n  load cube.right force (1, 0, 0); mesh size 5; }\n"},
+        {"cube.ccx", "", File::Kind::Directory}, {"cube.ccx/cube.frd", "from an earlier solve\n"}},
+       "run cube.feat --view analysis --mesh --solve", 1,
+       "the deck (with the mesh) is kept: cube.ccx/cube.inp", "", "FEATC_CCX=false", "cube.ccx"},
+
       // The REPL fed garbage (item 5 among it).
       {"binary bytes into the REPL", {script(kBlock)}, "repl s.feat", 1, "error: unknown command", binaryBytes()},
       {"REPL commands without their arguments", {script(kBlock)}, "repl s.feat", 1, "error: nothing to undo",
@@ -183,6 +195,7 @@ void writeFiles(const fs::path& dir, const std::vector<File>& files) {
     fs::path path = dir / f.name;
     switch (f.kind) {
       case File::Kind::Directory: fs::create_directory(path); break;
+      case File::Kind::Symlink: fs::create_symlink(f.text, path); break;
       case File::Kind::Example:
         fs::copy_file(fs::path(FEATC_SOURCE_DIR) / "examples" / f.text, path);
         break;
@@ -195,10 +208,12 @@ void writeFiles(const fs::path& dir, const std::vector<File>& files) {
   }
 }
 
-// Every entry under `dir`: its kind, mode and content.
-std::map<std::string, std::string> snapshot(const fs::path& dir) {
+// Every entry under `dir` but those under `skipped`: its kind, mode and content.
+std::map<std::string, std::string> snapshot(const fs::path& dir, const std::string& skipped) {
   std::map<std::string, std::string> entries;
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    std::string name = fs::relative(entry.path(), dir).string();
+    if (!skipped.empty() && name.rfind(skipped, 0) == 0) continue;
     std::string state = std::to_string(static_cast<int>(entry.symlink_status().type())) + " " +
                         std::to_string(static_cast<int>(entry.symlink_status().permissions())) + " ";
     if (entry.is_regular_file()) {
@@ -207,7 +222,7 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
       content << in.rdbuf();
       state += content.str();
     }
-    entries[fs::relative(entry.path(), dir).string()] = state;
+    entries[name] = state;
   }
   return entries;
 }
@@ -224,11 +239,11 @@ TEST_CASE("every bad input ends with its exit code and says what is wrong, chang
       inputFile = dir.file("commands.txt");
       std::ofstream(inputFile, std::ios::binary) << c.input;
     }
-    auto before = snapshot(dir.path);
-    auto run = featc::test::runFeatcProcess(dir.path, c.args, inputFile);
+    auto before = snapshot(dir.path, c.mayChange);
+    auto run = featc::test::runFeatcProcess(dir.path, c.args, inputFile, c.environment);
     INFO(c.what << ": featc " << c.args << "\n" << run.text.substr(0, 2000));
     CHECK(run.code == c.exitCode);
     CHECK(run.text.find(c.phrase) != std::string::npos);
-    if (c.exitCode != 0) CHECK(snapshot(dir.path) == before);
+    if (c.exitCode != 0) CHECK(snapshot(dir.path, c.mayChange) == before);
   }
 }

@@ -16,11 +16,13 @@ struct ProcessOutput {
   std::string text;  // standard output and standard error, interleaved
 };
 
-// `featc ARGS` in `dir` with standard input from `inputFile` (or nothing),
-// stopped after `seconds`.
+// `featc ARGS` in `dir` with standard input from `inputFile` (or nothing)
+// and `environment` (NAME=VALUE words) added, stopped after `seconds`.
 inline ProcessOutput runFeatcProcess(const std::filesystem::path& dir, const std::string& args,
-                                     const std::string& inputFile = "", int seconds = 300) {
-  std::string command = "cd '" + dir.string() + "' && timeout " + std::to_string(seconds) + " '" FEATC_BINARY "' " +
+                                     const std::string& inputFile = "", const std::string& environment = "",
+                                     int seconds = 300) {
+  std::string command = "cd '" + dir.string() + "' && " + environment + " timeout " + std::to_string(seconds) +
+                        " '" FEATC_BINARY "' " +
                         args + " < " + (inputFile.empty() ? std::string("/dev/null") : "'" + inputFile + "'") +
                         " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
