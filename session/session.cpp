@@ -121,7 +121,6 @@ MeshOutcome cancelledOutcome() {
 
 Session::Session(std::shared_ptr<const SourceFile> source)
     : source_(source), original_(evaluateScript(source, {.overrides = {}, .buildGeometry = false})) {
-  parsed_ = original_.parsed;
   script_ = original_.script;
   current_ = original_;
 }

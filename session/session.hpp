@@ -137,7 +137,7 @@ class Session {
   // edits replace the script's expressions, which takes a parsed script.
   explicit Session(std::shared_ptr<const SourceFile> source);
 
-  bool parsed() const { return parsed_; }
+  bool parsed() const { return original_.parsed; }
   // Both views derived without errors.
   bool loaded() const { return current_.analysed; }
   // Whether the current state has `view`: the design view once the model is
@@ -253,7 +253,6 @@ class Session {
   void forgetOldMeshes();
 
   std::shared_ptr<const SourceFile> source_;
-  bool parsed_ = false;
   grammar::Script script_;
   Evaluation original_, current_;
   Edits edits_;
