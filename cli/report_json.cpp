@@ -37,6 +37,24 @@ ordered_json adjustmentsJson(const session::Evaluation& e, const views::Analysis
   return list;
 }
 
+// The design BRep's faces that come from feature `id`, each under its name
+// from this feature, with the names it also carries from others.
+ordered_json designFacesJson(const kernel::Solid& design, kernel::FeatureId id) {
+  ordered_json list = ordered_json::array();
+  for (const kernel::NamedFace& face : design.faces())
+    for (std::size_t n = 0; n < face.names.size(); ++n) {
+      if (face.features[n] != id) continue;
+      ordered_json j{{"name", face.names[n]}, {"area", jsonNumber(face.area)}, {"centroid", vec(face.centroid)}};
+      if (face.normal) j["normal"] = vec(*face.normal);
+      ordered_json also = ordered_json::array();
+      for (std::size_t m = 0; m < face.names.size(); ++m)
+        if (m != n) also.push_back(face.names[m]);
+      if (!also.empty()) j["coincides_with"] = also;
+      list.push_back(j);
+    }
+  return list;
+}
+
 ordered_json featureJson(const session::Evaluation& e, kernel::FeatureId id, session::View view) {
   const kernel::Feature& f = e.model.feature(id);
   const Frame& frame = e.placement.frame(id);
@@ -61,6 +79,7 @@ ordered_json featureJson(const session::Evaluation& e, kernel::FeatureId id, ses
                                : kernel::worldBox(f, frame));
   j["adjustments"] =
       analysed ? adjustmentsJson(e, e.analysis.feature(id)) : ordered_json::array();
+  if (view == session::View::Design && e.design) j["faces"] = designFacesJson(*e.design, id);
   return j;
 }
 

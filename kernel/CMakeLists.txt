@@ -5,6 +5,7 @@ add_library(featc_kernel STATIC
   expression.cpp
   placement.cpp
   solid_occt.cpp
+  face_history_occt.cpp
   analysis_brep_occt.cpp
   analysis_brep_describe_occt.cpp
   cellular.cpp

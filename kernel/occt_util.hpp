@@ -13,6 +13,7 @@
 #include <BRepAlgoAPI_BuilderAlgo.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepAlgoAPI_Fuse.hxx>
+#include <BRepTools_History.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopLoc_Location.hxx>
@@ -27,11 +28,12 @@
 namespace featc::kernel {
 
 struct Solid::Impl {
-  TopoDS_Shape shape;  // null when there is no material
+  TopoDS_Shape shape;            // null when there is no material
+  std::vector<NamedFace> faces;  // a design solid's, by face index
 };
 
-inline Solid solidOf(TopoDS_Shape shape) {
-  return Solid(std::make_shared<const Solid::Impl>(Solid::Impl{std::move(shape)}));
+inline Solid solidOf(TopoDS_Shape shape, std::vector<NamedFace> faces = {}) {
+  return Solid(std::make_shared<const Solid::Impl>(Solid::Impl{std::move(shape), std::move(faces)}));
 }
 
 // Whether the shape has anything in it: a design solid's material, or an
@@ -94,10 +96,13 @@ std::optional<TopoDS_Shape> placedShape(const Feature& feature, const Frame& fra
 }
 
 // The result of a boolean or General Fuse that has run, or OCCT's account of
-// why it failed in `failure`.
-inline std::optional<TopoDS_Shape> booleanResult(BRepAlgoAPI_BuilderAlgo& operation,
-                                                 std::string& failure) {
-  if (operation.IsDone() && !operation.HasErrors()) return operation.Shape();
+// why it failed in `failure`; its history in `history` when asked for.
+inline std::optional<TopoDS_Shape> booleanResult(BRepAlgoAPI_BuilderAlgo& operation, std::string& failure,
+                                                 Handle(BRepTools_History)* history = nullptr) {
+  if (operation.IsDone() && !operation.HasErrors()) {
+    if (history) *history = operation.History();
+    return operation.Shape();
+  }
   std::ostringstream report;
   operation.DumpErrors(report);
   failure = report.str();
@@ -108,17 +113,16 @@ inline std::optional<TopoDS_Shape> booleanResult(BRepAlgoAPI_BuilderAlgo& operat
 }
 
 // `material` with `tool` fused in (`fuse`) or cut away, or OCCT's reason in
-// `failure`.
-inline std::optional<TopoDS_Shape> booleanOf(const TopoDS_Shape& material,
-                                             const TopoDS_Shape& tool, bool fuse,
-                                             std::string& failure) {
+// `failure`; the operation's history in `history` when asked for.
+inline std::optional<TopoDS_Shape> booleanOf(const TopoDS_Shape& material, const TopoDS_Shape& tool, bool fuse,
+                                             std::string& failure, Handle(BRepTools_History)* history = nullptr) {
   try {
     if (fuse) {
       BRepAlgoAPI_Fuse operation(material, tool);
-      return booleanResult(operation, failure);
+      return booleanResult(operation, failure, history);
     }
     BRepAlgoAPI_Cut operation(material, tool);
-    return booleanResult(operation, failure);
+    return booleanResult(operation, failure, history);
   } catch (const Standard_Failure& error) {
     failure = failureText(error);
   } catch (const std::exception& error) {

@@ -17,6 +17,21 @@
 
 namespace featc::kernel {
 
+// A face of the design BRep and the feature entities it comes from, followed
+// through every boolean and the same-domain merge by OCCT's history of each
+// operation (not by geometry). A name is `feature.entity` as the script
+// writes it (`rail_r.right`; a cylinder's lateral face is `side`), with
+// `#k` where one entity became several faces: parts numbered by descending
+// area, ties by centroid, so that a script always numbers them alike. Faces
+// that coincide (two coplanar faces merged into one) carry both names.
+struct NamedFace {
+  std::vector<std::string> names;
+  std::vector<FeatureId> features;  // the feature of each name
+  double area = 0;
+  Vec3 centroid{0, 0, 0};
+  std::optional<Vec3> normal;  // outward, where the face is planar
+};
+
 class Solid {
  public:
   struct Impl;  // defined in solid_occt.cpp
@@ -26,6 +41,9 @@ class Solid {
   double volume() const;
   double area() const;
   bool isEmpty() const;  // no material left, e.g. everything was cut away
+  // The named faces of a design solid, in the order of the boundary's face
+  // ids (triangulateBoundary); empty for other shapes.
+  const std::vector<NamedFace>& faces() const;
 
  private:
   std::shared_ptr<const Impl> impl_;

@@ -49,6 +49,7 @@
 #include <gp_Trsf.hxx>
 
 #include "base/atomic_file.hpp"
+#include "kernel/face_history.hpp"
 #include "kernel/occt_util.hpp"
 
 namespace featc::kernel {
@@ -76,12 +77,14 @@ TopoDS_Shape localShape(const Feature& feature) {
 }
 
 // Booleans leave a face split wherever an argument's face met it; merging the
-// coplanar pieces gives the faces a user would name. The merge is cosmetic, so
-// if OCCT fails at it the unmerged (valid) shape is kept.
-TopoDS_Shape withSameDomainFacesMerged(const TopoDS_Shape& shape) {
+// coplanar pieces gives the faces a user would name, and `names` follows the
+// merge. The merge is cosmetic, so if OCCT fails at it the unmerged (valid)
+// shape is kept.
+TopoDS_Shape withSameDomainFacesMerged(const TopoDS_Shape& shape, FaceHistory& names) {
   try {
     ShapeUpgrade_UnifySameDomain unify(shape, true, true, false);
     unify.Build();
+    names.follow(unify.History());
     return unify.Shape();
   } catch (const Standard_Failure&) {
     return shape;
@@ -333,6 +336,8 @@ double Solid::area() const {
 // only faces and edges, which still count as something to export.
 bool Solid::isEmpty() const { return !hasGeometry(impl_->shape); }
 
+const std::vector<NamedFace>& Solid::faces() const { return impl_->faces; }
+
 SolidResult makeFeatureSolid(const Feature& feature, const Frame& frame) {
   SolidResult result;
   auto shape = placedShape(feature, frame, [&] { return localShape(feature); }, result.diagnostics);
@@ -355,15 +360,18 @@ SolidResult buildDesignSolid(const Model& model, const Placement& placement) {
   if (result.diagnostics.hasErrors()) return result;
 
   TopoDS_Shape material;  // null while nothing is material
+  FaceHistory names;
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     const Feature& feature = model.features[i];
+    names.addFeature(FeatureId{static_cast<std::uint32_t>(i)}, placement.frames[i], shapes[i]);
     if (material.IsNull()) {
       // A subtractive feature with nothing before it to cut leaves nothing.
       if (feature.nature() == Nature::Additive) material = shapes[i];
       continue;
     }
     std::string failure;
-    auto next = booleanOf(material, shapes[i], feature.nature() == Nature::Additive, failure);
+    Handle(BRepTools_History) history;
+    auto next = booleanOf(material, shapes[i], feature.nature() == Nature::Additive, failure, &history);
     if (!next) {
       const char* operation = feature.nature() == Nature::Additive ? "fusing" : "cutting";
       result.diagnostics.error("geometry", feature.nameRange,
@@ -372,11 +380,16 @@ SolidResult buildDesignSolid(const Model& model, const Placement& placement) {
                                    " failed: " + failure);
       return result;
     }
+    names.follow(history);
     // Everything cut away: the next additive feature starts afresh.
     material = hasSolid(*next) ? *next : TopoDS_Shape();
   }
-  if (!material.IsNull()) material = withSameDomainFacesMerged(material);
-  result.solid = solidOf(material);
+  if (material.IsNull()) {
+    result.solid = solidOf(material);
+    return result;
+  }
+  material = withSameDomainFacesMerged(material, names);
+  result.solid = solidOf(material, names.namedFaces(material, model));
   return result;
 }
 

@@ -1,6 +1,6 @@
 featc_add_test_suite(featc_kernel_tests
   SOURCES test_expression.cpp test_model.cpp test_placement.cpp test_solid.cpp
-    test_cellular.cpp test_difference.cpp
+    test_cellular.cpp test_difference.cpp test_face_names.cpp
     test_analysis_brep.cpp
   LIBS featc_kernel)
 

@@ -1,0 +1,137 @@
+#include "kernel/face_history.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include <BRepAdaptor_Surface.hxx>
+#include <BRepGProp.hxx>
+#include <BRepGProp_Face.hxx>
+#include <BRepTools.hxx>
+#include <GProp_GProps.hxx>
+#include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopTools_ListOfShape.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Face.hxx>
+
+namespace featc::kernel {
+
+namespace {
+
+// The outward normal at the middle of the face's parameter range.
+gp_Vec outwardNormal(const TopoDS_Face& face) {
+  double u0, u1, v0, v1;
+  BRepTools::UVBounds(face, u0, u1, v0, v1);
+  gp_Pnt point;
+  gp_Vec normal;
+  BRepGProp_Face(face).Normal((u0 + u1) / 2, (v0 + v1) / 2, point, normal);
+  return normal;
+}
+
+// A planar face of a block or a cylinder is the entity its outward normal
+// names in the feature's local frame (LANGUAGE.md section 3); any other face
+// is a cylinder's lateral face.
+std::string entityOf(const TopoDS_Face& face, const Frame& frame) {
+  if (BRepAdaptor_Surface(face).GetType() != GeomAbs_Plane) return "side";
+  gp_Vec n = outwardNormal(face);
+  Vec3 local{0, 0, 0};  // the rotation transposed takes world to local
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) local[i] += frame.rotation[j][i] * n.Coord(j + 1);
+  int axis = 0;
+  for (int i = 1; i < 3; ++i)
+    if (std::abs(local[i]) > std::abs(local[axis])) axis = i;
+  static constexpr Entity kByAxis[3][2] = {
+      {Entity::Left, Entity::Right}, {Entity::Front, Entity::Back}, {Entity::Bottom, Entity::Top}};
+  return std::string(entityName(kByAxis[axis][local[axis] > 0 ? 1 : 0]));
+}
+
+struct Measured {
+  double area;
+  gp_Pnt centroid;
+};
+
+Measured measure(const TopoDS_Face& face) {
+  GProp_GProps properties;
+  BRepGProp::SurfaceProperties(face, properties);
+  return {properties.Mass(), properties.CentreOfMass()};
+}
+
+// Descending area; ties (within a millionth) by centroid, x then y then z.
+bool numberedBefore(const Measured& a, const Measured& b) {
+  double tolerance = 1e-6 * std::max(a.area, b.area);
+  if (std::abs(a.area - b.area) > tolerance) return a.area > b.area;
+  for (int i = 1; i <= 3; ++i)
+    if (std::abs(a.centroid.Coord(i) - b.centroid.Coord(i)) > 1e-9)
+      return a.centroid.Coord(i) < b.centroid.Coord(i);
+  return false;
+}
+
+}  // namespace
+
+void FaceHistory::addOrigins(OriginMap& map, const TopoDS_Shape& face, const std::vector<FaceOrigin>& origins) {
+  if (!map.IsBound(face)) map.Bind(face, {});
+  std::vector<FaceOrigin>& list = map.ChangeFind(face);
+  list.insert(list.end(), origins.begin(), origins.end());
+  std::sort(list.begin(), list.end());
+  list.erase(std::unique(list.begin(), list.end()), list.end());
+}
+
+void FaceHistory::addFeature(FeatureId id, const Frame& frame, const TopoDS_Shape& shape) {
+  for (TopExp_Explorer faces(shape, TopAbs_FACE); faces.More(); faces.Next()) {
+    const TopoDS_Face& face = TopoDS::Face(faces.Current());
+    addOrigins(origins_, face, {{id.v, entityOf(face, frame)}});
+  }
+}
+
+void FaceHistory::follow(const Handle(BRepTools_History) & history) {
+  if (history.IsNull()) return;
+  OriginMap next;
+  for (OriginMap::Iterator it(origins_); it.More(); it.Next()) {
+    const TopoDS_Shape& face = it.Key();
+    if (history->IsRemoved(face)) continue;
+    const TopTools_ListOfShape& images = history->Modified(face);
+    if (images.IsEmpty()) {
+      addOrigins(next, face, it.Value());
+      continue;
+    }
+    for (TopTools_ListOfShape::Iterator image(images); image.More(); image.Next())
+      if (image.Value().ShapeType() == TopAbs_FACE) addOrigins(next, image.Value(), it.Value());
+  }
+  origins_ = std::move(next);
+}
+
+std::vector<NamedFace> FaceHistory::namedFaces(const TopoDS_Shape& shape, const Model& model) const {
+  TopTools_IndexedMapOfShape faces;
+  TopExp::MapShapes(shape, TopAbs_FACE, faces);
+  std::vector<NamedFace> named(faces.Extent());
+  std::vector<Measured> measured;
+  std::map<FaceOrigin, std::vector<std::size_t>> facesOf;  // each origin's faces, to number parts
+  for (int f = 1; f <= faces.Extent(); ++f) {
+    const TopoDS_Face& face = TopoDS::Face(faces(f));
+    measured.push_back(measure(face));
+    NamedFace& n = named[f - 1];
+    n.area = measured.back().area;
+    n.centroid = {measured.back().centroid.X(), measured.back().centroid.Y(), measured.back().centroid.Z()};
+    if (BRepAdaptor_Surface(face).GetType() == GeomAbs_Plane) {
+      gp_Vec v = outwardNormal(face).Normalized();
+      n.normal = Vec3{v.X(), v.Y(), v.Z()};
+    }
+    if (const std::vector<FaceOrigin>* origins = origins_.Seek(face))
+      for (const FaceOrigin& o : *origins) facesOf[o].push_back(f - 1);
+  }
+  for (auto& [origin, list] : facesOf) {
+    std::sort(list.begin(), list.end(),
+              [&](std::size_t a, std::size_t b) { return numberedBefore(measured[a], measured[b]); });
+    std::string name = model.features[origin.feature].name + "." + origin.entity;
+    for (std::size_t part = 0; part < list.size(); ++part) {
+      NamedFace& n = named[list[part]];
+      n.names.push_back(list.size() == 1 ? name : name + "#" + std::to_string(part + 1));
+      n.features.push_back(FeatureId{origin.feature});
+    }
+  }
+  return named;
+}
+
+}  // namespace featc::kernel
