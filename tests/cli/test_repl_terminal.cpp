@@ -68,6 +68,13 @@ TEST_CASE("at a terminal Ctrl-D with unsaved edits asks as quit does", "[cli][re
   expectShown(terminal, "featc> ");
   terminal.type("params\n");
   expectShown(terminal, "t = 25\r\n");  // the session went on, with its edit
+  // Ctrl-C at the question is a no, too.
+  terminal.type(kCtrlD);
+  expectShown(terminal, "the edits are not saved; quit anyway? [y/N] ");
+  terminal.type(kCtrlC);
+  expectShown(terminal, "featc> ");
+  terminal.type("params\n");
+  expectShown(terminal, "t = 25\r\n");
   terminal.type("quit\n");
   expectShown(terminal, "the edits are not saved; quit anyway? [y/N] ");
   terminal.type("y\n");
