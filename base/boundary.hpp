@@ -29,7 +29,20 @@ struct BoundaryTriangulation {
   std::vector<Curve> curves;
   std::vector<std::uint32_t> corners;  // points at the ends of open curves, each once
   std::uint32_t faceCount = 0;
+  // Per design face, the names of the feature entities it comes from
+  // (kernel::NamedFace, `rail_r.right`); empty where the source names none.
+  std::vector<std::vector<std::string>> faceNames;
 };
+
+// How messages name design face `face`: by its names ("face rail_r.right",
+// "face head.left (shared with rail_l.left)"), else by its number.
+inline std::string faceLabel(const BoundaryTriangulation& b, std::uint32_t face) {
+  if (face >= b.faceNames.size() || b.faceNames[face].empty()) return "design face " + std::to_string(face);
+  const auto& names = b.faceNames[face];
+  std::string label = "face " + names[0];
+  for (std::size_t i = 1; i < names.size(); ++i) label += (i == 1 ? " (shared with " : ", ") + names[i];
+  return names.size() > 1 ? label + ")" : label;
+}
 
 // A boundary triangulation, or why there is none.
 struct BoundaryResult {

@@ -303,11 +303,12 @@ BoundaryResult triangulateBoundary(const Solid& solid, double deflection,
     TopTools_IndexedMapOfShape faces;
     TopExp::MapShapes(copy, TopAbs_FACE, faces);
     out.faceCount = static_cast<std::uint32_t>(faces.Extent());
+    for (const NamedFace& face : solid.faces()) out.faceNames.push_back(face.names);
     std::vector<std::vector<std::uint32_t>> faceNodes;
     for (int f = 1; f <= faces.Extent(); ++f) {
       faceNodes.push_back(addFace(TopoDS::Face(faces(f)), static_cast<std::uint32_t>(f - 1), merger, out));
       if (faceNodes.back().empty())
-        return {std::nullopt, "design face " + std::to_string(f - 1) + " could not be triangulated"};
+        return {std::nullopt, faceLabel(out, static_cast<std::uint32_t>(f - 1)) + " could not be triangulated"};
     }
     addCurves(copy, faces, faceNodes, out);
     return {std::move(out), ""};

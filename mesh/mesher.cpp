@@ -108,13 +108,14 @@ std::optional<MeshFailure> tooFine(const BoundaryTriangulation& b, double spacin
   if (worst) {
     const auto& [curve, loop] = *worst;
     MeshFailure failure{.code = MeshError::TooFine, .face = loop.face, .where = b.points[curve->points[0]]};
-    std::string what = "the hole of design face " + std::to_string(loop.face);
+    std::string what = "the hole in " + faceLabel(b, loop.face);
     if (loop.rod) {
       failure.feature = material.materialAt(loop.inside);
-      what = "the rod-like design face " + std::to_string(loop.face) + " of feature " + features[failure.feature->v].name;
+      bool named = loop.face < b.faceNames.size() && !b.faceNames[loop.face].empty();
+      what = "the rod-like " + faceLabel(b, loop.face) + (named ? "" : " of feature " + features[failure.feature->v].name);
     }
     failure.message = "the model is too fine for " + std::to_string(nodes) + " nodes: " + what +
-                      " is bounded by the closed model edge " + std::to_string(curve->edge) + " near " +
+                      " is bounded by a closed edge near " +
                       pointText(*failure.where) + ", " + formatNumber(loop.length, 3) +
                       " long, which needs a node spacing of at most " + formatNumber(most, 3) +
                       ", but the spacing is " + formatNumber(spacing, 3);
@@ -159,7 +160,7 @@ std::optional<MeshFailure> cuspCorner(const BoundaryTriangulation& b, const Mesh
       SubdomainId feature = material.materialAt(b.points[corner]);
       return MeshFailure{
           .code = MeshError::CuspCorner,
-          .message = "the model cannot be meshed: design face " + std::to_string(face) + " (feature " +
+          .message = "the model cannot be meshed: " + faceLabel(b, face) + " (feature " +
                      features[feature.v].name + ") narrows to a cusp of " +
                      formatNumber(angle * 180 / std::numbers::pi, 3) + " degrees at the corner " +
                      pointText(b.points[corner]) + " (two bodies touching tangentially)",
@@ -176,8 +177,9 @@ Vec3 centroidOf(const std::vector<Vec3>& p, const Triangle& t) { return (1.0 / 3
 
 // Thesis 4.4: a boundary triangle against the control mesh. Nothing when it
 // follows the model boundary, else why not.
-std::optional<MeshFailure> boundaryFault(BoundarySearch& search, const std::vector<Vec3>& points, const Triangle& f,
-                                         double spacing, const MeshOptions& options) {
+std::optional<MeshFailure> boundaryFault(const BoundaryTriangulation& boundary, BoundarySearch& search,
+                                         const std::vector<Vec3>& points, const Triangle& f, double spacing,
+                                         const MeshOptions& options) {
   double minCos = std::cos(options.boundaryAngle * std::numbers::pi / 180);
   Vec3 n = cross(points[f[1]] - points[f[0]], points[f[2]] - points[f[0]]);
   double len = norm(n);
@@ -186,7 +188,7 @@ std::optional<MeshFailure> boundaryFault(BoundarySearch& search, const std::vect
   bool turned = len == 0 || dot((1.0 / len) * n, b.normal) < minCos;
   if (!far && !turned) return std::nullopt;
   return MeshFailure{.code = MeshError::BoundaryNotRecovered,
-                     .message = "the mesh does not follow design face " + std::to_string(b.face) + " near " +
+                     .message = "the mesh does not follow " + faceLabel(boundary, b.face) + " near " +
                                 pointText(b.point) +
                                 (far ? ": a boundary triangle lies " + formatNumber(b.distance, 3) + " from it"
                                      : ": a boundary triangle there is turned away from it"),
@@ -206,13 +208,13 @@ std::optional<MeshFailure> checkBoundary(const Domain& domain, const std::vector
   BoundarySearch search(domain, spacing);
   bool passes = true;
   for (std::size_t i : mortonOrder(centroids, spacing))
-    if (boundaryFault(search, points, faces[i], spacing, options)) {
+    if (boundaryFault(domain.boundary(), search, points, faces[i], spacing, options)) {
       passes = false;
       break;
     }
   if (passes) return std::nullopt;
   for (const Triangle& f : faces)
-    if (auto fault = boundaryFault(search, points, f, spacing, options)) return fault;
+    if (auto fault = boundaryFault(domain.boundary(), search, points, f, spacing, options)) return fault;
   return std::nullopt;
 }
 
@@ -239,7 +241,7 @@ std::size_t peelFaultyBoundaryTets(const Domain& domain, TetMesh& mesh, TetNeigh
       const Tet& t = mesh.tets[i];
       if (allBoundary(t))
         for (int k = 0; k < 4 && keep[i]; ++k)
-          keep[i] = neighbours[i][k] != kNoNeighbour || !boundaryFault(search, mesh.points, tetFace(t, k), spacing, options);
+          keep[i] = neighbours[i][k] != kNoNeighbour || !boundaryFault(domain.boundary(), search, mesh.points, tetFace(t, k), spacing, options);
       if (keep[i]) kept.push_back(t);
     }
     if (kept.size() == mesh.tets.size()) break;

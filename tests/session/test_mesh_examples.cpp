@@ -174,8 +174,7 @@ TEST_CASE("table: thin legs ask for the node count that passes every check", "[m
   auto d = test::designOf(test::example("table"));
   auto coarse = test::meshOf(d, 15000);
   CHECK_FALSE(coarse.mesh);
-  CHECK_THAT(test::messageOf(coarse), Catch::Contains("too fine for 15000 nodes") && Catch::Contains("rod-like design face") &&
-                               Catch::Contains("of feature leg"));
+  CHECK_THAT(test::messageOf(coarse), Catch::Contains("too fine for 15000 nodes") && Catch::Contains("the rod-like face leg1.side is bounded by a closed edge near"));
   CHECK(coarse.stats.iterations.empty());
   REQUIRE(coarse.failure->nodes);
   std::size_t nodes = *coarse.failure->nodes;
@@ -196,13 +195,14 @@ TEST_CASE("table: above the hinted count, tets spanning the air where the stretc
   checkMesh(d, r);
 }
 
-TEST_CASE("a mesh that does not follow the model's boundary fails naming the design face, with a hint", "[mesh]") {
+TEST_CASE("a mesh that does not follow the model's boundary fails naming the face as the script does, with a hint",
+          "[mesh]") {
   // The bed's 20 mm boards at a spacing of about 25: too few nodes across a
   // board for its faces, which the analysis view meshes as plates instead.
   auto d = test::designOf(test::example("bed"));
   auto r = test::meshOf(d, 6476);
   CHECK_FALSE(r.mesh);
-  CHECK_THAT(test::messageOf(r), Catch::Contains("the mesh does not follow design face") && Catch::Contains(" near ("));
+  CHECK_THAT(test::messageOf(r), Catch::Contains("the mesh does not follow face rail_r.left near (880,"));
   CHECK(r.failure->code == mesh::MeshError::BoundaryNotRecovered);
   CHECK(r.failure->nodes == 12952u);
 }
