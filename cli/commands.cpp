@@ -49,7 +49,7 @@ double positiveArg(const std::string& flag, const std::string& text) {
 const std::vector<std::pair<std::string, std::string>> kUsages{
     {"check", "featc check FILE\n"},
     {"run",
-     "featc run FILE [--view design|analysis] [--json] [--set NAME=VALUE ...]\n"
+     "featc run FILE [--view design|analysis] [--json | --faces] [--set NAME=VALUE ...]\n"
      "                      [-o OUT.step|OUT.stl|OUT.brep]\n"
      "                      [--mesh [--solve] [-o OUT.inp] [-o OUT.vtu]]   (with --view analysis)\n"},
     {"mesh",
@@ -81,6 +81,7 @@ struct Options {
   std::string file;
   session::View view = session::View::Design;
   bool json = false;
+  bool faces = false;             // --faces: the design view's named faces
   std::vector<std::string> sets;  // NAME=VALUE, as given
   std::vector<std::string> outputs;  // -o OUT.step|.stl|.brep, each written
   bool mesh = false;                  // --mesh: the analysis view's CalculiX deck
@@ -103,6 +104,8 @@ Options parseOptions(const std::vector<std::string>& args) {
       o.view = viewNamed(a.value());
     } else if (isRun && a.is("--json")) {
       o.json = true;
+    } else if (isRun && a.is("--faces")) {
+      o.faces = true;
     } else if (isRun && a.is("--set")) {
       o.sets.push_back(a.value());
     } else if (isRun && a.is("-o")) {
@@ -130,6 +133,9 @@ Options parseOptions(const std::vector<std::string>& args) {
     throw UsageError{"--solve, -o OUT.inp and -o OUT.vtu go with --mesh"};
   if (o.solve.vtu && !o.solve.solve) throw UsageError{"-o OUT.vtu holds results: it needs --solve"};
   if (o.mesh && o.view != session::View::Analysis) throw UsageError{"--mesh meshes the analysis view: add --view analysis"};
+  if (o.faces && o.view != session::View::Design)
+    throw UsageError{"--faces lists the design view's faces; the analysis view's are not named yet"};
+  if (o.faces && o.json) throw UsageError{"--faces is for the text report: --json lists each feature's faces"};
   return o;
 }
 
@@ -190,6 +196,7 @@ int run(const Options& o, std::ostream& out, std::ostream& err) {
     out << jsonReport(e, o.view);
   if (diagnostics.hasErrors()) return kExitScriptError;
   if (!o.json) out << textReport(e, o.view);
+  if (o.faces && e.design) out << facesReport(*e.design, e.model.units);
   for (const std::string& output : o.outputs) {
     if (auto omitted = session::exportOmissions(e, o.view, output)) err << "featc: warning: " << *omitted << "\n";
     if (auto problem = session::exportView(e, o.view, output)) {

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -138,6 +139,20 @@ std::string textReport(const session::Evaluation& e, session::View view, Values 
     out << "\nvolume " << formatValue(shape->volume()) << " " << units << "^3, area "
         << formatValue(shape->area()) << " " << units << "^2\n";
   return out.str();
+}
+
+std::string facesReport(const kernel::Solid& design, kernel::Units units) {
+  std::string u(kernel::unitsName(units));
+  std::vector<std::vector<std::string>> rows;
+  for (const kernel::NamedFace& face : design.faces()) {
+    std::string names = face.names.empty() ? "(unnamed)" : face.names[0];
+    for (std::size_t i = 1; i < face.names.size(); ++i) names += (i == 1 ? " = " : ", ") + face.names[i];
+    rows.push_back({names, formatValue(face.area), formatPoint(face.centroid),
+                    face.normal ? formatPoint(*face.normal) : "curved"});
+  }
+  std::sort(rows.begin(), rows.end());
+  rows.insert(rows.begin(), {"face", "area (" + u + "^2)", "centroid", "normal"});
+  return "\nfaces of the design view\n" + formatTable(rows);
 }
 
 }  // namespace featc::cli

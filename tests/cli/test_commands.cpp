@@ -238,3 +238,12 @@ TEST_CASE("the design view is shown and exported when only the analysis view has
   CHECK(check.code == 1);
   CHECK(check.err.find("error: conflicting adjustments of 'a.top'") != std::string::npos);
 }
+
+TEST_CASE("featc run --faces lists the design view's faces by the script's names", "[cli]") {
+  auto r = runCli({"run", std::string(FEATC_SOURCE_DIR) + "/examples/bed.feat", "--faces"});
+  REQUIRE(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("faces of the design view") &&
+                        Catch::Contains("head.left = rail_l.left, foot.left          410000       (0, 1000, 248.902439)") &&
+                        Catch::Contains("head.back#2                                 135000") &&
+                        Catch::Contains("rail_r.left                                 352800       (880, 1000, 260)          (-1, 0, 0)"));
+}
