@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Installs every Debian package featc needs to build, test and run. Idempotent:
 # already-installed packages are left alone, and apt's lists are refreshed only
-# when a package is missing. `--tools` adds what the fuzz target (clang with
-# libFuzzer) and the benchmarks (hyperfine) use; CI needs neither.
+# when a package is missing. Flags add what some checks need, never what a
+# build needs:
+#   --tests  clang and its libFuzzer runtime, for the fuzz targets
+#            (scripts/fuzz.sh; CI installs them after the README's commands)
+#   --bench  hyperfine, which the benchmarks' tables use (not in CI)
 set -euo pipefail
 
 packages=(
@@ -19,9 +22,13 @@ packages=(
   calculix-ccx
   python3
 )
-if [ "${1:-}" = "--tools" ]; then
-  packages+=(clang libclang-rt-14-dev hyperfine)
-fi
+for flag in "$@"; do
+  case "$flag" in
+    --tests) packages+=(clang libclang-rt-14-dev) ;;
+    --bench) packages+=(hyperfine) ;;
+    *) echo "setup: unknown flag '$flag' (--tests, --bench)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do
