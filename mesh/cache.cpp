@@ -245,10 +245,17 @@ std::optional<std::string> writeMeshCache(const MeshCache& cache, const std::str
 std::variant<MeshCache, std::string> readMeshCache(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return "there is no mesh cache '" + path + "'";
+  auto read = readMeshCache(in);
+  if (auto* problem = std::get_if<std::string>(&read))
+    return "the mesh cache '" + path + "' cannot be used: " + *problem;
+  return read;
+}
+
+std::variant<MeshCache, std::string> readMeshCache(std::istream& in) {
   try {
     return readCache(in);
   } catch (const Damaged& damage) {
-    return "the mesh cache '" + path + "' cannot be used: " + damage.what();
+    return damage.what();
   }
 }
 

@@ -5,6 +5,7 @@
 // magic line and a version; written through a temporary file and a rename.
 #pragma once
 
+#include <istream>
 #include <optional>
 #include <string>
 #include <variant>
@@ -34,5 +35,9 @@ std::optional<std::string> writeMeshCache(const MeshCache& cache, const std::str
 
 // The cache, or why it cannot be used (missing, another version, damaged).
 std::variant<MeshCache, std::string> readMeshCache(const std::string& path);
+
+// The cache whose bytes `in` holds, or why it cannot be used (another
+// version, damaged): what the file reader reads, without the file.
+std::variant<MeshCache, std::string> readMeshCache(std::istream& in);
 
 }  // namespace featc::mesh

@@ -144,11 +144,17 @@ std::optional<FrdResults> readFrd(const std::string& path, std::string& error) {
     error = "cannot read '" + path + "'";
     return std::nullopt;
   }
+  auto results = readFrd(in, error);
+  if (!results) error = "'" + path + "' is not a CalculiX result file as expected: " + error;
+  return results;
+}
+
+std::optional<FrdResults> readFrd(std::istream& in, std::string& error) {
   FrdResults r;
   std::string problem = FrdReader(in, r).read();
   if (problem.empty() && r.displacement.empty()) problem = "it has no displacements (DISP)";
   if (!problem.empty()) {
-    error = "'" + path + "' is not a CalculiX result file as expected: " + problem;
+    error = problem;
     return std::nullopt;
   }
   return r;

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <istream>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -34,6 +35,10 @@ struct FrdResults {
 // The last DISP and STRESS blocks of an .frd file; nullopt with `error` set
 // when the file cannot be read or is not what CalculiX writes.
 std::optional<FrdResults> readFrd(const std::string& path, std::string& error);
+
+// The same of an .frd's text in `in`, with `error` set to what is wrong
+// (without the file's name) when it is not what CalculiX writes.
+std::optional<FrdResults> readFrd(std::istream& in, std::string& error);
 
 double vonMises(const std::array<double, 6>& s);
 
