@@ -61,6 +61,7 @@ class FrdReader {
       }
     }
     if (r_.nodeNumbers.empty()) return "it has no nodes";
+    if (auto problem = checkElementNodes()) return *problem;
     return "";
   }
 
@@ -74,7 +75,10 @@ class FrdReader {
 
   std::string at() const { return "line " + std::to_string(lineNumber_); }
 
+  // The nodes, before any results: a result block holds a value for each
+  // node read before it.
   std::optional<std::string> readNodes() {
+    if (!r_.displacement.empty() || !r_.stress.empty()) return "nodes follow results at " + at();
     std::string line;
     while (next(line) && !isRecord(line, " -3")) {
       auto number = recordNumber(line);
@@ -90,17 +94,26 @@ class FrdReader {
   std::optional<std::string> readElements() {
     std::string line;
     while (next(line) && !isRecord(line, " -3")) {
-      std::istringstream words(line.substr(3));
-      if (isRecord(line, " -1")) {
+      bool element = isRecord(line, " -1"), nodes = isRecord(line, " -2") && !r_.elements.empty();
+      if (!element && !nodes) return "an element record is malformed at " + at();
+      std::istringstream words(line.substr(3));  // after the record's key
+      if (element) {
         FrdElement e;
         if (!(words >> e.number >> e.type)) return "an element record is malformed at " + at();
         r_.elements.push_back(e);
-      } else if (isRecord(line, " -2") && !r_.elements.empty()) {
-        for (std::uint32_t n; words >> n;) r_.elements.back().nodes.push_back(n);
       } else {
-        return "an element record is malformed at " + at();
+        for (std::uint32_t n; words >> n;) r_.elements.back().nodes.push_back(n);
       }
     }
+    return std::nullopt;
+  }
+
+  // Every element's nodes among the nodes, which the results VTU looks up.
+  std::optional<std::string> checkElementNodes() const {
+    for (const FrdElement& e : r_.elements)
+      for (std::uint32_t n : e.nodes)
+        if (!r_.nodeIndex.count(n))
+          return "element " + std::to_string(e.number) + " names node " + std::to_string(n) + ", which it does not list";
     return std::nullopt;
   }
 

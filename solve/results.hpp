@@ -27,7 +27,7 @@ struct FrdResults {
   std::vector<std::uint32_t> nodeNumbers;
   std::vector<Vec3> points;  // per node, as nodeNumbers
   std::unordered_map<std::uint32_t, std::size_t> nodeIndex;  // node number -> index
-  std::vector<FrdElement> elements;
+  std::vector<FrdElement> elements;  // each naming nodes of nodeNumbers only
   std::vector<Vec3> displacement;       // per node; empty without a DISP block
   std::vector<std::array<double, 6>> stress;  // per node: xx yy zz xy yz zx; empty without STRESS
 };

@@ -96,6 +96,22 @@ TEST_CASE("the .frd reader cuts fields by column and finds each feature's larges
   CHECK(error == "cannot read '" + dir.file("none.frd") + "'");
 }
 
+// Inputs fuzz_frd found (tests/fuzz/README.md), each refused with what is
+// wrong: the first escaped readFrd as std::out_of_range, the second made
+// writeResultsVtu throw, the third left the later nodes without a
+// displacement, which featureResults would read past the end of.
+TEST_CASE("an .frd that CalculiX would not write is refused with a reason", "[solve]") {
+  auto errorOf = [](const std::string& name) {
+    std::string error;
+    auto frd = solve::readFrd(std::string(FEATC_SOURCE_DIR) + "/tests/data/frd/" + name, error);
+    CHECK_FALSE(frd);
+    return error;
+  };
+  CHECK_THAT(errorOf("short_line.frd"), Catch::EndsWith("an element record is malformed at line 2"));
+  CHECK_THAT(errorOf("unknown_node.frd"), Catch::EndsWith("element 4 names node 3, which it does not list"));
+  CHECK_THAT(errorOf("nodes_after_results.frd"), Catch::EndsWith("nodes follow results at line 6"));
+}
+
 TEST_CASE("the results VTU orders a quadratic wedge's nodes as VTK does", "[solve]") {
   TempDir dir("featc_frd");
   std::ofstream(dir.file("w.frd")) << wedgeFrd();
