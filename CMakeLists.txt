@@ -8,11 +8,21 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
-option(FEATC_FUZZ "Build the parser fuzz target (needs clang with libFuzzer)" OFF)
+option(FEATC_FUZZ "Build the fuzz targets only (needs clang with libFuzzer)" OFF)
+option(FEATC_SANITIZE "Build with AddressSanitizer, UBSan and libstdc++'s assertions" OFF)
 
 # Designated initializers leave the members they skip at their defaults, as
 # meant: GCC 12's -Wmissing-field-initializers warns about each of them.
 set(FEATC_WARNINGS -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+
+# The sanitizer build (scripts/sanitize.sh, docs/testing.md): every target,
+# our code only (the system's libraries are not rebuilt). Any finding ends
+# the process, so that a test fails on it.
+if(FEATC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+                      -D_GLIBCXX_ASSERTIONS)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # featc_module_headers(TARGET DIR): the module's headers are included by
 # their path from the project root (#include "mesh/domain.hpp"), through an

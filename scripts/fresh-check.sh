@@ -2,8 +2,10 @@
 # Proves the README's two commands on a fresh Debian 12 machine: makes a
 # minimal bookworm root with debootstrap (plus git, ca-certificates and sudo),
 # clones this checkout's HEAD into it, and runs the two commands there exactly
-# as the README gives them. Prints each command's exit code, the test summary
-# and the time of each part; exits non-zero when either command fails.
+# as the README gives them. Then, in the same root, the checks a user does not
+# run: the test packages, the sanitizer build and its tests, and each fuzz
+# target for a bounded time. Prints each command's exit code, the test
+# summaries and the time of each part; exits non-zero when any command fails.
 # This is CI's test run (.ci/run). Needs root and Debian's debootstrap.
 #
 # The root reaches only the Debian mirror the host's apt uses. Between runs
@@ -18,6 +20,9 @@ root="$work/root"
 
 readme_main='bash scripts/build.sh && build/cli/featc run examples/bed.feat --view analysis'
 readme_tests='bash scripts/test.sh'
+# Seconds each fuzz target runs for.
+fuzz_seconds=60
+checks="bash scripts/setup.sh --tests && bash scripts/sanitize.sh && bash scripts/fuzz.sh $fuzz_seconds"
 
 die() { echo "fresh-check: $*" >&2; exit 2; }
 
@@ -95,15 +100,15 @@ commit="$(git -C "$root/root/featc" describe --always)"
 root_seconds=$SECONDS
 echo "fresh-check: root ready in ${root_seconds} s; featc at $commit"
 
-# Runs one README command in the root, as root at a login shell would, with
-# only CI's flag carried over from the host's environment.
+# Runs one command in the root, as root at a login shell would, with only
+# CI's flag carried over from the host's environment.
 run_in_root() {
   chroot "$root" /usr/bin/env -i HOME=/root TERM=dumb LANG=C.UTF-8 CI="${CI:-}" \
     PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \
     bash -c "cd /root/featc && $1"
 }
 
-# The seconds of the last "WHAT ... in N s" line that setup.sh or build.sh printed.
+# The seconds of the last "WHAT ... in N s" line that a script printed.
 seconds_of() { sed -n "s|^$1.* in \([0-9]*\) s$|\1|p" "$2" | tail -n1; }
 
 echo "fresh-check: \$ $readme_main"
@@ -118,7 +123,15 @@ tests_rc=0
 run_in_root "$readme_tests" 2>&1 | tee "$work/tests.log" || tests_rc=$?
 tests_seconds=$SECONDS
 
-summary="$(grep -E 'tests passed|tests failed' "$work/tests.log" | tail -n1 || true)"
+echo "fresh-check: \$ $checks"
+SECONDS=0
+checks_rc=0
+run_in_root "$checks" 2>&1 | tee "$work/checks.log" || checks_rc=$?
+checks_seconds=$SECONDS
+
+summary_of() { grep -E 'tests passed|tests failed' "$1" | tail -n1 || true; }
+summary="$(summary_of "$work/tests.log")"
+sanitized="$(summary_of "$work/checks.log")"
 echo
 echo "fresh-check: featc $commit on a fresh Debian 12 root"
 echo "  root (debootstrap, clone):   ${root_seconds} s"
@@ -126,5 +139,12 @@ echo "  set-up (apt):                $(seconds_of 'setup: installed' "$work/main
 echo "  build:                       $(seconds_of 'build: build/ up to date' "$work/main.log") s"
 echo "  README main command:         exit ${main_rc}, ${main_seconds} s"
 echo "  README test command:         exit ${tests_rc}, ${tests_seconds} s: ${summary:-no test summary}"
-echo "  logs:                        $work/{debootstrap,main,tests}.log"
-[ "$main_rc" -eq 0 ] && [ "$tests_rc" -eq 0 ]
+echo "  test packages (apt):         $(seconds_of 'setup: installed' "$work/checks.log") s"
+echo "  sanitizer build:             $(seconds_of 'sanitize: build-asan/ up to date' "$work/checks.log") s"
+echo "  sanitizer tests:             $(seconds_of 'sanitize: tests run' "$work/checks.log") s: ${sanitized:-no test summary}"
+echo "  fuzz build:                  $(seconds_of 'fuzz: fuzz-build/ up to date' "$work/checks.log") s"
+echo "  fuzzing, ${fuzz_seconds} s a target:    $(seconds_of 'fuzz: .* targets fuzzed' "$work/checks.log") s"
+sed -n 's/^fuzz: \(fuzz_[a-z_]*: .*\)/    \1/p' "$work/checks.log"
+echo "  checks:                      exit ${checks_rc}, ${checks_seconds} s"
+echo "  logs:                        $work/{debootstrap,main,tests,checks}.log"
+[ "$main_rc" -eq 0 ] && [ "$tests_rc" -eq 0 ] && [ "$checks_rc" -eq 0 ]

@@ -1,6 +1,10 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
+# The Catch2 test spec that chooses which test cases CTest runs: all of them
+# unless set (the sanitizer build leaves out the [slow] ones: "~[slow]").
+set(FEATC_TEST_SPEC "" CACHE STRING "Catch2 test spec of the test cases CTest runs (empty: all)")
+
 add_library(featc_test_main OBJECT main.cpp)
 target_link_libraries(featc_test_main PUBLIC Catch2::Catch2)
 
@@ -15,7 +19,7 @@ function(featc_add_test_suite name)
   target_compile_definitions(${name} PRIVATE
     FEATC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FEATC_BINARY="$<TARGET_FILE:featc>")
-  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  catch_discover_tests(${name} TEST_SPEC ${FEATC_TEST_SPEC} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
 
 add_subdirectory(base)
