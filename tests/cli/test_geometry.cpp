@@ -19,8 +19,11 @@ namespace {
 session::Evaluation evaluateText(const std::string& text) {
   auto e = session::evaluateScript(test::source(text), {});
   INFO(text);
-  for (const auto& d : session::diagnosticsOf(e, session::View::Analysis).all()) UNSCOPED_INFO(d.message);
-  REQUIRE_FALSE(session::diagnosticsOf(e, session::View::Analysis).hasErrors());
+  // A local: diagnosticsOf returns by value, and a range-for over the
+  // temporary's all() would read a destroyed vector.
+  auto diagnostics = session::diagnosticsOf(e, session::View::Analysis);
+  for (const auto& d : diagnostics.all()) UNSCOPED_INFO(d.message);
+  REQUIRE_FALSE(diagnostics.hasErrors());
   REQUIRE(e.design);
   return e;
 }

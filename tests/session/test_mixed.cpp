@@ -31,9 +31,12 @@ namespace {
 session::Evaluation evaluationOf(const std::string& text) {
   auto e = session::evaluateScript(test::source(text), {.overrides = {}, .buildGeometry = false});
   std::string messages;
-  for (const auto& d : session::diagnosticsOf(e, session::View::Analysis).all()) messages += d.message + "\n";
+  // A local: diagnosticsOf returns by value, and a range-for over the
+  // temporary's all() would read a destroyed vector.
+  auto diagnostics = session::diagnosticsOf(e, session::View::Analysis);
+  for (const auto& d : diagnostics.all()) messages += d.message + "\n";
   INFO(messages);
-  REQUIRE_FALSE(session::diagnosticsOf(e, session::View::Analysis).hasErrors());
+  REQUIRE_FALSE(diagnostics.hasErrors());
   REQUIRE(e.analysed);
   return e;
 }
