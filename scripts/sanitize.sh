@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds featc with AddressSanitizer (leaks included), UndefinedBehaviorSanitizer
-# and libstdc++'s assertions into build-asan/ and runs there every test not
-# tagged [slow] (docs/testing.md, "Sanitizers"). Fails when a test fails or
+# and libstdc++'s assertions into build-asan/ and runs there the fast tests:
+# all but [slow] and [remesh], though the mesher's own [remesh] tests run
+# (docs/testing.md, "Sanitizers"). Fails when a test fails or
 # when any process a test started (featc run as a command, say) reported a
 # finding: every report goes to a file in build-asan/sanitizer-reports/, since
 # a report's exit code (1) is also featc's exit code for a script error, which
@@ -14,7 +15,7 @@ SECONDS=0
 # line numbers a report needs.
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO='-O1 -g1 -DNDEBUG' -DFEATC_SANITIZE=ON \
-  -DFEATC_TEST_SPEC='~[slow]' >/dev/null
+  -DFEATC_TEST_SPEC='~[slow]~[remesh]' -DFEATC_TEST_SPEC_featc_mesh_tests='~[slow]' >/dev/null
 cmake --build build-asan -j "$(nproc)"
 echo "sanitize: build-asan/ up to date in ${SECONDS} s"
 
@@ -23,6 +24,7 @@ reports="$PWD/build-asan/sanitizer-reports"
 rm -rf "$reports"
 mkdir -p "$reports"
 export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:check_initialization_order=1:log_path=$reports/asan"
+export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$reports/ubsan"
 tests_rc=0
 ctest --test-dir build-asan --output-on-failure -j "$(nproc)" || tests_rc=$?

@@ -2,7 +2,8 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 
 # The Catch2 test spec that chooses which test cases CTest runs: all of them
-# unless set (the sanitizer build leaves out the [slow] ones: "~[slow]").
+# unless set. FEATC_TEST_SPEC_<suite> (FEATC_TEST_SPEC_featc_mesh_tests, say)
+# sets it for one suite. The sanitizer build (scripts/sanitize.sh) uses both.
 set(FEATC_TEST_SPEC "" CACHE STRING "Catch2 test spec of the test cases CTest runs (empty: all)")
 
 add_library(featc_test_main OBJECT main.cpp)
@@ -19,7 +20,11 @@ function(featc_add_test_suite name)
   target_compile_definitions(${name} PRIVATE
     FEATC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FEATC_BINARY="$<TARGET_FILE:featc>")
-  catch_discover_tests(${name} TEST_SPEC ${FEATC_TEST_SPEC} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set(spec "${FEATC_TEST_SPEC}")
+  if(DEFINED FEATC_TEST_SPEC_${name})
+    set(spec "${FEATC_TEST_SPEC_${name}}")
+  endif()
+  catch_discover_tests(${name} TEST_SPEC ${spec} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
 
 add_subdirectory(base)
