@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <istream>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -26,7 +27,7 @@ struct FrdResults {
   std::vector<std::uint32_t> nodeNumbers;
   std::vector<Vec3> points;  // per node, as nodeNumbers
   std::unordered_map<std::uint32_t, std::size_t> nodeIndex;  // node number -> index
-  std::vector<FrdElement> elements;
+  std::vector<FrdElement> elements;  // each naming nodes of nodeNumbers only
   std::vector<Vec3> displacement;       // per node; empty without a DISP block
   std::vector<std::array<double, 6>> stress;  // per node: xx yy zz xy yz zx; empty without STRESS
 };
@@ -34,6 +35,10 @@ struct FrdResults {
 // The last DISP and STRESS blocks of an .frd file; nullopt with `error` set
 // when the file cannot be read or is not what CalculiX writes.
 std::optional<FrdResults> readFrd(const std::string& path, std::string& error);
+
+// The same of an .frd's text in `in`, with `error` set to what is wrong
+// (without the file's name) when it is not what CalculiX writes.
+std::optional<FrdResults> readFrd(std::istream& in, std::string& error);
 
 double vonMises(const std::array<double, 6>& s);
 
