@@ -265,28 +265,20 @@ std::vector<Step> Session::stepsTo(const Edits& edits) const {
 
 // Each state in the history parsed when it was made, and is entered as it
 // was, errors and all: undo goes back to a script opened with errors too.
-std::optional<std::vector<Step>> Session::undo() {
-  if (undo_.empty()) return std::nullopt;
-  Diagnostics ignored;
-  auto e = evaluateEdits(script_, undo_.back().edits, ignored);
-  if (!e) return std::nullopt;
-  auto steps = stepsTo(undo_.back().edits);
-  redo_.push_back(leave());
-  State state = std::move(undo_.back());
-  undo_.pop_back();
-  enter(std::move(state), std::move(*e));
-  return steps;
-}
+std::optional<std::vector<Step>> Session::undo() { return stepInto(undo_, redo_); }
 
-std::optional<std::vector<Step>> Session::redo() {
-  if (redo_.empty()) return std::nullopt;
+std::optional<std::vector<Step>> Session::redo() { return stepInto(redo_, undo_); }
+
+// Enters the last state of `from`, keeping the current one in `to`.
+std::optional<std::vector<Step>> Session::stepInto(std::vector<State>& from, std::vector<State>& to) {
+  if (from.empty()) return std::nullopt;
   Diagnostics ignored;
-  auto e = evaluateEdits(script_, redo_.back().edits, ignored);
+  auto e = evaluateEdits(script_, from.back().edits, ignored);
   if (!e) return std::nullopt;
-  auto steps = stepsTo(redo_.back().edits);
-  undo_.push_back(leave());
-  State state = std::move(redo_.back());
-  redo_.pop_back();
+  auto steps = stepsTo(from.back().edits);
+  to.push_back(leave());
+  State state = std::move(from.back());
+  from.pop_back();
   enter(std::move(state), std::move(*e));
   return steps;
 }

@@ -249,6 +249,7 @@ class Session {
     Remeshable mesh;
   };
   State leave() const;
+  std::optional<std::vector<Step>> stepInto(std::vector<State>& from, std::vector<State>& to);
   void enter(State state, Evaluation evaluation);
   void forgetOldMeshes();
 
