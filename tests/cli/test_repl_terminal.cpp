@@ -46,6 +46,9 @@ TEST_CASE("at a terminal Ctrl-C cancels the line being typed, not the session", 
   test::Terminal terminal({"repl", copyOfExample(dir, "bed.feat")}, dir.path.string());
   expectShown(terminal, "featc> ");
   terminal.type("set t = 99");
+  // Echoed, so readline has read it: a Ctrl-C the terminal turns into a
+  // signal first would leave the keys for the next line.
+  expectShown(terminal, "set t = 99");
   terminal.type(kCtrlC);
   expectShown(terminal, "featc> ");
   terminal.type("params\n");
@@ -68,6 +71,9 @@ TEST_CASE("at a terminal Ctrl-D with unsaved edits asks as quit does", "[cli][re
   expectShown(terminal, "featc> ");
   terminal.type("params\n");
   expectShown(terminal, "t = 25\r\n");  // the session went on, with its edit
+  // A Ctrl-D typed before readline takes the terminal again would be the
+  // line discipline's end of file, which readline never sees.
+  expectShown(terminal, "featc> ");
   // Ctrl-C at the question is a no, too.
   terminal.type(kCtrlD);
   expectShown(terminal, "the edits are not saved; quit anyway? [y/N] ");
