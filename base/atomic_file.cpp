@@ -42,8 +42,10 @@ std::optional<std::string> syncFile(const std::string& path) {
 
 std::optional<std::string> writeThroughTemporary(
     const std::string& path, const std::function<std::optional<std::string>(const std::string&)>& write) {
-  auto cannot = [&](const std::string& why) { return "cannot write '" + path + "': " + why; };
   fs::path target = realTarget(path);
+  // Through a link, the file written is named too.
+  std::string named = "'" + path + "'" + (target != fs::path(path) ? " (a link to '" + target.string() + "')" : "");
+  auto cannot = [&](const std::string& why) { return "cannot write " + named + ": " + why; };
   struct stat existing {};
   bool exists = ::stat(target.c_str(), &existing) == 0;
   // A file without write permission is kept as it is, whoever runs featc.

@@ -61,6 +61,13 @@ TEST_CASE("a read-only file is refused and left as it was, whoever writes", "[ba
   REQUIRE(problem);
   CHECK(*problem == "cannot write '" + path + "': it is read-only");
   CHECK(readFile(path) == "kept\n");
+  // Through a link, the message names the file behind it.
+  std::string link = dir.file("link.feat");
+  fs::create_symlink("kept.feat", link);
+  auto throughLink = writeText(link, "lost\n");
+  REQUIRE(throughLink);
+  CHECK(*throughLink == "cannot write '" + link + "' (a link to '" + path + "'): it is read-only");
+  CHECK(readFile(path) == "kept\n");
   fs::permissions(path, fs::perms::owner_write, fs::perm_options::add);
 }
 

@@ -171,7 +171,7 @@ const std::vector<BadInput>& badInputs() {
 
       {"-o through a symlink onto a read-only file",
        {script(kBlock), {"kept.step", "not featc's\n", File::Kind::ReadOnly}, {"link.step", "kept.step", File::Kind::Symlink}},
-       "run s.feat -o link.step", 1, "cannot write 'link.step': it is read-only"},
+       "run s.feat -o link.step", 1, "cannot write 'link.step' (a link to 'kept.step'): it is read-only"},
       {"a failed solve keeps its deck and removes an earlier solve's results",
        {{"cube.feat", "block cube(width = 10, length = 10, height = 10);\nanalysis { material m(E = 1000, nu = 0.3); "
                       "use m; fix cube.left;\n  load cube.right force (1, 0, 0); mesh size 5; }\n"},
