@@ -255,7 +255,7 @@ TEST_CASE("every bad input ends with its exit code and says what is wrong, chang
       std::ofstream(inputFile, std::ios::binary) << c.input;
     }
     auto before = snapshot(dir.path, c.mayChange);
-    auto run = featc::test::runFeatcProcess(dir.path, c.args, inputFile, c.environment);
+    auto run = featc::test::runFeatcProcess(dir.path, c.args, {.inputFile = inputFile, .environment = c.environment});
     INFO(c.what << ": featc " << c.args << "\n" << run.text.substr(0, 2000));
     CHECK(run.code == c.exitCode);
     CHECK(run.text.find(c.phrase) != std::string::npos);

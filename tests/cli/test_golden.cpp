@@ -1,14 +1,13 @@
 // Golden tests: the real featc over examples/ and tests/golden/errors/, its
 // output against the *.expected files that tests/golden/bless.sh writes.
-#include <sys/wait.h>
-
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+
+#include "tests/support/process.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -17,22 +16,9 @@ namespace {
 
 const fs::path kSource = FEATC_SOURCE_DIR;
 
-struct Output {
-  int code;
-  std::string text;
-};
-
 // Runs featc from the source directory, so that paths print as in the README.
-Output featc(const std::string& args, bool withStderr) {
-  std::string command = "cd '" + kSource.string() + "' && '" FEATC_BINARY "' " + args +
-                        (withStderr ? " 2>&1" : " 2>/dev/null");
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe);
-  std::string text;
-  char buffer[4096];
-  while (std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) text.append(buffer, n);
-  int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text};
+featc::test::ProcessOutput runFromSource(const std::string& args, bool withStderr, const std::string& input = "") {
+  return featc::test::runFeatcProcess(kSource, args, {.inputFile = input, .withStderr = withStderr});
 }
 
 std::string readFile(const fs::path& path) {
@@ -84,7 +70,7 @@ TEST_CASE("every example's --json output matches its golden file", "[cli][golden
   for (const auto& example : examples) {
     for (const std::string view : {"design", "analysis"}) {
       std::string name = example.stem().string() + "." + view + ".json";
-      auto out = featc("run examples/" + example.filename().string() + " --view " + view + " --json",
+      auto out = runFromSource("run examples/" + example.filename().string() + " --view " + view + " --json",
                        false);
       INFO(name);
       REQUIRE(out.code == 0);
@@ -99,7 +85,7 @@ TEST_CASE("every error case prints its golden diagnostics", "[cli][golden]") {
   REQUIRE(cases.size() >= 5);
   for (const auto& script : cases) {
     auto relative = fs::relative(script, kSource).string();
-    auto out = featc("check " + relative, true);
+    auto out = runFromSource("check " + relative, true);
     INFO(relative);
     std::string actual = out.text + "exit: " + std::to_string(out.code) + "\n";
     CHECK(actual == readFile(fs::path(script).replace_extension(".expected")));
@@ -107,7 +93,7 @@ TEST_CASE("every error case prints its golden diagnostics", "[cli][golden]") {
 }
 
 TEST_CASE("featc repl remeshes after an edit, driven through standard input", "[cli][golden][remesh]") {
-  auto out = featc("repl examples/rib.feat < tests/golden/repl/rib_remesh.txt", true);
+  auto out = runFromSource("repl examples/rib.feat", true, "tests/golden/repl/rib_remesh.txt");
   CHECK(out.code == 0);
   INFO(out.text);
   CHECK_THAT(out.text, Catch::StartsWith("examples/rib.feat: ") && Catch::Contains("rib_h = 20\nremeshed: ") &&
@@ -116,7 +102,7 @@ TEST_CASE("featc repl remeshes after an edit, driven through standard input", "[
 }
 
 TEST_CASE("featc repl reads its commands from standard input", "[cli][golden]") {
-  auto out = featc("repl examples/bed.feat < tests/golden/repl/bed_session.txt", true);
+  auto out = runFromSource("repl examples/bed.feat", true, "tests/golden/repl/bed_session.txt");
   CHECK(out.code == 1);  // its last edit fails on purpose
   CHECK(out.text ==
         "analysis head.width = 900 by W = 920 (exact, 6 derivations)\n"

@@ -13,18 +13,23 @@ namespace featc::test {
 
 struct ProcessOutput {
   int code;          // the exit code; 124 when it ran out of time, -1 when a signal killed it
-  std::string text;  // standard output and standard error, interleaved
+  std::string text;  // standard output and (unless dropped) standard error, interleaved
 };
 
-// `featc ARGS` in `dir` with standard input from `inputFile` (or nothing)
-// and `environment` (NAME=VALUE words) added, stopped after `seconds`.
+struct ProcessOptions {
+  std::string inputFile;    // standard input; none: /dev/null
+  std::string environment;  // NAME=VALUE words added to featc's environment
+  bool withStderr = true;   // false: standard error is dropped, as for a JSON document on stdout
+  int seconds = 300;        // then it is stopped
+};
+
+// `featc ARGS` in `dir`.
 inline ProcessOutput runFeatcProcess(const std::filesystem::path& dir, const std::string& args,
-                                     const std::string& inputFile = "", const std::string& environment = "",
-                                     int seconds = 300) {
-  std::string command = "cd '" + dir.string() + "' && " + environment + " timeout " + std::to_string(seconds) +
-                        " '" FEATC_BINARY "' " +
-                        args + " < " + (inputFile.empty() ? std::string("/dev/null") : "'" + inputFile + "'") +
-                        " 2>&1";
+                                     const ProcessOptions& o = {}) {
+  std::string command = "cd '" + dir.string() + "' && " + o.environment + " timeout " + std::to_string(o.seconds) +
+                        " '" FEATC_BINARY "' " + args + " < " +
+                        (o.inputFile.empty() ? std::string("/dev/null") : "'" + o.inputFile + "'") +
+                        (o.withStderr ? " 2>&1" : " 2>/dev/null");
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) throw std::runtime_error("cannot run: " + command);
   std::string text;
