@@ -34,10 +34,15 @@ struct BoundaryTriangulation {
   std::vector<std::vector<std::string>> faceNames;
 };
 
+// Whether the source named design face `face`.
+inline bool isNamed(const BoundaryTriangulation& b, std::uint32_t face) {
+  return face < b.faceNames.size() && !b.faceNames[face].empty();
+}
+
 // How messages name design face `face`: by its names ("face rail_r.right",
 // "face head.left (shared with rail_l.left)"), else by its number.
 inline std::string faceLabel(const BoundaryTriangulation& b, std::uint32_t face) {
-  if (face >= b.faceNames.size() || b.faceNames[face].empty()) return "design face " + std::to_string(face);
+  if (!isNamed(b, face)) return "design face " + std::to_string(face);
   const auto& names = b.faceNames[face];
   std::string label = "face " + names[0];
   for (std::size_t i = 1; i < names.size(); ++i) label += (i == 1 ? " (shared with " : ", ") + names[i];

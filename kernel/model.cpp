@@ -22,6 +22,8 @@ std::string_view unitsName(Units units) {
   return "mm";
 }
 
+std::string formatLength(double value, Units units) { return formatNumber(value) + " " + std::string(unitsName(units)); }
+
 namespace {
 
 struct KindInfo {
@@ -188,10 +190,10 @@ class ValueGraph {
 
   // Sizes outside what featc models, and a largest size too many times the
   // smallest (of the positive ones: the others have their error already).
-  void reportUnmodelledSizes(std::string_view units) {
+  void reportUnmodelledSizes(Units units) {
     const Node* smallest = nullptr;
     const Node* largest = nullptr;
-    auto withUnits = [&](double v) { return formatNumber(v) + " " + std::string(units); };
+    auto withUnits = [units](double v) { return formatLength(v, units); };
     for (const auto& node : nodes_) {
       if (!node.isSize || node.state != State::Done || *node.value <= 0) continue;
       double v = *node.value;
@@ -316,7 +318,7 @@ class ModelBuilder {
     ValueGraph graph(model_, diagnostics_);
     graph.evaluateAll();
     graph.reportNonPositiveSizes();
-    graph.reportUnmodelledSizes(unitsName(model_.units));
+    graph.reportUnmodelledSizes(model_.units);
     for (const auto& statement : script_.statements)
       if (auto* c = std::get_if<grammar::ConstraintStmt>(&statement)) addConstraint(*c, graph);
     evaluateAtClauses(graph);

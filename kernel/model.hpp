@@ -15,6 +15,8 @@ namespace featc::kernel {
 
 enum class Units { Mm, Cm, M, In };
 std::string_view unitsName(Units units);
+// A length as messages give it: "7 mm".
+std::string formatLength(double value, Units units);
 
 enum class FeatureKind { Block, Cylinder, Plate, Disc, Beam, Rod, Slot, Hole };
 enum class Shape { Box, Cylinder };

@@ -346,9 +346,7 @@ class PlacementSolver {
            "' = " + withUnits(smallestSize_->value) + ")";
   }
 
-  std::string withUnits(double value) const {
-    return formatNumber(value) + " " + std::string(unitsName(model_.units));
-  }
+  std::string withUnits(double value) const { return formatLength(value, model_.units); }
 
   const Model& model_;
   std::vector<Frame>& frames_;

@@ -111,8 +111,8 @@ std::optional<MeshFailure> tooFine(const BoundaryTriangulation& b, double spacin
     std::string what = "the hole in " + faceLabel(b, loop.face);
     if (loop.rod) {
       failure.feature = material.materialAt(loop.inside);
-      bool named = loop.face < b.faceNames.size() && !b.faceNames[loop.face].empty();
-      what = "the rod-like " + faceLabel(b, loop.face) + (named ? "" : " of feature " + features[failure.feature->v].name);
+      what = "the rod-like " + faceLabel(b, loop.face) +
+             (isNamed(b, loop.face) ? "" : " of feature " + features[failure.feature->v].name);
     }
     failure.message = "the model is too fine for " + std::to_string(nodes) + " nodes: " + what +
                       " is bounded by a closed edge near " +
