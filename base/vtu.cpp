@@ -23,6 +23,17 @@ void writeArray(TextWriter& out, const VtuArray& array) {
   out << "</DataArray>\n";
 }
 
+// VTK's ASCII string arrays: each string's character codes, then a 0.
+void writeStrings(TextWriter& out, const VtuStrings& strings) {
+  out << "<DataArray type=\"String\" Name=\"" << strings.name << "\" NumberOfTuples=\"" << strings.values.size()
+      << "\" format=\"ascii\">\n";
+  for (const std::string& value : strings.values) {
+    for (unsigned char c : value) out << static_cast<int>(c) << ' ';
+    out << "0\n";
+  }
+  out << "</DataArray>\n";
+}
+
 void writeData(TextWriter& out, const char* section, const std::vector<VtuArray>& arrays, const std::string& scalars,
                const std::string& vectors) {
   out << '<' << section;
@@ -36,7 +47,13 @@ void writeData(TextWriter& out, const char* section, const std::vector<VtuArray>
 void writeGrid(TextWriter& out, const VtuGrid& grid) {
   out << "<?xml version=\"1.0\"?>\n"
       << "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-      << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << grid.points.size() << "\" NumberOfCells=\""
+      << "<UnstructuredGrid>\n";
+  if (!grid.fieldData.empty()) {  // the dataset's, before its pieces
+    out << "<FieldData>\n";
+    for (const VtuStrings& strings : grid.fieldData) writeStrings(out, strings);
+    out << "</FieldData>\n";
+  }
+  out << "<Piece NumberOfPoints=\"" << grid.points.size() << "\" NumberOfCells=\""
       << grid.types.size() << "\">\n";
   out << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
   for (const Vec3& p : grid.points) out << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';

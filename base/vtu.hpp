@@ -37,12 +37,20 @@ struct VtuArray {
   std::vector<double> values;  // Int32 arrays hold whole numbers
 };
 
+// A named table of strings, written as VTK field data: what the integers of
+// a cell array stand for (`feature_names[k]` names feature k).
+struct VtuStrings {
+  std::string name;
+  std::vector<std::string> values;
+};
+
 struct VtuGrid {
   std::vector<Vec3> points;
   std::vector<std::uint32_t> connectivity;  // every cell's point indices, one cell after another
   std::vector<std::uint32_t> offsets;       // per cell: the end of its points in `connectivity`
   std::vector<VtkCell> types;               // per cell
   std::vector<VtuArray> pointData, cellData;
+  std::vector<VtuStrings> fieldData;
   // The arrays ParaView colours by at first (VTK's active attributes); empty: none.
   std::string pointScalars, pointVectors, cellScalars;
 

@@ -14,7 +14,7 @@ namespace featc::mesh {
 namespace {
 
 // Bumped whenever the layout below changes: an older cache is then ignored.
-constexpr char kMagic[] = "featc-mesh-cache 3\n";
+constexpr char kMagic[] = "featc-mesh-cache 4\n";
 
 template <typename T>
 void put(std::ostream& out, const T& value) {
@@ -88,6 +88,11 @@ void putNames(std::ostream& out, const std::vector<std::string>& names) {
   for (const auto& name : names) putString(out, name);
 }
 
+void putNameLists(std::ostream& out, const std::vector<std::vector<std::string>>& lists) {
+  put<std::uint64_t>(out, lists.size());
+  for (const auto& names : lists) putNames(out, names);
+}
+
 void putTetMesh(std::ostream& out, const TetMesh& m) {
   putVector(out, m.points);
   putVector(out, m.nodeKind);
@@ -100,6 +105,7 @@ void putTetMesh(std::ostream& out, const TetMesh& m) {
   putVector(out, m.triangleFace);
   putNames(out, m.featureNames);
   put<std::uint32_t>(out, m.faceCount);
+  putNameLists(out, m.faceNames);
   put<double>(out, m.spacing);
 }
 
@@ -113,6 +119,9 @@ void putMixed(std::ostream& out, const MixedMeshResult& r) {
   putVector(out, m.segments);
   putVector(out, m.segmentFeature);
   putNames(out, m.featureNames);
+  putVector(out, m.boundaryTriangles);
+  putVector(out, m.boundaryFace);
+  putNameLists(out, m.faceNames);
   put(out, r.stats);
   put<std::uint64_t>(out, r.edgeNodes.size());
   for (const auto& nodes : r.edgeNodes) putVector(out, nodes);
@@ -150,6 +159,19 @@ std::vector<std::string> getNames(Reader& r) {
   return names;
 }
 
+std::vector<std::vector<std::string>> getNameLists(Reader& r) {
+  std::vector<std::vector<std::string>> lists(r.count(sizeof(std::uint64_t)));
+  for (auto& names : lists) names = getNames(r);
+  return lists;
+}
+
+// Boundary triangles tagged by faces that have names (or none at all).
+void checkFaces(const std::vector<std::uint32_t>& triangleFace, const std::vector<std::vector<std::string>>& names) {
+  if (names.empty()) return;
+  for (std::uint32_t face : triangleFace)
+    if (face >= names.size()) throw Damaged("a boundary triangle names a face that does not exist");
+}
+
 template <class Elements, class Tags>
 void checkTagged(const Elements& elements, const Tags& tags, std::size_t points) {
   if (elements.size() != tags.size()) throw Damaged("its arrays disagree in length");
@@ -169,6 +191,7 @@ TetMesh getTetMesh(Reader& r) {
   m.triangleFace = r.getVector<std::uint32_t>();
   m.featureNames = getNames(r);
   m.faceCount = r.get<std::uint32_t>();
+  m.faceNames = getNameLists(r);
   m.spacing = r.get<double>();
   if (!(m.spacing > 0) || !std::isfinite(m.spacing)) throw Damaged("its node spacing is not a positive number");
   std::size_t n = m.points.size();
@@ -179,6 +202,7 @@ TetMesh getTetMesh(Reader& r) {
       throw Damaged("a node has an unknown kind");
   checkTagged(m.tets, m.tetFeature, n);
   checkTagged(m.boundaryTriangles, m.triangleFace, n);
+  checkFaces(m.triangleFace, m.faceNames);
   return m;
 }
 
@@ -192,10 +216,15 @@ MixedMeshResult getMixed(Reader& r) {
   m.segments = r.getVector<Segment>();
   m.segmentFeature = r.getVector<std::uint32_t>();
   m.featureNames = getNames(r);
+  m.boundaryTriangles = r.getVector<Triangle>();
+  m.boundaryFace = r.getVector<std::uint32_t>();
+  m.faceNames = getNameLists(r);
   std::size_t n = m.points.size();
   checkTagged(m.tets, m.tetFeature, n);
   checkTagged(m.triangles, m.triangleFeature, n);
   checkTagged(m.segments, m.segmentFeature, n);
+  checkTagged(m.boundaryTriangles, m.boundaryFace, n);
+  checkFaces(m.boundaryFace, m.faceNames);
   MixedMeshResult result;
   result.stats = r.get<MixedMeshStats>();
   if (!(result.stats.spacing > 0) || !std::isfinite(result.stats.spacing))

@@ -306,7 +306,8 @@ std::uint32_t faceOfTriangle(BoundarySearch& search, const TetMesh& mesh, const 
   return search.closest(centroidOf(mesh.points, f)).face;
 }
 
-// Per tet its feature, per boundary triangle (mesh.boundaryTriangles) its design face.
+// Per tet its feature, per boundary triangle (mesh.boundaryTriangles) its
+// design face, per design face its names.
 void assignAttributes(const Domain& domain, double spacing, TetMesh& mesh) {
   for (const Tet& t : mesh.tets) {
     Vec3 c = 0.25 * (mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]] + mesh.points[t[3]]);
@@ -316,6 +317,7 @@ void assignAttributes(const Domain& domain, double spacing, TetMesh& mesh) {
   BoundarySearch search(domain, spacing);
   for (const Triangle& f : mesh.boundaryTriangles) mesh.triangleFace.push_back(faceOfTriangle(search, mesh, f));
   mesh.faceCount = domain.boundary().faceCount;
+  mesh.faceNames = domain.boundary().faceNames;
 }
 
 // Boundary nodes move on their face (staying on it) or along their model edge.

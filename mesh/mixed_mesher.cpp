@@ -179,6 +179,9 @@ MixedMeshResult meshAtSpacing(const Geometry& g, const MixedMeshOptions& options
     mesh.points = solids->points;
     mesh.tets = solids->tets;
     mesh.tetFeature = solids->tetFeature;
+    mesh.boundaryTriangles = solids->boundaryTriangles;
+    mesh.boundaryFace = solids->triangleFace;
+    mesh.faceNames = solids->faceNames;
   }
   try {
     result.edgeNodes = discretiseEdges(g, h, solids ? &*solids : nullptr, mesh.points);

@@ -60,6 +60,9 @@ MixedMesh mixedMeshOf(const TetMesh& tets) {
   mesh.tets = tets.tets;
   mesh.tetFeature = tets.tetFeature;
   mesh.featureNames = tets.featureNames;
+  mesh.boundaryTriangles = tets.boundaryTriangles;
+  mesh.boundaryFace = tets.triangleFace;
+  mesh.faceNames = tets.faceNames;
   return mesh;
 }
 

@@ -5,8 +5,9 @@
 // Attributes (the contract the writers, the cache and solve/ rely on):
 // every element carries the feature (SubdomainId value, an index into
 // featureNames) whose material it is; every boundary triangle of a tet mesh
-// its design face (an index below faceCount); every node its kind and the
-// design face or model edge it lies on.
+// its design face (an index below faceCount), and every design face the
+// names of the feature entities it comes from (`rail_r.right`); every node
+// its kind and the design face or model edge it lies on.
 #pragma once
 
 #include <array>
@@ -46,6 +47,9 @@ struct TetMesh {
   std::vector<std::uint32_t> triangleFace;   // per boundary triangle: design face id
   std::vector<std::string> featureNames;     // indexed by feature
   std::uint32_t faceCount = 0;               // design faces
+  // Per design face, the names of the feature entities it comes from
+  // (kernel::NamedFace); empty where the geometry names none.
+  std::vector<std::vector<std::string>> faceNames;
   // The node spacing h it was meshed at: a remesh keeps its previous mesh's,
   // so that a chain of edits keeps the density asked for at first.
   double spacing = 0;
@@ -66,12 +70,18 @@ struct MixedMesh {
   std::vector<Segment> segments;               // on beams' mid-lines
   std::vector<std::uint32_t> segmentFeature;   // per segment
   std::vector<std::string> featureNames;       // indexed by feature
+  // The boundary of its solids as their tet mesh has it (TetMesh's
+  // boundaryTriangles, triangleFace and faceNames): where the entities of
+  // solid features lie.
+  std::vector<Triangle> boundaryTriangles;
+  std::vector<std::uint32_t> boundaryFace;
+  std::vector<std::vector<std::string>> faceNames;
 
   // TetMesh::fingerprint's hash over the points and every element.
   std::uint64_t fingerprint() const;
 };
 
-// A tet mesh as a mixed mesh (tets only, features kept).
+// A tet mesh as a mixed mesh (tets and their boundary, features and face names kept).
 MixedMesh mixedMeshOf(const TetMesh& mesh);
 
 // Signed volume: positive when d lies on the side of abc that abc's

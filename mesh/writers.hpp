@@ -1,10 +1,11 @@
-// Mesh writers: Gmsh MSH 4.1 (a physical volume per feature, boundary
-// triangles in a physical surface per design face), VTK XML .vtu (cell data
-// feature and quality), Medit .mesh (refs: feature + 1, design face + 1); for
-// a mixed mesh one physical group (volume, surface, curve) per feature and
-// element kind, cells of every kind in the VTU, refs feature + 1; and
-// the quality report as an SVG plot. Every file is written beside its target
-// and renamed into place, so an interrupted run never leaves half a file.
+// Mesh writers, each carrying the script's names (docs/mesh.md): Gmsh MSH
+// 4.1 (a physical group per feature, and the boundary triangles in one per
+// name of their design face: `base.top`), VTK XML .vtu (cells of every kind
+// and the boundary triangles, cell data feature, face and quality, field
+// data naming features and faces), Medit .mesh with a sidecar .names (Medit
+// has no names); and the quality report as an SVG plot. Every file is
+// written beside its target and renamed into place, so an interrupted run
+// never leaves half a file.
 #pragma once
 
 #include <optional>

@@ -2,9 +2,9 @@
 # Proves the README's two commands on a fresh Debian 12 machine: makes a
 # minimal bookworm root with debootstrap (plus git, ca-certificates and sudo),
 # clones this checkout's HEAD into it, and runs the two commands there exactly
-# as the README gives them. Then, in the same root, the checks a user does not
-# run: the test packages, the sanitizer build and its tests, and each fuzz
-# target for a bounded time. Prints each command's exit code, the test
+# as the README gives them (the test command installs the test-only
+# packages). Then, in the same root, the checks a user does not run: the
+# sanitizer build and its tests, and each fuzz target for a bounded time. Prints each command's exit code, the test
 # summaries and the time of each part; exits non-zero when any command fails.
 # This is CI's test run (.ci/run). Needs root and Debian's debootstrap.
 #
@@ -139,7 +139,7 @@ echo "  set-up (apt):                $(seconds_of 'setup: installed' "$work/main
 echo "  build:                       $(seconds_of 'build: build/ up to date' "$work/main.log") s"
 echo "  README main command:         exit ${main_rc}, ${main_seconds} s"
 echo "  README test command:         exit ${tests_rc}, ${tests_seconds} s: ${summary:-no test summary}"
-echo "  test packages (apt):         $(seconds_of 'setup: installed' "$work/checks.log") s"
+echo "  test packages (apt):         $(seconds_of 'setup: installed' "$work/tests.log") s"
 echo "  sanitizer build:             $(seconds_of 'sanitize: build-asan/ up to date' "$work/checks.log") s"
 echo "  sanitizer tests:             $(seconds_of 'sanitize: tests run' "$work/checks.log") s: ${sanitized:-no test summary}"
 echo "  fuzz build:                  $(seconds_of 'fuzz: fuzz-build/ up to date' "$work/checks.log") s"

@@ -3,8 +3,10 @@
 # already-installed packages are left alone, and apt's lists are refreshed only
 # when a package is missing. Flags add what some checks need, never what a
 # build needs:
-#   --tests  clang and its libFuzzer runtime, for the fuzz targets
-#            (scripts/fuzz.sh; CI installs them after the README's commands)
+#   --tests  what only the tests use: clang and its libFuzzer runtime for
+#            the fuzz targets (scripts/fuzz.sh), and Gmsh's Python module,
+#            whose reader checks the MSH files featc writes
+#            (scripts/test.sh installs them)
 #   --bench  hyperfine, which the benchmarks' tables use (not in CI)
 set -euo pipefail
 
@@ -24,7 +26,7 @@ packages=(
 )
 for flag in "$@"; do
   case "$flag" in
-    --tests) packages+=(clang libclang-rt-14-dev) ;;
+    --tests) packages+=(clang libclang-rt-14-dev python3-gmsh) ;;
     --bench) packages+=(hyperfine) ;;
     *) echo "setup: unknown flag '$flag' (--tests, --bench)" >&2; exit 2 ;;
   esac

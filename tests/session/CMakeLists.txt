@@ -7,4 +7,5 @@ featc_add_test_suite(featc_session_tests
     test_domain.cpp
     test_subdomains.cpp
     test_deck.cpp
+    test_mesh_names.cpp
   LIBS featc_session)

@@ -233,14 +233,30 @@ TEST_CASE("the writers write MSH 4.1, VTU and Medit through a temporary file", "
   std::ifstream msh(dir / "m.msh");
   std::string text((std::istreambuf_iterator<char>(msh)), std::istreambuf_iterator<char>());
   CHECK_THAT(text, Catch::StartsWith("$MeshFormat\n4.1 0 8\n"));
-  CHECK_THAT(text, Catch::Contains("3 1 \"base\"") && Catch::Contains("3 2 \"top\""));
+  CHECK_THAT(text, Catch::Contains("3 1 \"base\"") && Catch::Contains("3 2 \"top\"") &&
+                       Catch::Contains("2 3 \"base.left\"") && Catch::Contains("\"top.top\""));
+  CHECK(text.find("face_") == std::string::npos);
+  // The VTU holds the boundary triangles too, with their design faces, and
+  // tables of what the numbers stand for; the Medit file a sidecar of names.
+  std::ifstream vtu(dir / "m.vtu");
+  text.assign(std::istreambuf_iterator<char>(vtu), std::istreambuf_iterator<char>());
+  CHECK_THAT(text, Catch::Contains("<DataArray type=\"Int32\" Name=\"face\" format=\"ascii\">\n-1\n") &&
+                       Catch::Contains("Name=\"feature_names\" NumberOfTuples=\"2\" format=\"ascii\">\n"
+                                       "98 97 115 101 0\n116 111 112 0\n") &&
+                       Catch::Contains("Name=\"face_names\""));
+  CHECK_THAT(text, Catch::Contains("NumberOfCells=\"" +
+                                   std::to_string(r.mesh->tets.size() + r.mesh->boundaryTriangles.size()) + "\""));
+  std::ifstream names(dir / "m.names");
+  text.assign(std::istreambuf_iterator<char>(names), std::istreambuf_iterator<char>());
+  CHECK_THAT(text, Catch::Contains("\nTetrahedra 1 base\nTetrahedra 2 top\nTriangles 1 ") &&
+                       Catch::Contains(" top.top\n"));
   REQUIRE_FALSE(writeQualitySvg(r.quality, "simple", (dir / "q.svg").string()));
   std::size_t files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     CHECK(entry.path().string().find(".tmp-") == std::string::npos);
     ++files;
   }
-  CHECK(files == 4);
+  CHECK(files == 5);  // m.msh, m.vtu, m.mesh, m.names, q.svg
   CHECK(writeMesh(*r.mesh, (dir / "missing" / "m.msh").string(), MeshFormat::Msh).has_value());
   std::filesystem::remove_all(dir);
 }

@@ -1,5 +1,6 @@
-// Test helper: the real featc executable run in a directory, as a user runs
-// it, so that exit codes, signals and hangs are what a shell sees.
+// Test helper: the real featc executable (or another program) run in a
+// directory, as a user runs it, so that exit codes, signals and hangs are
+// what a shell sees.
 #pragma once
 
 #include <sys/wait.h>
@@ -23,13 +24,8 @@ struct ProcessOptions {
   int seconds = 300;        // then it is stopped
 };
 
-// `featc ARGS` in `dir`.
-inline ProcessOutput runFeatcProcess(const std::filesystem::path& dir, const std::string& args,
-                                     const ProcessOptions& o = {}) {
-  std::string command = "cd '" + dir.string() + "' && " + o.environment + " timeout " + std::to_string(o.seconds) +
-                        " '" FEATC_BINARY "' " + args + " < " +
-                        (o.inputFile.empty() ? std::string("/dev/null") : "'" + o.inputFile + "'") +
-                        (o.withStderr ? " 2>&1" : " 2>/dev/null");
+// A shell command's exit code and standard output.
+inline ProcessOutput runCommand(const std::string& command) {
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) throw std::runtime_error("cannot run: " + command);
   std::string text;
@@ -37,6 +33,15 @@ inline ProcessOutput runFeatcProcess(const std::filesystem::path& dir, const std
   while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) text.append(buffer, n);
   int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text};
+}
+
+// `featc ARGS` in `dir`.
+inline ProcessOutput runFeatcProcess(const std::filesystem::path& dir, const std::string& args,
+                                     const ProcessOptions& o = {}) {
+  return runCommand("cd '" + dir.string() + "' && " + o.environment + " timeout " + std::to_string(o.seconds) +
+                    " '" FEATC_BINARY "' " + args + " < " +
+                    (o.inputFile.empty() ? std::string("/dev/null") : "'" + o.inputFile + "'") +
+                    (o.withStderr ? " 2>&1" : " 2>/dev/null"));
 }
 
 }  // namespace featc::test

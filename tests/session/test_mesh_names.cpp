@@ -1,0 +1,105 @@
+// The script's names in every mesh: each boundary triangle of a design-view
+// mesh lies in the named groups of the faces it meshes, consistently with
+// the material it bounds, and the MSH file's physical groups, read back by
+// Gmsh's own reader, hold exactly those elements.
+#include <catch2/catch.hpp>
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+
+#include "mesh/writers.hpp"
+#include "tests/session/helpers.hpp"
+#include "tests/support/process.hpp"
+#include "tests/support/temp_dir.hpp"
+
+using namespace featc;
+
+namespace {
+
+// The feature a name `feature.entity#k` belongs to.
+std::string featureOf(const std::string& name) { return name.substr(0, name.find('.')); }
+
+// Per boundary triangle the feature of the tet it bounds.
+std::vector<std::uint32_t> boundedFeatures(const mesh::TetMesh& m) {
+  std::map<std::set<std::uint32_t>, std::uint32_t> featureOfFace;
+  for (std::size_t i = 0; i < m.tets.size(); ++i)
+    for (int skip = 0; skip < 4; ++skip) {
+      std::set<std::uint32_t> face;
+      for (int k = 0; k < 4; ++k)
+        if (k != skip) face.insert(m.tets[i][k]);
+      featureOfFace[face] = m.tetFeature[i];
+    }
+  std::vector<std::uint32_t> features;
+  for (const auto& t : m.boundaryTriangles) features.push_back(featureOfFace.at({t[0], t[1], t[2]}));
+  return features;
+}
+
+// Whether a triangle touches a model edge, where a tet's feature (that of
+// its centroid) may be its neighbour's across the junction.
+bool atModelEdge(const mesh::TetMesh& m, const mesh::Triangle& t) {
+  for (std::uint32_t v : t)
+    if (m.nodeKind[v] == mesh::NodeKind::Edge || m.nodeKind[v] == mesh::NodeKind::Corner) return true;
+  return false;
+}
+
+// Every boundary triangle is named, and among its names is one of the
+// feature whose material it bounds, unless a subtractive feature (a hole's
+// side) or a coincident face names it, or it lies at a junction of features. Returns the element count per
+// physical group the MSH file must have.
+std::map<std::string, std::size_t> checkNamedBoundary(const test::Design& d, const mesh::TetMesh& m) {
+  std::set<std::string> subtractive;
+  for (const auto& f : d.built.model.features)
+    if (f.nature() == kernel::Nature::Subtractive) subtractive.insert(f.name);
+  std::map<std::string, std::size_t> expected;
+  for (std::uint32_t f : m.tetFeature) ++expected[m.featureNames.at(f)];
+  std::vector<std::uint32_t> bounded = boundedFeatures(m);
+  std::size_t unnamed = 0, foreign = 0;
+  for (std::size_t i = 0; i < m.boundaryTriangles.size(); ++i) {
+    const auto& names = m.faceNames.at(m.triangleFace[i]);
+    if (names.empty()) ++unnamed;
+    bool own = false;
+    for (const auto& name : names) {
+      ++expected[name];
+      own = own || featureOf(name) == m.featureNames[bounded[i]] || subtractive.count(featureOf(name));
+    }
+    if (!names.empty() && !own && !atModelEdge(m, m.boundaryTriangles[i])) ++foreign;
+  }
+  CHECK(unnamed == 0);
+  CHECK(foreign == 0);
+  return expected;
+}
+
+// Each physical group's element count in `path`, by Gmsh's reader.
+std::map<std::string, std::size_t> groupsRead(const std::string& path) {
+  auto read = test::runCommand("/usr/bin/python3 '" FEATC_SOURCE_DIR "/tests/support/msh_groups.py' '" + path + "'");
+  REQUIRE(read.code == 0);
+  std::map<std::string, std::size_t> groups;
+  auto json = nlohmann::json::parse(read.text);
+  for (const auto& group : json.items()) groups[group.key()] = group.value()[1].get<std::size_t>();
+  return groups;
+}
+
+}  // namespace
+
+TEST_CASE("every example's design mesh has its boundary in the script's named groups as Gmsh reads them",
+          "[mesh][names][slow]") {
+  // The node counts at which the design views mesh (bed and table need more
+  // than their scripts' sizes give).
+  const std::map<std::string, std::size_t> nodes = {{"bed", 13000}, {"table", 46000}};
+  const test::TempDir dir("featc_names");
+  for (const char* name : {"bed", "bracket", "pins", "rib", "table", "remesh/simple_a", "remesh/simple_b",
+                           "remesh/tool1_a", "remesh/tool1_b", "remesh/tool1_c", "remesh/tool2_a", "remesh/tool2_b",
+                           "remesh/tool2_c", "remesh/tool3_a", "remesh/tool3_b"}) {
+    INFO(name);
+    auto d = test::designOf(test::example(name));
+    auto entry = nodes.find(name);
+    auto r = test::meshOf(d, entry == nodes.end() ? 15000 : entry->second);
+    REQUIRE(r.mesh);
+    auto expected = checkNamedBoundary(d, *r.mesh);
+    std::string path = dir.file("m.msh");
+    REQUIRE_FALSE(mesh::writeMesh(*r.mesh, path, mesh::MeshFormat::Msh));
+    CHECK(groupsRead(path) == expected);
+  }
+}
