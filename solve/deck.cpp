@@ -62,6 +62,35 @@ std::string elementSetName(std::uint32_t feature, const std::string& name) {
   return "E" + std::to_string(feature) + "_" + name;
 }
 
+// An entity's sets (nodes, and the element faces a pressure takes): the
+// feature index keeps them apart as elementSetName does, and `.` and `#`,
+// which CalculiX names may not hold, become `_`: `E3_rail_l_top`.
+std::string entitySetName(std::uint32_t feature, const std::string& entity) {
+  std::string name = elementSetName(feature, entity);
+  std::replace(name.begin(), name.end(), '.', '_');
+  return name;
+}
+
+// Whether a face name is the entity's: `base.top`, or a part of it, `base.top#2`.
+bool namesEntity(const std::string& faceName, const std::string& entity) {
+  return faceName.compare(0, entity.size(), entity) == 0 &&
+         (faceName.size() == entity.size() || faceName[entity.size()] == '#');
+}
+
+// The nodes and facets an entity's directives act on, found once per entity.
+struct EntitySet {
+  std::string name;                   // entitySetName
+  std::vector<std::uint32_t> nodes;   // sorted
+  std::vector<Facet> facets;
+  bool byName = false;                // from the mesh's face names, not by proximity
+};
+
+// Up to 16 numbers a line, as CalculiX reads set members.
+void writeMembers(std::ostream& out, const std::vector<std::uint32_t>& numbers) {
+  for (std::size_t i = 0; i < numbers.size(); ++i)
+    out << numbers[i] << (i + 1 == numbers.size() || i % 16 == 15 ? "\n" : ", ");
+}
+
 class DeckBuilder {
  public:
   DeckBuilder(const Problem& p, const QuadraticMesh& m, DeckResult& result) : p_(p), m_(m), result_(result) {}
@@ -78,7 +107,7 @@ class DeckBuilder {
     for (const auto& l : p_.loads) addLoad(l);
     if (!result_.diagnostics.hasErrors()) checkEveryPartHeld();
     if (result_.diagnostics.hasErrors()) return;
-    result_.deck = Deck{text(), elementFeature_, m_.featureNames};
+    result_.deck = Deck{text(), elementFeature_, m_.featureNames, entityNodes()};
   }
 
  private:
@@ -323,11 +352,71 @@ class DeckBuilder {
       for (const auto& face : kTetFaces) ++faceCount_[faceKey(t[face[0]], t[face[1]], t[face[2]])];
   }
 
-  std::optional<std::vector<Facet>> entityFacets(const Entity& at, const SourceRange& range,
-                                                 std::vector<std::uint32_t>& on) {
-    on = nodesOn(at);
-    auto facets = on.empty() ? std::vector<Facet>{} : facetsOn(at, on);
-    if (!facets.empty()) return facets;
+  // The facets of a solid's face entity from the mesh's face names: the
+  // boundary tet faces on a design face named after it, of its feature's
+  // tets unless the face is the feature's alone (a tet at a junction may
+  // take its neighbour's feature).
+  std::vector<Facet> namedFacets(const Entity& at) const {
+    std::map<std::array<std::uint32_t, 3>, std::uint32_t> faceOf;
+    for (std::size_t i = 0; i < m_.boundaryTriangles.size(); ++i) {
+      const auto& t = m_.boundaryTriangles[i];
+      faceOf[faceKey(t[0], t[1], t[2])] = m_.boundaryFace[i];
+    }
+    std::string feature = m_.featureNames[at.part] + ".";
+    auto isEntity = [&](std::uint32_t face, bool ofFeature) {
+      const auto& names = m_.faceNames[face];
+      bool named = std::any_of(names.begin(), names.end(), [&](const auto& n) { return namesEntity(n, at.name); });
+      bool alone = std::all_of(names.begin(), names.end(), [&](const auto& n) { return n.rfind(feature, 0) == 0; });
+      return named && (ofFeature || alone);
+    };
+    std::vector<Facet> facets;
+    for (std::size_t i = 0; i < m_.tets.size(); ++i) {
+      const auto& t = m_.tets[i];
+      for (int k = 0; k < 4; ++k) {
+        const auto& face = kTetFaces[k];
+        auto found = faceOf.find(faceKey(t[face[0]], t[face[1]], t[face[2]]));
+        if (found == faceOf.end() || !isEntity(found->second, m_.tetFeature[i] == at.part)) continue;
+        std::vector<std::uint32_t> nodes;
+        for (int j : face) nodes.push_back(t[j]);
+        facets.push_back({nodes, static_cast<std::uint32_t>(i + 1), k + 1});
+      }
+    }
+    return facets;
+  }
+
+  static std::vector<std::uint32_t> nodesOfFacets(const std::vector<Facet>& facets) {
+    std::vector<std::uint32_t> nodes;
+    for (const auto& f : facets) nodes.insert(nodes.end(), f.nodes.begin(), f.nodes.end());
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    return nodes;
+  }
+
+  // The entity's set: a solid's face from the mesh's face names where it
+  // has them, anything else (plates' edges, beams' ends, unnamed meshes) by
+  // proximity to the entity's region. None, with an error, when nothing of
+  // the mesh lies on it.
+  const EntitySet* entitySet(const Entity& at, const SourceRange& range) {
+    std::string name = entitySetName(at.part, at.name);
+    for (const auto& set : sets_)
+      if (set.name == name) return &set;
+    EntitySet set{name, {}, {}, at.role == EntityRole::Face && !m_.faceNames.empty()};
+    if (set.byName) {
+      set.facets = namedFacets(at);
+      set.nodes = nodesOfFacets(set.facets);
+    } else {
+      set.nodes = nodesOn(at);
+      if (!set.nodes.empty()) set.facets = facetsOn(at, set.nodes);
+    }
+    if (set.facets.empty()) {
+      reportWithoutNodes(at, range, set.nodes.empty());
+      return nullptr;
+    }
+    sets_.push_back(std::move(set));
+    return &sets_.back();
+  }
+
+  void reportWithoutNodes(const Entity& at, const SourceRange& range, bool noNode) {
     const std::string& name = at.name;
     if (!meshed_.count(at.part)) {
       result_.diagnostics.error("entity-without-nodes", range,
@@ -335,25 +424,24 @@ class DeckBuilder {
     } else {
       result_.diagnostics.error(
           "entity-without-nodes", range,
-          "no " + std::string(on.empty() ? "node" : "element face or edge") + " of the mesh lies on '" +
-              name + "' (the " + std::string(toString(at.role)) +
-              " in the analysis view); is it covered by another feature?");
+          "no " + std::string(noNode ? "node" : "element face or edge") + " of the mesh lies on '" + name +
+              "' (the " + std::string(toString(at.role)) + " in the analysis view); is it covered by another feature?");
     }
-    return std::nullopt;
   }
 
   void addSupport(const Support& s) {
-    std::vector<std::uint32_t> on;
-    if (!entityFacets(s.at, s.range, on)) return;
-    for (std::uint32_t n : on) fixed_.insert(n);
+    const EntitySet* set = entitySet(s.at, s.range);
+    if (!set) return;
+    if (std::find(supported_.begin(), supported_.end(), set->name) == supported_.end())
+      supported_.push_back(set->name);
+    for (std::uint32_t n : set->nodes) fixed_.insert(n);
   }
 
   void addLoad(const Load& l) {
-    std::vector<std::uint32_t> on;
-    auto facets = entityFacets(l.at, l.range, on);
-    if (!facets) return;
+    const EntitySet* set = entitySet(l.at, l.range);
+    if (!set) return;
     if (l.kind == Load::Kind::Force) {
-      for (const auto& [node, w] : evenWeights(*facets, m_.points))
+      for (const auto& [node, w] : evenWeights(set->facets, m_.points))
         for (int i = 0; i < 3; ++i) force_[node][i] += w * l.force[i];
       return;
     }
@@ -361,7 +449,13 @@ class DeckBuilder {
     // normal (measured with ccx 2.20, docs/solve.md). The load pushes along
     // the inward normal of the named face.
     double shellSign = l.at.role == EntityRole::MidSurface && l.at.positiveSide ? -1 : 1;
-    for (const auto& f : *facets) pressures_.push_back({f.element, f.face, shellSign * l.pressure});
+    pressures_.push_back({set->name, l.at.role == EntityRole::MidSurface, shellSign * l.pressure});
+  }
+
+  std::vector<EntityNodes> entityNodes() const {
+    std::vector<EntityNodes> entities;
+    for (const auto& set : sets_) entities.push_back({set.name, set.nodes, set.byName});
+    return entities;
   }
 
   std::string text() const {
@@ -374,6 +468,7 @@ class DeckBuilder {
       out << i + 1 << ", " << number(p[0]) << ", " << number(p[1]) << ", " << number(p[2]) << "\n";
     }
     writeElements(out);
+    writeEntitySets(out);
     writeMaterials(out);
     writeSections(out);
     writeBoundary(out);
@@ -436,12 +531,41 @@ class DeckBuilder {
     }
   }
 
-  // Nodes of shells and beams have rotations too; a node only of solids has
-  // three displacements.
+  // Per entity a node set, and for a pressure the element faces (a
+  // surface) or shells (an element set) it pushes on.
+  void writeEntitySets(std::ostream& out) const {
+    if (sets_.empty()) return;
+    out << "** the entities the analysis features name\n";
+    for (const auto& set : sets_) {
+      out << "*NSET, NSET=" << set.name << "\n";
+      std::vector<std::uint32_t> numbers;
+      for (std::uint32_t n : set.nodes) numbers.push_back(n + 1);
+      writeMembers(out, numbers);
+    }
+    std::set<std::string> written;
+    for (const auto& p : pressures_) {
+      if (!written.insert(p.set).second) continue;
+      const EntitySet& set = *std::find_if(sets_.begin(), sets_.end(), [&](const auto& s) { return s.name == p.set; });
+      if (p.shells) {
+        out << "*ELSET, ELSET=" << set.name << "\n";
+        std::vector<std::uint32_t> elements;
+        for (const auto& f : set.facets) elements.push_back(f.element);
+        writeMembers(out, elements);
+      } else {
+        out << "*SURFACE, NAME=" << set.name << ", TYPE=ELEMENT\n";
+        for (const auto& f : set.facets) out << f.element << ", S" << f.face << "\n";
+      }
+    }
+  }
+
+  // Through the supports' node sets; nodes of shells and beams have
+  // rotations too, held node by node.
   void writeBoundary(std::ostream& out) const {
     if (fixed_.empty()) return;
     out << "*BOUNDARY\n";
-    for (std::uint32_t n : fixed_) out << n + 1 << ", 1, " << (structural_[n] ? 6 : 3) << "\n";
+    for (const auto& name : supported_) out << name << ", 1, 3\n";
+    for (std::uint32_t n : fixed_)
+      if (structural_[n]) out << n + 1 << ", 4, 6\n";
   }
 
   void writeLoads(std::ostream& out) const {
@@ -451,16 +575,13 @@ class DeckBuilder {
         for (int i = 0; i < 3; ++i)
           if (f[i] != 0) out << node + 1 << ", " << i + 1 << ", " << number(f[i]) << "\n";
     }
-    if (!pressures_.empty()) {
-      out << "*DLOAD\n";
-      for (const auto& p : pressures_)
-        out << p.element << ", P" << (p.face ? std::to_string(p.face) : "") << ", " << number(p.value) << "\n";
-    }
+    for (const auto& p : pressures_)
+      out << (p.shells ? "*DLOAD\n" : "*DSLOAD\n") << p.set << ", P, " << number(p.value) << "\n";
   }
 
   struct Pressure {
-    std::uint32_t element;
-    int face;
+    std::string set;  // the entity's
+    bool shells;      // on a plate's mid-surface: an element set, else a surface of tet faces
     double value;
   };
 
@@ -475,6 +596,8 @@ class DeckBuilder {
   std::vector<std::array<std::uint32_t, 6>> shells_;   // triangles, oriented
   std::vector<double> size_;                           // per feature
   mutable std::map<std::array<std::uint32_t, 3>, int> faceCount_;
+  std::vector<EntitySet> sets_;            // in the order the directives first name them
+  std::vector<std::string> supported_;     // the sets of the supports
   std::set<std::uint32_t> fixed_;
   std::map<std::uint32_t, Vec3> force_;
   std::vector<Pressure> pressures_;

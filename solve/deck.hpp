@@ -1,8 +1,9 @@
 // The CalculiX input deck (.inp) of an analysis view's mesh (docs/solve.md):
 // quadratic elements by feature (C3D10 tets, S6 shells, B32R beams), the
 // sections the abstraction dropped (shell thickness, beam cross-section),
-// materials, and the supports and loads of LANGUAGE.md 5.4 put on the nodes
-// and element faces that lie on their entities.
+// materials, and the supports and loads of LANGUAGE.md 5.4 applied through
+// node sets and surfaces named after their entities: a solid's face found
+// by the mesh's face names, other entities by proximity to their place.
 #pragma once
 
 #include <cstdint>
@@ -16,11 +17,20 @@
 
 namespace featc::solve {
 
+// The nodes of an entity the script's analysis features name, as the deck's
+// node set of that name holds them.
+struct EntityNodes {
+  std::string set;                    // `E3_rail_l_top`
+  std::vector<std::uint32_t> nodes;   // mesh node indices, sorted
+  bool byName = false;                // from the mesh's face names, not by proximity
+};
+
 struct Deck {
   std::string text;  // the .inp file
   // Per element number - 1 (tets, then triangles, then segments): its feature.
   std::vector<std::uint32_t> elementFeature;
   std::vector<std::string> featureNames;
+  std::vector<EntityNodes> entities;  // per entity its directives name
 };
 
 struct DeckResult {

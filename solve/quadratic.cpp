@@ -45,6 +45,9 @@ QuadraticMesh quadraticMesh(const mesh::MixedMesh& m) {
   q.tetFeature = m.tetFeature;
   q.triangleFeature = m.triangleFeature;
   q.segmentFeature = m.segmentFeature;
+  q.boundaryTriangles = m.boundaryTriangles;
+  q.boundaryFace = m.boundaryFace;
+  q.faceNames = m.faceNames;
   return q;
 }
 

@@ -27,6 +27,12 @@ struct QuadraticMesh {
   std::vector<std::array<std::uint32_t, 3>> segments;  // end, middle, end
   std::vector<std::uint32_t> segmentFeature;
   std::vector<std::string> featureNames;
+  // The solids' boundary (mesh::MixedMesh's): corner triangles, each one's
+  // design face, and each face's names (`base.top`, `base.top#2`); where the
+  // entities of solid features lie.
+  std::vector<std::array<std::uint32_t, 3>> boundaryTriangles;
+  std::vector<std::uint32_t> boundaryFace;
+  std::vector<std::vector<std::string>> faceNames;
 
   std::size_t elementCount() const { return tets.size() + triangles.size() + segments.size(); }
 };

@@ -53,21 +53,27 @@ TEST_CASE("the bed's deck clamps the boards' bottom edges and loads every shell 
     auto v = numbers(line);
     nodes.push_back({v[1], v[2], v[3]});
   }
-  // fix head.bottom, foot.bottom: the plates' edges at z = 0 (y = 10 and 1990), clamped.
+  // fix head.bottom, foot.bottom: the plates' edges at z = 0 (y = 10 and
+  // 1990), in their node sets, clamped: displacements by set, rotations
+  // node by node.
+  auto head = setMembers(deck, "*NSET, NSET=E0_head_bottom"), foot = setMembers(deck, "*NSET, NSET=E3_foot_bottom");
+  CHECK(head.size() > 2 * 880 / 25);
+  CHECK(foot.size() == head.size());
+  for (const auto* set : {&head, &foot})
+    for (std::size_t n : *set) {
+      const Vec3& p = nodes[n - 1];
+      CHECK(p[2] == 0);
+      CHECK((p[1] == Approx(10) || p[1] == Approx(1990)));
+    }
   auto fixed = section(deck, "*BOUNDARY");
-  CHECK(fixed.size() > 2 * 2 * 880 / 25);
-  for (const auto& line : fixed) {
-    auto v = numbers(line);
-    const Vec3& p = nodes[static_cast<std::size_t>(v[0]) - 1];
-    CHECK(p[2] == 0);
-    CHECK((p[1] == Approx(10) || p[1] == Approx(1990)));
-    CHECK(v[2] == 6);
-  }
+  REQUIRE(fixed.size() == 2 + head.size() + foot.size());
+  CHECK(fixed[0] == "E0_head_bottom, 1, 3");
+  CHECK(fixed[1] == "E3_foot_bottom, 1, 3");
+  for (std::size_t i = 2; i < fixed.size(); ++i) CHECK(fixed[i].substr(fixed[i].find(',')) == ", 4, 6");
   // load base.top pressure 0.002: every shell of the base (feature 4), pushed down.
   auto base = section(deck, "*ELEMENT, TYPE=S6, ELSET=E4_base");
-  auto pressures = section(deck, "*DLOAD");
-  CHECK(pressures.size() == base.size());
-  for (const auto& line : pressures) CHECK(line.substr(line.find(',')) == ", P, -0.002");
+  CHECK(setMembers(deck, "*ELSET, ELSET=E4_base_top").size() == base.size());
+  CHECK(section(deck, "*DLOAD") == std::vector<std::string>{"E4_base_top, P, -0.002"});
   CHECK(deck.find("*SHELL SECTION, ELSET=E4_base, MATERIAL=M0_steel\n20\n") != std::string::npos);
 }
 

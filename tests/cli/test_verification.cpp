@@ -120,8 +120,8 @@ TEST_CASE("a clamped square plate under pressure deflects within 5 % of Kirchhof
 }
 
 // The language's `fix` holds rotations too; a simply supported plate holds
-// only its edges' displacements, so the test turns the deck's clamps
-// (DOFs 1-6) into hinges (DOFs 1-3) and runs ccx on it itself.
+// only its edges' displacements, so the test drops the deck's holds of
+// rotations (DOFs 4-6, node by node) and runs ccx on it itself.
 TEST_CASE("a simply supported square plate under pressure deflects within 5 % of Kirchhoff's solution",
           "[solve]") {
   TempDir dir("featc_solve");
@@ -129,12 +129,14 @@ TEST_CASE("a simply supported square plate under pressure deflects within 5 % of
   INFO(r.err);
   REQUIRE(r.code == 0);
   std::string deck = readFile(dir.file("job.inp"));
-  std::size_t clamps = 0;
-  for (std::size_t at = deck.find(", 1, 6\n"); at != std::string::npos; at = deck.find(", 1, 6\n", at)) {
-    deck.replace(at, 7, ", 1, 3\n");
-    ++clamps;
+  std::size_t rotations = 0;
+  for (std::size_t at = deck.find(", 4, 6\n"); at != std::string::npos; at = deck.find(", 4, 6\n", at)) {
+    std::size_t line = deck.rfind('\n', at) + 1;
+    deck.erase(line, at + 7 - line);
+    at = line;
+    ++rotations;
   }
-  REQUIRE(clamps > 0);
+  REQUIRE(rotations > 0);
   std::ofstream(dir.file("hinged.inp")) << deck;
   auto run = solve::runCalculix(dir.file("hinged.inp"));
   INFO(run.message);

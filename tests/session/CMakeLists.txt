@@ -8,4 +8,5 @@ featc_add_test_suite(featc_session_tests
     test_subdomains.cpp
     test_deck.cpp
     test_mesh_names.cpp
+    test_deck_names.cpp
   LIBS featc_session)

@@ -53,14 +53,12 @@ TEST_CASE("the deck holds the nodes, C3D10 elements, material, support and loads
   CHECK(section(deck, "*DENSITY") == std::vector<std::string>{"7.85e-09"});
   CHECK(deck.find("*SOLID SECTION, ELSET=E0_cube, MATERIAL=M0_steel\n") != std::string::npos);
 
-  // fix cube.left: the 4 corners and 5 edge middles of the face x = 0, three DOFs each.
-  auto fixed = section(deck, "*BOUNDARY");
-  CHECK(fixed.size() == 9);
-  for (const auto& line : fixed) {
-    auto v = numbers(line);
-    CHECK(q.points[static_cast<std::size_t>(v[0]) - 1][0] == 0);
-    CHECK((v[1] == 1 && v[2] == 3));
-  }
+  // fix cube.left: the 4 corners and 5 edge middles of the face x = 0, in
+  // the entity's node set, three DOFs each.
+  auto left = setMembers(deck, "*NSET, NSET=E0_cube_left");
+  CHECK(left.size() == 9);
+  for (std::size_t n : left) CHECK(q.points[n - 1][0] == 0);
+  CHECK(section(deck, "*BOUNDARY") == std::vector<std::string>{"E0_cube_left, 1, 3"});
   // The force spread evenly over x = 10: a quadratic triangle's share sits
   // on its edge middles, summing to the total.
   double total = 0;
@@ -71,16 +69,18 @@ TEST_CASE("the deck holds the nodes, C3D10 elements, material, support and loads
     total += v[2];
   }
   CHECK(total == Approx(-60));
-  // The pressure on the two tet faces at z = 10, pushing into their tets.
-  auto pressures = section(deck, "*DLOAD");
-  REQUIRE(pressures.size() == 2);
-  const int faces[4][3] = {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}};
-  for (const auto& line : pressures) {
+  // The pressure on the entity's surface, the two tet faces at z = 10,
+  // pushing into their tets.
+  auto faces = section(deck, "*SURFACE, NAME=E0_cube_top, TYPE=ELEMENT");
+  REQUIRE(faces.size() == 2);
+  const int corners[4][3] = {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}};
+  for (const auto& line : faces) {
     std::smatch match;
-    REQUIRE(std::regex_match(line, match, std::regex(R"((\d+), P([1-4]), 2)")));
+    REQUIRE(std::regex_match(line, match, std::regex(R"((\d+), S([1-4]))")));
     const auto& tet = q.tets[std::stoul(match[1]) - 1];
-    for (int k : faces[std::stoi(match[2]) - 1]) CHECK(q.points[tet[k]][2] == 10);
+    for (int k : corners[std::stoi(match[2]) - 1]) CHECK(q.points[tet[k]][2] == 10);
   }
+  CHECK(section(deck, "*DSLOAD") == std::vector<std::string>{"E0_cube_top, P, 2"});
   CHECK(deck.find("*STATIC\n") != std::string::npos);
   CHECK(deck.find("*NODE FILE\nU\n*EL FILE\nS\n*END STEP\n") != std::string::npos);
   CHECK(result.deck->elementFeature == std::vector<std::uint32_t>(6, 0));

@@ -16,6 +16,16 @@ inline std::vector<std::string> section(const std::string& deck, const std::stri
 }
 
 
+// The members of a node or element set (`*NSET, NSET=NAME`), as numbers.
+inline std::vector<std::size_t> setMembers(const std::string& deck, const std::string& keyword) {
+  std::vector<std::size_t> members;
+  for (const auto& line : section(deck, keyword)) {
+    std::stringstream in(line);
+    for (std::string field; std::getline(in, field, ',');) members.push_back(std::stoul(field));
+  }
+  return members;
+}
+
 inline std::vector<double> numbers(const std::string& line) {
   std::vector<double> values;
   std::stringstream in(line);
