@@ -64,7 +64,7 @@ bool heightIsThickness(FeatureKind kind) {
 constexpr std::pair<std::string_view, Entity> kEntities[] = {
     {"left", Entity::Left},     {"right", Entity::Right},   {"front", Entity::Front},
     {"back", Entity::Back},     {"bottom", Entity::Bottom}, {"top", Entity::Top},
-    {"axis", Entity::Axis},
+    {"axis", Entity::Axis},     {"side", Entity::Side},
 };
 
 std::string joinNames(const std::vector<std::string_view>& names) {
@@ -108,8 +108,8 @@ std::optional<Entity> entityFromName(std::string_view name) {
 }
 
 bool shapeHasEntity(Shape shape, Entity entity) {
-  if (shape == Shape::Box) return entity != Entity::Axis;
-  return entity == Entity::Bottom || entity == Entity::Top || entity == Entity::Axis;
+  if (shape == Shape::Box) return entity != Entity::Axis && entity != Entity::Side;
+  return entity == Entity::Bottom || entity == Entity::Top || entity == Entity::Axis || entity == Entity::Side;
 }
 
 int localAxisOf(Entity entity) {
@@ -476,6 +476,12 @@ class ModelBuilder {
       diagnostics_.error("unknown-entity", ref.entity.range,
                          std::string(kindName(f.kind)) + " '" + f.name + "' has no entity '" +
                              ref.entity.text + "' (its entities: " + names + ")");
+      return std::nullopt;
+    }
+    if (*entity == Entity::Side) {
+      diagnostics_.error("side-constraint", ref.entity.range,
+                         "'" + ref.feature.text + ".side' is not planar and cannot be constrained; a " +
+                             std::string(kindName(f.kind)) + " is placed by its bottom, top or axis");
       return std::nullopt;
     }
     return entity;

@@ -33,13 +33,15 @@ const std::vector<std::string_view>& argumentNames(FeatureKind kind);
 std::string canonicalArgName(FeatureKind kind, std::string_view name);
 
 // The entities of LANGUAGE.md section 3. Faces are named by their outward
-// normal in the feature's local frame; Axis is a cylinder's axis line.
-enum class Entity { Left, Right, Front, Back, Bottom, Top, Axis };
+// normal in the feature's local frame; Axis is a cylinder's axis line, Side
+// its lateral face, which analysis features may name and constraints may
+// not (it is not planar).
+enum class Entity { Left, Right, Front, Back, Bottom, Top, Axis, Side };
 std::string_view entityName(Entity entity);
 std::optional<Entity> entityFromName(std::string_view name);
 bool shapeHasEntity(Shape shape, Entity entity);
 // The local axis a face is normal to (x for left and right, ...), and the
-// axis itself for Axis: z.
+// axis itself for Axis and Side (which surrounds it): z.
 int localAxisOf(Entity entity);
 
 struct Param {

@@ -95,7 +95,8 @@ IVec3 localDirection(Entity e) {
     case Entity::Back: return {0, 1, 0};
     case Entity::Bottom: return {0, 0, -1};
     case Entity::Top: return {0, 0, 1};
-    case Entity::Axis: return {0, 0, 1};
+    case Entity::Axis:
+    case Entity::Side: return {0, 0, 1};  // a side is never constrained (kernel/model.cpp)
   }
   return {0, 0, 1};
 }

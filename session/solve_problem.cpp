@@ -34,13 +34,20 @@ bool positiveSide(kernel::Entity entity) {
 // Where an entity lies, in its feature's local frame: the analysis box with
 // the entity's axis pinned to one side (a plate's collapsed axis makes its
 // top and bottom the mid-surface, a beam's collapsed cross-section makes its
-// sides the mid-line), and for a cylinder's faces the disc of its radius.
+// sides the mid-line), for a cylinder's faces the disc of its radius and
+// for its side that radius over its height.
 solve::EntityRegion regionOf(const Evaluation& e, const views::ResolvedEntity& at) {
   const auto& feature = e.model.feature(at.feature);
-  solve::EntityRegion region{e.analysis.feature(at.feature).local, std::nullopt, e.placement.frame(at.feature)};
+  solve::EntityRegion region{e.analysis.feature(at.feature).local, std::nullopt, false, e.placement.frame(at.feature)};
   Box3& box = region.box;
-  if (at.entity == kernel::Entity::Axis) {
+  bool beamSide = at.entity == kernel::Entity::Side && at.role == views::EntityRole::Axis;
+  if (at.entity == kernel::Entity::Axis || beamSide) {
     box.min[0] = box.max[0] = box.min[1] = box.max[1] = 0;  // a cylinder's axis line
+    return region;
+  }
+  if (at.entity == kernel::Entity::Side) {
+    region.radius = 0.5 * (box.max[0] - box.min[0]);
+    region.onRadius = true;
     return region;
   }
   int axis = kernel::localAxisOf(at.entity);

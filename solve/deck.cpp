@@ -401,6 +401,10 @@ class DeckBuilder {
     for (const auto& set : sets_)
       if (set.name == name) return &set;
     EntitySet set{name, {}, {}, at.role == EntityRole::Face && !m_.faceNames.empty()};
+    if (!p_.parts[at.part].additive && !set.byName) {  // no elements of its own to be near
+      reportWithoutNodes(at, range, true);
+      return nullptr;
+    }
     if (set.byName) {
       set.facets = namedFacets(at);
       set.nodes = nodesOfFacets(set.facets);
@@ -418,7 +422,11 @@ class DeckBuilder {
 
   void reportWithoutNodes(const Entity& at, const SourceRange& range, bool noNode) {
     const std::string& name = at.name;
-    if (!meshed_.count(at.part)) {
+    if (!p_.parts[at.part].additive) {
+      result_.diagnostics.error("entity-without-nodes", range,
+                                "'" + name + "' is found by the mesh's face names, and no face of this mesh has "
+                                "that name (a hole through a plate or beam leaves no named face)");
+    } else if (!meshed_.count(at.part)) {
       result_.diagnostics.error("entity-without-nodes", range,
                                 "'" + name + "': its feature has no elements in the mesh");
     } else {

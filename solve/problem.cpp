@@ -67,7 +67,9 @@ bool EntityRegion::contains(const Vec3& world, double tolerance) const {
     for (int j = 0; j < 3; ++j) local[i] += frame.rotation[j][i] * d[j];  // rotation transposed
   for (int i = 0; i < 3; ++i)
     if (local[i] < box.min[i] - tolerance || local[i] > box.max[i] + tolerance) return false;
-  return !radius || std::hypot(local[0], local[1]) <= *radius + tolerance;
+  if (!radius) return true;
+  double r = std::hypot(local[0], local[1]);
+  return r <= *radius + tolerance && (!onRadius || r >= *radius - tolerance);
 }
 
 }  // namespace featc::solve

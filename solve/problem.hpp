@@ -45,10 +45,12 @@ enum class EntityRole { Face, MidSurface, Edge, EndPoint, Axis };
 std::string_view toString(EntityRole role);  // "face", "mid-surface", ...
 
 // Where an entity lies, in its feature's local frame: a box (flat along the
-// entity's axis), for a cylinder's faces within a radius of the axis.
+// entity's axis), for a cylinder's faces within a radius of the axis, for
+// its side at that radius.
 struct EntityRegion {
   Box3 box;
   std::optional<double> radius;  // cylinders' faces: x² + y² <= radius²
+  bool onRadius = false;         // a cylinder's side: x² + y² = radius²
   Frame frame;
 
   bool contains(const Vec3& world, double tolerance) const;

@@ -24,18 +24,18 @@ using kernel::Entity;
 
 // What a named entity became in the analysis view (LANGUAGE.md 5.1): a
 // plate's faces across its thickness are its mid-surface, the others its
-// edges; a beam's end faces are its end points, its sides its axis; a solid
-// keeps its faces. nullopt: nothing there to carry anything (a solid
-// cylinder's axis).
+// edges (a disc's side its rim); a beam's end faces are its end points, its
+// sides its axis; a solid keeps its faces. nullopt: nothing there to carry
+// anything (a solid cylinder's axis).
 std::optional<EntityRole> roleOf(const kernel::Feature& f, const FeatureAbstraction& a,
                                  Entity e) {
-  bool alongAxis = kernel::localAxisOf(e) == a.axis;
+  bool alongAxis = e != Entity::Side && kernel::localAxisOf(e) == a.axis;
   switch (a.kind) {
     case Abstraction::Plate:
       if (e == Entity::Axis) return EntityRole::EndPoint;  // a disc's centre
       return alongAxis ? EntityRole::MidSurface : EntityRole::Edge;
     case Abstraction::Beam:
-      if (e == Entity::Axis) return EntityRole::Axis;
+      if (e == Entity::Axis || e == Entity::Side) return EntityRole::Axis;
       return alongAxis ? EntityRole::EndPoint : EntityRole::Axis;
     case Abstraction::Solid:
       if (e == Entity::Axis || !kernel::shapeHasEntity(f.shape(), e)) return std::nullopt;
@@ -215,7 +215,18 @@ class Resolver {
     return f;
   }
 
+  // A hole's side is the face it leaves in the material around it: the one
+  // entity of a subtractive feature that analysis features may name (a
+  // pressure in a bore).
+  bool namesHoleSide(const grammar::EntityRef& ref) const {
+    auto f = model_.findFeature(ref.feature.text);
+    return f && model_.feature(*f).kind == kernel::FeatureKind::Hole && ref.entity.text == "side" &&
+           view_.feature(*f).abstraction.kind != Abstraction::Omitted;
+  }
+
   std::optional<ResolvedEntity> resolveEntity(const grammar::EntityRef& ref) {
+    if (namesHoleSide(ref))
+      return ResolvedEntity{*model_.findFeature(ref.feature.text), Entity::Side, EntityRole::Face};
     auto f = analysedFeature(ref.feature);
     if (!f) return std::nullopt;
     const auto& feature = model_.feature(*f);

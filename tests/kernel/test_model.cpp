@@ -76,8 +76,15 @@ TEST_CASE("constraint errors point at the reference", "[kernel]") {
             "axis-attach", "4:10"},
            {two + "cylinder c(radius = 1, height = 1);\nposition b.left to c.axis = 0;\n",
             "axis-reference", "4:22"},
+           {two + "cylinder c(radius = 1, height = 1);\nattach b.bottom to c.side;\n",
+            "side-constraint", "4:22"},
+           {two + "attach b.side to a.top;\n", "unknown-entity", "3:10"},  // a block has no side
        })
     checkSingleError(c);
+  auto side = test::build("block a(width = 10, length = 10, height = 10);\ncylinder c(radius = 1, height = 1);\n"
+                          "attach c.side to a.top;\n");
+  CHECK(test::only(side.diagnostics, Severity::Error).message ==
+        "'c.side' is not planar and cannot be constrained; a cylinder is placed by its bottom, top or axis");
 }
 
 TEST_CASE("sizes outside what featc models are errors at the argument, before any geometry",

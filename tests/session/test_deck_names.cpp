@@ -4,6 +4,7 @@
 // feature is covered by another feature the proximity test was wrong.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -95,6 +96,48 @@ TEST_CASE("a support on a face partly covered by another feature holds only the 
   for (std::uint32_t n : near)
     if (!underTop(n)) outside.insert(n);
   CHECK(std::set<std::uint32_t>(named.begin(), named.end()) == outside);
+}
+
+TEST_CASE("a pressure in a bore and a force on a pin's side act on the faces named after them", "[solve][names]") {
+  auto e = evaluated(
+      "block base(width = 60, length = 40, height = 10);\n"
+      "cylinder pin(radius = 5, height = 20);\n"
+      "attach pin.bottom to base.top; position pin.axis to base.left = 15; position pin.axis to base.front = 20;\n"
+      "hole bore(radius = 4, height = 10);\n"
+      "attach bore.top to base.top aligned; position bore.axis to base.left = 40; position bore.axis to base.front = 20;\n"
+      "analysis { material m(E = 1000, nu = 0.3); use m; fix base.bottom;\n"
+      "  load bore.side pressure 1; load pin.side force (10, 0, 0); }\n");
+  auto q = analysisMesh(e, 4000);
+  auto result = solve::calculixDeck(session::problemOf(e), q);
+  INFO(formatDiagnostics(result.diagnostics));
+  REQUIRE(result.deck);
+  auto radius = [&](std::size_t n, double x) { return std::hypot(q.points[n][0] - x, q.points[n][1] - 20); };
+  // The bore's surface: tet faces on the cylinder x² + y² = 4² about (40, 20)
+  // (corners on it, edge middles on its chords), over its whole area.
+  auto faces = section(result.deck->text, "*SURFACE, NAME=E2_bore_side, TYPE=ELEMENT");
+  const int corners[4][3] = {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}};
+  double area = 0;
+  for (const auto& line : faces) {
+    auto v = numbers(line.substr(0, line.find(',')));
+    const auto& tet = q.tets[static_cast<std::size_t>(v[0]) - 1];
+    int face = std::stoi(line.substr(line.find('S') + 1)) - 1;
+    for (int k : corners[face]) CHECK(radius(tet[k], 40) == Approx(4).epsilon(0.01));  // on the boundary triangulation
+    const Vec3 &a = q.points[tet[corners[face][0]]], &b = q.points[tet[corners[face][1]]],
+               &c = q.points[tet[corners[face][2]]];
+    area += 0.5 * norm(cross(b - a, c - a));
+  }
+  CHECK(area == Approx(2 * M_PI * 4 * 10).epsilon(0.02));  // facets inscribed in the cylinder
+  CHECK(section(result.deck->text, "*DSLOAD") == std::vector<std::string>{"E2_bore_side, P, 1"});
+  // The pin's side: its nodes about (15, 20) (corners on the cylinder, edge
+  // middles on its chords), between its foot and its top.
+  auto pin = setMembers(result.deck->text, "*NSET, NSET=E1_pin_side");
+  CHECK(pin.size() > 50);
+  for (std::size_t n : pin) {
+    if (n - 1 < q.cornerCount) CHECK(radius(n - 1, 15) == Approx(5).epsilon(0.01));
+    else CHECK_THAT(radius(n - 1, 15), Catch::WithinAbs(4.75, 0.3));  // on a chord
+    CHECK(q.points[n - 1][2] >= 10 - 1e-9);
+    CHECK(q.points[n - 1][2] <= 30 + 1e-9);
+  }
 }
 
 }  // namespace featc::test

@@ -58,6 +58,36 @@ TEST_CASE("entities resolve to what the abstraction made of them", "[views]") {
   CHECK(f.loads[1].force == Vec3{0, 0, -500});
 }
 
+TEST_CASE("a cylinder's side is a face of a solid, a disc's rim, a rod's axis; a hole's side the face it leaves",
+          "[views]") {
+  auto built = test::build(
+      "block base(width = 100, length = 100, height = 10);\n"
+      "cylinder pin(radius = 5, height = 40);\n"
+      "attach pin.bottom to base.top; position pin.axis to base.left = 20; position pin.axis to base.front = 20;\n"
+      "cylinder rod(radius = 2, height = 300);\n"
+      "attach rod.bottom to base.top; position rod.axis to base.left = 80; position rod.axis to base.front = 80;\n"
+      "disc lid(radius = 30, thickness = 1);\n"
+      "attach lid.bottom to rod.top; position lid.axis to base.left = 80; position lid.axis to base.front = 80;\n"
+      "hole bore(radius = 2, height = 10);\n"
+      "attach bore.top to base.top aligned; position bore.axis to base.left = 50; position bore.axis to base.front = 50;\n"
+      "analysis { keep pin; keep base; beam rod; fix pin.side; fix lid.side; fix rod.side; load bore.side pressure 1; }\n");
+  REQUIRE(built.placed);
+  auto abstraction = views::chooseAbstractions(built.model);
+  auto view = views::deriveAnalysisView(built.model, built.placement, abstraction);
+  REQUIRE_FALSE(view.diagnostics.hasErrors());
+  auto r = views::resolveAnalysisFeatures(built.model, view.view);
+  INFO(formatDiagnostics(r.diagnostics));
+  REQUIRE_FALSE(r.diagnostics.hasErrors());
+  const auto& f = r.features;
+  REQUIRE(f.supports.size() == 3);
+  CHECK(f.supports[0].at.role == EntityRole::Face);
+  CHECK(f.supports[1].at.role == EntityRole::Edge);
+  CHECK(f.supports[2].at.role == EntityRole::Axis);
+  REQUIRE(f.loads.size() == 1);
+  CHECK(f.loads[0].at.role == EntityRole::Face);
+  CHECK(f.loads[0].at.entity == kernel::Entity::Side);
+}
+
 TEST_CASE("materials are checked and used per feature or for every feature", "[views]") {
   auto r = resolve(
       "  use steel;\n"
