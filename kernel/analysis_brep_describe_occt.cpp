@@ -305,18 +305,35 @@ void describe(const TopoDS_Shape& shape, const Model& model, const Placement& pl
 
 }  // namespace
 
+namespace {
+
+// The named faces of `part`, a shape made of `whole`'s solids, in its own
+// face order.
+std::vector<NamedFace> facesOfPart(const TopoDS_Shape& part, const Solid& whole) {
+  const std::vector<NamedFace>& named = whole.faces();
+  if (named.empty()) return {};
+  TopTools_IndexedMapOfShape wholeFaces, partFaces;
+  TopExp::MapShapes(whole.impl().shape, TopAbs_FACE, wholeFaces);
+  TopExp::MapShapes(part, TopAbs_FACE, partFaces);
+  std::vector<NamedFace> faces;
+  for (int f = 1; f <= partFaces.Extent(); ++f) faces.push_back(named.at(wholeFaces.FindIndex(partFaces(f)) - 1));
+  return faces;
+}
+
+}  // namespace
+
 std::optional<Solid> solidsOf(const Solid& analysisShape) {
   const TopoDS_Shape& s = analysisShape.impl().shape;
   if (s.IsNull()) return std::nullopt;
   TopTools_IndexedMapOfShape solids;
   TopExp::MapShapes(s, TopAbs_SOLID, solids);
   if (solids.IsEmpty()) return std::nullopt;
-  if (solids.Extent() == 1) return solidOf(solids(1));
+  if (solids.Extent() == 1) return solidOf(solids(1), facesOfPart(solids(1), analysisShape));
   TopoDS_Compound compound;
   BRep_Builder builder;
   builder.MakeCompound(compound);
   for (int i = 1; i <= solids.Extent(); ++i) builder.Add(compound, solids(i));
-  return solidOf(compound);
+  return solidOf(compound, facesOfPart(compound, analysisShape));
 }
 
 AnalysisGeometryResult describeAnalysisBrep(const Solid& shape, const Model& model,

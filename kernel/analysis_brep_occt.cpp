@@ -30,6 +30,7 @@
 #include <gp_Circ.hxx>
 #include <gp_Pnt.hxx>
 
+#include "kernel/face_history.hpp"
 #include "kernel/occt_util.hpp"
 
 namespace featc::kernel {
@@ -99,14 +100,14 @@ TopoDS_Shape localPiece(const Feature& feature, const AnalysisPiece& piece) {
 // One General Fuse of all the pieces: where they meet, faces are split and
 // the pieces share the junction's edges and vertices.
 std::optional<TopoDS_Shape> fusedAtJunctions(const std::vector<TopoDS_Shape>& pieces,
-                                             std::string& failure) {
+                                             std::string& failure, Handle(BRepTools_History)& history) {
   try {
     TopTools_ListOfShape arguments;
     for (const TopoDS_Shape& piece : pieces) arguments.Append(piece);
     BRepAlgoAPI_BuilderAlgo fuse;
     fuse.SetArguments(arguments);
     fuse.Build();
-    return booleanResult(fuse, failure);
+    return booleanResult(fuse, failure, &history);
   } catch (const Standard_Failure& error) {
     failure = failureText(error);
   } catch (const std::exception& error) {
@@ -140,23 +141,35 @@ SolidResult buildAnalysisBrep(const Model& model, const Placement& placement,
   }
   if (result.diagnostics.hasErrors()) return result;
 
+  // The solids' faces are named as the design's are (kernel/face_history),
+  // through the cuts and the fuse below; plates and beams have no faces of a
+  // solid to name.
+  FaceHistory names;
+  auto name = [&](std::size_t i) {
+    if (pieces[i].dimension == AnalysisPiece::Dimension::Solid)
+      names.addFeature(pieces[i].feature, placement.frame(pieces[i].feature), shapes[i]);
+  };
   // Additive pieces so far, each with what later holes and slots cut away.
   std::vector<TopoDS_Shape> kept;
   for (std::size_t i = 0; i < pieces.size(); ++i) {
     const Feature& feature = model.feature(pieces[i].feature);
     if (feature.nature() == Nature::Additive) {
+      name(i);
       kept.push_back(shapes[i]);
       continue;
     }
     for (TopoDS_Shape& piece : kept) {
+      name(i);  // each cut takes the hole's own faces: the last one's history moved them
       std::string failure;
-      auto rest = booleanOf(piece, shapes[i], /*fuse=*/false, failure);
+      Handle(BRepTools_History) history;
+      auto rest = booleanOf(piece, shapes[i], /*fuse=*/false, failure, &history);
       if (!rest) {
         result.diagnostics.error("geometry", feature.nameRange,
                                  "feature '" + feature.name + "' could not cut the features " +
                                      "declared before it in the analysis view: " + failure);
         return result;
       }
+      names.follow(history);
       piece = *rest;
     }
   }
@@ -170,12 +183,13 @@ SolidResult buildAnalysisBrep(const Model& model, const Placement& placement,
   }
   // A single piece has nothing to share (and the fuse refuses one argument).
   if (remaining.size() == 1) {
-    result.solid = solidOf(remaining.front());
+    result.solid = solidOf(remaining.front(), names.namedFaces(remaining.front(), model));
     return result;
   }
 
   std::string failure;
-  auto fused = fusedAtJunctions(remaining, failure);
+  Handle(BRepTools_History) history;
+  auto fused = fusedAtJunctions(remaining, failure, history);
   if (!fused) {
     // The fuse fails for the pieces together, not for one of them: the error
     // is reported at the root, which stands for the whole model.
@@ -185,7 +199,8 @@ SolidResult buildAnalysisBrep(const Model& model, const Placement& placement,
                              "junctions: " + failure);
     return result;
   }
-  result.solid = solidOf(*fused);
+  names.follow(history);
+  result.solid = solidOf(*fused, names.namedFaces(*fused, model));
   return result;
 }
 

@@ -41,8 +41,10 @@ class Solid {
   double volume() const;
   double area() const;
   bool isEmpty() const;  // no material left, e.g. everything was cut away
-  // The named faces of a design solid, in the order of the boundary's face
-  // ids (triangulateBoundary); empty for other shapes.
+  // The named faces of a design solid or of the analysis BRep (and of its
+  // solids, solidsOf), in the order of the boundary's face ids
+  // (triangulateBoundary); empty for other shapes. A plate's mid-surface
+  // has no names here.
   const std::vector<NamedFace>& faces() const;
 
  private:

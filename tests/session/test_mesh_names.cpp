@@ -10,6 +10,8 @@
 #include <string>
 
 #include "mesh/writers.hpp"
+#include "session/evaluation.hpp"
+#include "session/meshing.hpp"
 #include "tests/session/helpers.hpp"
 #include "tests/support/process.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -102,4 +104,36 @@ TEST_CASE("every example's design mesh has its boundary in the script's named gr
     REQUIRE_FALSE(mesh::writeMesh(*r.mesh, path, mesh::MeshFormat::Msh));
     CHECK(groupsRead(path) == expected);
   }
+}
+
+TEST_CASE("the solids of an analysis view with plates keep the script's face names in the mesh and its MSH file",
+          "[mesh][names]") {
+  // examples/rib.feat: the body stays 3D, the rib becomes a plate whose
+  // junction edge splits body.top in two.
+  auto e = session::evaluateScript(test::source(test::example("rib")), {.overrides = {}, .buildGeometry = true});
+  mesh::MixedMeshOptions options;
+  options.nodes = 3000;
+  auto r = session::meshAnalysis(e, options);
+  REQUIRE(r.mesh);
+  const mesh::MixedMesh& m = *r.mesh;
+  REQUIRE_FALSE(m.boundaryTriangles.empty());
+  std::map<std::string, std::size_t> expected;
+  for (std::uint32_t f : m.tetFeature) ++expected[m.featureNames.at(f)];
+  for (std::uint32_t f : m.triangleFeature) ++expected[m.featureNames.at(f)];
+  std::size_t unnamed = 0;
+  for (std::uint32_t face : m.boundaryFace) {
+    unnamed += m.faceNames.at(face).empty();
+    for (const auto& name : m.faceNames[face]) {
+      CHECK(featureOf(name) == "body");
+      ++expected[name];
+    }
+  }
+  CHECK(unnamed == 0);
+  CHECK(expected.count("body.top#1"));
+  CHECK(expected.count("body.top#2"));
+  CHECK(expected.count("body.bottom"));
+  const test::TempDir dir("featc_names");
+  std::string path = dir.file("rib.msh");
+  REQUIRE_FALSE(mesh::writeMesh(m, path, mesh::MeshFormat::Msh));
+  CHECK(groupsRead(path) == expected);
 }
