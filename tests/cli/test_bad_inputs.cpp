@@ -10,6 +10,7 @@
 #include <map>
 #include <sstream>
 
+#include "tests/support/names.hpp"
 #include "tests/support/process.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -259,6 +260,7 @@ TEST_CASE("every bad input ends with its exit code and says what is wrong, chang
     INFO(c.what << ": featc " << c.args << "\n" << run.text.substr(0, 2000));
     CHECK(run.code == c.exitCode);
     CHECK(run.text.find(c.phrase) != std::string::npos);
+    CHECK(featc::test::numberedEntity(run.text) == std::nullopt);
     if (c.exitCode != 0) CHECK(snapshot(dir.path, c.mayChange) == before);
   }
 }

@@ -1,5 +1,6 @@
-// Golden tests: the real featc over examples/ and tests/golden/errors/, its
-// output against the *.expected files that tests/golden/bless.sh writes.
+// Golden tests: the real featc over examples/, tests/golden/names/ and
+// tests/golden/errors/, its output against the *.expected files that
+// tests/golden/bless.sh writes.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -89,6 +90,19 @@ TEST_CASE("every error case prints its golden diagnostics", "[cli][golden]") {
     INFO(relative);
     std::string actual = out.text + "exit: " + std::to_string(out.code) + "\n";
     CHECK(actual == readFile(fs::path(script).replace_extension(".expected")));
+  }
+}
+
+TEST_CASE("the faces of a hole, a split top, coincident faces and a notch are named as the script names them",
+          "[cli][golden][names]") {
+  auto cases = filesIn(kSource / "tests/golden/names", ".feat");
+  REQUIRE(cases.size() >= 3);
+  for (const auto& script : cases) {
+    auto relative = fs::relative(script, kSource).string();
+    auto out = runFromSource("run " + relative + " --faces", true);
+    INFO(relative);
+    CHECK(out.code == 0);
+    CHECK(out.text == readFile(fs::path(script).replace_extension(".expected")));
   }
 }
 

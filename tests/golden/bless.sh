@@ -10,6 +10,9 @@ for example in examples/*.feat; do
     "$featc" run "$example" --view "$view" --json > "tests/golden/$name.$view.json"
   done
 done
+for script in tests/golden/names/*.feat; do
+  "$featc" run "$script" --faces > "${script%.feat}.expected"
+done
 for script in tests/golden/errors/*.feat; do
   code=0
   output=$("$featc" check "$script" 2>&1) || code=$?
