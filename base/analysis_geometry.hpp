@@ -44,6 +44,12 @@ struct AnalysisGeometry {
     // On a solid's boundary (a plate's edge on a solid's face): its nodes are
     // those the solid's tet mesh has along it.
     bool onSolid = false;
+    // The feature entities it comes from: a plate's edge is named after the
+    // face of the feature it stands for (`rib.left`, `head.bottom#2` where
+    // a junction split it), the wall of a hole through a plate after the
+    // hole (`bore.side`); empty for others (a beam's mid-line is its
+    // feature's).
+    std::vector<std::string> names;
     bool closed() const { return first == last; }
   };
 
@@ -72,6 +78,8 @@ struct AnalysisGeometry {
 
   std::vector<Vec3> vertices;
   std::vector<bool> vertexOnSolid;  // per vertex: on a solid's boundary
+  // Per vertex the feature entities it is: a beam's end points (`leg1.bottom`).
+  std::vector<std::vector<std::string>> vertexNames;
   std::vector<Edge> edges;
   std::vector<Face> faces;
   std::vector<SolidPart> solids;        // solids are counted, their faces not described

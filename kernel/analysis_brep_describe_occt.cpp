@@ -249,8 +249,23 @@ void refusePlatesOnSolids(const TopTools_IndexedMapOfShape& solidFaces, const Mo
   }
 }
 
+// Each described edge's and vertex's names, from the shape's.
+void nameEdgesAndVertices(const TopoDS_Shape& shape, const ShapeNames& names, const Numbering& numbering,
+                          AnalysisGeometry& g) {
+  TopTools_IndexedMapOfShape edges, vertices;
+  TopExp::MapShapes(shape, TopAbs_EDGE, edges);
+  TopExp::MapShapes(shape, TopAbs_VERTEX, vertices);
+  if (!names.edges.empty())
+    for (std::size_t i = 0; i < g.edges.size(); ++i)
+      g.edges[i].names = names.edges.at(edges.FindIndex(numbering.edges(static_cast<int>(i) + 1)) - 1);
+  g.vertexNames.assign(g.vertices.size(), {});
+  if (!names.vertices.empty())
+    for (std::size_t i = 0; i < g.vertices.size(); ++i)
+      g.vertexNames[i] = names.vertices.at(vertices.FindIndex(numbering.vertices(static_cast<int>(i) + 1)) - 1);
+}
+
 void describe(const TopoDS_Shape& shape, const Model& model, const Placement& placement,
-              const std::vector<AnalysisPiece>& pieces, AnalysisGeometry& g) {
+              const std::vector<AnalysisPiece>& pieces, const ShapeNames& names, AnalysisGeometry& g) {
   Numbering numbering{{}, {}, g};
   TopTools_IndexedMapOfShape solids, solidFaces, faces, edges;
   TopExp::MapShapes(shape, TopAbs_SOLID, solids);
@@ -301,6 +316,7 @@ void describe(const TopoDS_Shape& shape, const Model& model, const Placement& pl
     g.edges[i].onSolid = solidEdges.Contains(numbering.edges(static_cast<int>(i) + 1));
   for (std::size_t i = 0; i < g.vertices.size(); ++i)
     g.vertexOnSolid.push_back(solidVertices.Contains(numbering.vertices(static_cast<int>(i) + 1)));
+  nameEdgesAndVertices(shape, names, numbering, g);
 }
 
 }  // namespace
@@ -309,15 +325,16 @@ namespace {
 
 // The named faces of `part`, a shape made of `whole`'s solids, in its own
 // face order.
-std::vector<NamedFace> facesOfPart(const TopoDS_Shape& part, const Solid& whole) {
+ShapeNames facesOfPart(const TopoDS_Shape& part, const Solid& whole) {
   const std::vector<NamedFace>& named = whole.faces();
   if (named.empty()) return {};
   TopTools_IndexedMapOfShape wholeFaces, partFaces;
   TopExp::MapShapes(whole.impl().shape, TopAbs_FACE, wholeFaces);
   TopExp::MapShapes(part, TopAbs_FACE, partFaces);
-  std::vector<NamedFace> faces;
-  for (int f = 1; f <= partFaces.Extent(); ++f) faces.push_back(named.at(wholeFaces.FindIndex(partFaces(f)) - 1));
-  return faces;
+  ShapeNames names;
+  for (int f = 1; f <= partFaces.Extent(); ++f)
+    names.faces.push_back(named.at(wholeFaces.FindIndex(partFaces(f)) - 1));
+  return names;
 }
 
 }  // namespace
@@ -344,7 +361,7 @@ AnalysisGeometryResult describeAnalysisBrep(const Solid& shape, const Model& mod
   for (const Feature& feature : model.features) g.featureNames.push_back(feature.name);
   const TopoDS_Shape& s = shape.impl().shape;
   try {
-    if (!s.IsNull()) describe(s, model, placement, pieces, g);
+    if (!s.IsNull()) describe(s, model, placement, pieces, shape.impl().names, g);
   } catch (const Standard_Failure& failure) {
     result.error = "the analysis shape could not be described: " + failureText(failure);
     return result;

@@ -5,6 +5,7 @@
 #include "kernel/analysis_brep.hpp"
 
 #include <array>
+#include <cmath>
 #include <exception>
 #include <optional>
 #include <stdexcept>
@@ -12,6 +13,8 @@
 #include <vector>
 
 #include <BRepAlgoAPI_BuilderAlgo.hxx>
+#include <BRepGProp.hxx>
+#include <BRep_Tool.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
@@ -20,7 +23,10 @@
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <Standard_Failure.hxx>
+#include <GProp_GProps.hxx>
 #include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
 #include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopTools_ListOfShape.hxx>
@@ -116,6 +122,61 @@ std::optional<TopoDS_Shape> fusedAtJunctions(const std::vector<TopoDS_Shape>& pi
   return std::nullopt;
 }
 
+// The face (entity) of a box on the `upper` or lower side of local axis `axis`.
+std::string sideName(int axis, bool upper) {
+  static constexpr Entity kByAxis[3][2] = {
+      {Entity::Left, Entity::Right}, {Entity::Front, Entity::Back}, {Entity::Bottom, Entity::Top}};
+  return std::string(entityName(kByAxis[axis][upper ? 1 : 0]));
+}
+
+Vec3 toLocal(const Frame& frame, const gp_Pnt& world) {
+  Vec3 d{world.X() - frame.origin[0], world.Y() - frame.origin[1], world.Z() - frame.origin[2]}, local{0, 0, 0};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) local[i] += frame.rotation[j][i] * d[j];  // the rotation transposed
+  return local;
+}
+
+// Which side of `local` (along an axis it is not flat along) a local point
+// lies on, if any.
+std::optional<std::string> sideAt(const Box3& local, const Vec3& point) {
+  for (int axis = 0; axis < 3; ++axis) {
+    if (local.min[axis] == local.max[axis]) continue;
+    double tolerance = 1e-7 * (local.max[axis] - local.min[axis]);
+    if (std::abs(point[axis] - local.min[axis]) <= tolerance) return sideName(axis, false);
+    if (std::abs(point[axis] - local.max[axis]) <= tolerance) return sideName(axis, true);
+  }
+  return std::nullopt;
+}
+
+// A plate's edges are named after the faces of the feature they stand for
+// (a plate flat along z: its left, right, front and back; a disc's rim its
+// side), a beam's end points after its end faces (bottom and top for a beam
+// along z).
+void nameEdgesAndEnds(const AnalysisPiece& piece, const Feature& feature, const Frame& frame,
+                      const TopoDS_Shape& shape, FaceHistory& names) {
+  if (piece.dimension == AnalysisPiece::Dimension::Face) {
+    for (TopExp_Explorer edges(shape, TopAbs_EDGE); edges.More(); edges.Next()) {
+      if (feature.shape() == Shape::Cylinder) {
+        names.addEntity(piece.feature, "side", edges.Current());
+        continue;
+      }
+      GProp_GProps props;
+      BRepGProp::LinearProperties(edges.Current(), props);
+      if (auto side = sideAt(piece.local, toLocal(frame, props.CentreOfMass())))
+        names.addEntity(piece.feature, *side, edges.Current());
+    }
+  } else if (piece.dimension == AnalysisPiece::Dimension::Edge) {
+    for (TopExp_Explorer vertices(shape, TopAbs_VERTEX); vertices.More(); vertices.Next())
+      if (auto side = sideAt(piece.local, toLocal(frame, BRep_Tool::Pnt(TopoDS::Vertex(vertices.Current())))))
+        names.addEntity(piece.feature, *side, vertices.Current());
+  }
+}
+
+// Every name the history gives the sub-shapes of `shape`.
+ShapeNames namesOf(const TopoDS_Shape& shape, const FaceHistory& names, const Model& model) {
+  return {names.namedFaces(shape, model), names.edgeNames(shape, model), names.vertexNames(shape, model)};
+}
+
 std::size_t countOf(const TopoDS_Shape& shape, TopAbs_ShapeEnum type) {
   TopTools_IndexedMapOfShape map;
   TopExp::MapShapes(shape, type, map);
@@ -146,8 +207,11 @@ SolidResult buildAnalysisBrep(const Model& model, const Placement& placement,
   // solid to name.
   FaceHistory names;
   auto name = [&](std::size_t i) {
+    const Frame& frame = placement.frame(pieces[i].feature);
     if (pieces[i].dimension == AnalysisPiece::Dimension::Solid)
-      names.addFeature(pieces[i].feature, placement.frame(pieces[i].feature), shapes[i]);
+      names.addFeature(pieces[i].feature, frame, shapes[i]);
+    else
+      nameEdgesAndEnds(pieces[i], model.feature(pieces[i].feature), frame, shapes[i], names);
   };
   // Additive pieces so far, each with what later holes and slots cut away.
   std::vector<TopoDS_Shape> kept;
@@ -183,7 +247,7 @@ SolidResult buildAnalysisBrep(const Model& model, const Placement& placement,
   }
   // A single piece has nothing to share (and the fuse refuses one argument).
   if (remaining.size() == 1) {
-    result.solid = solidOf(remaining.front(), names.namedFaces(remaining.front(), model));
+    result.solid = solidOf(remaining.front(), namesOf(remaining.front(), names, model));
     return result;
   }
 
@@ -200,7 +264,7 @@ SolidResult buildAnalysisBrep(const Model& model, const Placement& placement,
     return result;
   }
   names.follow(history);
-  result.solid = solidOf(*fused, names.namedFaces(*fused, model));
+  result.solid = solidOf(*fused, namesOf(*fused, names, model));
   return result;
 }
 

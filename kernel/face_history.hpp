@@ -1,6 +1,8 @@
-// Private to kernel/*.cpp: the feature entities each face of a shape comes
-// from, carried through OCCT operations by each operation's own history, so
-// that a face of the design BRep keeps the names the script gave it.
+// Private to kernel/*.cpp: the feature entities each face (and each named
+// edge and vertex) of a shape comes from, carried through OCCT operations by
+// each operation's own history, so that a face of the design BRep keeps the
+// names the script gave it, and a plate's edge or a beam's end in the
+// analysis BRep its.
 #pragma once
 
 #include <cstdint>
@@ -32,11 +34,20 @@ class FaceHistory {
   // Names the faces of `shape`, feature `id`'s solid placed by `frame`, by
   // the entity each one is in the feature's local frame.
   void addFeature(FeatureId id, const Frame& frame, const TopoDS_Shape& shape);
-  // Moves every name onto the faces an operation made of its face: split
-  // faces share it, a removed face loses it, an untouched face keeps it.
+  // Names one edge or vertex of feature `id` as `entity` ("left", "bottom").
+  void addEntity(FeatureId id, const std::string& entity, const TopoDS_Shape& edgeOrVertex);
+  // Moves every name onto the shapes an operation made of its shape: split
+  // faces and edges share it, a removed one loses it, an untouched one keeps
+  // it; the edges a named face generated where it cut another (a hole's
+  // wall through a plate) take the face's name.
   void follow(const Handle(BRepTools_History) & history);
   // The faces of `shape` (TopExp::MapShapes order) with their names.
   std::vector<NamedFace> namedFaces(const TopoDS_Shape& shape, const Model& model) const;
+  // The names of the edges of `shape` (TopExp::MapShapes order), parts
+  // numbered by descending length, ties by midpoint; empty where none.
+  std::vector<std::vector<std::string>> edgeNames(const TopoDS_Shape& shape, const Model& model) const;
+  // The names of the vertices of `shape` (TopExp::MapShapes order).
+  std::vector<std::vector<std::string>> vertexNames(const TopoDS_Shape& shape, const Model& model) const;
 
  private:
   using OriginMap = NCollection_DataMap<TopoDS_Shape, std::vector<FaceOrigin>, TopTools_ShapeMapHasher>;

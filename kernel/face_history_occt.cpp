@@ -47,25 +47,31 @@ std::string entityOf(const TopoDS_Face& face, const Frame& frame) {
   return std::string(entityName(kByAxis[axis][local[axis] > 0 ? 1 : 0]));
 }
 
+// A face's area or an edge's length, and its centroid.
 struct Measured {
-  double area;
+  double size;
   gp_Pnt centroid;
 };
 
-Measured measure(const TopoDS_Face& face) {
+Measured measure(const TopoDS_Shape& faceOrEdge) {
   GProp_GProps properties;
-  BRepGProp::SurfaceProperties(face, properties);
+  if (faceOrEdge.ShapeType() == TopAbs_FACE) BRepGProp::SurfaceProperties(faceOrEdge, properties);
+  else BRepGProp::LinearProperties(faceOrEdge, properties);
   return {properties.Mass(), properties.CentreOfMass()};
 }
 
-// Descending area; ties (within a millionth) by centroid, x then y then z.
+// Descending size; ties (within a millionth) by centroid, x then y then z.
 bool numberedBefore(const Measured& a, const Measured& b) {
-  double tolerance = 1e-6 * std::max(a.area, b.area);
-  if (std::abs(a.area - b.area) > tolerance) return a.area > b.area;
+  double tolerance = 1e-6 * std::max(a.size, b.size);
+  if (std::abs(a.size - b.size) > tolerance) return a.size > b.size;
   for (int i = 1; i <= 3; ++i)
     if (std::abs(a.centroid.Coord(i) - b.centroid.Coord(i)) > 1e-9)
       return a.centroid.Coord(i) < b.centroid.Coord(i);
   return false;
+}
+
+std::string nameOf(const FaceOrigin& origin, const Model& model) {
+  return model.features[origin.feature].name + "." + origin.entity;
 }
 
 }  // namespace
@@ -85,21 +91,58 @@ void FaceHistory::addFeature(FeatureId id, const Frame& frame, const TopoDS_Shap
   }
 }
 
+void FaceHistory::addEntity(FeatureId id, const std::string& entity, const TopoDS_Shape& edgeOrVertex) {
+  addOrigins(origins_, edgeOrVertex, {{id.v, entity}});
+}
+
 void FaceHistory::follow(const Handle(BRepTools_History) & history) {
   if (history.IsNull()) return;
   OriginMap next;
   for (OriginMap::Iterator it(origins_); it.More(); it.Next()) {
-    const TopoDS_Shape& face = it.Key();
-    if (history->IsRemoved(face)) continue;
-    const TopTools_ListOfShape& images = history->Modified(face);
+    const TopoDS_Shape& shape = it.Key();
+    if (shape.ShapeType() == TopAbs_FACE)
+      for (TopTools_ListOfShape::Iterator image(history->Generated(shape)); image.More(); image.Next())
+        if (image.Value().ShapeType() == TopAbs_EDGE) addOrigins(next, image.Value(), it.Value());
+    if (history->IsRemoved(shape)) continue;
+    const TopTools_ListOfShape& images = history->Modified(shape);
     if (images.IsEmpty()) {
-      addOrigins(next, face, it.Value());
+      addOrigins(next, shape, it.Value());
       continue;
     }
     for (TopTools_ListOfShape::Iterator image(images); image.More(); image.Next())
-      if (image.Value().ShapeType() == TopAbs_FACE) addOrigins(next, image.Value(), it.Value());
+      if (image.Value().ShapeType() == shape.ShapeType()) addOrigins(next, image.Value(), it.Value());
   }
   origins_ = std::move(next);
+}
+
+std::vector<std::vector<std::string>> FaceHistory::edgeNames(const TopoDS_Shape& shape, const Model& model) const {
+  TopTools_IndexedMapOfShape edges;
+  TopExp::MapShapes(shape, TopAbs_EDGE, edges);
+  std::vector<std::vector<std::string>> names(edges.Extent());
+  std::vector<Measured> measured;
+  std::map<FaceOrigin, std::vector<std::size_t>> edgesOf;  // each origin's edges, to number parts
+  for (int e = 1; e <= edges.Extent(); ++e) {
+    measured.push_back(measure(edges(e)));
+    if (const std::vector<FaceOrigin>* origins = origins_.Seek(edges(e)))
+      for (const FaceOrigin& o : *origins) edgesOf[o].push_back(e - 1);
+  }
+  for (auto& [origin, list] : edgesOf) {
+    std::sort(list.begin(), list.end(),
+              [&](std::size_t a, std::size_t b) { return numberedBefore(measured[a], measured[b]); });
+    for (std::size_t part = 0; part < list.size(); ++part)
+      names[list[part]].push_back(nameOf(origin, model) + (list.size() == 1 ? "" : "#" + std::to_string(part + 1)));
+  }
+  return names;
+}
+
+std::vector<std::vector<std::string>> FaceHistory::vertexNames(const TopoDS_Shape& shape, const Model& model) const {
+  TopTools_IndexedMapOfShape vertices;
+  TopExp::MapShapes(shape, TopAbs_VERTEX, vertices);
+  std::vector<std::vector<std::string>> names(vertices.Extent());
+  for (int v = 1; v <= vertices.Extent(); ++v)
+    if (const std::vector<FaceOrigin>* origins = origins_.Seek(vertices(v)))
+      for (const FaceOrigin& o : *origins) names[v - 1].push_back(nameOf(o, model));
+  return names;
 }
 
 std::vector<NamedFace> FaceHistory::namedFaces(const TopoDS_Shape& shape, const Model& model) const {
@@ -112,7 +155,7 @@ std::vector<NamedFace> FaceHistory::namedFaces(const TopoDS_Shape& shape, const 
     const TopoDS_Face& face = TopoDS::Face(faces(f));
     measured.push_back(measure(face));
     NamedFace& n = named[f - 1];
-    n.area = measured.back().area;
+    n.area = measured.back().size;
     n.centroid = {measured.back().centroid.X(), measured.back().centroid.Y(), measured.back().centroid.Z()};
     if (BRepAdaptor_Surface(face).GetType() == GeomAbs_Plane) {
       gp_Vec v = outwardNormal(face).Normalized();
@@ -124,7 +167,7 @@ std::vector<NamedFace> FaceHistory::namedFaces(const TopoDS_Shape& shape, const 
   for (auto& [origin, list] : facesOf) {
     std::sort(list.begin(), list.end(),
               [&](std::size_t a, std::size_t b) { return numberedBefore(measured[a], measured[b]); });
-    std::string name = model.features[origin.feature].name + "." + origin.entity;
+    std::string name = nameOf(origin, model);
     for (std::size_t part = 0; part < list.size(); ++part) {
       NamedFace& n = named[list[part]];
       n.names.push_back(list.size() == 1 ? name : name + "#" + std::to_string(part + 1));

@@ -27,13 +27,20 @@
 
 namespace featc::kernel {
 
-struct Solid::Impl {
-  TopoDS_Shape shape;            // null when there is no material
-  std::vector<NamedFace> faces;  // a design solid's, by face index
+// The names of a shape's faces, edges and vertices, each by its index in
+// TopExp::MapShapes order; empty where the shape names none.
+struct ShapeNames {
+  std::vector<NamedFace> faces;
+  std::vector<std::vector<std::string>> edges, vertices;
 };
 
-inline Solid solidOf(TopoDS_Shape shape, std::vector<NamedFace> faces = {}) {
-  return Solid(std::make_shared<const Solid::Impl>(Solid::Impl{std::move(shape), std::move(faces)}));
+struct Solid::Impl {
+  TopoDS_Shape shape;  // null when there is no material
+  ShapeNames names;    // a design solid's and the analysis BRep's
+};
+
+inline Solid solidOf(TopoDS_Shape shape, ShapeNames names = {}) {
+  return Solid(std::make_shared<const Solid::Impl>(Solid::Impl{std::move(shape), std::move(names)}));
 }
 
 // Whether the shape has anything in it: a design solid's material, or an

@@ -337,7 +337,7 @@ double Solid::area() const {
 // only faces and edges, which still count as something to export.
 bool Solid::isEmpty() const { return !hasGeometry(impl_->shape); }
 
-const std::vector<NamedFace>& Solid::faces() const { return impl_->faces; }
+const std::vector<NamedFace>& Solid::faces() const { return impl_->names.faces; }
 
 SolidResult makeFeatureSolid(const Feature& feature, const Frame& frame) {
   SolidResult result;
@@ -390,7 +390,7 @@ SolidResult buildDesignSolid(const Model& model, const Placement& placement) {
     return result;
   }
   material = withSameDomainFacesMerged(material, names);
-  result.solid = solidOf(material, names.namedFaces(material, model));
+  result.solid = solidOf(material, {names.namedFaces(material, model), {}, {}});
   return result;
 }
 

@@ -14,7 +14,7 @@ namespace featc::mesh {
 namespace {
 
 // Bumped whenever the layout below changes: an older cache is then ignored.
-constexpr char kMagic[] = "featc-mesh-cache 4\n";
+constexpr char kMagic[] = "featc-mesh-cache 5\n";
 
 template <typename T>
 void put(std::ostream& out, const T& value) {
@@ -122,6 +122,12 @@ void putMixed(std::ostream& out, const MixedMeshResult& r) {
   putVector(out, m.boundaryTriangles);
   putVector(out, m.boundaryFace);
   putNameLists(out, m.faceNames);
+  putVector(out, m.edgeSegments);
+  putVector(out, m.edgeSegmentEdge);
+  putNameLists(out, m.edgeNames);
+  putVector(out, m.vertexNodes);
+  putVector(out, m.vertexNodeVertex);
+  putNameLists(out, m.vertexNames);
   put(out, r.stats);
   put<std::uint64_t>(out, r.edgeNodes.size());
   for (const auto& nodes : r.edgeNodes) putVector(out, nodes);
@@ -165,11 +171,16 @@ std::vector<std::vector<std::string>> getNameLists(Reader& r) {
   return lists;
 }
 
-// Boundary triangles tagged by faces that have names (or none at all).
+// Boundary triangles, named segments and nodes tagged by faces, edges and
+// vertices that exist.
+void checkNamed(const std::vector<std::uint32_t>& tags, const std::vector<std::vector<std::string>>& names) {
+  for (std::uint32_t tag : tags)
+    if (tag >= names.size()) throw Damaged("an element names a face, edge or vertex that does not exist");
+}
+
+// Faces that have names, or none at all.
 void checkFaces(const std::vector<std::uint32_t>& triangleFace, const std::vector<std::vector<std::string>>& names) {
-  if (names.empty()) return;
-  for (std::uint32_t face : triangleFace)
-    if (face >= names.size()) throw Damaged("a boundary triangle names a face that does not exist");
+  if (!names.empty()) checkNamed(triangleFace, names);
 }
 
 template <class Elements, class Tags>
@@ -219,12 +230,22 @@ MixedMeshResult getMixed(Reader& r) {
   m.boundaryTriangles = r.getVector<Triangle>();
   m.boundaryFace = r.getVector<std::uint32_t>();
   m.faceNames = getNameLists(r);
+  m.edgeSegments = r.getVector<Segment>();
+  m.edgeSegmentEdge = r.getVector<std::uint32_t>();
+  m.edgeNames = getNameLists(r);
+  m.vertexNodes = r.getVector<std::array<std::uint32_t, 1>>();
+  m.vertexNodeVertex = r.getVector<std::uint32_t>();
+  m.vertexNames = getNameLists(r);
   std::size_t n = m.points.size();
   checkTagged(m.tets, m.tetFeature, n);
   checkTagged(m.triangles, m.triangleFeature, n);
   checkTagged(m.segments, m.segmentFeature, n);
   checkTagged(m.boundaryTriangles, m.boundaryFace, n);
   checkFaces(m.boundaryFace, m.faceNames);
+  checkTagged(m.edgeSegments, m.edgeSegmentEdge, n);
+  checkTagged(m.vertexNodes, m.vertexNodeVertex, n);
+  checkNamed(m.edgeSegmentEdge, m.edgeNames);
+  checkNamed(m.vertexNodeVertex, m.vertexNames);
   MixedMeshResult result;
   result.stats = r.get<MixedMeshStats>();
   if (!(result.stats.spacing > 0) || !std::isfinite(result.stats.spacing))

@@ -145,6 +145,30 @@ std::optional<double> spacingOf(const Geometry& g, const MixedMeshOptions& optio
   return h;
 }
 
+// The segments along the geometry's named edges and the nodes at its named
+// vertices (the first or last node of an edge at it), with the names.
+void addNamedEdgesAndVertices(const Geometry& g, const std::vector<std::vector<std::uint32_t>>& edgeNodes,
+                              MixedMesh& mesh) {
+  std::vector<std::uint32_t> nodeOfVertex(g.vertices.size(), Geometry::kNone);
+  for (std::uint32_t e = 0; e < g.edges.size(); ++e) {
+    const auto& nodes = edgeNodes[e];
+    mesh.edgeNames.push_back(g.edges[e].names);
+    nodeOfVertex[g.edges[e].first] = nodes.front();
+    nodeOfVertex[g.edges[e].last] = nodes.back();
+    if (g.edges[e].names.empty()) continue;
+    for (std::size_t i = 0; i + 1 < nodes.size(); ++i) {
+      mesh.edgeSegments.push_back({nodes[i], nodes[i + 1]});
+      mesh.edgeSegmentEdge.push_back(e);
+    }
+  }
+  mesh.vertexNames = g.vertexNames;
+  for (std::uint32_t v = 0; v < g.vertexNames.size(); ++v)
+    if (!g.vertexNames[v].empty() && nodeOfVertex[v] != Geometry::kNone) {
+      mesh.vertexNodes.push_back({nodeOfVertex[v]});
+      mesh.vertexNodeVertex.push_back(v);
+    }
+}
+
 // The mesh of `g` at element size h, each plate face starting from the
 // copies of its plate's `candidates` (indexed by feature; empty when
 // meshing from scratch) and the solids from `previousSolids` (null: from
@@ -216,6 +240,7 @@ MixedMeshResult meshAtSpacing(const Geometry& g, const MixedMeshOptions& options
       stats.length += distance(mesh.points[nodes[i]], mesh.points[nodes[i + 1]]);
     }
   }
+  addNamedEdgesAndVertices(g, result.edgeNodes, mesh);
   double qSum = 0;
   stats.triangleQMin = mesh.triangles.empty() ? 0 : 1;
   for (const Triangle& t : mesh.triangles) {

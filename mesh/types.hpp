@@ -76,6 +76,16 @@ struct MixedMesh {
   std::vector<Triangle> boundaryTriangles;
   std::vector<std::uint32_t> boundaryFace;
   std::vector<std::vector<std::string>> faceNames;
+  // The geometry's named edges (plates' edges: `head.bottom`) as segments,
+  // each with its geometry edge, and per geometry edge its names; its named
+  // vertices (beams' end points: `leg1.bottom`) as nodes, each with its
+  // geometry vertex, and per geometry vertex its names.
+  std::vector<Segment> edgeSegments;
+  std::vector<std::uint32_t> edgeSegmentEdge;
+  std::vector<std::vector<std::string>> edgeNames;
+  std::vector<std::array<std::uint32_t, 1>> vertexNodes;
+  std::vector<std::uint32_t> vertexNodeVertex;
+  std::vector<std::vector<std::string>> vertexNames;
 
   // TetMesh::fingerprint's hash over the points and every element.
   std::uint64_t fingerprint() const;

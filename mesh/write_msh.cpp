@@ -27,7 +27,9 @@ std::map<std::uint32_t, std::vector<std::size_t>> groupBy(const std::vector<std:
   return groups;
 }
 
-int mshElementType(const ElementBlock& b) { return b.nodesPer == 4 ? 4 : b.nodesPer == 3 ? 2 : 1; }
+int mshElementType(const ElementBlock& b) {
+  return b.nodesPer == 4 ? 4 : b.nodesPer == 3 ? 2 : b.nodesPer == 2 ? 1 : 15;  // 15: a point
+}
 
 // Physical groups by dimension and name, numbered from 1 in the order the
 // blocks' tags first name them.
@@ -77,16 +79,24 @@ void writeMsh(const std::vector<Vec3>& points, const std::vector<ElementBlock>& 
   for (std::size_t k = 0; k < physical.ordered.size(); ++k)
     out << physical.ordered[k].first << ' ' << k + 1 << " \"" << physical.ordered[k].second << "\"\n";
   out << "$EndPhysicalNames\n";
-  out << "$Entities\n0 " << perDimension[1] << ' ' << perDimension[2] << ' ' << perDimension[3] << "\n";
-  for (int dimension = 1; dimension <= 3; ++dimension)
+  out << "$Entities\n"
+      << perDimension[0] << ' ' << perDimension[1] << ' ' << perDimension[2] << ' ' << perDimension[3] << "\n";
+  for (int dimension = 0; dimension <= 3; ++dimension)
     for (std::size_t i = 0; i < blocks.size(); ++i)
       if (blocks[i].dimension == dimension)
-        for (const auto& [tag, members] : groups[i]) {  // no bounding entities listed
+        for (const auto& [tag, members] : groups[i]) {
           const auto& tags = physicalOf[i][tag];
-          out << offset[i] + tag + 1 << ' ' << box.min[0] << ' ' << box.min[1] << ' ' << box.min[2] << ' ' << box.max[0] << ' '
-              << box.max[1] << ' ' << box.max[2] << ' ' << tags.size();
+          out << offset[i] + tag + 1 << ' ';
+          if (dimension == 0) {  // a point entity: its node's coordinates
+            const Vec3& p = points[blocks[i].elements[members.front()][0]];
+            out << p[0] << ' ' << p[1] << ' ' << p[2];
+          } else {  // its bounding box (the mesh's), no bounding entities listed
+            out << box.min[0] << ' ' << box.min[1] << ' ' << box.min[2] << ' ' << box.max[0] << ' ' << box.max[1]
+                << ' ' << box.max[2];
+          }
+          out << ' ' << tags.size();
           for (std::size_t t : tags) out << ' ' << t;
-          out << " 0\n";
+          out << (dimension == 0 ? "\n" : " 0\n");
         }
   out << "$EndEntities\n";
   std::size_t n = points.size();

@@ -21,34 +21,48 @@ std::string lowercase(std::string text) {
   return text;
 }
 
-// The names each block's tags stand for: features, and for a block of
-// boundary triangles design faces.
-struct MeshNames {
-  const std::vector<std::string>& features;
-  const std::vector<std::vector<std::string>>& faces;
+// The names a tag stands for: a feature's, a design face's, a geometry
+// edge's or vertex's (empty: in no named group).
+std::vector<std::string> namesOf(const std::vector<std::vector<std::string>>& table, std::uint32_t tag) {
+  return tag < table.size() ? table[tag] : std::vector<std::string>{};
+}
 
-  std::vector<std::string> ofFeature(std::uint32_t f) const {
-    return {f < features.size() ? features[f] : "feature_" + std::to_string(f)};
-  }
-  std::vector<std::string> ofFace(std::uint32_t face) const {
-    return face < faces.size() ? faces[face] : std::vector<std::string>{};
+std::vector<std::string> featureGroup(const std::vector<std::string>& features, std::uint32_t f) {
+  return {f < features.size() ? features[f] : "feature_" + std::to_string(f)};
+}
+
+// A mesh's blocks: its elements by feature, its solids' boundary triangles
+// by design face, and (a mixed mesh) the segments along named edges and the
+// nodes at named vertices.
+struct MeshBlocks {
+  std::vector<ElementBlock> elements, faces, edgesAndVertices;
+
+  std::vector<ElementBlock> with(bool withFaces, bool withEdgesAndVertices) const {
+    std::vector<ElementBlock> all = elements;
+    if (withFaces) all.insert(all.end(), faces.begin(), faces.end());
+    if (withEdgesAndVertices) all.insert(all.end(), edgesAndVertices.begin(), edgesAndVertices.end());
+    return all;
   }
 };
 
-// The blocks of a mesh: per element kind its elements by feature, then its
-// solids' boundary triangles by design face.
-template <class Mesh>
-std::vector<ElementBlock> blocksOf(const Mesh& mesh, const std::vector<std::uint32_t>& boundaryFace,
-                                   const MeshNames& names) {
-  auto feature = [&names](std::uint32_t f) { return names.ofFeature(f); };
-  std::vector<ElementBlock> blocks{blockOf(mesh.tets, mesh.tetFeature, 3, feature)};
-  if constexpr (std::is_same_v<Mesh, MixedMesh>) {
-    blocks.push_back(blockOf(mesh.triangles, mesh.triangleFeature, 2, feature));
-    blocks.push_back(blockOf(mesh.segments, mesh.segmentFeature, 1, feature));
-  }
-  blocks.push_back(blockOf(mesh.boundaryTriangles, boundaryFace, 2,
-                           [&names](std::uint32_t face) { return names.ofFace(face); }));
-  return blocks;
+MeshBlocks blocksOf(const TetMesh& mesh) {
+  auto feature = [&mesh](std::uint32_t f) { return featureGroup(mesh.featureNames, f); };
+  auto face = [&mesh](std::uint32_t f) { return namesOf(mesh.faceNames, f); };
+  return {{blockOf(mesh.tets, mesh.tetFeature, 3, feature)},
+          {blockOf(mesh.boundaryTriangles, mesh.triangleFace, 2, face)},
+          {}};
+}
+
+MeshBlocks blocksOf(const MixedMesh& mesh) {
+  auto feature = [&mesh](std::uint32_t f) { return featureGroup(mesh.featureNames, f); };
+  auto face = [&mesh](std::uint32_t f) { return namesOf(mesh.faceNames, f); };
+  auto edge = [&mesh](std::uint32_t e) { return namesOf(mesh.edgeNames, e); };
+  auto vertex = [&mesh](std::uint32_t v) { return namesOf(mesh.vertexNames, v); };
+  return {{blockOf(mesh.tets, mesh.tetFeature, 3, feature), blockOf(mesh.triangles, mesh.triangleFeature, 2, feature),
+           blockOf(mesh.segments, mesh.segmentFeature, 1, feature)},
+          {blockOf(mesh.boundaryTriangles, mesh.boundaryFace, 2, face)},
+          {blockOf(mesh.edgeSegments, mesh.edgeSegmentEdge, 1, edge),
+           blockOf(mesh.vertexNodes, mesh.vertexNodeVertex, 0, vertex)}};
 }
 
 // Tets: the volume-length ratio; triangles: triangleQuality; segments: 1.
@@ -98,7 +112,8 @@ std::string joined(const std::vector<std::string>& names) {
 // boundary triangle's design face, -1 for other cells) and `quality`, and
 // as field data the names `feature` and `face` stand for.
 template <class Mesh>
-VtuGrid vtuGridOf(const Mesh& mesh, const std::vector<ElementBlock>& blocks, const MeshNames& names) {
+VtuGrid vtuGridOf(const Mesh& mesh, const MeshBlocks& meshBlocks) {
+  std::vector<ElementBlock> blocks = meshBlocks.with(true, false);  // the face block last
   VtuGrid grid;
   grid.points = mesh.points;
   VtuArray feature{"feature", VtuArray::Type::Int32, 1, {}}, face{"face", VtuArray::Type::Int32, 1, {}},
@@ -118,8 +133,8 @@ VtuGrid vtuGridOf(const Mesh& mesh, const std::vector<ElementBlock>& blocks, con
   }
   grid.cellData = {std::move(feature), std::move(face), std::move(quality)};
   grid.cellScalars = "quality";
-  VtuStrings featureNames{"feature_names", names.features}, faceNames{"face_names", {}};
-  for (const auto& list : names.faces) faceNames.values.push_back(joined(list));
+  VtuStrings featureNames{"feature_names", mesh.featureNames}, faceNames{"face_names", {}};
+  for (const auto& list : mesh.faceNames) faceNames.values.push_back(joined(list));
   grid.fieldData = {std::move(featureNames), std::move(faceNames)};
   return grid;
 }
@@ -130,25 +145,29 @@ std::string meditNamesPath(const std::string& path) {
 }
 
 template <class Mesh>
-std::optional<std::string> writeAny(const Mesh& mesh, const std::vector<std::uint32_t>& boundaryFace,
-                                    const std::string& path, MeshFormat format) {
-  MeshNames names{mesh.featureNames, mesh.faceNames};
-  std::vector<ElementBlock> blocks = blocksOf(mesh, boundaryFace, names);
-  if (format == MeshFormat::Vtu) return writeVtu(vtuGridOf(mesh, blocks, names), path);
+std::optional<std::string> writeAny(const Mesh& mesh, const std::string& path, MeshFormat format) {
+  MeshBlocks blocks = blocksOf(mesh);
+  if (format == MeshFormat::Vtu) return writeVtu(vtuGridOf(mesh, blocks), path);
   auto write = [&](auto writer) {
     return [&, writer](std::ostream& stream) {
       TextWriter out(stream);
       writer(out);
     };
   };
-  if (format == MeshFormat::Msh)
-    return writeAtomically(path, write([&](TextWriter& out) { writeMsh(mesh.points, blocks, out); }));
-  if (auto error = writeAtomically(path, write([&](TextWriter& out) { writeMedit(mesh.points, blocks, out); })))
+  if (format == MeshFormat::Msh) {
+    std::vector<ElementBlock> all = blocks.with(true, true);
+    return writeAtomically(path, write([&](TextWriter& out) { writeMsh(mesh.points, all, out); }));
+  }
+  // Medit has no section for named points: its references stop at edges.
+  std::vector<ElementBlock> medit = blocks.with(true, true);
+  if (!medit.empty() && medit.back().dimension == 0) medit.pop_back();
+  if (auto error = writeAtomically(path, write([&](TextWriter& out) { writeMedit(mesh.points, medit, out); })))
     return error;
-  return writeAtomically(meditNamesPath(path), write([&](TextWriter& out) { writeMeditNames(blocks, out); }));
+  return writeAtomically(meditNamesPath(path), write([&](TextWriter& out) { writeMeditNames(medit, out); }));
 }
 
 }  // namespace
+
 std::optional<MeshFormat> meshFormatFor(const std::string& path) {
   std::string extension = lowercase(std::filesystem::path(path).extension().string());
   if (extension == ".msh") return MeshFormat::Msh;
@@ -158,11 +177,11 @@ std::optional<MeshFormat> meshFormatFor(const std::string& path) {
 }
 
 std::optional<std::string> writeMesh(const TetMesh& mesh, const std::string& path, MeshFormat format) {
-  return writeAny(mesh, mesh.triangleFace, path, format);
+  return writeAny(mesh, path, format);
 }
 
 std::optional<std::string> writeMesh(const MixedMesh& mesh, const std::string& path, MeshFormat format) {
-  return writeAny(mesh, mesh.boundaryFace, path, format);
+  return writeAny(mesh, path, format);
 }
 
 }  // namespace featc::mesh

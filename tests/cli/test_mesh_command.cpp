@@ -64,9 +64,11 @@ TEST_CASE("featc mesh --view analysis meshes the bed's plates, --json counts eac
   std::ifstream file(out);
   std::stringstream text;
   text << file.rdbuf();
-  // One physical surface per plate, tagged by its feature index + 1.
-  CHECK_THAT(text.str(), Catch::Contains("$PhysicalNames\n5\n2 1 \"head\"\n2 2 \"rail_l\"\n2 3 \"rail_r\"\n"
-                                         "2 4 \"foot\"\n2 5 \"base\"\n$EndPhysicalNames"));
+  // One physical surface per plate, tagged by its feature index + 1, then
+  // the plates' named edges.
+  CHECK_THAT(text.str(), Catch::Contains("$PhysicalNames\n33\n2 1 \"head\"\n2 2 \"rail_l\"\n2 3 \"rail_r\"\n"
+                                         "2 4 \"foot\"\n2 5 \"base\"\n1 6 \"") &&
+                             Catch::Contains(" \"head.bottom\"\n"));
   std::filesystem::remove(out);
 }
 

@@ -128,6 +128,8 @@ TEST_CASE("the solids of an analysis view with plates keep the script's face nam
       ++expected[name];
     }
   }
+  for (std::uint32_t edge : m.edgeSegmentEdge)
+    for (const auto& name : m.edgeNames.at(edge)) ++expected[name];
   CHECK(unnamed == 0);
   CHECK(expected.count("body.top#1"));
   CHECK(expected.count("body.top#2"));
@@ -137,3 +139,4 @@ TEST_CASE("the solids of an analysis view with plates keep the script's face nam
   REQUIRE_FALSE(mesh::writeMesh(m, path, mesh::MeshFormat::Msh));
   CHECK(groupsRead(path) == expected);
 }
+

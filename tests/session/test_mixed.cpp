@@ -403,14 +403,17 @@ TEST_CASE("a mixed mesh is written as MSH 4.1, VTU and Medit with a group per fe
   std::string msh = (dir / "t.msh").string(), vtu = (dir / "t.vtu").string(), medit = (dir / "t.mesh").string();
   for (const auto& path : {msh, vtu, medit}) REQUIRE_FALSE(mesh::writeMesh(m, path, *mesh::meshFormatFor(path)));
 
-  // Features: top 0, leg1..leg4 1..4, stretcher 5 (tags feature + 1); the
-  // lamp is omitted.
+  // Features: top 0, leg1..leg4 1..4, stretcher 5 (groups feature + 1; the
+  // lamp is omitted), then the top's four edges and the ten beam ends.
   std::string text = fileText(msh);
-  CHECK_THAT(text, Catch::Contains("$PhysicalNames\n6\n2 1 \"top\"\n1 2 \"leg1\"\n1 3 \"leg2\"\n"
-                                   "1 4 \"leg3\"\n1 5 \"leg4\"\n1 6 \"stretcher\"\n$EndPhysicalNames"));
-  CHECK_THAT(text, Catch::Contains("$Entities\n0 5 1 0\n"));
+  CHECK_THAT(text, Catch::Contains("$PhysicalNames\n20\n2 1 \"top\"\n1 2 \"leg1\"\n1 3 \"leg2\"\n"
+                                   "1 4 \"leg3\"\n1 5 \"leg4\"\n1 6 \"stretcher\"\n1 7 \"top.front\"\n"));
+  CHECK_THAT(text, Catch::Contains("\n0 20 \"leg4.bottom\"\n$EndPhysicalNames"));
+  CHECK_THAT(text, Catch::Contains("$Entities\n10 9 1 0\n"));
+  REQUIRE(m.vertexNodes.size() == 10);
   std::size_t elements = m.triangles.size() + m.segments.size();
-  CHECK_THAT(text, Catch::Contains("$Elements\n6 " + std::to_string(elements) + " 1 " + std::to_string(elements)));
+  std::size_t withNamed = elements + m.edgeSegments.size() + m.vertexNodes.size();
+  CHECK_THAT(text, Catch::Contains("$Elements\n20 " + std::to_string(withNamed) + " 1 " + std::to_string(withNamed)));
   CHECK_THAT(text, Catch::Contains("$Nodes\n1 " + std::to_string(m.points.size()) + " 1 "));
 
   text = fileText(vtu);
@@ -424,7 +427,7 @@ TEST_CASE("a mixed mesh is written as MSH 4.1, VTU and Medit with a group per fe
   CHECK(lines == m.segments.size());
 
   text = fileText(medit);
-  CHECK_THAT(text, Catch::Contains("Edges\n" + std::to_string(m.segments.size()) + "\n"));
+  CHECK_THAT(text, Catch::Contains("Edges\n" + std::to_string(m.segments.size() + m.edgeSegments.size()) + "\n"));
   CHECK_THAT(text, Catch::Contains("Triangles\n" + std::to_string(m.triangles.size()) + "\n"));
   CHECK_THAT(text, Catch::Contains("Tetrahedra\n0\n"));
   std::filesystem::remove_all(dir);
