@@ -82,7 +82,7 @@ struct EntitySet {
   std::string name;                   // entitySetName
   std::vector<std::uint32_t> nodes;   // sorted
   std::vector<Facet> facets;
-  bool byName = false;                // from the mesh's face names, not by proximity
+  bool byProximity = false;           // found near the entity's place: the mesh does not name it
 };
 
 // Up to 16 numbers a line, as CalculiX reads set members.
@@ -392,23 +392,88 @@ class DeckBuilder {
     return nodes;
   }
 
-  // The entity's set: a solid's face from the mesh's face names where it
-  // has them, anything else (plates' edges, beams' ends, unnamed meshes) by
-  // proximity to the entity's region. None, with an error, when nothing of
-  // the mesh lies on it.
+  static bool anyNamed(const std::vector<std::vector<std::string>>& names) {
+    return std::any_of(names.begin(), names.end(), [](const auto& n) { return !n.empty(); });
+  }
+
+  static bool namesTheEntity(const std::vector<std::string>& names, const std::string& entity) {
+    return std::any_of(names.begin(), names.end(), [&](const auto& n) { return namesEntity(n, entity); });
+  }
+
+  // A plate's edge from the mesh's named edges: its segments (end, end, middle).
+  std::vector<Facet> namedEdgeFacets(const Entity& at) const {
+    std::vector<Facet> facets;
+    for (std::size_t i = 0; i < m_.edgeSegments.size(); ++i)
+      if (namesTheEntity(m_.edgeNames.at(m_.edgeSegmentEdge[i]), at.name)) {
+        const auto& s = m_.edgeSegments[i];
+        facets.push_back({{s[0], s[2], s[1]}, 0, 0});
+      }
+    return facets;
+  }
+
+  // A beam's end point from the mesh's named vertices.
+  std::vector<Facet> namedVertexFacets(const Entity& at) const {
+    std::vector<Facet> facets;
+    for (std::size_t i = 0; i < m_.vertexNodes.size(); ++i)
+      if (namesTheEntity(m_.vertexNames.at(m_.vertexNodeVertex[i]), at.name)) facets.push_back({{m_.vertexNodes[i]}, 0, 0});
+    return facets;
+  }
+
+  // A plate's mid-surface is its shells, a beam's axis its segments.
+  std::vector<Facet> featureFacets(const Entity& at) const {
+    std::vector<Facet> facets;
+    std::size_t tets = m_.tets.size();
+    if (at.role == EntityRole::MidSurface) {
+      for (std::size_t i = 0; i < shells_.size(); ++i)
+        if (m_.triangleFeature[i] == at.part)
+          facets.push_back({{shells_[i].begin(), shells_[i].end()}, static_cast<std::uint32_t>(tets + i + 1), 0});
+    } else {
+      for (std::size_t i = 0; i < m_.segments.size(); ++i)
+        if (m_.segmentFeature[i] == at.part) {
+          const auto& s = m_.segments[i];
+          facets.push_back({{s[0], s[2], s[1]}, 0, 0});
+        }
+    }
+    return facets;
+  }
+
+  // The entity's facets as the mesh gives them, by its names (a solid's
+  // face, a plate's edge, a beam's end) or its feature's elements (a
+  // mid-surface, a beam's axis); none where the mesh names no such entity
+  // (a mesh of unnamed geometry, a disc's centre).
+  std::optional<std::vector<Facet>> facetsFromMesh(const Entity& at) const {
+    switch (at.role) {
+      case EntityRole::Face:
+        if (m_.faceNames.empty()) return std::nullopt;
+        return namedFacets(at);
+      case EntityRole::Edge:
+        if (!anyNamed(m_.edgeNames)) return std::nullopt;
+        return namedEdgeFacets(at);
+      case EntityRole::EndPoint:
+        if (!anyNamed(m_.vertexNames) || p_.parts[at.part].kind != PartKind::Beam) return std::nullopt;
+        return namedVertexFacets(at);
+      case EntityRole::MidSurface:
+      case EntityRole::Axis: return featureFacets(at);
+    }
+    return std::nullopt;
+  }
+
+  // The entity's set: as the mesh gives it, else by proximity to the
+  // entity's region. None, with an error, when nothing of the mesh lies on
+  // it.
   const EntitySet* entitySet(const Entity& at, const SourceRange& range) {
     std::string name = entitySetName(at.part, at.name);
     for (const auto& set : sets_)
       if (set.name == name) return &set;
-    EntitySet set{name, {}, {}, at.role == EntityRole::Face && !m_.faceNames.empty()};
-    if (!p_.parts[at.part].additive && !set.byName) {  // no elements of its own to be near
+    EntitySet set{name, {}, {}, false};
+    if (auto facets = facetsFromMesh(at)) {
+      set.facets = std::move(*facets);
+      set.nodes = nodesOfFacets(set.facets);
+    } else if (!p_.parts[at.part].additive) {  // no elements of its own to be near
       reportWithoutNodes(at, range, true);
       return nullptr;
-    }
-    if (set.byName) {
-      set.facets = namedFacets(at);
-      set.nodes = nodesOfFacets(set.facets);
     } else {
+      set.byProximity = true;
       set.nodes = nodesOn(at);
       if (!set.nodes.empty()) set.facets = facetsOn(at, set.nodes);
     }
@@ -462,7 +527,7 @@ class DeckBuilder {
 
   std::vector<EntityNodes> entityNodes() const {
     std::vector<EntityNodes> entities;
-    for (const auto& set : sets_) entities.push_back({set.name, set.nodes, set.byName});
+    for (const auto& set : sets_) entities.push_back({set.name, set.nodes, set.byProximity});
     return entities;
   }
 

@@ -2,8 +2,10 @@
 // quadratic elements by feature (C3D10 tets, S6 shells, B32R beams), the
 // sections the abstraction dropped (shell thickness, beam cross-section),
 // materials, and the supports and loads of LANGUAGE.md 5.4 applied through
-// node sets and surfaces named after their entities: a solid's face found
-// by the mesh's face names, other entities by proximity to their place.
+// node sets and surfaces named after their entities, found by the mesh's
+// names (a solid's face, a plate's edge, a beam's end) or its feature's
+// elements (a mid-surface, a beam's axis); by proximity to their place only
+// where the mesh names none.
 #pragma once
 
 #include <cstdint>
@@ -22,7 +24,7 @@ namespace featc::solve {
 struct EntityNodes {
   std::string set;                    // `E3_rail_l_top`
   std::vector<std::uint32_t> nodes;   // mesh node indices, sorted
-  bool byName = false;                // from the mesh's face names, not by proximity
+  bool byProximity = false;           // found near the entity's place: the mesh does not name it
 };
 
 struct Deck {

@@ -48,6 +48,12 @@ QuadraticMesh quadraticMesh(const mesh::MixedMesh& m) {
   q.boundaryTriangles = m.boundaryTriangles;
   q.boundaryFace = m.boundaryFace;
   q.faceNames = m.faceNames;
+  for (const auto& s : m.edgeSegments) q.edgeSegments.push_back({s[0], mid.between(s[0], s[1]), s[1]});
+  q.edgeSegmentEdge = m.edgeSegmentEdge;
+  q.edgeNames = m.edgeNames;
+  for (const auto& v : m.vertexNodes) q.vertexNodes.push_back(v[0]);
+  q.vertexNodeVertex = m.vertexNodeVertex;
+  q.vertexNames = m.vertexNames;
   return q;
 }
 

@@ -33,6 +33,14 @@ struct QuadraticMesh {
   std::vector<std::array<std::uint32_t, 3>> boundaryTriangles;
   std::vector<std::uint32_t> boundaryFace;
   std::vector<std::vector<std::string>> faceNames;
+  // The named edges' segments (end, middle, end) and vertices' nodes, as
+  // mesh::MixedMesh has them: where plates' edges and beams' ends lie.
+  std::vector<std::array<std::uint32_t, 3>> edgeSegments;
+  std::vector<std::uint32_t> edgeSegmentEdge;
+  std::vector<std::vector<std::string>> edgeNames;
+  std::vector<std::uint32_t> vertexNodes;
+  std::vector<std::uint32_t> vertexNodeVertex;
+  std::vector<std::vector<std::string>> vertexNames;
 
   std::size_t elementCount() const { return tets.size() + triangles.size() + segments.size(); }
 };

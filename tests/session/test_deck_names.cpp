@@ -46,23 +46,29 @@ std::map<std::string, std::vector<std::uint32_t>> setsOf(const solve::DeckResult
 // deck finds every entity by proximity.
 solve::QuadraticMesh withoutNames(solve::QuadraticMesh q) {
   q.faceNames.clear();
+  q.edgeNames.assign(q.edgeNames.size(), {});
+  q.vertexNames.assign(q.vertexNames.size(), {});
   return q;
 }
 
 }  // namespace
 
-TEST_CASE("on every solid example the deck's sets by face names are those the proximity test finds",
+TEST_CASE("on every example the deck's sets by the mesh's names are those the proximity test finds",
           "[solve][names][slow]") {
-  for (const char* name : {"bracket", "pins"}) {
+  // bracket and pins: solids' faces; bed: plates' edges and a mid-surface;
+  // table: beams' end points and a mid-surface. (rib has no deck: its plate
+  // meets a solid, docs/solve.md.)
+  const std::map<std::string, std::size_t> entities = {{"bracket", 2}, {"pins", 2}, {"bed", 3}, {"table", 5}};
+  for (const auto& [name, count] : entities) {
     INFO(name);
     auto e = evaluated(example(name));
     auto q = analysisMesh(e, 15000);
     auto problem = session::problemOf(e);
-    auto byName = solve::calculixDeck(problem, q);
-    REQUIRE(byName.deck);
-    for (const auto& entity : byName.deck->entities) CHECK(entity.byName);
-    auto sets = setsOf(byName);
-    CHECK(sets.size() == 2);
+    auto byNames = solve::calculixDeck(problem, q);
+    REQUIRE(byNames.deck);
+    for (const auto& entity : byNames.deck->entities) CHECK_FALSE(entity.byProximity);
+    auto sets = setsOf(byNames);
+    CHECK(sets.size() == count);
     CHECK(sets == setsOf(solve::calculixDeck(problem, withoutNames(q))));
   }
 }
