@@ -81,7 +81,7 @@ struct Options {
   std::string file;
   session::View view = session::View::Design;
   bool json = false;
-  bool faces = false;             // --faces: the design view's named faces
+  bool faces = false;             // --faces: the view's named faces (and plates' edges, beams' ends)
   std::vector<std::string> sets;  // NAME=VALUE, as given
   std::vector<std::string> outputs;  // -o OUT.step|.stl|.brep, each written
   bool mesh = false;                  // --mesh: the analysis view's CalculiX deck
@@ -133,8 +133,6 @@ Options parseOptions(const std::vector<std::string>& args) {
     throw UsageError{"--solve, -o OUT.inp and -o OUT.vtu go with --mesh"};
   if (o.solve.vtu && !o.solve.solve) throw UsageError{"-o OUT.vtu holds results: it needs --solve"};
   if (o.mesh && o.view != session::View::Analysis) throw UsageError{"--mesh meshes the analysis view: add --view analysis"};
-  if (o.faces && o.view != session::View::Design)
-    throw UsageError{"--faces lists the design view's faces; the analysis view's are not named yet"};
   if (o.faces && o.json) throw UsageError{"--faces is for the text report: --json lists each feature's faces"};
   return o;
 }
@@ -196,7 +194,8 @@ int run(const Options& o, std::ostream& out, std::ostream& err) {
     out << jsonReport(e, o.view);
   if (diagnostics.hasErrors()) return kExitScriptError;
   if (!o.json) out << textReport(e, o.view);
-  if (o.faces && e.design) out << facesReport(*e.design, e.model.units);
+  const auto& shape = o.view == session::View::Design ? e.design : e.analysisShape;
+  if (o.faces && shape) out << facesReport(*shape, o.view, e.model.units);
   for (const std::string& output : o.outputs) {
     if (auto omitted = session::exportOmissions(e, o.view, output)) err << "featc: warning: " << *omitted << "\n";
     if (auto problem = session::exportView(e, o.view, output)) {

@@ -16,8 +16,9 @@ enum class Values { Adjusted, Annotated, Design };
 std::string jsonReport(const session::Evaluation& evaluation, session::View view);
 std::string textReport(const session::Evaluation& evaluation, session::View view,
                        Values values = Values::Adjusted);
-// The design BRep's faces (`featc run --faces`), one row each: its names, its
-// area, centroid and outward normal, sorted by name.
-std::string facesReport(const kernel::Solid& design, kernel::Units units);
+// A view's named faces (`featc run --faces`), one row each: its names, its
+// area, centroid and outward normal, sorted by name; for the analysis view
+// (its solids' faces) also its plates' named edges and its beams' end points.
+std::string facesReport(const kernel::Solid& shape, session::View view, kernel::Units units);
 
 }  // namespace featc::cli

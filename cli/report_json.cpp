@@ -37,21 +37,54 @@ ordered_json adjustmentsJson(const session::Evaluation& e, const views::Analysis
   return list;
 }
 
-// The design BRep's faces that come from feature `id`, each under its name
-// from this feature, with the names it also carries from others.
-ordered_json designFacesJson(const kernel::Solid& design, kernel::FeatureId id) {
+// The names of `names` other than the n-th: what an entity coincides with.
+ordered_json otherNames(const std::vector<std::string>& names, std::size_t n) {
+  ordered_json also = ordered_json::array();
+  for (std::size_t m = 0; m < names.size(); ++m)
+    if (m != n) also.push_back(names[m]);
+  return also;
+}
+
+// Whether `name` (`rail_l.top#2`) is an entity of the feature named `feature`.
+bool ofFeature(const std::string& name, const std::string& feature) {
+  return name.size() > feature.size() && name.compare(0, feature.size(), feature) == 0 && name[feature.size()] == '.';
+}
+
+// A view's BRep faces that come from feature `id`, each under its name from
+// this feature, with the names it also carries from others.
+ordered_json facesJson(const kernel::Solid& shape, kernel::FeatureId id) {
   ordered_json list = ordered_json::array();
-  for (const kernel::NamedFace& face : design.faces())
+  for (const kernel::NamedFace& face : shape.faces())
     for (std::size_t n = 0; n < face.names.size(); ++n) {
       if (face.features[n] != id) continue;
       ordered_json j{{"name", face.names[n]}, {"area", jsonNumber(face.area)}, {"centroid", vec(face.centroid)}};
       if (face.normal) j["normal"] = vec(*face.normal);
-      ordered_json also = ordered_json::array();
-      for (std::size_t m = 0; m < face.names.size(); ++m)
-        if (m != n) also.push_back(face.names[m]);
-      if (!also.empty()) j["coincides_with"] = also;
+      if (auto also = otherNames(face.names, n); !also.empty()) j["coincides_with"] = also;
       list.push_back(j);
     }
+  return list;
+}
+
+// The analysis BRep's named edges of the feature named `feature` (a plate's).
+ordered_json edgesJson(const kernel::Solid& shape, const std::string& feature) {
+  ordered_json list = ordered_json::array();
+  for (const kernel::NamedEdge& edge : shape.namedEdges())
+    for (std::size_t n = 0; n < edge.names.size(); ++n) {
+      if (!ofFeature(edge.names[n], feature)) continue;
+      ordered_json j{{"name", edge.names[n]}, {"length", jsonNumber(edge.length)}, {"from", vec(edge.start)},
+                     {"to", vec(edge.end)}};
+      if (auto also = otherNames(edge.names, n); !also.empty()) j["coincides_with"] = also;
+      list.push_back(j);
+    }
+  return list;
+}
+
+// The analysis BRep's named points of the feature named `feature` (a beam's ends).
+ordered_json endsJson(const kernel::Solid& shape, const std::string& feature) {
+  ordered_json list = ordered_json::array();
+  for (const kernel::NamedPoint& point : shape.namedPoints())
+    for (std::size_t n = 0; n < point.names.size(); ++n)
+      if (ofFeature(point.names[n], feature)) list.push_back({{"name", point.names[n]}, {"at", vec(point.point)}});
   return list;
 }
 
@@ -79,7 +112,12 @@ ordered_json featureJson(const session::Evaluation& e, kernel::FeatureId id, ses
                                : kernel::worldBox(f, frame));
   j["adjustments"] =
       analysed ? adjustmentsJson(e, e.analysis.feature(id)) : ordered_json::array();
-  if (view == session::View::Design && e.design) j["faces"] = designFacesJson(*e.design, id);
+  if (view == session::View::Design && e.design) j["faces"] = facesJson(*e.design, id);
+  if (analysed && e.analysisShape) {
+    j["faces"] = facesJson(*e.analysisShape, id);
+    if (abstraction == views::Abstraction::Plate) j["edges"] = edgesJson(*e.analysisShape, f.name);
+    if (abstraction == views::Abstraction::Beam) j["ends"] = endsJson(*e.analysisShape, f.name);
+  }
   return j;
 }
 

@@ -141,18 +141,39 @@ std::string textReport(const session::Evaluation& e, session::View view, Values 
   return out.str();
 }
 
-std::string facesReport(const kernel::Solid& design, kernel::Units units) {
+std::string joinedNames(const std::vector<std::string>& names) {
+  if (names.empty()) return "(unnamed)";
+  std::string text = names[0];
+  for (std::size_t i = 1; i < names.size(); ++i) text += (i == 1 ? " = " : ", ") + names[i];
+  return text;
+}
+
+std::string facesReport(const kernel::Solid& shape, session::View view, kernel::Units units) {
   std::string u(kernel::unitsName(units));
   std::vector<std::vector<std::string>> rows;
-  for (const kernel::NamedFace& face : design.faces()) {
-    std::string names = face.names.empty() ? "(unnamed)" : face.names[0];
-    for (std::size_t i = 1; i < face.names.size(); ++i) names += (i == 1 ? " = " : ", ") + face.names[i];
-    rows.push_back({names, formatValue(face.area), formatPoint(face.centroid),
+  for (const kernel::NamedFace& face : shape.faces()) {
+    if (view == session::View::Analysis && face.names.empty()) continue;  // a plate's mid-surface
+    rows.push_back({joinedNames(face.names), formatValue(face.area), formatPoint(face.centroid),
                     face.normal ? formatPoint(*face.normal) : "curved"});
   }
   std::sort(rows.begin(), rows.end());
   rows.insert(rows.begin(), {"face", "area (" + u + "^2)", "centroid", "normal"});
-  return "\nfaces of the design view\n" + formatTable(rows);
+  std::string report = view == session::View::Design ? "\nfaces of the design view\n"
+                                                     : "\nfaces of the analysis view's solids\n";
+  report += rows.size() > 1 ? formatTable(rows) : "none\n";
+  if (view == session::View::Design) return report;
+  rows.clear();
+  for (const kernel::NamedEdge& edge : shape.namedEdges())
+    rows.push_back({joinedNames(edge.names), formatValue(edge.length), formatPoint(edge.start), formatPoint(edge.end)});
+  std::sort(rows.begin(), rows.end());
+  rows.insert(rows.begin(), {"edge", "length (" + u + ")", "from", "to"});
+  report += "\nedges of the analysis view's plates\n" + (rows.size() > 1 ? formatTable(rows) : "none\n");
+  rows.clear();
+  for (const kernel::NamedPoint& point : shape.namedPoints())
+    rows.push_back({joinedNames(point.names), formatPoint(point.point)});
+  std::sort(rows.begin(), rows.end());
+  rows.insert(rows.begin(), {"end point", "at"});
+  return report + "\nend points of the analysis view's beams\n" + (rows.size() > 1 ? formatTable(rows) : "none\n");
 }
 
 }  // namespace featc::cli

@@ -32,6 +32,19 @@ struct NamedFace {
   std::optional<Vec3> normal;  // outward, where the face is planar
 };
 
+// An edge or a vertex of the analysis BRep that carries names: a plate's
+// edge after the face it stands for (`head.bottom`, `head.left#2` where a
+// junction split it), a beam's end point after its end face (`leg1.bottom`).
+struct NamedEdge {
+  std::vector<std::string> names;
+  double length = 0;
+  Vec3 start{0, 0, 0}, end{0, 0, 0};  // a closed edge (a disc's rim) starts where it ends
+};
+struct NamedPoint {
+  std::vector<std::string> names;
+  Vec3 point{0, 0, 0};
+};
+
 class Solid {
  public:
   struct Impl;  // defined in solid_occt.cpp
@@ -46,6 +59,9 @@ class Solid {
   // (triangulateBoundary); empty for other shapes. A plate's mid-surface
   // has no names here.
   const std::vector<NamedFace>& faces() const;
+  // The analysis BRep's named edges and vertices; empty for other shapes.
+  std::vector<NamedEdge> namedEdges() const;
+  std::vector<NamedPoint> namedPoints() const;
 
  private:
   std::shared_ptr<const Impl> impl_;

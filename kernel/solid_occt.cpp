@@ -44,6 +44,7 @@
 #include <TopoDS.hxx>
 #include <TopoDS_Edge.hxx>
 #include <TopoDS_Face.hxx>
+#include <TopoDS_Vertex.hxx>
 #include <TopLoc_Location.hxx>
 #include <TopoDS_Shape.hxx>
 #include <gp_Trsf.hxx>
@@ -338,6 +339,39 @@ double Solid::area() const {
 bool Solid::isEmpty() const { return !hasGeometry(impl_->shape); }
 
 const std::vector<NamedFace>& Solid::faces() const { return impl_->names.faces; }
+
+std::vector<NamedEdge> Solid::namedEdges() const {
+  std::vector<NamedEdge> named;
+  if (impl_->names.edges.empty()) return named;
+  TopTools_IndexedMapOfShape edges;
+  TopExp::MapShapes(impl_->shape, TopAbs_EDGE, edges);
+  for (int e = 1; e <= edges.Extent(); ++e) {
+    const auto& names = impl_->names.edges.at(e - 1);
+    if (names.empty()) continue;
+    // Forward: an internal edge (a junction inside a face) has no oriented ends.
+    TopoDS_Vertex first, last;
+    TopExp::Vertices(TopoDS::Edge(edges(e).Oriented(TopAbs_FORWARD)), first, last);
+    GProp_GProps properties;
+    BRepGProp::LinearProperties(edges(e), properties);
+    gp_Pnt a = BRep_Tool::Pnt(first), b = BRep_Tool::Pnt(last);
+    named.push_back({names, properties.Mass(), {a.X(), a.Y(), a.Z()}, {b.X(), b.Y(), b.Z()}});
+  }
+  return named;
+}
+
+std::vector<NamedPoint> Solid::namedPoints() const {
+  std::vector<NamedPoint> named;
+  if (impl_->names.vertices.empty()) return named;
+  TopTools_IndexedMapOfShape vertices;
+  TopExp::MapShapes(impl_->shape, TopAbs_VERTEX, vertices);
+  for (int v = 1; v <= vertices.Extent(); ++v) {
+    const auto& names = impl_->names.vertices.at(v - 1);
+    if (names.empty()) continue;
+    gp_Pnt p = BRep_Tool::Pnt(TopoDS::Vertex(vertices(v)));
+    named.push_back({names, {p.X(), p.Y(), p.Z()}});
+  }
+  return named;
+}
 
 SolidResult makeFeatureSolid(const Feature& feature, const Frame& frame) {
   SolidResult result;

@@ -136,8 +136,6 @@ const std::vector<BadInput>& badInputs() {
        "--iterations takes an integer from 0 to 1000, not '-1'"},
       {"--seed beyond 32 bits", {script(kBlock)}, "mesh s.feat --seed 99999999999999999999999 -o s.msh", 2,
        "--seed takes an integer from 0 to 4294967295"},
-      {"--faces of the analysis view", {script(kBlock)}, "run s.feat --view analysis --faces", 2,
-       "--faces lists the design view's faces"},
       {"--faces with --json", {script(kBlock)}, "run s.feat --faces --json", 2, "--json lists each feature's faces"},
       {"mesh without -o", {script(kBlock)}, "mesh s.feat", 2, "'featc mesh' needs -o OUT.msh"},
       {"an unknown command", {}, "frobnicate", 2, "unknown command 'frobnicate'"},

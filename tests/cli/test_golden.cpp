@@ -93,17 +93,18 @@ TEST_CASE("every error case prints its golden diagnostics", "[cli][golden]") {
   }
 }
 
-TEST_CASE("the faces of a hole, a split top, coincident faces and a notch are named as the script names them",
+TEST_CASE("the faces of a hole, a split top, coincident faces, a notch and an adjusted plate's edges are named as the script names them",
           "[cli][golden][names]") {
   auto cases = filesIn(kSource / "tests/golden/names", ".feat");
   REQUIRE(cases.size() >= 3);
-  for (const auto& script : cases) {
-    auto relative = fs::relative(script, kSource).string();
-    auto out = runFromSource("run " + relative + " --faces", true);
-    INFO(relative);
-    CHECK(out.code == 0);
-    CHECK(out.text == readFile(fs::path(script).replace_extension(".expected")));
-  }
+  for (const auto& script : cases)
+    for (const std::string view : {"design", "analysis"}) {
+      auto relative = fs::relative(script, kSource).string();
+      auto out = runFromSource("run " + relative + " --view " + view + " --faces", true);
+      INFO(relative << " " << view);
+      CHECK(out.code == 0);
+      CHECK(out.text == readFile(fs::path(script).replace_extension("." + view + ".expected")));
+    }
 }
 
 TEST_CASE("featc repl remeshes after an edit, driven through standard input", "[cli][golden][remesh]") {

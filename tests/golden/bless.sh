@@ -11,7 +11,9 @@ for example in examples/*.feat; do
   done
 done
 for script in tests/golden/names/*.feat; do
-  "$featc" run "$script" --faces > "${script%.feat}.expected"
+  for view in design analysis; do
+    "$featc" run "$script" --view "$view" --faces > "${script%.feat}.$view.expected"
+  done
 done
 for script in tests/golden/errors/*.feat; do
   code=0

@@ -140,3 +140,56 @@ TEST_CASE("the solids of an analysis view with plates keep the script's face nam
   CHECK(groupsRead(path) == expected);
 }
 
+
+namespace {
+
+// The plate triangles' edges that bound a plate (used by one of its
+// triangles, or by triangles of several plates or faces: a junction), as
+// sorted node pairs.
+std::set<std::pair<std::uint32_t, std::uint32_t>> plateBoundaryEdges(const mesh::MixedMesh& m) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>> users;
+  for (std::size_t i = 0; i < m.triangles.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      std::uint32_t a = m.triangles[i][k], b = m.triangles[i][(k + 1) % 3];
+      users[{std::min(a, b), std::max(a, b)}].push_back(m.triangleFeature[i]);
+    }
+  std::set<std::pair<std::uint32_t, std::uint32_t>> boundary;
+  for (const auto& [edge, features] : users)
+    if (features.size() == 1 || features[0] != features[1] || features.size() > 2) boundary.insert(edge);
+  return boundary;
+}
+
+}  // namespace
+
+TEST_CASE("every plate-boundary edge and beam end of an analysis-view mesh is in a named group",
+          "[mesh][names]") {
+  // The examples with plates and beams, and a plate with a hole through it,
+  // whose wall becomes the plate's inner edge.
+  const std::string holed =
+      "plate p(width = 100, length = 60, thickness = 2);\nhole bore(radius = 8, height = 2);\n"
+      "position bore.bottom to p.bottom = 0; position bore.axis to p.left = 30; position bore.axis to p.front = 20;\n";
+  for (const std::string& text : {test::example("bed"), test::example("table"), test::example("rib"), holed}) {
+    auto e = session::evaluateScript(test::source(text), {.overrides = {}, .buildGeometry = true});
+    mesh::MixedMeshOptions options;
+    options.nodes = 3000;
+    auto r = session::meshAnalysis(e, options);
+    REQUIRE(r.mesh);
+    const mesh::MixedMesh& m = *r.mesh;
+    std::set<std::pair<std::uint32_t, std::uint32_t>> named;
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < m.edgeSegments.size(); ++i) {
+      auto [a, b] = m.edgeSegments[i];
+      if (!m.edgeNames.at(m.edgeSegmentEdge[i]).empty()) named.insert({std::min(a, b), std::max(a, b)});
+      for (const auto& n : m.edgeNames[m.edgeSegmentEdge[i]]) names.insert(n);
+    }
+    std::size_t unnamed = 0;
+    for (const auto& edge : plateBoundaryEdges(m)) unnamed += !named.count(edge);
+    CHECK(unnamed == 0);
+    // Every beam's segments are its feature's group; each end point a node.
+    std::set<std::uint32_t> beams(m.segmentFeature.begin(), m.segmentFeature.end());
+    std::size_t ends = 0;
+    for (std::uint32_t v : m.vertexNodeVertex) ends += m.vertexNames.at(v).size();
+    CHECK(ends >= 2 * beams.size());
+    if (text == holed) CHECK(names == std::set<std::string>{"bore.side", "p.back", "p.front", "p.left", "p.right"});
+  }
+}
