@@ -193,3 +193,47 @@ TEST_CASE("every plate-boundary edge and beam end of an analysis-view mesh is in
     if (text == holed) CHECK(names == std::set<std::string>{"bore.side", "p.back", "p.front", "p.left", "p.right"});
   }
 }
+
+namespace {
+
+// Per face name, the area of the boundary triangles in its group.
+std::map<std::string, double> groupAreas(const mesh::TetMesh& m) {
+  std::map<std::string, double> area;
+  for (std::size_t i = 0; i < m.boundaryTriangles.size(); ++i) {
+    const auto& t = m.boundaryTriangles[i];
+    double a = 0.5 * norm(cross(m.points[t[1]] - m.points[t[0]], m.points[t[2]] - m.points[t[0]]));
+    for (const auto& name : m.faceNames.at(m.triangleFace[i])) area[name] += a;
+  }
+  return area;
+}
+
+}  // namespace
+
+TEST_CASE("a remeshed design keeps every named group on its face, as a mesh from scratch has it",
+          "[mesh][names][remesh]") {
+  // tool1's pins moved (a to b) and a pin enlarged (b to c): the remesh
+  // copies boundary nodes onto the new faces by geometry; each face's group
+  // covers the area it covers in a mesh from scratch at the same spacing
+  // (both inscribed in curved faces alike), a triangle's worth at most.
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"remesh/tool1_a", "remesh/tool1_b"}, {"remesh/tool1_b", "remesh/tool1_c"}}) {
+    INFO(from << " -> " << to);
+    auto before = test::designOf(test::example(from)), after = test::designOf(test::example(to));
+    auto previous = test::meshOf(before, 15000);
+    REQUIRE(previous.mesh);
+    mesh::MeshOptions options;
+    options.size = previous.mesh->spacing;
+    auto remeshed = mesh::remeshSolid(*previous.mesh, after.domain(), test::changeOf(before, after), options);
+    auto scratch = mesh::meshSolid(after.domain(), options);
+    REQUIRE(remeshed.mesh);
+    REQUIRE(scratch.mesh);
+    CHECK(remeshed.remesh.reused > 0);
+    auto areas = groupAreas(*remeshed.mesh), expected = groupAreas(*scratch.mesh);
+    double h = previous.mesh->spacing;
+    REQUIRE(areas.size() == expected.size());
+    for (const auto& [name, area] : expected) {
+      INFO(name);
+      CHECK(std::abs(areas[name] - area) < 0.5 * h * h);
+    }
+  }
+}
