@@ -55,6 +55,9 @@ TEST_CASE("no message or file of any command names a face or edge by its number"
   runAndCheck(dir, "mesh " + remesh + "tool1_b.feat --from " + remesh + "tool1_a.feat --nodes 4000 -o tool1.msh");
   runAndCheck(dir, "diff " + remesh + "tool1_a.feat " + remesh + "tool1_b.feat -o tool1_diff.vtu");
   runAndCheck(dir, "diff " + remesh + "tool2_a.feat " + remesh + "tool2_b.feat --json");
+  // The error cases' golden diagnostics (tests/golden/errors), as `check` prints them.
+  for (const auto& entry : fs::directory_iterator(std::string(FEATC_SOURCE_DIR) + "/tests/golden/errors"))
+    if (entry.path().extension() == ".feat") runAndCheck(dir, "check " + entry.path().string());
   std::size_t files = 0;
   for (const auto& entry : fs::directory_iterator(dir.path)) {
     if (entry.path().extension() == ".featc-cache") continue;
