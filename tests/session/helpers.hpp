@@ -2,6 +2,8 @@
 // examples, as the mesher sees them, meshed at a node count.
 #pragma once
 
+#include <catch2/catch.hpp>
+
 #include <algorithm>
 #include <fstream>
 #include <set>
@@ -59,12 +61,23 @@ inline std::string simpleScript() {
          "position top.front to base.front = 15;\n";
 }
 
+// Every boundary triangle of a design's mesh lies on a face the script names.
+inline std::size_t unnamedBoundaryTriangles(const mesh::TetMesh& m) {
+  std::size_t unnamed = 0;
+  for (std::uint32_t face : m.triangleFace) unnamed += face >= m.faceNames.size() || m.faceNames[face].empty();
+  return unnamed;
+}
+
+// The design meshed at `nodes`; every test model's mesh is checked to name
+// its whole boundary.
 inline mesh::MeshResult meshOf(const Design& d, std::size_t nodes, std::uint32_t seed = 1, bool graded = false) {
   mesh::MeshOptions o;
   o.vtm.nodes = nodes;
   o.vtm.seed = seed;
   o.vtm.graded = graded;
-  return mesh::meshSolid(d.domain(), o);
+  auto result = mesh::meshSolid(d.domain(), o);
+  if (result.mesh) CHECK(unnamedBoundaryTriangles(*result.mesh) == 0);
+  return result;
 }
 
 // A mesh result's failure message; empty when it has a mesh.
