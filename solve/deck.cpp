@@ -437,6 +437,12 @@ class DeckBuilder {
     return facets;
   }
 
+  // A hole's side where the mesh has no solid faces: a hole through a plate
+  // leaves no face, but the plate's inner edge, named after the hole.
+  bool isHoleRimInPlate(const Entity& at) const {
+    return at.role == EntityRole::Face && !p_.parts[at.part].additive && m_.faceNames.empty();
+  }
+
   // The entity's facets as the mesh gives them, by its names (a solid's
   // face, a plate's edge, a beam's end) or its feature's elements (a
   // mid-surface, a beam's axis); none where the mesh names no such entity
@@ -444,6 +450,7 @@ class DeckBuilder {
   std::optional<std::vector<Facet>> facetsFromMesh(const Entity& at) const {
     switch (at.role) {
       case EntityRole::Face:
+        if (isHoleRimInPlate(at)) return namedEdgeFacets(at);
         if (m_.faceNames.empty()) return std::nullopt;
         return namedFacets(at);
       case EntityRole::Edge:
@@ -513,6 +520,12 @@ class DeckBuilder {
   void addLoad(const Load& l) {
     const EntitySet* set = entitySet(l.at, l.range);
     if (!set) return;
+    if (l.kind == Load::Kind::Pressure && isHoleRimInPlate(l.at)) {
+      result_.diagnostics.error("load-on-entity", l.range,
+                                "a pressure needs a face or a mid-surface; '" + l.at.name +
+                                    "' is the rim of a hole through a plate in the analysis view (a force takes it)");
+      return;
+    }
     if (l.kind == Load::Kind::Force) {
       for (const auto& [node, w] : evenWeights(set->facets, m_.points))
         for (int i = 0; i < 3; ++i) force_[node][i] += w * l.force[i];

@@ -146,4 +146,38 @@ TEST_CASE("a pressure in a bore and a force on a pin's side act on the faces nam
   }
 }
 
+TEST_CASE("a hole through a plate takes a force on its rim, and a pressure there is an error at the load",
+          "[solve][names]") {
+  const std::string plate =
+      "plate p(width = 100, length = 60, thickness = 2);\nhole bore(radius = 8, height = 2);\n"
+      "position bore.bottom to p.bottom = 0; position bore.axis to p.left = 30; position bore.axis to p.front = 30;\n"
+      "analysis { material m(E = 1000, nu = 0.3); use m; fix p.left; ";
+  auto e = evaluated(plate + "load bore.side force (0, 0, -10); }\n");
+  auto q = analysisMesh(e, 2000);
+  auto deck = solve::calculixDeck(session::problemOf(e), q);
+  INFO(formatDiagnostics(deck.diagnostics));
+  REQUIRE(deck.deck);
+  // The rim's nodes: on the circle of radius 8 about (30, 30), corners
+  // exactly, edge middles on its chords; the force on them sums to 10.
+  auto rim = setMembers(deck.deck->text, "*NSET, NSET=E1_bore_side");
+  REQUIRE(rim.size() > 10);
+  for (std::size_t n : rim) {
+    double r = std::hypot(q.points[n - 1][0] - 30, q.points[n - 1][1] - 30);
+    if (n - 1 < q.cornerCount) CHECK(r == Approx(8).epsilon(1e-9));
+    else CHECK_THAT(r, Catch::WithinAbs(7.8, 0.2));
+  }
+  double total = 0;
+  for (const auto& line : section(deck.deck->text, "*CLOAD")) total += numbers(line)[2];
+  CHECK(total == Approx(-10));
+
+  auto pressed = evaluated(plate + "load bore.side pressure 1; }\n");
+  auto refused = solve::calculixDeck(session::problemOf(pressed), analysisMesh(pressed, 2000));
+  CHECK_FALSE(refused.deck);
+  const auto& d = only(refused.diagnostics, Severity::Error);
+  CHECK(d.code == "load-on-entity");
+  CHECK(at(d) == "4:63");  // the load directive
+  CHECK(d.message == "a pressure needs a face or a mid-surface; 'bore.side' is the rim of a hole through a plate "
+                     "in the analysis view (a force takes it)");
+}
+
 }  // namespace featc::test
