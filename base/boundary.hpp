@@ -39,13 +39,26 @@ inline bool isNamed(const BoundaryTriangulation& b, std::uint32_t face) {
   return face < b.faceNames.size() && !b.faceNames[face].empty();
 }
 
+// A face name as a message says it: `base.top#2` as "base.top (part 2 of
+// 3)", counting the parts among the faces' names.
+inline std::string spokenName(const BoundaryTriangulation& b, const std::string& name) {
+  auto hash = name.find('#');
+  if (hash == std::string::npos) return name;
+  std::string entity = name.substr(0, hash + 1);
+  std::size_t parts = 0;
+  for (const auto& names : b.faceNames)
+    for (const auto& n : names) parts += n.compare(0, entity.size(), entity) == 0;
+  return name.substr(0, hash) + " (part " + name.substr(hash + 1) + " of " + std::to_string(parts) + ")";
+}
+
 // How messages name design face `face`: by its names ("face rail_r.right",
-// "face head.left (shared with rail_l.left)"), else by its number.
+// "face head.left (shared with rail_l.left)", "face base.top (part 2 of
+// 3)"), else by its number.
 inline std::string faceLabel(const BoundaryTriangulation& b, std::uint32_t face) {
   if (!isNamed(b, face)) return "design face " + std::to_string(face);
   const auto& names = b.faceNames[face];
-  std::string label = "face " + names[0];
-  for (std::size_t i = 1; i < names.size(); ++i) label += (i == 1 ? " (shared with " : ", ") + names[i];
+  std::string label = "face " + spokenName(b, names[0]);
+  for (std::size_t i = 1; i < names.size(); ++i) label += (i == 1 ? " (shared with " : ", ") + spokenName(b, names[i]);
   return names.size() > 1 ? label + ")" : label;
 }
 

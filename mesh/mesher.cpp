@@ -35,8 +35,9 @@ constexpr double kCrackProbe = 0.2;
 // (docs/decisions/0027).
 constexpr int kPeelRounds = 4;
 
+// Six digits: a place in a model a thousand spacings long, without exponents.
 std::string pointText(const Vec3& p) {
-  return "(" + formatNumber(p[0], 3) + ", " + formatNumber(p[1], 3) + ", " + formatNumber(p[2], 3) + ")";
+  return "(" + formatNumber(p[0], 6) + ", " + formatNumber(p[1], 6) + ", " + formatNumber(p[2], 6) + ")";
 }
 
 // A closed model edge and the curved design face it bounds: a rod (the

@@ -1,3 +1,3 @@
 featc_add_test_suite(featc_base_tests
-  SOURCES test_atomic_file.cpp test_number.cpp
+  SOURCES test_atomic_file.cpp test_number.cpp test_boundary.cpp
   LIBS featc_base)
