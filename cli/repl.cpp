@@ -25,6 +25,8 @@ namespace {
 constexpr const char* kHelp =
     "commands:\n"
     "  show design|analysis [--values adjusted|annotated|design] [--json]\n"
+    "  show design|analysis --faces [NAME]      the view's named faces (plates' edges, beams' ends),\n"
+    "                                           or those of one feature or entity (Tab completes)\n"
     "  params                                   the model parameters and their values\n"
     "  set NAME = EXPR                          edit a model parameter\n"
     "  set FEATURE.ARG = EXPR                   edit a feature argument\n"
@@ -99,12 +101,13 @@ class Repl {
 
   // What completes the word typed after `before`: a command, a view, a file
   // name, or a name `set` edits (in expressions too).
-  std::optional<std::vector<std::string>> completions(const std::string& before) const {
+  std::optional<std::vector<std::string>> completions(const std::string& before) {
     auto w = words(before);
     if (w.empty()) return commandNames();
     if (w.back() == "--view") return std::vector<std::string>{"design", "analysis"};
     if (w[0] == "save" || w[0] == "export" || w.back() == "-o") return std::nullopt;
     if (w[0] == "show" && w.size() == 1) return std::vector<std::string>{"design", "analysis"};
+    if (w[0] == "show" && w.back() == "--faces") return faceNames(w[1]);
     std::vector<std::string> names = session_.editTargets();
     if (w[0] == "set" && w.size() == 1) names.insert(names.begin(), "analysis");
     return names;
@@ -149,14 +152,27 @@ class Repl {
                        formatDiagnostics(session::diagnosticsOf(session_.current(), view))};
   }
 
+  // The names `show VIEW --faces` takes, from the view's shape (built for
+  // it when the view can be derived).
+  std::vector<std::string> faceNames(const std::string& name) {
+    session::View view = name == "analysis" ? session::View::Analysis : session::View::Design;
+    if (!session_.hasView(view)) return {};
+    const session::Evaluation& e = session_.withShape(view);
+    const auto& shape = view == session::View::Analysis ? e.analysisShape : e.design;
+    return shape ? entityNames(*shape) : std::vector<std::string>{};
+  }
+
   void show(const std::string&, const std::vector<std::string>& w) {
     if (w.size() < 2 || (w[1] != "design" && w[1] != "analysis"))
       throw CommandError{"show design|analysis [--values adjusted|annotated|design] [--json]"};
     session::View view = w[1] == "design" ? session::View::Design : session::View::Analysis;
     Values values = Values::Adjusted;
     bool json = false;
+    std::optional<std::string> faces;
     for (std::size_t i = 2; i < w.size(); ++i) {
-      if (w[i] == "--json") {
+      if (w[i] == "--faces") {
+        faces = i + 1 < w.size() && w[i + 1].rfind("--", 0) != 0 ? w[++i] : "";
+      } else if (w[i] == "--json") {
         json = true;
       } else if (w[i] == "--values" && i + 1 < w.size()) {
         static const std::map<std::string, Values> names{
@@ -170,7 +186,22 @@ class Repl {
     }
     requireView(view);
     const session::Evaluation& e = session_.withShape(view);
+    if (faces) {
+      if (json) throw CommandError{"--faces is for the text report: --json lists each feature's faces"};
+      const auto& shape = view == session::View::Design ? e.design : e.analysisShape;
+      if (!shape) throw CommandError{"the view's geometry could not be built"};
+      if (!faces->empty() && !selectsAny(*shape, *faces))
+        throw CommandError{"no face, edge or end point of the " + w[1] + " view is named '" + *faces + "'"};
+      out_ << facesReport(*shape, view, e.model.units, *faces);
+      return;
+    }
     out_ << (json ? jsonReport(e, view) : textReport(e, view, values));
+  }
+
+  static bool selectsAny(const kernel::Solid& shape, const std::string& name) {
+    auto names = entityNames(shape);
+    return std::any_of(names.begin(), names.end(),
+                       [&](const std::string& n) { return n == name || n.substr(0, n.find('.')) == name; });
   }
 
   // Values with the digits an edit keeps (session/session.cpp), so that a

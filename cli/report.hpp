@@ -19,6 +19,11 @@ std::string textReport(const session::Evaluation& evaluation, session::View view
 // A view's named faces (`featc run --faces`), one row each: its names, its
 // area, centroid and outward normal, sorted by name; for the analysis view
 // (its solids' faces) also its plates' named edges and its beams' end points.
-std::string facesReport(const kernel::Solid& shape, session::View view, kernel::Units units);
+// `only` keeps the rows one of whose names is that entity (`rail_l.top`, its
+// parts `rail_l.top#k` included) or of that feature (`rail_l`).
+std::string facesReport(const kernel::Solid& shape, session::View view, kernel::Units units,
+                        const std::string& only = "");
+// Every name in `shape` without its part number, sorted: what `--faces NAME` takes.
+std::vector<std::string> entityNames(const kernel::Solid& shape);
 
 }  // namespace featc::cli

@@ -148,11 +148,36 @@ std::string joinedNames(const std::vector<std::string>& names) {
   return text;
 }
 
-std::string facesReport(const kernel::Solid& shape, session::View view, kernel::Units units) {
+// Whether one of `names` is entity `only` (or a part of it) or of feature
+// `only`; every name is when `only` is empty.
+bool selected(const std::vector<std::string>& names, const std::string& only) {
+  if (only.empty()) return true;
+  return std::any_of(names.begin(), names.end(), [&](const std::string& n) {
+    std::string entity = n.substr(0, n.find('#'));
+    return entity == only || entity.substr(0, entity.find('.')) == only;
+  });
+}
+
+std::vector<std::string> entityNames(const kernel::Solid& shape) {
+  std::vector<std::string> names;
+  auto add = [&](const std::vector<std::string>& list) {
+    for (const auto& n : list) names.push_back(n.substr(0, n.find('#')));
+  };
+  for (const auto& face : shape.faces()) add(face.names);
+  for (const auto& edge : shape.namedEdges()) add(edge.names);
+  for (const auto& point : shape.namedPoints()) add(point.names);
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  return names;
+}
+
+std::string facesReport(const kernel::Solid& shape, session::View view, kernel::Units units,
+                        const std::string& only) {
   std::string u(kernel::unitsName(units));
   std::vector<std::vector<std::string>> rows;
   for (const kernel::NamedFace& face : shape.faces()) {
     if (view == session::View::Analysis && face.names.empty()) continue;  // a plate's mid-surface
+    if (!selected(face.names, only)) continue;
     rows.push_back({joinedNames(face.names), formatValue(face.area), formatPoint(face.centroid),
                     face.normal ? formatPoint(*face.normal) : "curved"});
   }
@@ -164,13 +189,15 @@ std::string facesReport(const kernel::Solid& shape, session::View view, kernel::
   if (view == session::View::Design) return report;
   rows.clear();
   for (const kernel::NamedEdge& edge : shape.namedEdges())
-    rows.push_back({joinedNames(edge.names), formatValue(edge.length), formatPoint(edge.start), formatPoint(edge.end)});
+    if (selected(edge.names, only))
+      rows.push_back({joinedNames(edge.names), formatValue(edge.length), formatPoint(edge.start), formatPoint(edge.end)});
   std::sort(rows.begin(), rows.end());
   rows.insert(rows.begin(), {"edge", "length (" + u + ")", "from", "to"});
   report += "\nedges of the analysis view's plates\n" + (rows.size() > 1 ? formatTable(rows) : "none\n");
   rows.clear();
   for (const kernel::NamedPoint& point : shape.namedPoints())
-    rows.push_back({joinedNames(point.names), formatPoint(point.point)});
+    if (selected(point.names, only))
+      rows.push_back({joinedNames(point.names), formatPoint(point.point)});
   std::sort(rows.begin(), rows.end());
   rows.insert(rows.begin(), {"end point", "at"});
   return report + "\nend points of the analysis view's beams\n" + (rows.size() > 1 ? formatTable(rows) : "none\n");

@@ -472,3 +472,19 @@ TEST_CASE("save and reload with the wrong arguments say how they are used", "[cl
   CHECK(readFile(path) == before);
   CHECK_FALSE(fs::exists("a.feat"));
 }
+
+TEST_CASE("show --faces lists a view's named faces, of one feature or entity, and refuses an unknown name",
+          "[cli][repl][names]") {
+  auto t = repl(copyOfExample("bed.feat"),
+                "show design --faces rail_l.top\nset t = 30\nshow design --faces rail_l.top\n"
+                "show analysis --faces head\nshow design --faces nothing.top\nquit!\n");
+  // One row for the rail's top (t wide, L - 2t long), before and after the edit.
+  CHECK(t.out.find("rail_l.top  39200") != std::string::npos);
+  CHECK(t.out.find("rail_l.top  58200") != std::string::npos);
+  CHECK(t.out.find("rail_l.back") == std::string::npos);
+  // The head plate's named edges, split where the rails and base meet it.
+  CHECK(t.out.find("head.left#1 = rail_l.front") != std::string::npos);
+  CHECK(t.out.find("head.bottom") != std::string::npos);
+  CHECK(t.out.find("rail_r.top") == std::string::npos);
+  CHECK(t.err.find("error: no face, edge or end point of the design view is named 'nothing.top'") != std::string::npos);
+}

@@ -186,7 +186,7 @@ TEST_CASE("without HOME no history is kept, and nothing warns", "[cli][repl][ter
   CHECK_FALSE(fs::exists(dir.path / ".featc_history"));
 }
 
-TEST_CASE("Tab completes commands, parameter names and FEATURE.ARG names", "[cli][repl][terminal]") {
+TEST_CASE("Tab completes commands, parameter names, FEATURE.ARG names and face names", "[cli][repl][terminal]") {
   test::TempDir dir("featc_terminal_completion");
   std::string script = copyOfExample(dir, "bed.feat");
   test::Terminal terminal({"repl", script}, dir.path.string());
@@ -199,6 +199,10 @@ TEST_CASE("Tab completes commands, parameter names and FEATURE.ARG names", "[cli
   expectShown(terminal, "h = 2*z0\r\n");
   terminal.type("show an\t\n");
   expectShown(terminal, "plate");
+  // The view's face names: with h = 2*z0 the rails' tops are flush with the
+  // boards' and merge with them into one face.
+  terminal.type("show design --faces rail_r.t\t\n");
+  expectShown(terminal, "head.top = rail_l.top, rail_r.top, foot.top");
   terminal.type("quit!\n");
   CHECK(terminal.exitCode() == 0);
 }
