@@ -496,8 +496,8 @@ class DeckBuilder {
     const std::string& name = at.name;
     if (!p_.parts[at.part].additive) {
       result_.diagnostics.error("entity-without-nodes", range,
-                                "'" + name + "' is found by the mesh's face names, and no face of this mesh has "
-                                "that name (a hole through a plate or beam leaves no named face)");
+                                "'" + name + "' is found by the mesh's names, and nothing in this mesh has that "
+                                "name (a hole that cuts no material, or only a beam, leaves no face or edge)");
     } else if (!meshed_.count(at.part)) {
       result_.diagnostics.error("entity-without-nodes", range,
                                 "'" + name + "': its feature has no elements in the mesh");

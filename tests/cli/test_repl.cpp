@@ -477,7 +477,7 @@ TEST_CASE("show --faces lists a view's named faces, of one feature or entity, an
           "[cli][repl][names]") {
   auto t = repl(copyOfExample("bed.feat"),
                 "show design --faces rail_l.top\nset t = 30\nshow design --faces rail_l.top\n"
-                "show analysis --faces head\nshow design --faces nothing.top\nquit!\n");
+                "show analysis --faces head\nshow design --faces nothing.top\nshow design --faces --json\nquit!\n");
   // One row for the rail's top (t wide, L - 2t long), before and after the edit.
   CHECK(t.out.find("rail_l.top  39200") != std::string::npos);
   CHECK(t.out.find("rail_l.top  58200") != std::string::npos);
@@ -487,4 +487,5 @@ TEST_CASE("show --faces lists a view's named faces, of one feature or entity, an
   CHECK(t.out.find("head.bottom") != std::string::npos);
   CHECK(t.out.find("rail_r.top") == std::string::npos);
   CHECK(t.err.find("error: no face, edge or end point of the design view is named 'nothing.top'") != std::string::npos);
+  CHECK(t.err.find("error: --faces is for the text report: --json lists each feature's faces") != std::string::npos);
 }

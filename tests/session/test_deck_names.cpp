@@ -180,4 +180,19 @@ TEST_CASE("a hole through a plate takes a force on its rim, and a pressure there
                      "in the analysis view (a force takes it)");
 }
 
+TEST_CASE("a hole's side that names nothing in the mesh is an error at its directive", "[solve][names]") {
+  // The hole stands beside the block: it cuts nothing.
+  auto e = evaluated(
+      "block b(width = 20, length = 20, height = 10);\nhole bore(radius = 2, height = 10);\n"
+      "position bore.bottom to b.bottom = 0; position bore.axis to b.left = -30; position bore.axis to b.front = 10;\n"
+      "analysis { material m(E = 1000, nu = 0.3); use m; fix b.bottom; load bore.side pressure 1; }\n");
+  auto deck = solve::calculixDeck(session::problemOf(e), analysisMesh(e, 1000));
+  CHECK_FALSE(deck.deck);
+  const auto& d = only(deck.diagnostics, Severity::Error);
+  CHECK(d.code == "entity-without-nodes");
+  CHECK(at(d) == "4:65");
+  CHECK(d.message == "'bore.side' is found by the mesh's names, and nothing in this mesh has that name (a hole "
+                     "that cuts no material, or only a beam, leaves no face or edge)");
+}
+
 }  // namespace featc::test
