@@ -37,6 +37,13 @@ Vec3 Frame::toWorld(const Vec3& local) const {
   return w;
 }
 
+Vec3 Frame::toLocal(const Vec3& world) const {
+  Vec3 local{0, 0, 0};
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) local[j] += rotation[i][j] * (world[i] - origin[i]);
+  return local;
+}
+
 Box3 worldBox(const Box3& local, const Frame& frame) {
   Box3 box{frame.toWorld(local.min), frame.toWorld(local.min)};
   for (int corner = 1; corner < 8; ++corner) {

@@ -45,6 +45,8 @@ struct Frame {
 
   Vec3 toWorld(const Vec3& local) const;
   Vec3 directionToWorld(const Vec3& local) const;
+  // The inverse of toWorld (rotations are orthogonal).
+  Vec3 toLocal(const Vec3& world) const;
 };
 
 // The world axis-aligned box of the local box `local` placed by `frame`.

@@ -48,15 +48,6 @@ Vec3 unitAxis(int axis) {
   return e;
 }
 
-// The point in the feature's local frame (the inverse of Frame::toWorld:
-// rotations are orthogonal).
-Vec3 toLocal(const Frame& frame, const Vec3& world) {
-  Vec3 local{0, 0, 0};
-  for (int j = 0; j < 3; ++j)
-    for (int i = 0; i < 3; ++i) local[j] += frame.rotation[i][j] * (world[i] - frame.origin[i]);
-  return local;
-}
-
 std::vector<int> flatAxes(const Box3& box) {
   std::vector<int> axes;
   for (int axis = 0; axis < 3; ++axis)
@@ -71,7 +62,7 @@ bool contains(const AnalysisPiece& piece, Shape shape, const Frame& frame, const
   double extent = 0;
   for (int axis = 0; axis < 3; ++axis) extent = std::max(extent, b.max[axis] - b.min[axis]);
   double tolerance = 1e-6 * (1 + extent);
-  Vec3 p = toLocal(frame, world);
+  Vec3 p = frame.toLocal(world);
   auto within = [&](int axis) { return p[axis] >= b.min[axis] - tolerance && p[axis] <= b.max[axis] + tolerance; };
   if (shape == Shape::Cylinder && piece.dimension != Dimension::Edge) {
     if (std::hypot(p[0], p[1]) > b.max[0] + tolerance) return false;

@@ -122,19 +122,7 @@ std::optional<TopoDS_Shape> fusedAtJunctions(const std::vector<TopoDS_Shape>& pi
   return std::nullopt;
 }
 
-// The face (entity) of a box on the `upper` or lower side of local axis `axis`.
-std::string sideName(int axis, bool upper) {
-  static constexpr Entity kByAxis[3][2] = {
-      {Entity::Left, Entity::Right}, {Entity::Front, Entity::Back}, {Entity::Bottom, Entity::Top}};
-  return std::string(entityName(kByAxis[axis][upper ? 1 : 0]));
-}
-
-Vec3 toLocal(const Frame& frame, const gp_Pnt& world) {
-  Vec3 d{world.X() - frame.origin[0], world.Y() - frame.origin[1], world.Z() - frame.origin[2]}, local{0, 0, 0};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) local[i] += frame.rotation[j][i] * d[j];  // the rotation transposed
-  return local;
-}
+Vec3 toLocal(const Frame& frame, const gp_Pnt& world) { return frame.toLocal({world.X(), world.Y(), world.Z()}); }
 
 // Which side of `local` (along an axis it is not flat along) a local point
 // lies on, if any.
@@ -142,8 +130,8 @@ std::optional<std::string> sideAt(const Box3& local, const Vec3& point) {
   for (int axis = 0; axis < 3; ++axis) {
     if (local.min[axis] == local.max[axis]) continue;
     double tolerance = 1e-7 * (local.max[axis] - local.min[axis]);
-    if (std::abs(point[axis] - local.min[axis]) <= tolerance) return sideName(axis, false);
-    if (std::abs(point[axis] - local.max[axis]) <= tolerance) return sideName(axis, true);
+    if (std::abs(point[axis] - local.min[axis]) <= tolerance) return std::string(entityName(faceAlong(axis, false)));
+    if (std::abs(point[axis] - local.max[axis]) <= tolerance) return std::string(entityName(faceAlong(axis, true)));
   }
   return std::nullopt;
 }

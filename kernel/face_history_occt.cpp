@@ -42,9 +42,7 @@ std::string entityOf(const TopoDS_Face& face, const Frame& frame) {
   int axis = 0;
   for (int i = 1; i < 3; ++i)
     if (std::abs(local[i]) > std::abs(local[axis])) axis = i;
-  static constexpr Entity kByAxis[3][2] = {
-      {Entity::Left, Entity::Right}, {Entity::Front, Entity::Back}, {Entity::Bottom, Entity::Top}};
-  return std::string(entityName(kByAxis[axis][local[axis] > 0 ? 1 : 0]));
+  return std::string(entityName(faceAlong(axis, local[axis] > 0)));
 }
 
 // A face's area or an edge's length, and its centroid.
@@ -72,6 +70,21 @@ bool numberedBefore(const Measured& a, const Measured& b) {
 
 std::string nameOf(const FaceOrigin& origin, const Model& model) {
   return model.features[origin.feature].name + "." + origin.entity;
+}
+
+// Gives `add(index, name, origin)` each origin's name on each shape it is
+// on (`shapesOf`: their indices into `measured`), `#k` numbering the parts
+// by numberedBefore where it is on several.
+template <class Add>
+void nameParts(std::map<FaceOrigin, std::vector<std::size_t>>& shapesOf, const std::vector<Measured>& measured,
+               const Model& model, Add add) {
+  for (auto& [origin, list] : shapesOf) {
+    std::sort(list.begin(), list.end(),
+              [&](std::size_t a, std::size_t b) { return numberedBefore(measured[a], measured[b]); });
+    std::string name = nameOf(origin, model);
+    for (std::size_t part = 0; part < list.size(); ++part)
+      add(list[part], list.size() == 1 ? name : name + "#" + std::to_string(part + 1), origin);
+  }
 }
 
 }  // namespace
@@ -126,12 +139,8 @@ std::vector<std::vector<std::string>> FaceHistory::edgeNames(const TopoDS_Shape&
     if (const std::vector<FaceOrigin>* origins = origins_.Seek(edges(e)))
       for (const FaceOrigin& o : *origins) edgesOf[o].push_back(e - 1);
   }
-  for (auto& [origin, list] : edgesOf) {
-    std::sort(list.begin(), list.end(),
-              [&](std::size_t a, std::size_t b) { return numberedBefore(measured[a], measured[b]); });
-    for (std::size_t part = 0; part < list.size(); ++part)
-      names[list[part]].push_back(nameOf(origin, model) + (list.size() == 1 ? "" : "#" + std::to_string(part + 1)));
-  }
+  nameParts(edgesOf, measured, model,
+            [&](std::size_t e, const std::string& name, const FaceOrigin&) { names[e].push_back(name); });
   return names;
 }
 
@@ -164,16 +173,10 @@ std::vector<NamedFace> FaceHistory::namedFaces(const TopoDS_Shape& shape, const 
     if (const std::vector<FaceOrigin>* origins = origins_.Seek(face))
       for (const FaceOrigin& o : *origins) facesOf[o].push_back(f - 1);
   }
-  for (auto& [origin, list] : facesOf) {
-    std::sort(list.begin(), list.end(),
-              [&](std::size_t a, std::size_t b) { return numberedBefore(measured[a], measured[b]); });
-    std::string name = nameOf(origin, model);
-    for (std::size_t part = 0; part < list.size(); ++part) {
-      NamedFace& n = named[list[part]];
-      n.names.push_back(list.size() == 1 ? name : name + "#" + std::to_string(part + 1));
-      n.features.push_back(FeatureId{origin.feature});
-    }
-  }
+  nameParts(facesOf, measured, model, [&](std::size_t f, const std::string& name, const FaceOrigin& origin) {
+    named[f].names.push_back(name);
+    named[f].features.push_back(FeatureId{origin.feature});
+  });
   return named;
 }
 

@@ -122,6 +122,12 @@ int localAxisOf(Entity entity) {
   }
 }
 
+Entity faceAlong(int axis, bool upper) {
+  static constexpr Entity kByAxis[3][2] = {
+      {Entity::Left, Entity::Right}, {Entity::Front, Entity::Back}, {Entity::Bottom, Entity::Top}};
+  return kByAxis[axis][upper ? 1 : 0];
+}
+
 double Feature::arg(std::string_view name) const {
   std::string canonical = canonicalArgName(kind, name);
   for (const auto& a : args)

@@ -43,6 +43,9 @@ bool shapeHasEntity(Shape shape, Entity entity);
 // The local axis a face is normal to (x for left and right, ...), and the
 // axis itself for Axis and Side (which surrounds it): z.
 int localAxisOf(Entity entity);
+// The box face normal to local axis `axis` on its upper (`right`, `back`,
+// `top`) or lower side.
+Entity faceAlong(int axis, bool upper);
 
 struct Param {
   std::string name;

@@ -4,7 +4,6 @@
 #include <array>
 #include <filesystem>
 #include <map>
-#include <type_traits>
 
 #include "base/atomic_file.hpp"
 #include "base/vtu.hpp"
@@ -35,21 +34,17 @@ std::vector<std::string> featureGroup(const std::vector<std::string>& features, 
 // by design face, and (a mixed mesh) the segments along named edges and the
 // nodes at named vertices.
 struct MeshBlocks {
-  std::vector<ElementBlock> elements, faces, edgesAndVertices;
-
-  std::vector<ElementBlock> with(bool withFaces, bool withEdgesAndVertices) const {
-    std::vector<ElementBlock> all = elements;
-    if (withFaces) all.insert(all.end(), faces.begin(), faces.end());
-    if (withEdgesAndVertices) all.insert(all.end(), edgesAndVertices.begin(), edgesAndVertices.end());
-    return all;
-  }
+  std::vector<ElementBlock> elements;
+  ElementBlock faces;
+  std::vector<ElementBlock> edges, vertices;
 };
 
 MeshBlocks blocksOf(const TetMesh& mesh) {
   auto feature = [&mesh](std::uint32_t f) { return featureGroup(mesh.featureNames, f); };
   auto face = [&mesh](std::uint32_t f) { return namesOf(mesh.faceNames, f); };
   return {{blockOf(mesh.tets, mesh.tetFeature, 3, feature)},
-          {blockOf(mesh.boundaryTriangles, mesh.triangleFace, 2, face)},
+          blockOf(mesh.boundaryTriangles, mesh.triangleFace, 2, face),
+          {},
           {}};
 }
 
@@ -60,9 +55,16 @@ MeshBlocks blocksOf(const MixedMesh& mesh) {
   auto vertex = [&mesh](std::uint32_t v) { return namesOf(mesh.vertexNames, v); };
   return {{blockOf(mesh.tets, mesh.tetFeature, 3, feature), blockOf(mesh.triangles, mesh.triangleFeature, 2, feature),
            blockOf(mesh.segments, mesh.segmentFeature, 1, feature)},
-          {blockOf(mesh.boundaryTriangles, mesh.boundaryFace, 2, face)},
-          {blockOf(mesh.edgeSegments, mesh.edgeSegmentEdge, 1, edge),
-           blockOf(mesh.vertexNodes, mesh.vertexNodeVertex, 0, vertex)}};
+          blockOf(mesh.boundaryTriangles, mesh.boundaryFace, 2, face),
+          {blockOf(mesh.edgeSegments, mesh.edgeSegmentEdge, 1, edge)},
+          {blockOf(mesh.vertexNodes, mesh.vertexNodeVertex, 0, vertex)}};
+}
+
+// The blocks of `groups`, one group after another.
+std::vector<ElementBlock> joinedBlocks(std::initializer_list<std::vector<ElementBlock>> groups) {
+  std::vector<ElementBlock> all;
+  for (const auto& group : groups) all.insert(all.end(), group.begin(), group.end());
+  return all;
 }
 
 // Tets: the volume-length ratio; triangles: triangleQuality; segments: 1.
@@ -112,24 +114,30 @@ std::string joined(const std::vector<std::string>& names) {
 // boundary triangle's design face, -1 for other cells) and `quality`, and
 // as field data the names `feature` and `face` stand for.
 template <class Mesh>
-VtuGrid vtuGridOf(const Mesh& mesh, const MeshBlocks& meshBlocks) {
-  std::vector<ElementBlock> blocks = meshBlocks.with(true, false);  // the face block last
+VtuGrid vtuGridOf(const Mesh& mesh, const MeshBlocks& blocks) {
   VtuGrid grid;
   grid.points = mesh.points;
   VtuArray feature{"feature", VtuArray::Type::Int32, 1, {}}, face{"face", VtuArray::Type::Int32, 1, {}},
       quality{"quality", VtuArray::Type::Float64, 1, {}};
   std::vector<std::uint32_t> boundaryFeature =
       boundaryTriangleFeatures(mesh.tets, mesh.tetFeature, mesh.boundaryTriangles);
-  for (const auto& b : blocks) {
-    bool faces = &b == &blocks.back();
+  auto addCells = [&](const ElementBlock& b) {
     for (const std::uint32_t* e : b.elements) {
       grid.addCell(vtkCellOf(b), e, e + b.nodesPer);
       quality.values.push_back(cellQuality(mesh.points, b, e));
     }
-    for (std::size_t i = 0; i < b.tags->size(); ++i) {
-      feature.values.push_back(faces ? boundaryFeature[i] : (*b.tags)[i]);
-      face.values.push_back(faces ? static_cast<double>((*b.tags)[i]) : -1.0);
+  };
+  for (const auto& b : blocks.elements) {
+    addCells(b);
+    for (std::uint32_t tag : *b.tags) {
+      feature.values.push_back(tag);
+      face.values.push_back(-1);
     }
+  }
+  addCells(blocks.faces);
+  for (std::size_t i = 0; i < blocks.faces.tags->size(); ++i) {
+    feature.values.push_back(boundaryFeature[i]);
+    face.values.push_back((*blocks.faces.tags)[i]);
   }
   grid.cellData = {std::move(feature), std::move(face), std::move(quality)};
   grid.cellScalars = "quality";
@@ -155,12 +163,11 @@ std::optional<std::string> writeAny(const Mesh& mesh, const std::string& path, M
     };
   };
   if (format == MeshFormat::Msh) {
-    std::vector<ElementBlock> all = blocks.with(true, true);
+    auto all = joinedBlocks({blocks.elements, {blocks.faces}, blocks.edges, blocks.vertices});
     return writeAtomically(path, write([&](TextWriter& out) { writeMsh(mesh.points, all, out); }));
   }
   // Medit has no section for named points: its references stop at edges.
-  std::vector<ElementBlock> medit = blocks.with(true, true);
-  if (!medit.empty() && medit.back().dimension == 0) medit.pop_back();
+  auto medit = joinedBlocks({blocks.elements, {blocks.faces}, blocks.edges});
   if (auto error = writeAtomically(path, write([&](TextWriter& out) { writeMedit(mesh.points, medit, out); })))
     return error;
   return writeAtomically(meditNamesPath(path), write([&](TextWriter& out) { writeMeditNames(medit, out); }));

@@ -31,17 +31,16 @@ bool positiveSide(kernel::Entity entity) {
   return entity == kernel::Entity::Right || entity == kernel::Entity::Back || entity == kernel::Entity::Top;
 }
 
-// Where an entity lies, in its feature's local frame: the analysis box with
-// the entity's axis pinned to one side (a plate's collapsed axis makes its
-// top and bottom the mid-surface, a beam's collapsed cross-section makes its
-// sides the mid-line), for a cylinder's faces the disc of its radius and
-// for its side that radius over its height.
+// Where an entity lies, in its feature's local frame, for the deck's
+// proximity test (a mesh that does not name it): the analysis box with the
+// entity's axis pinned to one side (a plate's sides its edges, a beam's ends
+// points), for a cylinder's faces the disc of its radius and for its side
+// that radius over its height.
 solve::EntityRegion regionOf(const Evaluation& e, const views::ResolvedEntity& at) {
   const auto& feature = e.model.feature(at.feature);
   solve::EntityRegion region{e.analysis.feature(at.feature).local, std::nullopt, false, e.placement.frame(at.feature)};
   Box3& box = region.box;
-  bool beamSide = at.entity == kernel::Entity::Side && at.role == views::EntityRole::Axis;
-  if (at.entity == kernel::Entity::Axis || beamSide) {
+  if (at.entity == kernel::Entity::Axis) {
     box.min[0] = box.max[0] = box.min[1] = box.max[1] = 0;  // a cylinder's axis line
     return region;
   }

@@ -307,13 +307,6 @@ class DeckBuilder {
           }
         }
         break;
-      case EntityRole::MidSurface:
-        for (std::size_t i = 0; i < triangles; ++i) {
-          const auto& t = shells_[i];
-          if (m_.triangleFeature[i] == f && allOn({t[0], t[1], t[2]}))
-            facets.push_back({{t.begin(), t.end()}, static_cast<std::uint32_t>(tets + i + 1), 0});
-        }
-        break;
       case EntityRole::Edge:
         for (std::size_t i = 0; i < triangles; ++i) {
           const auto& t = shells_[i];
@@ -322,15 +315,12 @@ class DeckBuilder {
             if (allOn({t[k], t[(k + 1) % 3]})) facets.push_back({{t[k], t[(k + 1) % 3], t[3 + k]}, 0, 0});
         }
         break;
-      case EntityRole::Axis:
-        for (std::size_t i = 0; i < m_.segments.size(); ++i) {
-          const auto& s = m_.segments[i];
-          if (m_.segmentFeature[i] == f && allOn({s[0], s[2]})) facets.push_back({{s[0], s[2], s[1]}, 0, 0});
-        }
-        break;
       case EntityRole::EndPoint:
         for (std::uint32_t n : on) facets.push_back({{n}, 0, 0});
         break;
+      case EntityRole::MidSurface:
+      case EntityRole::Axis:
+        throw std::logic_error("a mid-surface or an axis is its feature's elements, never found by proximity");
     }
     return facets;
   }
@@ -357,11 +347,11 @@ class DeckBuilder {
   // tets unless the face is the feature's alone (a tet at a junction may
   // take its neighbour's feature).
   std::vector<Facet> namedFacets(const Entity& at) const {
-    std::map<std::array<std::uint32_t, 3>, std::uint32_t> faceOf;
-    for (std::size_t i = 0; i < m_.boundaryTriangles.size(); ++i) {
-      const auto& t = m_.boundaryTriangles[i];
-      faceOf[faceKey(t[0], t[1], t[2])] = m_.boundaryFace[i];
-    }
+    if (designFaceOf_.empty())
+      for (std::size_t i = 0; i < m_.boundaryTriangles.size(); ++i) {
+        const auto& t = m_.boundaryTriangles[i];
+        designFaceOf_[faceKey(t[0], t[1], t[2])] = m_.boundaryFace[i];
+      }
     std::string feature = m_.featureNames[at.part] + ".";
     auto isEntity = [&](std::uint32_t face, bool ofFeature) {
       const auto& names = m_.faceNames[face];
@@ -374,8 +364,8 @@ class DeckBuilder {
       const auto& t = m_.tets[i];
       for (int k = 0; k < 4; ++k) {
         const auto& face = kTetFaces[k];
-        auto found = faceOf.find(faceKey(t[face[0]], t[face[1]], t[face[2]]));
-        if (found == faceOf.end() || !isEntity(found->second, m_.tetFeature[i] == at.part)) continue;
+        auto found = designFaceOf_.find(faceKey(t[face[0]], t[face[1]], t[face[2]]));
+        if (found == designFaceOf_.end() || !isEntity(found->second, m_.tetFeature[i] == at.part)) continue;
         std::vector<std::uint32_t> nodes;
         for (int j : face) nodes.push_back(t[j]);
         facets.push_back({nodes, static_cast<std::uint32_t>(i + 1), k + 1});
@@ -518,14 +508,14 @@ class DeckBuilder {
   }
 
   void addLoad(const Load& l) {
-    const EntitySet* set = entitySet(l.at, l.range);
-    if (!set) return;
     if (l.kind == Load::Kind::Pressure && isHoleRimInPlate(l.at)) {
       result_.diagnostics.error("load-on-entity", l.range,
                                 "a pressure needs a face or a mid-surface; '" + l.at.name +
                                     "' is the rim of a hole through a plate in the analysis view (a force takes it)");
       return;
     }
+    const EntitySet* set = entitySet(l.at, l.range);
+    if (!set) return;
     if (l.kind == Load::Kind::Force) {
       for (const auto& [node, w] : evenWeights(set->facets, m_.points))
         for (int i = 0; i < 3; ++i) force_[node][i] += w * l.force[i];
@@ -682,6 +672,8 @@ class DeckBuilder {
   std::vector<std::array<std::uint32_t, 6>> shells_;   // triangles, oriented
   std::vector<double> size_;                           // per feature
   mutable std::map<std::array<std::uint32_t, 3>, int> faceCount_;
+  // Per boundary triangle's corners (sorted) its design face, built at the first face entity.
+  mutable std::map<std::array<std::uint32_t, 3>, std::uint32_t> designFaceOf_;
   std::vector<EntitySet> sets_;            // in the order the directives first name them
   std::vector<std::string> supported_;     // the sets of the supports
   std::set<std::uint32_t> fixed_;

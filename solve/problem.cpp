@@ -62,9 +62,7 @@ Diagnostics missingForSolve(const Problem& p) {
 }
 
 bool EntityRegion::contains(const Vec3& world, double tolerance) const {
-  Vec3 d = world - frame.origin, local{0, 0, 0};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) local[i] += frame.rotation[j][i] * d[j];  // rotation transposed
+  Vec3 local = frame.toLocal(world);
   for (int i = 0; i < 3; ++i)
     if (local[i] < box.min[i] - tolerance || local[i] > box.max[i] + tolerance) return false;
   if (!radius) return true;
