@@ -190,7 +190,7 @@ class Repl {
       if (json) throw CommandError{"--faces is for the text report: --json lists each feature's faces"};
       const auto& shape = view == session::View::Design ? e.design : e.analysisShape;
       if (!shape) throw CommandError{"the view's geometry could not be built"};
-      if (!faces->empty() && !selectsAny(*shape, *faces))
+      if (!faces->empty() && !selects(entityNames(*shape), *faces))
         throw CommandError{"no face, edge or end point of the " + w[1] + " view is named '" + *faces + "'"};
       out_ << facesReport(*shape, view, e.model.units, *faces);
       return;
@@ -198,11 +198,6 @@ class Repl {
     out_ << (json ? jsonReport(e, view) : textReport(e, view, values));
   }
 
-  static bool selectsAny(const kernel::Solid& shape, const std::string& name) {
-    auto names = entityNames(shape);
-    return std::any_of(names.begin(), names.end(),
-                       [&](const std::string& n) { return n == name || n.substr(0, n.find('.')) == name; });
-  }
 
   // Values with the digits an edit keeps (session/session.cpp), so that a
   // solved value reads as it is saved.

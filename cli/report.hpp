@@ -23,6 +23,9 @@ std::string textReport(const session::Evaluation& evaluation, session::View view
 // parts `rail_l.top#k` included) or of that feature (`rail_l`).
 std::string facesReport(const kernel::Solid& shape, session::View view, kernel::Units units,
                         const std::string& only = "");
+// Whether one of `names` is entity `only` (or a part of it, `only#k`) or of
+// feature `only`; every name is when `only` is empty.
+bool selects(const std::vector<std::string>& names, const std::string& only);
 // Every name in `shape` without its part number, sorted: what `--faces NAME` takes.
 std::vector<std::string> entityNames(const kernel::Solid& shape);
 

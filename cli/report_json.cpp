@@ -45,11 +45,6 @@ ordered_json otherNames(const std::vector<std::string>& names, std::size_t n) {
   return also;
 }
 
-// Whether `name` (`rail_l.top#2`) is an entity of the feature named `feature`.
-bool ofFeature(const std::string& name, const std::string& feature) {
-  return name.size() > feature.size() && name.compare(0, feature.size(), feature) == 0 && name[feature.size()] == '.';
-}
-
 // A view's BRep faces that come from feature `id`, each under its name from
 // this feature, with the names it also carries from others.
 ordered_json facesJson(const kernel::Solid& shape, kernel::FeatureId id) {
@@ -70,7 +65,7 @@ ordered_json edgesJson(const kernel::Solid& shape, const std::string& feature) {
   ordered_json list = ordered_json::array();
   for (const kernel::NamedEdge& edge : shape.namedEdges())
     for (std::size_t n = 0; n < edge.names.size(); ++n) {
-      if (!ofFeature(edge.names[n], feature)) continue;
+      if (!selects({edge.names[n]}, feature)) continue;
       ordered_json j{{"name", edge.names[n]}, {"length", jsonNumber(edge.length)}, {"from", vec(edge.start)},
                      {"to", vec(edge.end)}};
       if (auto also = otherNames(edge.names, n); !also.empty()) j["coincides_with"] = also;
@@ -84,7 +79,7 @@ ordered_json endsJson(const kernel::Solid& shape, const std::string& feature) {
   ordered_json list = ordered_json::array();
   for (const kernel::NamedPoint& point : shape.namedPoints())
     for (std::size_t n = 0; n < point.names.size(); ++n)
-      if (ofFeature(point.names[n], feature)) list.push_back({{"name", point.names[n]}, {"at", vec(point.point)}});
+      if (selects({point.names[n]}, feature)) list.push_back({{"name", point.names[n]}, {"at", vec(point.point)}});
   return list;
 }
 

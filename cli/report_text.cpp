@@ -148,9 +148,7 @@ std::string joinedNames(const std::vector<std::string>& names) {
   return text;
 }
 
-// Whether one of `names` is entity `only` (or a part of it) or of feature
-// `only`; every name is when `only` is empty.
-bool selected(const std::vector<std::string>& names, const std::string& only) {
+bool selects(const std::vector<std::string>& names, const std::string& only) {
   if (only.empty()) return true;
   return std::any_of(names.begin(), names.end(), [&](const std::string& n) {
     std::string entity = n.substr(0, n.find('#'));
@@ -177,7 +175,7 @@ std::string facesReport(const kernel::Solid& shape, session::View view, kernel::
   std::vector<std::vector<std::string>> rows;
   for (const kernel::NamedFace& face : shape.faces()) {
     if (view == session::View::Analysis && face.names.empty()) continue;  // a plate's mid-surface
-    if (!selected(face.names, only)) continue;
+    if (!selects(face.names, only)) continue;
     rows.push_back({joinedNames(face.names), formatValue(face.area), formatPoint(face.centroid),
                     face.normal ? formatPoint(*face.normal) : "curved"});
   }
@@ -189,14 +187,14 @@ std::string facesReport(const kernel::Solid& shape, session::View view, kernel::
   if (view == session::View::Design) return report;
   rows.clear();
   for (const kernel::NamedEdge& edge : shape.namedEdges())
-    if (selected(edge.names, only))
+    if (selects(edge.names, only))
       rows.push_back({joinedNames(edge.names), formatValue(edge.length), formatPoint(edge.start), formatPoint(edge.end)});
   std::sort(rows.begin(), rows.end());
   rows.insert(rows.begin(), {"edge", "length (" + u + ")", "from", "to"});
   report += "\nedges of the analysis view's plates\n" + (rows.size() > 1 ? formatTable(rows) : "none\n");
   rows.clear();
   for (const kernel::NamedPoint& point : shape.namedPoints())
-    if (selected(point.names, only))
+    if (selects(point.names, only))
       rows.push_back({joinedNames(point.names), formatPoint(point.point)});
   std::sort(rows.begin(), rows.end());
   rows.insert(rows.begin(), {"end point", "at"});
