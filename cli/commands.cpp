@@ -54,7 +54,7 @@ const std::vector<std::pair<std::string, std::string>> kUsages{
      "                      [--mesh [--solve] [-o OUT.inp] [-o OUT.vtu]]   (with --view analysis)\n"},
     {"mesh",
      "featc mesh FILE [--view design|analysis] [--nodes N | --size H] [--iterations K]\n"
-     "                       [--seed S] [--graded] [--from OLD.feat | --full]\n"
+     "                       [--seed S] [--uniform] [--from OLD.feat | --full]\n"
      "                       -o OUT.msh|OUT.vtu|OUT.mesh [--report OUT.svg] [--json]\n"},
     {"diff", "featc diff ORIGINAL.feat MODIFIED.feat [--align origin|centre] [--json] [-o DIFF.vtu]\n"},
     {"repl", "featc repl FILE\n"},
@@ -220,8 +220,8 @@ bool readMeshFlag(ArgReader& args, session::MeshRequest& request) {
     request.iterations = static_cast<int>(integerArg(flag, args.value(), 0, 1000));
   } else if (flag == "--seed") {
     request.seed = static_cast<std::uint32_t>(integerArg(flag, args.value(), 0, 4294967295LL));
-  } else if (flag == "--graded") {
-    request.graded = true;
+  } else if (flag == "--graded" || flag == "--uniform") {
+    request.graded = flag == "--graded";
   } else {
     return false;
   }

@@ -195,8 +195,6 @@ int writeFailed(const MeshArgs& m, const std::string& problem, std::ostream& out
 // An analysis view with plates or beams, by the mixed mesher.
 int mixedMeshCommand(const MeshArgs& m, const session::MeshJob& job, session::Evaluation& e, std::ostream& out,
                      std::ostream& err) {
-  if (m.request.graded) throw UsageError{"--graded applies to tet meshes; the analysis view of '" + m.file +
-                                 "' has plates or beams"};
   if (m.report) throw UsageError{"--report plots tet quality; the analysis view of '" + m.file +
                                  "' has plates or beams"};
   auto meshed = session::mixedMeshForJob(job, e);

@@ -37,12 +37,12 @@ constexpr const char* kHelp =
     "  save [--force] [FILE]                    write the edits into the script (or FILE)\n"
     "  reload                                   read the script again, re-applying the edits\n"
     "  export FILE [--view design|analysis]     write STEP, STL or BREP\n"
-    "  mesh [--view design|analysis] [--nodes N | --size H] [--iterations K] [--seed S] [--graded] [-o OUT]\n"
+    "  mesh [--view design|analysis] [--nodes N | --size H] [--iterations K] [--seed S] [--uniform] [-o OUT]\n"
     "                                           mesh a view; after that every edit remeshes\n"
     "  help | quit | quit!                      quit! discards unsaved edits\n";
 
 constexpr const char* kMeshUsage =
-    "mesh [--view design|analysis] [--nodes N | --size H] [--iterations K] [--seed S] [--graded] [-o OUT]";
+    "mesh [--view design|analysis] [--nodes N | --size H] [--iterations K] [--seed S] [--uniform] [-o OUT]";
 
 std::string trim(std::string_view text) {
   auto first = text.find_first_not_of(" \t\r");

@@ -22,6 +22,7 @@ add_library(featc_mesh STATIC
   detail/splice.cpp
   detail/topology.cpp
   types.cpp
+  detail/sizing.cpp
   detail/vtm.cpp
   writers.cpp
   write_medit.cpp

@@ -181,58 +181,104 @@ bool sameRoot(double squared, double longest) {
   return squared == longest || (squared > longest * (1 - 1e-12) && std::sqrt(squared) == std::sqrt(longest));
 }
 
-// Longest-edge bisection until every edge is at most `maxEdge`; each piece
-// goes to the grid at its centroid with its area. Of edges of one length
-// the first in the order ab, bc, ca is split.
-void sampleTriangle(const Vec3& a, const Vec3& b, const Vec3& c, double maxEdge, std::uint32_t face,
-                    SampleGrid& grid) {
+// The sample grids of a boundary: one of the sample spacing, and with a
+// local spacing finer ones, each of half the cell of the one before, a piece
+// going to the coarsest whose cell is at most the local spacing's there.
+class SampleGrids {
+ public:
+  SampleGrids(const DomainOptions& o, double area) : local_(o.localSpacing) {
+    double cell = std::sqrt(sampleArea(o, o.spacing));
+    int levels = local_ ? kLevels : 1;
+    for (int k = 0; k < levels; ++k, cell *= 0.5) {
+      cells_.push_back(cell);
+      // The finer grids hold what the field refines, a fraction of the area.
+      grids_.emplace_back(cell, k == 0 ? static_cast<std::size_t>(area / (cell * cell)) : 1024);
+    }
+    if (local_) firstCell_ = std::sqrt(sampleArea(o, 1.0));
+  }
+
+  std::size_t levelAt(const Vec3& p) const {
+    if (!local_) return 0;
+    double cell = firstCell_ * local_(p);
+    std::size_t k = 0;
+    while (k + 1 < cells_.size() && cells_[k] > cell * (1 + 1e-9)) ++k;
+    return k;
+  }
+  double cell(std::size_t level) const { return cells_[level]; }
+  void add(std::size_t level, const Vec3& p, double area, std::uint32_t face) { grids_[level].add(p, area, face); }
+
+  std::vector<Sample> samples() const {
+    std::vector<Sample> out;
+    for (const SampleGrid& g : grids_) {
+      std::vector<Sample> level = g.samples();
+      out.insert(out.end(), level.begin(), level.end());
+    }
+    return out;
+  }
+
+  // A boundary node covers about √3/2·h² of surface (two triangles of edge
+  // h); its samples share that.
+  static double sampleArea(const DomainOptions& o, double spacing) {
+    return std::sqrt(3.0) / 2.0 * spacing * spacing / o.samplesPerBoundaryNode;
+  }
+
+ private:
+  static constexpr int kLevels = 5;  // the finest samples a sixteenth of the spacing's
+  std::function<double(const Vec3&)> local_;
+  double firstCell_ = 0;  // the sample cell of a unit spacing
+  std::vector<double> cells_;
+  std::vector<SampleGrid> grids_;
+};
+
+// Longest-edge bisection until every edge is at most the cell of the grid at
+// the piece's centroid; each piece goes to that grid at its centroid with
+// its area. Of edges of one length the first in the order ab, bc, ca is split.
+void sampleTriangle(const Vec3& a, const Vec3& b, const Vec3& c, std::uint32_t face, SampleGrids& grids) {
   double ab = squaredDistance(a, b), bc = squaredDistance(b, c), ca = squaredDistance(c, a);
   double longest = std::max({ab, bc, ca});
-  if (rootAtMost(longest, maxEdge)) {
-    grid.add((1.0 / 3.0) * (a + b + c), 0.5 * norm(cross(b - a, c - a)), face);
+  Vec3 centroid = (1.0 / 3.0) * (a + b + c);
+  std::size_t level = grids.levelAt(centroid);
+  if (rootAtMost(longest, grids.cell(level))) {
+    grids.add(level, centroid, 0.5 * norm(cross(b - a, c - a)), face);
     return;
   }
   if (sameRoot(ab, longest)) {
     Vec3 m = 0.5 * (a + b);
-    sampleTriangle(a, m, c, maxEdge, face, grid);
-    sampleTriangle(m, b, c, maxEdge, face, grid);
+    sampleTriangle(a, m, c, face, grids);
+    sampleTriangle(m, b, c, face, grids);
   } else if (sameRoot(bc, longest)) {
     Vec3 m = 0.5 * (b + c);
-    sampleTriangle(a, b, m, maxEdge, face, grid);
-    sampleTriangle(a, m, c, maxEdge, face, grid);
+    sampleTriangle(a, b, m, face, grids);
+    sampleTriangle(a, m, c, face, grids);
   } else {
     Vec3 m = 0.5 * (c + a);
-    sampleTriangle(a, b, m, maxEdge, face, grid);
-    sampleTriangle(m, b, c, maxEdge, face, grid);
+    sampleTriangle(a, b, m, face, grids);
+    sampleTriangle(m, b, c, face, grids);
   }
 }
 
-// A boundary node covers about √3/2·h² of surface (two triangles of edge
-// h); its samples share that.
 std::vector<Sample> faceSamplesOf(const BoundaryTriangulation& b, const DomainOptions& o) {
-  double sampleArea = std::sqrt(3.0) / 2.0 * o.spacing * o.spacing / o.samplesPerBoundaryNode;
-  double cell = std::sqrt(sampleArea);
   double area = 0;
   for (const auto& t : b.triangles)
     area += 0.5 * norm(cross(b.points[t[1]] - b.points[t[0]], b.points[t[2]] - b.points[t[0]]));
-  SampleGrid grid(cell, static_cast<std::size_t>(area / (cell * cell)));
+  SampleGrids grids(o, area);
   for (std::size_t i = 0; i < b.triangles.size(); ++i) {
     const auto& t = b.triangles[i];
-    sampleTriangle(b.points[t[0]], b.points[t[1]], b.points[t[2]], cell, b.triangleFace[i], grid);
+    sampleTriangle(b.points[t[0]], b.points[t[1]], b.points[t[2]], b.triangleFace[i], grids);
   }
-  return grid.samples();
+  return grids.samples();
 }
 
 std::vector<Sample> edgeSamplesOf(const BoundaryTriangulation& b, const DomainOptions& o) {
-  double maxLength = o.spacing / o.samplesPerBoundaryNode;
   std::vector<Sample> samples;
   for (std::size_t c = 0; c < b.curves.size(); ++c) {
     const auto& points = b.curves[c].points;
     for (std::size_t i = 0; i + 1 < points.size(); ++i) {
       const Vec3& p = b.points[points[i]];
       const Vec3& q = b.points[points[i + 1]];
+      double spacing = o.localSpacing ? std::min(o.localSpacing(p), o.localSpacing(q)) : o.spacing;
       double length = distance(p, q);
-      int pieces = std::max(1, static_cast<int>(std::ceil(length / maxLength)));
+      int pieces = std::max(1, static_cast<int>(std::ceil(length / (spacing / o.samplesPerBoundaryNode))));
       for (int k = 0; k < pieces; ++k) {
         double t = (k + 0.5) / pieces;
         samples.push_back({p + t * (q - p), length / pieces, static_cast<std::uint32_t>(c)});
@@ -256,7 +302,6 @@ struct Domain::Impl {
   BoundaryTriangulation boundary;
   Subdomains subdomains;
   SubdomainQuery material;  // within a millionth of the spacing
-  std::vector<Sample> faceSamples, edgeSamples;
   std::vector<Vec3> corners;
   ControlMesh control;
   Triangles triangles;                   // the boundary, skipping degenerate triangles
@@ -399,8 +444,13 @@ Vec3 Domain::closestOnCurve(std::uint32_t curve, const Vec3& p) const {
   return best;
 }
 
-const std::vector<Sample>& Domain::faceSamples() const { return impl_->faceSamples; }
-const std::vector<Sample>& Domain::edgeSamples() const { return impl_->edgeSamples; }
+const std::vector<Sample>& Domain::faceSamples() const { return samples_->face; }
+const std::vector<Sample>& Domain::edgeSamples() const { return samples_->edge; }
+
+Domain Domain::resampled(const DomainOptions& options) const {
+  return Domain(impl_, std::make_shared<const Samples>(
+                           Samples{faceSamplesOf(impl_->boundary, options), edgeSamplesOf(impl_->boundary, options)}));
+}
 const std::vector<Vec3>& Domain::corners() const { return impl_->corners; }
 const BoundaryTriangulation& Domain::boundary() const { return impl_->boundary; }
 SubdomainId Domain::subdomainAt(const Vec3& p) const { return impl_->material.materialAt(p); }
@@ -420,8 +470,7 @@ DomainResult makeDomain(BoundaryTriangulation boundary, Subdomains subdomains, c
   auto impl = std::make_shared<Domain::Impl>(std::move(boundary), std::move(subdomains), options.spacing,
                                              std::move(*control.mesh));
   const auto& b = impl->boundary;
-  impl->faceSamples = faceSamplesOf(b, options);
-  impl->edgeSamples = edgeSamplesOf(b, options);
+  auto samples = std::make_shared<const Domain::Samples>(Domain::Samples{faceSamplesOf(b, options), edgeSamplesOf(b, options)});
   for (std::uint32_t c : b.corners) impl->corners.push_back(b.points[c]);
   for (std::size_t i = 0; i < b.triangles.size(); ++i) {
     const auto& t = b.triangles[i];
@@ -437,7 +486,7 @@ DomainResult makeDomain(BoundaryTriangulation boundary, Subdomains subdomains, c
       impl->box.min[j] = std::min(impl->box.min[j], p[j]);
       impl->box.max[j] = std::max(impl->box.max[j], p[j]);
     }
-  return {Domain(std::move(impl)), std::nullopt};
+  return {Domain(std::move(impl), std::move(samples)), std::nullopt};
 }
 
 }  // namespace featc::mesh

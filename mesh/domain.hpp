@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -40,6 +41,9 @@ struct BoundaryPoint {
 struct DomainOptions {
   double spacing = 0;                  // target node spacing h, model units (> 0)
   double samplesPerBoundaryNode = 10;  // samples around each boundary node (thesis 4.5)
+  // The spacing at a point, at most `spacing`, that the samples follow (a
+  // sizing field); unset: `spacing` everywhere.
+  std::function<double(const Vec3&)> localSpacing;
 };
 
 // A solid to mesh, as its owner (session/) presents it to the mesher.
@@ -63,7 +67,15 @@ class BoundaryPatch;
 class Domain {
  public:
   struct Impl;  // domain.cpp
-  explicit Domain(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
+  struct Samples {
+    std::vector<Sample> face, edge;
+  };
+  Domain(std::shared_ptr<const Impl> impl, std::shared_ptr<const Samples> samples)
+      : impl_(std::move(impl)), samples_(std::move(samples)) {}
+
+  // The same domain with its boundary sampled for other options (the
+  // spacing of a sizing field); the control mesh and the boundary are shared.
+  Domain resampled(const DomainOptions& options) const;
 
   // Inside the control mesh (TetGen's tetrahedralisation of the boundary).
   bool inside(const Vec3& p) const;
@@ -88,6 +100,7 @@ class Domain {
 
  private:
   std::shared_ptr<const Impl> impl_;
+  std::shared_ptr<const Samples> samples_;
 };
 
 // The boundary triangles that meet a box around a point, for the many

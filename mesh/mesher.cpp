@@ -18,6 +18,7 @@
 #include "mesh/detail/improve.hpp"
 #include "mesh/detail/morton.hpp"
 #include "mesh/detail/node_grid.hpp"
+#include "mesh/detail/sizing.hpp"
 #include "mesh/detail/splice.hpp"
 #include "mesh/detail/topology.hpp"
 
@@ -25,9 +26,6 @@ namespace featc::mesh {
 
 namespace {
 
-// Nodes per turn of a hole and of a rod (docs/decisions/0026).
-constexpr double kHoleSegments = 6;   // nodes per turn of a hole
-constexpr double kRodSegments = 12;   // nodes per turn of a rod
 constexpr std::size_t kMaxNodes = 100000000;
 // Of h: how far in front of a spliced boundary triangle the material is looked for.
 constexpr double kCrackProbe = 0.2;
@@ -40,91 +38,44 @@ std::string pointText(const Vec3& p) {
   return "(" + formatNumber(p[0], 6) + ", " + formatNumber(p[1], 6) + ", " + formatNumber(p[2], 6) + ")";
 }
 
-// A closed model edge and the curved design face it bounds: a rod (the
-// material inside the loop, as a pin or a table leg) or a hole.
-struct Loop {
-  double length = 0;
-  bool rod = false;
-  std::uint32_t face = 0;  // the design face whose normal is most radial along the loop
-  Vec3 inside{0, 0, 0};    // a point just inside the rod (or just outside the hole)
-};
-
-Loop loopOf(const BoundaryTriangulation& b, const BoundaryTriangulation::Curve& curve,
-            const std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>>& edgeTriangles) {
-  Loop loop;
-  Vec3 centre{0, 0, 0};
-  for (std::size_t i = 0; i + 1 < curve.points.size(); ++i) {
-    loop.length += distance(b.points[curve.points[i]], b.points[curve.points[i + 1]]);
-    centre = centre + b.points[curve.points[i]];
-  }
-  centre = (1.0 / static_cast<double>(curve.points.size() - 1)) * centre;
-  double radial = 0, best = 0;
-  for (std::size_t i = 0; i + 1 < curve.points.size(); ++i) {
-    std::uint32_t p = curve.points[i], q = curve.points[i + 1];
-    auto found = edgeTriangles.find(std::minmax(p, q));
-    if (found == edgeTriangles.end()) continue;
-    Vec3 out = 0.5 * (b.points[p] + b.points[q]) - centre;
-    if (!(norm(out) > 0)) continue;
-    out = (1.0 / norm(out)) * out;
-    for (std::uint32_t t : found->second) {
-      const auto& tri = b.triangles[t];
-      Vec3 n = cross(b.points[tri[1]] - b.points[tri[0]], b.points[tri[2]] - b.points[tri[0]]);
-      if (!(norm(n) > 0)) continue;
-      double r = dot((1.0 / norm(n)) * n, out);
-      radial += r;
-      if (std::abs(r) > best) {
-        best = std::abs(r);
-        loop.face = b.triangleFace[t];
-      }
-    }
-  }
-  loop.rod = radial > 0;
-  const Vec3& first = b.points[curve.points[0]];
-  loop.inside = first + (loop.rod ? 1e-3 : -1e-3) * (centre - first);
-  return loop;
-}
-
 // Thesis 4.3: the mesh spacing must be below the local feature size. A
 // closed model edge of length L (radius about L/2π) bounding a hole needs a
 // spacing of at most L/6, the side of the inscribed hexagon. A rod (the
 // material inside the loop) needs more: the mesh's inscribed polygon loses
 // about (h/r)²/6 of its cross-section, 10 % at 8 nodes per turn, 4.6 % at
 // L/12 (docs/decisions/0026).
-std::optional<MeshFailure> tooFine(const BoundaryTriangulation& b, double spacing, double volume,
+std::optional<MeshFailure> tooFine(const BoundaryTriangulation& b, const SizingField& sizing, double volume,
                                    std::size_t nodes, const SubdomainQuery& material, const Subdomains& features) {
-  std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>> edgeTriangles;
-  for (std::uint32_t t = 0; t < b.triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) edgeTriangles[std::minmax(b.triangles[t][k], b.triangles[t][(k + 1) % 3])].push_back(t);
-  // The most demanding loop: its spacing makes every loop pass.
-  std::optional<std::pair<const BoundaryTriangulation::Curve*, Loop>> worst;
-  double most = spacing;
-  for (const auto& curve : b.curves) {
-    if (!curve.closed()) continue;
-    Loop loop = loopOf(b, curve, edgeTriangles);
-    double allowed = loop.length / (loop.rod ? kRodSegments : kHoleSegments);
-    if (allowed >= most) continue;
-    most = allowed;
-    worst = {&curve, loop};
+  // The loop that misses by the most; the spacing it asks for makes every
+  // loop pass.
+  std::optional<Loop> worst;
+  double worstRatio = 1, most = sizing.spacing();
+  for (const Loop& loop : closedLoops(b)) {
+    double at = sizing.spacing();
+    for (std::uint32_t v : b.curves[loop.curve].points) at = std::min(at, sizing(b.points[v]));
+    most = std::min(most, loop.allowed());
+    if (!(loop.allowed() < at * worstRatio)) continue;
+    worstRatio = loop.allowed() / at;
+    worst = loop;
   }
-  if (worst) {
-    const auto& [curve, loop] = *worst;
-    MeshFailure failure{.code = MeshError::TooFine, .face = loop.face, .where = b.points[curve->points[0]]};
-    std::string what = "the hole in " + faceLabel(b, loop.face);
-    if (loop.rod) {
-      failure.feature = material.materialAt(loop.inside);
-      what = "the rod-like " + faceLabel(b, loop.face) +
-             (isNamed(b, loop.face) ? "" : " of feature " + features[failure.feature->v].name);
-    }
-    failure.message = "the model is too fine for " + std::to_string(nodes) + " nodes: " + what +
-                      " is bounded by a closed edge near " +
-                      pointText(*failure.where) + ", " + formatNumber(loop.length, 3) +
-                      " long, which needs a node spacing of at most " + formatNumber(most, 3) +
-                      ", but the spacing is " + formatNumber(spacing, 3);
-    failure.nodes = nodesForSpacing(volume, most);
-    failure.spacing = most;
-    return failure;
+  if (!worst) return std::nullopt;
+  const Loop& loop = *worst;
+  double spacing = loop.allowed() / worstRatio;
+  MeshFailure failure{.code = MeshError::TooFine, .face = loop.face, .where = b.points[b.curves[loop.curve].points[0]]};
+  std::string what = "the hole in " + faceLabel(b, loop.face);
+  if (loop.rod) {
+    failure.feature = material.materialAt(loop.inside);
+    what = "the rod-like " + faceLabel(b, loop.face) +
+           (isNamed(b, loop.face) ? "" : " of feature " + features[failure.feature->v].name);
   }
-  return std::nullopt;
+  failure.message = "the model is too fine for " + std::to_string(nodes) + " nodes: " + what +
+                    " is bounded by a closed edge near " + pointText(*failure.where) + ", " +
+                    formatNumber(loop.length, 3) + " long, which needs a node spacing of at most " +
+                    formatNumber(loop.allowed(), 3) + ", but the spacing is " + formatNumber(spacing, 3);
+  // A uniform spacing that suits every loop.
+  failure.nodes = nodesForSpacing(volume, most);
+  failure.spacing = most;
+  return failure;
 }
 
 // The angle of design face `face` at boundary point `corner`: the sum of the
@@ -179,13 +130,14 @@ Vec3 centroidOf(const std::vector<Vec3>& p, const Triangle& t) { return (1.0 / 3
 // Thesis 4.4: a boundary triangle against the control mesh. Nothing when it
 // follows the model boundary, else why not.
 std::optional<MeshFailure> boundaryFault(const BoundaryTriangulation& boundary, BoundarySearch& search,
-                                         const std::vector<Vec3>& points, const Triangle& f, double spacing,
+                                         const std::vector<Vec3>& points, const Triangle& f, const SizingField& sizing,
                                          const MeshOptions& options) {
   double minCos = std::cos(options.boundaryAngle * std::numbers::pi / 180);
   Vec3 n = cross(points[f[1]] - points[f[0]], points[f[2]] - points[f[0]]);
   double len = norm(n);
-  BoundaryPoint b = search.closest(centroidOf(points, f));
-  bool far = b.distance > options.boundaryDistance * spacing;
+  Vec3 centroid = centroidOf(points, f);
+  BoundaryPoint b = search.closest(centroid);
+  bool far = b.distance > options.boundaryDistance * sizing(centroid);
   bool turned = len == 0 || dot((1.0 / len) * n, b.normal) < minCos;
   if (!far && !turned) return std::nullopt;
   return MeshFailure{.code = MeshError::BoundaryNotRecovered,
@@ -197,9 +149,10 @@ std::optional<MeshFailure> boundaryFault(const BoundaryTriangulation& boundary, 
                      .where = b.point};
 }
 
-std::optional<MeshFailure> checkBoundary(const Domain& domain, const std::vector<Vec3>& points,
-                                         const std::vector<Triangle>& faces, double spacing,
+std::optional<MeshFailure> checkBoundary(const Domain& domain, const SizingField& sizing,
+                                         const std::vector<Vec3>& points, const std::vector<Triangle>& faces,
                                          const MeshOptions& options) {
+  double spacing = sizing.spacing();
   // In the Morton order of their centroids consecutive triangles lie close,
   // and mostly share a boundary patch. A failing mesh is checked again in
   // the given order, so that the fault named is the first there.
@@ -209,13 +162,13 @@ std::optional<MeshFailure> checkBoundary(const Domain& domain, const std::vector
   BoundarySearch search(domain, spacing);
   bool passes = true;
   for (std::size_t i : mortonOrder(centroids, spacing))
-    if (boundaryFault(domain.boundary(), search, points, faces[i], spacing, options)) {
+    if (boundaryFault(domain.boundary(), search, points, faces[i], sizing, options)) {
       passes = false;
       break;
     }
   if (passes) return std::nullopt;
   for (const Triangle& f : faces)
-    if (auto fault = boundaryFault(domain.boundary(), search, points, f, spacing, options)) return fault;
+    if (auto fault = boundaryFault(domain.boundary(), search, points, f, sizing, options)) return fault;
   return std::nullopt;
 }
 
@@ -227,22 +180,22 @@ std::optional<MeshFailure> checkBoundary(const Domain& domain, const std::vector
 // and those they uncover are tried in turn, as rule 5 peels. Only a mesh
 // that failed the check is peeled, so a mesh that passes is not changed.
 // `neighbours`: those of mesh.tets, before and after.
-std::size_t peelFaultyBoundaryTets(const Domain& domain, TetMesh& mesh, TetNeighbours& neighbours, double spacing,
-                                   const MeshOptions& options) {
+std::size_t peelFaultyBoundaryTets(const Domain& domain, const SizingField& sizing, TetMesh& mesh,
+                                   TetNeighbours& neighbours, const MeshOptions& options) {
   auto allBoundary = [&mesh](const Tet& t) {
     return isBoundary(mesh.nodeKind[t[0]]) && isBoundary(mesh.nodeKind[t[1]]) && isBoundary(mesh.nodeKind[t[2]]) &&
            isBoundary(mesh.nodeKind[t[3]]);
   };
   std::size_t peeled = 0;
   for (int round = 0; round < kPeelRounds; ++round) {
-    BoundarySearch search(domain, spacing);
+    BoundarySearch search(domain, sizing.spacing());
     std::vector<bool> keep(mesh.tets.size(), true);
     std::vector<Tet> kept;
     for (std::size_t i = 0; i < mesh.tets.size(); ++i) {
       const Tet& t = mesh.tets[i];
       if (allBoundary(t))
         for (int k = 0; k < 4 && keep[i]; ++k)
-          keep[i] = neighbours[i][k] != kNoNeighbour || !boundaryFault(domain.boundary(), search, mesh.points, tetFace(t, k), spacing, options);
+          keep[i] = neighbours[i][k] != kNoNeighbour || !boundaryFault(domain.boundary(), search, mesh.points, tetFace(t, k), sizing, options);
       if (keep[i]) kept.push_back(t);
     }
     if (kept.size() == mesh.tets.size()) break;
@@ -368,8 +321,8 @@ std::optional<std::size_t> nodeTarget(const MeshOptions& options, MeshResult& re
   return nodes;
 }
 
-std::optional<Domain> domainStage(const DomainSource& solid, std::size_t nodes, const MeshOptions& options,
-                                  MeshResult& result, StageTimer& timer) {
+std::optional<MeshDomain> domainStage(const DomainSource& solid, std::size_t nodes, const MeshOptions& options,
+                                      MeshResult& result, StageTimer& timer) {
   MeshStats& stats = result.stats;
   stats.requestedNodes = nodes;
   auto boundary = solid.boundary(stats.spacing);
@@ -380,8 +333,11 @@ std::optional<Domain> domainStage(const DomainSource& solid, std::size_t nodes, 
   SubdomainQuery material(features, kMaterialTolerance * stats.spacing);
   if (auto problem = cuspCorner(*boundary.boundary, options, material, features))
     return fail(result, std::move(*problem)), std::nullopt;
-  if (auto problem = tooFine(*boundary.boundary, stats.spacing, stats.modelVolume, nodes, material, features))
-    return fail(result, std::move(*problem)), std::nullopt;
+  // Uniform sizing fails a loop too fine for it before the domain is built.
+  SizingField uniform(stats.spacing);
+  if (!options.vtm.graded)
+    if (auto problem = tooFine(*boundary.boundary, uniform, stats.modelVolume, nodes, material, features))
+      return fail(result, std::move(*problem)), std::nullopt;
   if (std::size_t corners = boundary.boundary->corners.size(); nodes <= corners)
     return fail(result, {.code = MeshError::FewerNodesThanCorners,
                          .message = "the model is too fine for " + std::to_string(nodes) + " nodes: it has " +
@@ -389,14 +345,35 @@ std::optional<Domain> domainStage(const DomainSource& solid, std::size_t nodes, 
                          .nodes = 10 * corners}),
            std::nullopt;
 
-  auto made = makeDomain(std::move(*boundary.boundary), features,
-                         {stats.spacing, options.vtm.samplesPerBoundaryNode});
+  DomainOptions sampling{stats.spacing, options.vtm.samplesPerBoundaryNode, {}};
+  auto made = makeDomain(std::move(*boundary.boundary), features, sampling);
   if (!made.domain) return fail(result, std::move(*made.failure)), std::nullopt;
-  stats.faceSamples = made.domain->faceSamples().size();
-  stats.edgeSamples = made.domain->edgeSamples().size();
-  stats.corners = made.domain->corners().size();
-  timer.done(Stage::Domain, made.domain->controlTets(), "control tets");
-  return made.domain;
+  MeshDomain m{std::move(*made.domain), uniform, std::nullopt, nodes};
+  if (options.vtm.graded) {
+    m.sizing = SizingField(m.domain, stats.spacing);
+    if (auto problem = tooFine(m.domain.boundary(), m.sizing, stats.modelVolume, nodes, material, features))
+      return fail(result, std::move(*problem)), std::nullopt;
+  }
+  if (!m.sizing.uniform()) {
+    sampling.localSpacing = [&sizing = m.sizing](const Vec3& p) { return sizing(p); };
+    m.domain = m.domain.resampled(sampling);
+    m.cells = gradedCells(m.domain, m.sizing);
+    double count = static_cast<double>(m.domain.corners().size()) + m.cells->total;
+    if (!(count <= static_cast<double>(kMaxNodes)))
+      return fail(result, {.code = MeshError::TooManyNodes,
+                           .message = "the geometry asks for about " + countInWords(count) + " nodes, more than " +
+                                      countInWords(static_cast<double>(kMaxNodes))}),
+             std::nullopt;
+    m.nodes = std::max(nodes, static_cast<std::size_t>(std::llround(count)));
+    stats.refinements = m.sizing.refinements();
+  }
+  stats.uniformNodes = nodes;
+  stats.requestedNodes = m.nodes;
+  stats.faceSamples = m.domain.faceSamples().size();
+  stats.edgeSamples = m.domain.edgeSamples().size();
+  stats.corners = m.domain.corners().size();
+  timer.done(Stage::Domain, m.domain.controlTets(), "control tets");
+  return m;
 }
 
 namespace {
@@ -459,8 +436,10 @@ void finishMesh(const Domain& domain, TetMesh mesh, MeshResult& result, StageTim
 
 }  // namespace
 
-bool finishStages(const Domain& domain, const OptimisedNodes& optimised, const MeshOptions& options, MeshResult& result,
-                  StageTimer& timer) {
+bool finishStages(const MeshDomain& meshDomain, const OptimisedNodes& optimised, const MeshOptions& options,
+                  MeshResult& result, StageTimer& timer) {
+  const Domain& domain = meshDomain.domain;
+  const SizingField& sizing = meshDomain.sizing;
   MeshStats& stats = result.stats;
   TetMesh mesh = meshOfNodes(optimised.nodes);
   DelaunayTets delaunay = delaunayTets(mesh.points);
@@ -477,10 +456,10 @@ bool finishStages(const Domain& domain, const OptimisedNodes& optimised, const M
     return fail(result, withMoreNodes({.code = MeshError::NoElementInside,
                                        .message = "no element was left inside the model"},
                                       stats));
-  if (auto problem = checkBoundary(domain, mesh.points, boundaryFaces(mesh.tets, neighbours), stats.spacing, options)) {
-    stats.extraction.faultPeeled = peelFaultyBoundaryTets(domain, mesh, neighbours, stats.spacing, options);
+  if (auto problem = checkBoundary(domain, sizing, mesh.points, boundaryFaces(mesh.tets, neighbours), options)) {
+    stats.extraction.faultPeeled = peelFaultyBoundaryTets(domain, sizing, mesh, neighbours, options);
     dropUnusedPoints(mesh);
-    problem = checkBoundary(domain, mesh.points, boundaryFaces(mesh.tets, neighbours), stats.spacing, options);
+    problem = checkBoundary(domain, sizing, mesh.points, boundaryFaces(mesh.tets, neighbours), options);
     if (problem) return fail(result, withMoreNodes(std::move(*problem), stats));
   }
   timer.done(Stage::Check, stats.extraction.faultPeeled, "tets peeled where the boundary check failed");
@@ -493,9 +472,10 @@ bool finishStages(const Domain& domain, const OptimisedNodes& optimised, const M
   return true;
 }
 
-bool finishSplicedStages(const Domain& domain, const OptimisedNodes& optimised, const ReusedConnectivity& reused,
-                         const MeshOptions& options,
-                         RemeshResult& result, StageTimer& timer) {
+bool finishSplicedStages(const MeshDomain& meshDomain, const OptimisedNodes& optimised,
+                         const ReusedConnectivity& reused, const MeshOptions& options, RemeshResult& result,
+                         StageTimer& timer) {
+  const Domain& domain = meshDomain.domain;
   MeshStats& stats = result.stats;
   TetMesh mesh = meshOfNodes(optimised.nodes);
   std::vector<bool> boundaryNode = boundaryNodes(mesh);
@@ -530,7 +510,7 @@ bool finishSplicedStages(const Domain& domain, const OptimisedNodes& optimised, 
   }
   if (!spliced) {
     timer.done(Stage::Splice, 0, "the zone was too small: the whole mesh is extracted");
-    return finishStages(domain, optimised, options, result, timer);
+    return finishStages(meshDomain, optimised, options, result, timer);
   }
   stats.extraction = spliced->extraction;
   result.remesh.spliced = true;
@@ -543,11 +523,11 @@ bool finishSplicedStages(const Domain& domain, const OptimisedNodes& optimised, 
   std::vector<Triangle> changed;
   for (std::size_t i = 0; i < mesh.boundaryTriangles.size(); ++i)
     if (spliced->zoneBoundary[i]) changed.push_back(mesh.boundaryTriangles[i]);
-  if (checkBoundary(domain, mesh.points, changed, stats.spacing, options) ||
+  if (checkBoundary(domain, meshDomain.sizing, mesh.points, changed, options) ||
       materialInFront(domain, mesh.points, changed, stats.spacing)) {
     // The whole mesh's extraction and check decide, and name the failure.
     timer.done(Stage::Check, changed.size(), "boundary triangles near the change: one failed");
-    return finishStages(domain, optimised, options, result, timer);
+    return finishStages(meshDomain, optimised, options, result, timer);
   }
   timer.done(Stage::Check, changed.size(), "boundary triangles near the change");
 
@@ -587,24 +567,24 @@ MeshResult meshSolid(const DomainSource& solid, const MeshOptions& options, cons
   stats.spacing = options.size ? *options.size : nodeSpacing(stats.modelVolume, *nodes);
   auto domain = domainStage(solid, *nodes, options, result, timer);
   if (!domain) return result;
-  meshOnDomain(*domain, *nodes, options, progress, result, timer);
+  meshOnDomain(*domain, options, progress, result, timer);
   stats.seconds = timer.total();
   return result;
 }
 
-void meshOnDomain(const Domain& domain, std::size_t nodes, const MeshOptions& options, const ProgressFn& progress,
-                  MeshResult& result, StageTimer& timer) {
+void meshOnDomain(const MeshDomain& m, const MeshOptions& options, const ProgressFn& progress, MeshResult& result,
+                  StageTimer& timer) {
   VtmOptions vtm = options.vtm;
-  vtm.nodes = nodes;
-  std::vector<Node> initial = distributeNodes(domain, vtm);
+  vtm.nodes = m.nodes;
+  std::vector<Node> initial = m.cells ? distributeNodes(m.domain, vtm, m.sizing, *m.cells) : distributeNodes(m.domain, vtm);
   timer.done(Stage::Distribute, initial.size(), "nodes");
 
-  OptimisedNodes optimised = optimiseNodes(domain, std::move(initial), vtm, progress);
+  OptimisedNodes optimised = optimiseNodes(m.domain, std::move(initial), vtm, m.sizing, progress);
   result.stats.iterations = optimised.iterations;
   result.stats.splits = optimised.splits;
   timer.done(Stage::Optimise, optimised.nodes.size(), "nodes");
 
-  finishStages(domain, optimised, options, result, timer);
+  finishStages(m, optimised, options, result, timer);
 }
 
 }  // namespace featc::mesh

@@ -18,10 +18,11 @@ struct VtmOptions {
   std::vector<int> splitIterations{1, 3, 5};
   double samplesPerBoundaryNode = 10;  // boundary samples per boundary node
   std::uint32_t seed = 1;              // same seed, same mesh
-  // Graded sizing (thesis 4.1): the node density follows a sizing field μ
-  // graded by an approximation of the local feature size (mesh/detail/vtm.hpp
-  // Sizing). When false μ = 1 everywhere (uniform sizing, the default).
-  bool graded = false;
+  // Graded sizing (thesis 4.1), the default: the node spacing follows a
+  // sizing field μ ≤ h from the geometry (walls and gaps thinner than h,
+  // holes and rods; mesh/detail/sizing.hpp), and the node count is the
+  // field's. When false μ = h everywhere (uniform sizing).
+  bool graded = true;
 };
 
 struct ExtractionOptions {

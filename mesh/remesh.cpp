@@ -147,9 +147,7 @@ RemeshResult remeshSolid(const TetMesh& previous, const DomainSource& solid, con
     full.remesh.seconds += spent;
     return full;
   };
-  // Another density (or graded sizing, which copying does not follow):
-  // every node changes, so this is a mesh from scratch.
-  if (options.vtm.graded) return meshFromScratch("graded sizing was asked for");
+  // Another density: every node changes, so this is a mesh from scratch.
   if (std::abs(asked / previousSpacing - 1) > kDensityTolerance) return meshFromScratch("the node density changed");
   if (change.unchanged) {
     result.mesh = previous;
@@ -163,8 +161,9 @@ RemeshResult remeshSolid(const TetMesh& previous, const DomainSource& solid, con
   }
   stats.spacing = previousSpacing;
   std::size_t nodes = nodesForSpacing(stats.modelVolume, previousSpacing);
-  auto domain = domainStage(solid, nodes, options, result, timer);
-  if (!domain) return result;
+  auto meshDomain = domainStage(solid, nodes, options, result, timer);
+  if (!meshDomain) return result;
+  const Domain* domain = &meshDomain->domain;
   // From here a mesh from scratch at the spacing the domain was built at (a
   // remesh at the kept spacing, as the REPL's and the cache's are) is
   // meshSolid's on this domain: it is not built again.
@@ -176,7 +175,7 @@ RemeshResult remeshSolid(const TetMesh& previous, const DomainSource& solid, con
     MeshResult full;
     full.stats = afterDomain;
     StageTimer rest(full.stats);
-    meshOnDomain(*domain, nodes, options, progress, full, rest);
+    meshOnDomain(*meshDomain, options, progress, full, rest);
     double after = rest.total();
     full.stats.seconds = domainSeconds + after;
     auto fresh = fromScratch<RemeshResult>(std::move(full), std::move(why));
@@ -184,6 +183,7 @@ RemeshResult remeshSolid(const TetMesh& previous, const DomainSource& solid, con
     return fresh;
   };
 
+  if (!meshDomain->sizing.uniform()) return meshFromScratchOnDomain("the sizing field is graded");
   // The boundary's spacing follows the walls' thickness as well (a thin
   // wall's faces hold most of its nodes): copies would keep the previous one.
   double previousSurface = surfaceSpacing(previousVolume, boundaryArea(previous), previous.points.size());
@@ -270,7 +270,7 @@ RemeshResult remeshSolid(const TetMesh& previous, const DomainSource& solid, con
   };
   VtmOptions vtm = options.vtm;
   vtm.nodes = nodes;
-  OptimisedNodes optimised = optimiseNodes(*domain, std::move(inside), vtm, progress, local);
+  OptimisedNodes optimised = optimiseNodes(*domain, std::move(inside), vtm, meshDomain->sizing, progress, local);
   stats.iterations = optimised.iterations;
   stats.splits = optimised.splits;
   for (std::size_t e = expanded; e < expansions; ++e)
@@ -286,7 +286,7 @@ RemeshResult remeshSolid(const TetMesh& previous, const DomainSource& solid, con
   result.remesh.moved = moved;
   ReusedConnectivity reused = reusedConnectivity(previous, copies, optimised.nodes, previousSpacing);
   timer.done(Stage::Reuse, reused.previous.tets.size(), "previous tets");
-  if (!finishSplicedStages(*domain, optimised, reused, options, result, timer)) {
+  if (!finishSplicedStages(*meshDomain, optimised, reused, options, result, timer)) {
     // The copied and new nodes could not be meshed (a face that moved in by
     // less than a spacing has lost the boundary nodes it had): the mesher
     // from scratch may still mesh the model.

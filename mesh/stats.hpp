@@ -66,10 +66,22 @@ struct MoveStats {
   std::size_t smoothed = 0;  // accepted eq. 4.1 moves
 };
 
+// Where the sizing field is finer than the spacing h: the finest spacing a
+// design face needs and the geometry that needs it (a wall or gap thinner
+// than h, a hole or a rod whose closed edge needs more nodes per turn).
+struct Refinement {
+  enum class Reason { Thin, Hole, Rod };
+  std::uint32_t face = 0;
+  double size = 0;  // model units
+  Reason reason = Reason::Thin;
+};
+
 struct MeshStats {
   double modelVolume = 0;  // of the solid, model units³
-  double spacing = 0;      // node spacing h used, model units
-  std::size_t requestedNodes = 0;
+  double spacing = 0;      // node spacing h used (the largest), model units
+  std::size_t requestedNodes = 0;  // the nodes aimed at: the sizing field's count
+  std::size_t uniformNodes = 0;    // what a uniform spacing h would take
+  std::vector<Refinement> refinements;  // finest first; empty for a uniform field
   std::size_t faceSamples = 0, edgeSamples = 0, corners = 0;
   std::size_t splits = 0;
   std::vector<StageStats> stages;

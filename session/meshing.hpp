@@ -26,7 +26,7 @@ struct MeshRequest {
   std::optional<double> size;  // model units
   int iterations = 10;
   std::uint32_t seed = 1;
-  bool graded = false;
+  bool graded = true;
 };
 
 mesh::MeshOptions meshOptions(const MeshRequest& request, const views::AnalysisSettings& settings);

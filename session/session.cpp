@@ -514,7 +514,7 @@ MeshOutcome Session::meshDesignView(const MeshRequest& request, const std::optio
     outcome.failure = std::move(result.failure);
     return outcome;
   }
-  if (!options.vtm.graded) options.size = result.stats.spacing;
+  options.size = result.stats.spacing;  // the field's largest spacing: remeshes keep it
   View view = analysis ? View::Analysis : View::Design;
   mesh_ = KeptMesh{{}, options, mixedOptionsOf(options), output, cacheSettings(view, request), result.stats.seconds,
                    analysis};  // keep() fills in the mesh
@@ -525,9 +525,6 @@ MeshOutcome Session::meshDesignView(const MeshRequest& request, const std::optio
 }
 
 MeshOutcome Session::meshMixedView(const MeshRequest& request, const std::optional<std::string>& output) {
-  if (request.graded)
-    return refusedBecause("--graded applies to tet meshes; the analysis view of '" + current_.source->path +
-                          "' has plates or beams");
   auto options = mixedMeshOptions(request, current_.abstraction.settings);
   MeshedAnalysis meshed = meshAnalysisToRemesh(current_, options);
   MeshOutcome outcome;

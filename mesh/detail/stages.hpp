@@ -41,22 +41,31 @@ std::string number(double value);
 // with result.failure set when it is not a valid one.
 std::optional<std::size_t> nodeTarget(const MeshOptions& options, MeshResult& result);
 
+// What the stages mesh: the domain, sampled for its sizing field, and the
+// node count (the one asked for, or with a graded field what the field asks).
+struct MeshDomain {
+  Domain domain;
+  SizingField sizing;
+  std::optional<GradedCells> cells;  // a graded field's distribution cells
+  std::size_t nodes = 0;
+};
+
 // The boundary triangulation at result.stats.spacing, the checks before
-// optimisation (cusps, too fine for `nodes` nodes; failures name the
-// feature there), and the domain. Empty with result.failure set on failure.
-std::optional<Domain> domainStage(const DomainSource& solid, std::size_t nodes, const MeshOptions& options,
-                                  MeshResult& result, StageTimer& timer);
+// optimisation (cusps, too fine for the spacing; failures name the feature
+// there), the domain and, with options.vtm.graded, its sizing field. Empty
+// with result.failure set on failure.
+std::optional<MeshDomain> domainStage(const DomainSource& solid, std::size_t nodes, const MeshOptions& options,
+                                      MeshResult& result, StageTimer& timer);
 
 // meshSolid after its domain stage: distribution, optimisation and
-// finishStages on `domain`, built by domainStage for `nodes` nodes at
-// result.stats.spacing.
-void meshOnDomain(const Domain& domain, std::size_t nodes, const MeshOptions& options, const ProgressFn& progress,
+// finishStages on what domainStage built.
+void meshOnDomain(const MeshDomain& domain, const MeshOptions& options, const ProgressFn& progress,
                   MeshResult& result, StageTimer& timer);
 
 // Extraction, boundary check, improvement, attributes and quality of the
 // optimised nodes into result.mesh and result.quality; false with
 // result.failure set on failure.
-bool finishStages(const Domain& domain, const OptimisedNodes& optimised, const MeshOptions& options,
+bool finishStages(const MeshDomain& domain, const OptimisedNodes& optimised, const MeshOptions& options,
                   MeshResult& result, StageTimer& timer);
 
 // What a remesh reused of the previous mesh (thesis 6.8), for
@@ -86,7 +95,7 @@ inline constexpr std::array<SpliceZone, 2> kSpliceZones{{{2, 1}, {8, 6}}};
 // them; only the new tets are extracted, and only the boundary triangles
 // near them checked and the tets around them improved. When the new tets
 // reach the edge of the zone, finishStages on the whole mesh.
-bool finishSplicedStages(const Domain& domain, const OptimisedNodes& optimised, const ReusedConnectivity& reused,
+bool finishSplicedStages(const MeshDomain& domain, const OptimisedNodes& optimised, const ReusedConnectivity& reused,
                          const MeshOptions& options, RemeshResult& result, StageTimer& timer);
 
 }  // namespace featc::mesh

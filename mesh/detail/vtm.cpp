@@ -170,10 +170,10 @@ struct InteriorStep {
   std::vector<Tet> delaunay;  // with keepTets: the tets it moved the nodes on
 };
 
-// Equation 4.1 with μ = 1: each free interior node to the volume-weighted
-// mean of the circumcentres of its one-ring; a move that would leave the
-// domain is not made.
-InteriorStep moveInterior(const Domain& domain, std::vector<Node>& nodes, bool keepTets) {
+// Equation 4.1: each free interior node to the mean of the circumcentres of
+// its one-ring weighted by |T|/μ³ at the tets' centroids; a move that would
+// leave the domain is not made.
+InteriorStep moveInterior(const Domain& domain, std::vector<Node>& nodes, const SizingField& sizing, bool keepTets) {
   Dt dt = triangulateNodes(nodes);
   std::vector<Vec3> sum(nodes.size(), Vec3{0, 0, 0});
   std::vector<double> weight(nodes.size(), 0);
@@ -199,6 +199,10 @@ InteriorStep moveInterior(const Domain& domain, std::vector<Node>& nodes, bool k
     // Only free interior nodes move: a remesh's fixed ones need no sums.
     if (!movesOne || !(volume > 0)) continue;
     Vec3 centre = toVec(CGAL::circumcenter(a, b, cc, d));
+    if (!sizing.uniform()) {
+      double mu = sizing(0.25 * (toVec(a) + toVec(b) + toVec(cc) + toVec(d))) / sizing.spacing();
+      volume /= mu * mu * mu;
+    }
     for (int k = 0; k < 4; ++k) {
       std::uint32_t i = c->vertex(k)->info();
       sum[i] = sum[i] + volume * centre;
@@ -260,21 +264,17 @@ std::size_t boundaryPhase(const Domain& domain, std::vector<Node>& nodes, bool s
   return splits;
 }
 
-Weights gradedWeights(const Domain& domain, const Sizing& sizing) {
+Weights gradedWeights(const Domain& domain, const SizingField& sizing) {
   Weights w;
   for (const Sample& s : domain.faceSamples()) {
-    double mu = sizing(s.p) / sizing.hMax();
+    double mu = sizing(s.p) / sizing.spacing();
     w.face.push_back(s.measure / (mu * mu * mu * mu));
   }
   for (const Sample& s : domain.edgeSamples()) {
-    double mu = sizing(s.p) / sizing.hMax();
+    double mu = sizing(s.p) / sizing.spacing();
     w.edge.push_back(s.measure / (mu * mu * mu));
   }
   return w;
-}
-
-double spacingOf(const Domain& domain, const VtmOptions& options) {
-  return nodeSpacing(domain.controlVolume(), options.nodes);
 }
 
 // The uniform distribution seeds the boundary (see distributeNodes). Greedy
@@ -303,72 +303,6 @@ std::vector<Vec3> surfaceSeeds(const Domain& domain, double radius) {
 }
 
 }  // namespace
-
-Sizing::Sizing(const Domain& domain, double spacing) : hMin_(spacing / 3), hMax_(1.5 * spacing) {
-  const BoundaryTriangulation& b = domain.boundary();
-  // Design faces that touch (share a boundary point) count as adjacent.
-  std::size_t faces = b.faceCount;
-  for (std::uint32_t f : b.triangleFace) faces = std::max<std::size_t>(faces, f + 1);
-  std::vector<std::vector<std::uint32_t>> pointFaces(b.points.size());
-  for (std::size_t t = 0; t < b.triangles.size(); ++t)
-    for (std::uint32_t v : b.triangles[t]) {
-      auto& list = pointFaces[v];
-      if (std::find(list.begin(), list.end(), b.triangleFace[t]) == list.end()) list.push_back(b.triangleFace[t]);
-    }
-  std::vector<char> adjacent(faces * faces, 0);
-  for (std::size_t f = 0; f < faces; ++f) adjacent[f * faces + f] = 1;
-  for (const auto& list : pointFaces)
-    for (std::uint32_t f : list)
-      for (std::uint32_t g : list) adjacent[f * faces + g] = 1;
-
-  // lfs at each face sample: half the distance to the nearest sample of a
-  // non-adjacent face or across (about the distance to the medial axis),
-  // searched within 2·hMax (buckets of 2·hMax).
-  const auto& samples = domain.faceSamples();
-  Box3 box = domain.box();
-  Buckets near = bucketsOver(box, 2 * hMax_);
-  std::vector<std::vector<std::uint32_t>> members(near.n[0] * near.n[1] * near.n[2]);
-  for (std::uint32_t i = 0; i < samples.size(); ++i) members[near.index(near.at(samples[i].p))].push_back(i);
-  Buckets field = bucketsOver(box, (hMax_ - hMin_) / kGradient);
-  origin_ = field.origin;
-  cell_ = field.cell;
-  n_ = field.n;
-  buckets_.assign(n_[0] * n_[1] * n_[2], {});
-  std::vector<Vec3> normals;
-  normals.reserve(samples.size());
-  for (const Sample& s : samples) normals.push_back(domain.closestBoundaryPoint(s.p).normal);
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const Sample& s = samples[i];
-    double lfs = hMax_;
-    near.around(s.p, [&](std::size_t bucket) {
-      for (std::uint32_t j : members[bucket]) {
-        const Sample& t = samples[j];
-        double d = 0.5 * distance(s.p, t.p);  // to the medial axis, about half way across
-        if (!(d < lfs)) continue;
-        bool apart = !(s.entity < faces && t.entity < faces && adjacent[s.entity * faces + t.entity]);
-        // Or across the solid or a hole: the other sample lies along the
-        // normal and faces the other way (a curved face's opposite side).
-        bool across = dot(normals[i], normals[j]) < -0.5 && std::abs(dot(t.p - s.p, normals[i])) > 1.4 * d;
-        if (apart || across) lfs = d;
-      }
-    });
-    lfs = std::max(lfs, hMin_);
-    if (lfs < hMax_) buckets_[field.index(field.at(s.p))].push_back({s.p, lfs});
-  }
-}
-
-double Sizing::operator()(const Vec3& x) const {
-  Buckets field;
-  field.origin = origin_;
-  field.cell = cell_;
-  field.n = n_;
-  double mu = hMax_;
-  // A sample farther than one cell gives at least hMin + K·cell = hMax.
-  field.around(x, [&](std::size_t bucket) {
-    for (const Entry& e : buckets_[bucket]) mu = std::min(mu, e.lfs + kGradient * distance(x, e.p));
-  });
-  return mu;
-}
 
 double nodeSpacing(double volume, std::size_t nodes) {
   return std::cbrt(6.0 * std::numbers::sqrt2 * volume / (5.5 * static_cast<double>(std::max<std::size_t>(nodes, 1))));
@@ -404,78 +338,142 @@ double boundarySeedRadius(const Domain& domain, std::size_t freeNodes) {
   return kSeedRadius * surfaceSpacing(domain, freeNodes);
 }
 
-std::vector<Node> distributeNodes(const Domain& domain, const VtmOptions& options) {
-  std::vector<Node> nodes;
-  for (const Vec3& c : domain.corners()) nodes.push_back({c, NodeKind::Corner, true, UINT32_MAX});
-  if (options.nodes <= nodes.size()) return nodes;
-  std::size_t free = options.nodes - nodes.size();
-  double depth = 0;  // interior nodes start at least this far from the boundary
-  if (!options.graded) {
-    double radius = boundarySeedRadius(domain, free);
-    for (const Vec3& p : surfaceSeeds(domain, radius)) {
-      if (nodes.size() >= options.nodes) break;
-      nodes.push_back({p, NodeKind::Interior, false, UINT32_MAX});
+namespace {
+
+// The deepest of up to 8 random points, the first one at least `depth` from
+// the boundary: in the cell, or with seeds in the box of twice its size
+// around it (still a uniform density away from the boundary), so that a
+// cell that a plate's core only grazes can reach it.
+Vec3 pointInCell(const Domain& domain, const Vec3& corner, const Vec3& size, double depth, UnitRandom& unit) {
+  Vec3 p = corner + 0.5 * size;
+  Vec3 from = depth > 0 ? corner - 0.5 * size : corner;
+  Vec3 span = depth > 0 ? 2.0 * size : size;
+  double deepest = -1;
+  for (int attempt = 0; attempt < 8 && deepest < depth; ++attempt) {
+    Vec3 q{from[0] + unit() * span[0], from[1] + unit() * span[1], from[2] + unit() * span[2]};
+    if (!domain.inside(q)) continue;
+    double d = depth > 0 ? domain.closestBoundaryPoint(q).distance : 0;
+    if (d > deepest) {
+      deepest = d;
+      p = q;
     }
-    free = options.nodes - nodes.size();
-    depth = kSeedDepth * radius;
   }
-  if (free == 0) return nodes;
-  Box3 box = domain.box();
-  double cell = std::cbrt(domain.controlVolume() / static_cast<double>(free));
-  if (options.graded) cell /= 2;  // resolve the grading: about 8 cells per node
+  return p;
+}
+
+// The cells of a grid of `cell` over the box in serpentine order: x runs
+// back and forth along each row, the rows back and forth in each layer.
+// Each visit gets the cell's corner and size.
+template <class Visit>
+void serpentineCells(const Box3& box, double cell, Visit visit) {
   std::array<std::size_t, 3> n{};
   for (int j = 0; j < 3; ++j) n[j] = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(box.size()[j] / cell)));
   Vec3 size{box.size()[0] / n[0], box.size()[1] / n[1], box.size()[2] / n[2]};
-  // The cells with their centre inside, in serpentine order: x runs back
-  // and forth along each row, the rows back and forth in each layer.
-  std::vector<Vec3> cells;
   for (std::size_t z = 0; z < n[2]; ++z)
     for (std::size_t yy = 0; yy < n[1]; ++yy) {
       std::size_t y = z % 2 == 0 ? yy : n[1] - 1 - yy;
       for (std::size_t xx = 0; xx < n[0]; ++xx) {
         std::size_t x = (y + z) % 2 == 0 ? xx : n[0] - 1 - xx;
-        Vec3 corner{box.min[0] + x * size[0], box.min[1] + y * size[1], box.min[2] + z * size[2]};
-        if (domain.inside(corner + 0.5 * size)) cells.push_back(corner);
+        visit(Vec3{box.min[0] + x * size[0], box.min[1] + y * size[1], box.min[2] + z * size[2]}, size);
       }
     }
+}
+
+constexpr int kMaxCellSplits = 6;  // a cell of h/2 splits down to h/128 at most
+
+void addGradedCell(const Domain& domain, const SizingField& sizing, const Vec3& corner, const Vec3& size, int splits,
+                   GradedCells& cells) {
+  Vec3 centre = corner + 0.5 * size;
+  double mu = sizing(centre);
+  if (splits < kMaxCellSplits && std::max({size[0], size[1], size[2]}) > 0.5 * mu) {
+    Vec3 half = 0.5 * size;
+    for (int k = 0; k < 8; ++k)
+      addGradedCell(domain, sizing, corner + Vec3{(k & 1) * half[0], ((k >> 1) & 1) * half[1], ((k >> 2) & 1) * half[2]},
+                    half, splits + 1, cells);
+    return;
+  }
+  if (!domain.inside(centre)) return;
+  cells.corners.push_back(corner);
+  cells.sizes.push_back(size[0]);
+  cells.sizes.push_back(size[1]);
+  cells.sizes.push_back(size[2]);
+  cells.nodes.push_back(nodeCountFor(size[0] * size[1] * size[2], mu));
+  cells.total += cells.nodes.back();
+}
+
+}  // namespace
+
+std::vector<Node> distributeNodes(const Domain& domain, const VtmOptions& options) {
+  std::vector<Node> nodes;
+  for (const Vec3& c : domain.corners()) nodes.push_back({c, NodeKind::Corner, true, UINT32_MAX});
+  if (options.nodes <= nodes.size()) return nodes;
+  double radius = boundarySeedRadius(domain, options.nodes - nodes.size());
+  for (const Vec3& p : surfaceSeeds(domain, radius)) {
+    if (nodes.size() >= options.nodes) break;
+    nodes.push_back({p, NodeKind::Interior, false, UINT32_MAX});
+  }
+  std::size_t free = options.nodes - nodes.size();
+  if (free == 0) return nodes;
+  double depth = kSeedDepth * radius;  // interior nodes start at least this far from the boundary
+  std::vector<std::pair<Vec3, Vec3>> cells;
+  serpentineCells(domain.box(), std::cbrt(domain.controlVolume() / static_cast<double>(free)),
+                  [&](const Vec3& corner, const Vec3& size) {
+                    if (domain.inside(corner + 0.5 * size)) cells.emplace_back(corner, size);
+                  });
   if (cells.empty()) return nodes;
   UnitRandom unit(options.seed);
   double perCell = static_cast<double>(free) / static_cast<double>(cells.size());
-  std::vector<double> share;  // graded: nodes per cell ∝ 1/μ³ at its centre
-  if (options.graded) {
-    Sizing sizing(domain, spacingOf(domain, options));
-    double total = 0;
-    for (const Vec3& corner : cells) {
-      double mu = sizing(corner + 0.5 * size) / sizing.hMax();
-      share.push_back(1.0 / (mu * mu * mu));
-      total += share.back();
-    }
-    for (double& s : share) s *= static_cast<double>(free) / total;
-  }
   double owed = 0;  // spill-over into the next cell
-  for (std::size_t k = 0; k < cells.size(); ++k) {
-    const Vec3& corner = cells[k];
-    owed += options.graded ? share[k] : perCell;
-    for (; owed >= 1; owed -= 1) {
-      // The deepest of up to 8 random points, the first one at least
-      // `depth` from the boundary: in the cell, or with seeds in the box of
-      // twice its size around it (still a uniform density away from the
-      // boundary), so that a cell that a plate's core only grazes can reach it.
-      Vec3 p = corner + 0.5 * size;
-      Vec3 from = depth > 0 ? corner - 0.5 * size : corner;
-      Vec3 span = depth > 0 ? 2.0 * size : size;
-      double deepest = -1;
-      for (int attempt = 0; attempt < 8 && deepest < depth; ++attempt) {
-        Vec3 q{from[0] + unit() * span[0], from[1] + unit() * span[1], from[2] + unit() * span[2]};
-        if (!domain.inside(q)) continue;
-        double d = depth > 0 ? domain.closestBoundaryPoint(q).distance : 0;
-        if (d > deepest) {
-          deepest = d;
-          p = q;
-        }
-      }
-      nodes.push_back({p, NodeKind::Interior, false, UINT32_MAX});
-    }
+  for (const auto& [corner, size] : cells)
+    for (owed += perCell; owed >= 1; owed -= 1)
+      nodes.push_back({pointInCell(domain, corner, size, depth, unit), NodeKind::Interior, false, UINT32_MAX});
+  return nodes;
+}
+
+GradedCells gradedCells(const Domain& domain, const SizingField& sizing) {
+  GradedCells cells;
+  serpentineCells(domain.box(), 0.5 * sizing.spacing(), [&](const Vec3& corner, const Vec3& size) {
+    addGradedCell(domain, sizing, corner, size, 0, cells);
+  });
+  return cells;
+}
+
+std::vector<Node> distributeNodes(const Domain& domain, const VtmOptions& options, const SizingField& sizing,
+                                  const GradedCells& cells) {
+  std::vector<Node> nodes;
+  for (const Vec3& c : domain.corners()) nodes.push_back({c, NodeKind::Corner, true, UINT32_MAX});
+  if (options.nodes <= nodes.size() || !(cells.total > 0)) return nodes;
+  // λ: the surface spacing over the field's, from what the interior asks
+  // (the cells' total) and what the boundary adds (A/(√3·μ²) per sample).
+  double surface = 0;
+  for (const Sample& s : domain.faceSamples()) {
+    double mu = sizing(s.p);
+    surface += s.measure / (std::sqrt(3.0) * mu * mu);
+  }
+  double free = static_cast<double>(options.nodes - nodes.size());
+  auto count = [&](double lambda) { return cells.total / (lambda * lambda * lambda) + surface / (lambda * lambda); };
+  double lo = std::cbrt(cells.total / free), hi = 2 * lo;
+  while (count(hi) > free) hi *= 2;
+  for (int i = 0; i < 60; ++i) (count(0.5 * (lo + hi)) > free ? lo : hi) = 0.5 * (lo + hi);
+  double lambda = 0.5 * (lo + hi);
+  double largest = kSeedRadius * lambda * sizing.spacing();
+  SparsePoints placed(domain.box(), largest);
+  auto consider = [&](const Vec3& p) {
+    double radius = kSeedRadius * lambda * sizing(p);
+    if (nodes.size() >= options.nodes || placed.anyCloser(p, radius)) return;
+    placed.add(p);
+    nodes.push_back({p, NodeKind::Interior, false, UINT32_MAX});
+  };
+  for (const Sample& s : domain.edgeSamples()) consider(s.p);
+  for (const Sample& s : domain.faceSamples()) consider(s.p);
+  double perNode = static_cast<double>(options.nodes - nodes.size()) / cells.total;
+  UnitRandom unit(options.seed);
+  double owed = 0;
+  for (std::size_t k = 0; k < cells.corners.size(); ++k) {
+    Vec3 size{cells.sizes[3 * k], cells.sizes[3 * k + 1], cells.sizes[3 * k + 2]};
+    double depth = kSeedDepth * kSeedRadius * lambda * sizing(cells.corners[k] + 0.5 * size);
+    for (owed += perNode * cells.nodes[k]; owed >= 1; owed -= 1)
+      nodes.push_back({pointInCell(domain, cells.corners[k], size, depth, unit), NodeKind::Interior, false, UINT32_MAX});
   }
   return nodes;
 }
@@ -485,10 +483,10 @@ std::size_t boundaryPhase(const Domain& domain, std::vector<Node>& nodes, bool s
 }
 
 OptimisedNodes optimiseNodes(const Domain& domain, std::vector<Node> nodes, const VtmOptions& options,
-                             const ProgressFn& progress, const LocalOptimisation& local) {
+                             const SizingField& sizing, const ProgressFn& progress, const LocalOptimisation& local) {
   OptimisedNodes result;
   std::optional<Weights> graded;
-  if (options.graded) graded = gradedWeights(domain, Sizing(domain, spacingOf(domain, options)));
+  if (!sizing.uniform()) graded = gradedWeights(domain, sizing);
   const Weights* weights = graded ? &*graded : nullptr;
   for (int iteration = 1; iteration <= options.iterations; ++iteration) {
     auto start = std::chrono::steady_clock::now();
@@ -499,7 +497,7 @@ OptimisedNodes optimiseNodes(const Domain& domain, std::vector<Node> nodes, cons
     stats.splits = boundaryPhase(domain, nodes, split, weights, local);
     bool expands = local.expand && std::find(local.expansions.begin(), local.expansions.end(), iteration) !=
                                        local.expansions.end();
-    InteriorStep step = moveInterior(domain, nodes, expands);
+    InteriorStep step = moveInterior(domain, nodes, sizing, expands);
     stats.nodes = nodes.size();
     stats.boundaryNodes = countBoundary(nodes);
     stats.qMin = step.cells ? step.qMin : 0;

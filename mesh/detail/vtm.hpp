@@ -10,6 +10,7 @@
 #include <functional>
 #include <vector>
 
+#include "mesh/detail/sizing.hpp"
 #include "mesh/domain.hpp"
 #include "mesh/options.hpp"
 #include "mesh/stats.hpp"
@@ -22,33 +23,6 @@ struct Node {
   NodeKind kind = NodeKind::Interior;
   bool fixed = false;                  // never moved by the optimisation
   std::uint32_t entity = UINT32_MAX;   // Face: design face id; Edge: curve index
-};
-
-// The sizing field of graded meshing (thesis 4.1, after Alliez et al. 2005):
-// at each face sample s, lfs(s) = half the distance (about the distance to
-// the medial axis) to the nearest face sample of a design face that neither
-// is nor touches s's face (a thin wall, a slot), or of any sample that lies
-// along s's normal and faces the other way (across a hole or a curved wall),
-// clamped to [hMin, hMax] = [h/3, 1.5h]; then
-//   μ(x) = min(hMax, min_s (lfs(s) + K·|x − s|)),  K = 0.35,
-// a K-Lipschitz extension. Model units; only ratios of μ matter to VTM.
-class Sizing {
- public:
-  Sizing(const Domain& domain, double spacing);
-  double operator()(const Vec3& x) const;
-  double hMin() const { return hMin_; }
-  double hMax() const { return hMax_; }
-
- private:
-  double hMin_ = 0, hMax_ = 0, cell_ = 0;
-  static constexpr double kGradient = 0.35;
-  struct Entry {
-    Vec3 p;
-    double lfs;
-  };
-  std::vector<std::vector<Entry>> buckets_;  // a grid of cell_ over the box
-  std::array<std::size_t, 3> n_{};
-  Vec3 origin_{0, 0, 0};
 };
 
 // The node spacing h that `nodes` nodes give a uniform mesh of `volume`:
@@ -80,16 +54,31 @@ double boundarySeedRadius(const Domain& domain, std::size_t freeNodes);
 // (docs/decisions/0001).
 constexpr double kSeedDepth = 0.8;
 
-// The corners as fixed nodes, then options.nodes minus that many free nodes.
-// Uniform sizing: first seeds on the boundary (boundary samples no two closer
-// than 0.85 times the spacing a mesh of that many nodes has when its boundary
-// is counted), then the rest spread over a grid in serpentine order with
-// spill-over, each at the deepest of a few random points around its cell, so
-// that the seeds, not random nodes near the surface, become the boundary
-// nodes (a thin plate keeps its middle layer). With options.graded no seeds,
-// and a grid of 8 times as many cells, each given nodes in proportion to 1/μ³
-// at its centre.
+// The corners as fixed nodes, then options.nodes minus that many free nodes,
+// for a uniform field: first seeds on the boundary (boundary samples no two
+// closer than 0.85 times the spacing a mesh of that many nodes has when its
+// boundary is counted), then the rest spread over a grid in serpentine order
+// with spill-over, each at the deepest of a few random points around its
+// cell, so that the seeds, not random nodes near the surface, become the
+// boundary nodes (a thin plate keeps its middle layer).
 std::vector<Node> distributeNodes(const Domain& domain, const VtmOptions& options);
+
+// A graded field's cells: a grid of h/2 over the domain's box, each cell
+// split in eight while it is larger than half the field at its centre, kept
+// where the centre is inside; each owes nodeCountFor(its volume, μ) nodes.
+struct GradedCells {
+  std::vector<Vec3> corners;
+  std::vector<double> sizes;
+  std::vector<double> nodes;
+  double total = 0;  // the nodes the field asks for
+};
+GradedCells gradedCells(const Domain& domain, const SizingField& sizing);
+
+// The graded distribution: the corners, Poisson-disk seeds on the boundary at
+// 0.85 times the field there scaled to count the boundary (as the uniform
+// one), then the cells' nodes in proportion to what each owes, `nodes` in all.
+std::vector<Node> distributeNodes(const Domain& domain, const VtmOptions& options, const SizingField& sizing,
+                                  const GradedCells& cells);
 
 struct OptimisedNodes {
   std::vector<Node> nodes;  // boundary nodes projected onto the boundary
@@ -112,13 +101,13 @@ struct LocalOptimisation {
 // The optimisation loop: per iteration the boundary phase (face samples pull
 // their nearest free node with weight ds/μ⁴, then edge samples with dl/μ³;
 // corners stay), node splits in the chosen iterations, then the interior
-// nodes move by equation 4.1. A last boundary phase, then the projection of
-// the boundary nodes onto the boundary (thesis 4.3). Sizing μ = 1, or the
-// Sizing field with options.graded (the interior update stays eq. 4.1 with
-// μ = 1 there).
+// nodes move by equation 4.1 (each tet's circumcentre weighted by |T|/μ³ at
+// its centroid). A last boundary phase, then the projection of the boundary
+// nodes onto the boundary (thesis 4.3). μ is the sizing field over its
+// largest spacing (1 everywhere for a uniform field).
 // Only free nodes move; with `local`, only its samples pull.
-OptimisedNodes optimiseNodes(const Domain& domain, std::vector<Node> nodes,
-                             const VtmOptions& options, const ProgressFn& progress = {},
+OptimisedNodes optimiseNodes(const Domain& domain, std::vector<Node> nodes, const VtmOptions& options,
+                             const SizingField& sizing, const ProgressFn& progress = {},
                              const LocalOptimisation& local = {});
 
 // The boundary phase alone, once (with splits when `split`): exposed for the

@@ -31,6 +31,9 @@ double distanceToLine(const Vec3& p, const Vec3& a, const Vec3& b) {
 
 }  // namespace
 
+// The uniform field at the spacing of o.nodes.
+SizingField uniformOf(const Domain& d, const VtmOptions& o) { return SizingField(nodeSpacing(d.controlVolume(), o.nodes)); }
+
 TEST_CASE("the domain of a box: inside test, closest boundary point, samples and corners", "[mesh]") {
   Domain d = boxDomain(10, 20, 30, 2);
   CHECK(d.inside({5, 10, 15}));
@@ -148,7 +151,7 @@ TEST_CASE("a plate under two spacings thick keeps a layer of interior nodes", "[
   Domain d = boxDomain(300, 300, 20, 11);
   VtmOptions o;
   o.nodes = 2700;
-  auto optimised = optimiseNodes(d, distributeNodes(d, o), o);
+  auto optimised = optimiseNodes(d, distributeNodes(d, o), o, uniformOf(d, o));
   std::size_t interior = 0, middle = 0;
   for (const Node& n : optimised.nodes) {
     if (n.kind != NodeKind::Interior) continue;
@@ -220,7 +223,7 @@ TEST_CASE("of a fixed and a free node at the same place the fixed one stays", "[
   Vec3 at = nodes[k].p;
   nodes.insert(nodes.begin() + static_cast<long>(k), Node{at, NodeKind::Interior, false, UINT32_MAX});
   nodes.push_back(Node{at, NodeKind::Interior, false, UINT32_MAX});
-  auto optimised = optimiseNodes(d, nodes, o);
+  auto optimised = optimiseNodes(d, nodes, o, uniformOf(d, o));
   std::size_t fixedThere = 0, freeThere = 0;
   for (const Node& n : optimised.nodes) {
     if (n.p != at) continue;
@@ -239,7 +242,7 @@ TEST_CASE("nodes at the same place after the last boundary phase are kept once",
   Vec3 centre{5, 10, 15};
   nodes.push_back(Node{centre, NodeKind::Interior, false, UINT32_MAX});
   nodes.push_back(Node{centre, NodeKind::Interior, false, UINT32_MAX});
-  auto optimised = optimiseNodes(d, nodes, o);
+  auto optimised = optimiseNodes(d, nodes, o, uniformOf(d, o));
   CHECK(optimised.nodes.size() == nodes.size() - 1);
   CHECK(std::count_if(optimised.nodes.begin(), optimised.nodes.end(), [&](const Node& n) { return n.p == centre; }) == 1);
 }
@@ -254,7 +257,7 @@ TEST_CASE("only the samples a local optimisation marks pull, and its expansion r
   auto boundaryCount = [](const std::vector<Node>& ns) {
     return std::count_if(ns.begin(), ns.end(), [](const Node& n) { return !n.fixed && isBoundary(n.kind); });
   };
-  CHECK(boundaryCount(optimiseNodes(d, nodes, o).nodes) > 100);
+  CHECK(boundaryCount(optimiseNodes(d, nodes, o, uniformOf(d, o)).nodes) > 100);
 
   LocalOptimisation none;
   none.faceSamples.assign(d.faceSamples().size(), false);
@@ -272,7 +275,7 @@ TEST_CASE("only the samples a local optimisation marks pull, and its expansion r
       }
     tetsOfTheNodes = tetsOfTheNodes && std::count(used.begin(), used.end(), true) == static_cast<long>(current.size());
   };
-  CHECK(boundaryCount(optimiseNodes(d, nodes, o, {}, none).nodes) == 0);
+  CHECK(boundaryCount(optimiseNodes(d, nodes, o, uniformOf(d, o), {}, none).nodes) == 0);
   CHECK(calls == 2);
   CHECK(tetsOfTheNodes);
 }
