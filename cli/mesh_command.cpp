@@ -150,6 +150,11 @@ std::string jsonDocument(const MeshArgs& m, const mesh::RemeshResult& r, const s
   j["model_volume"] = jsonNumber(r.stats.modelVolume);
   j["time_s"] = jsonNumber(r.stats.seconds);
   j["spacing"] = jsonNumber(r.stats.spacing);
+  j["uniform_nodes"] = r.stats.uniformNodes;
+  j["refinements"] = ordered_json::array();
+  for (const mesh::Refinement& f : r.stats.refinements)
+    j["refinements"].push_back(
+        {{"face", faceNamesOf(tm, f.face)}, {"size", jsonNumber(f.size)}, {"reason", reasonText(f.reason)}});
   j["quality"] = {{"q_min", jsonNumber(q.qMin)},           {"q_p1", jsonNumber(q.qP1)},
                   {"q_mean", jsonNumber(q.qMean)},         {"dihedral_min", jsonNumber(q.dihedralMin)},
                   {"dihedral_max", jsonNumber(q.dihedralMax)}, {"below_0_1", q.below01},
@@ -254,6 +259,7 @@ int meshCommand(const MeshArgs& m, std::ostream& out, std::ostream& err) {
     return failed(m, out, diagnostics, errorJson(*result.failure));
   }
   if (auto problem = writeOutputs(m, job, result, err)) return writeFailed(m, *problem, out, err);
+  if (std::string warning = refinementWarning(result); !warning.empty()) err << "featc: warning: " << warning << "\n";
   if (m.json) {
     out << jsonDocument(m, result, meshed.remeshedFrom);
   } else {

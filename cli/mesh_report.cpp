@@ -24,6 +24,37 @@ std::string meshSummary(const std::string& name, const mesh::MeshResult& r) {
   return out.str();
 }
 
+std::string reasonText(mesh::Refinement::Reason reason) {
+  switch (reason) {
+    case mesh::Refinement::Reason::Thin: return "a wall or gap thinner than the spacing";
+    case mesh::Refinement::Reason::Hole: return "a hole";
+    case mesh::Refinement::Reason::Rod: return "a rod";
+  }
+  return "";
+}
+
+std::string faceNamesOf(const mesh::TetMesh& mesh, std::uint32_t face) {
+  if (face >= mesh.faceNames.size() || mesh.faceNames[face].empty()) return "design face " + std::to_string(face);
+  std::string names;
+  for (const std::string& n : mesh.faceNames[face]) names += (names.empty() ? "" : ", ") + n;
+  return names;
+}
+
+std::string refinementWarning(const mesh::MeshResult& r) {
+  const auto& s = r.stats;
+  if (s.refinements.empty() || !r.mesh || s.requestedNodes <= s.uniformNodes) return "";
+  std::string text = "the sizing field asks for " + std::to_string(s.requestedNodes) + " nodes rather than the " +
+                     std::to_string(s.uniformNodes) + " of a uniform spacing " + formatNumber(s.spacing, 3) + ":";
+  constexpr std::size_t kNamed = 3;  // the finest faces; the rest counted
+  for (std::size_t i = 0; i < std::min(kNamed, s.refinements.size()); ++i) {
+    const mesh::Refinement& f = s.refinements[i];
+    text += (i ? "; " : " ") + std::string("face ") + faceNamesOf(*r.mesh, f.face) + " needs a spacing of " +
+            formatNumber(f.size, 3) + " (" + reasonText(f.reason) + ")";
+  }
+  if (s.refinements.size() > kNamed) text += "; and " + std::to_string(s.refinements.size() - kNamed) + " more faces";
+  return text;
+}
+
 std::string mixedMeshSummary(const std::string& name, const mesh::MixedMeshResult& r) {
   const mesh::MixedMesh& mm = *r.mesh;
   std::ostringstream text;

@@ -18,6 +18,16 @@ std::string mixedMeshSummary(const std::string& name, const mesh::MixedMeshResul
 // or "meshed from scratch: WHY".
 std::string remeshSummary(const mesh::RemeshStats& stats);
 
+// Where the sizing field spent more nodes than the uniform spacing would,
+// and why ("the sizing field asks for N nodes rather than the M of a uniform
+// spacing h: face rail_l.left needs 20 (a wall or gap 20 across), ..."), or
+// empty when it spent none.
+std::string refinementWarning(const mesh::MeshResult& result);
+// "a wall or gap", "a hole", "a rod".
+std::string reasonText(mesh::Refinement::Reason reason);
+// A mesh's design face by its names, "rail_r.left, head.left".
+std::string faceNamesOf(const mesh::TetMesh& mesh, std::uint32_t face);
+
 // What the user can do about a failure, in the command line's flags or the
 // mesher's advice; empty when nothing is known to help.
 std::string hintFor(const mesh::MeshFailure& failure);

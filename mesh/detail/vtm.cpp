@@ -220,7 +220,13 @@ InteriorStep moveInterior(const Domain& domain, std::vector<Node>& nodes, const 
 void projectBoundaryNodes(const Domain& domain, std::vector<Node>& nodes) {
   for (Node& n : nodes) {
     if (n.fixed) continue;
-    if (n.kind == NodeKind::Face) n.p = domain.closestBoundaryPoint(n.p).point;
+    if (n.kind == NodeKind::Face) {
+      // The face it lands on: a node that samples of both sides of a thin
+      // wall pulled carries the heavier pull's face, not always that one.
+      BoundaryPoint b = domain.closestBoundaryPoint(n.p);
+      n.p = b.point;
+      n.entity = b.face;
+    }
     if (n.kind == NodeKind::Edge) n.p = domain.closestOnCurve(n.entity, n.p);
   }
 }

@@ -183,7 +183,7 @@ TEST_CASE("every command given --json prints a document on failure too, with the
   };
   ::setenv("FEATC_CCX", "false", 1);
   for (const auto& c : std::vector<Case>{
-           {{"mesh", example("bed.feat"), "-o", test::processScratch().file("bed.msh"), "--json"}, 1,
+           {{"mesh", example("bed.feat"), "--uniform", "-o", test::processScratch().file("bed.msh"), "--json"}, 1,
             "boundary-not-recovered"},
            {{"mesh", broken, "-o", test::processScratch().file("broken.msh"), "--json"}, 1, ""},
            {{"diff", metres, millimetres, "--json"}, 1, "different-units"},

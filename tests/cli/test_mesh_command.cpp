@@ -107,8 +107,7 @@ TEST_CASE("featc mesh --view analysis refuses what the mixed mesher cannot do", 
     CHECK_THAT(r.err, Catch::Contains("beams meeting solids are not meshed yet") && Catch::Contains("hint: make 'post'"));
     std::filesystem::remove(script);
   }
-  SECTION("--graded and --report") {
-    CHECK(mesh({example("bed"), "--view", "analysis", "--graded", "-o", temporary(".msh")}).code == 2);
+  SECTION("--report") {
     CHECK(mesh({example("bed"), "--view", "analysis", "--report", "a.svg", "-o", temporary(".msh")}).code == 2);
   }
 }
@@ -122,12 +121,12 @@ TEST_CASE("featc mesh usage errors exit with 2", "[mesh][cli]") {
 }
 
 TEST_CASE("featc mesh of a model too fine for the nodes exits with 1 and a hint", "[mesh][cli]") {
-  Run r = mesh({example("pins"), "--nodes", "1000", "-o", temporary(".msh")});
+  Run r = mesh({example("pins"), "--nodes", "1000", "--uniform", "-o", temporary(".msh")});
   CHECK(r.code == 1);
   CHECK_THAT(r.err, Catch::Contains("too fine") && Catch::Contains("hint: use --nodes"));
 }
 
-TEST_CASE("featc mesh --graded exits with 0 and writes the mesh", "[mesh][cli]") {
+TEST_CASE("featc mesh --graded (the default) exits with 0 and writes the mesh", "[mesh][cli]") {
   std::string out = temporary("_graded.msh");
   Run r = mesh({example("rib"), "--graded", "--nodes", "3000", "-o", out, "--json"});
   INFO(r.err);
@@ -155,4 +154,25 @@ TEST_CASE("a mesh size too small for any mesh is refused with the node count it 
   CHECK_THAT(design.err, Catch::Contains("the mesh size 1e-30 asks for about 10^") &&
                              Catch::Contains("nodes, more than 100 million") && !Catch::Contains("9223372036854775808"));
   std::filesystem::remove(plate);
+}
+
+TEST_CASE("featc mesh says where the sizing field spent more nodes than the spacing, and --uniform does not refine",
+          "[mesh][cli]") {
+  std::string script = temporary("_board.feat");
+  std::ofstream(script) << "units mm;\nblock base(width = 40, length = 40, height = 8);\n"
+                           "block board(width = 40, length = 1.2, height = 16);\nattach board.bottom to base.top;\n"
+                           "position board.front to base.front = 18;\n";
+  Run graded = mesh({script, "--size", "4", "--full", "-o", temporary("_board.msh"), "--json"});
+  INFO(graded.err);
+  REQUIRE(graded.code == 0);
+  CHECK_THAT(graded.err, Catch::Contains("warning: the sizing field asks for") && Catch::Contains("face board.") &&
+                             Catch::Contains("needs a spacing of 1.2") && Catch::Contains("a wall or gap"));
+  auto j = nlohmann::json::parse(graded.out);
+  CHECK(j["nodes"].get<std::size_t>() > j["uniform_nodes"].get<std::size_t>());
+  CHECK_THAT(j["refinements"][0]["face"].get<std::string>(), Catch::StartsWith("board."));
+  CHECK(j["refinements"][0]["size"].get<double>() == Approx(1.2).epsilon(0.15));
+  Run uniform = mesh({script, "--size", "4", "--full", "--uniform", "-o", temporary("_board.msh")});
+  CHECK(uniform.code == 1);
+  CHECK_THAT(uniform.err, Catch::Contains("the mesh does not follow face"));
+  std::filesystem::remove(script);
 }

@@ -110,8 +110,8 @@ TEST_CASE("meshing an edited script again remeshes from the cache beside the out
     CHECK_THAT(r.err, Catch::Contains("warning: the mesh cache") && Catch::Contains("meshing from scratch"));
     CHECK_FALSE(json::parse(r.out).contains("remesh"));
   }
-  SECTION("another view's cache is not used") {
-    json other = meshJson({script, "--nodes", "2000", "--graded", "-o", out});
+  SECTION("a cache of graded sizing is not used for uniform sizing") {
+    json other = meshJson({script, "--nodes", "2000", "--uniform", "-o", out});
     CHECK_FALSE(other.contains("remesh"));
   }
   SECTION("another seed or iteration count meshes from scratch") {
@@ -609,13 +609,6 @@ TEST_CASE("the REPL meshes the bed's analysis view and remeshes its plates after
   CHECK(again["remesh"]["unchanged"] == true);
   CHECK(readFile(out) == original);
 
-  SECTION("graded sizing is for tet meshes") {
-    session::MeshRequest graded;
-    graded.graded = true;
-    auto refused = session.meshCurrent(graded, std::nullopt, session::View::Analysis);
-    CHECK_FALSE(refused.applied);
-    CHECK_THAT(said(refused), Catch::Contains("--graded applies to tet meshes"));
-  }
   SECTION("an analysis view of solids that omits a feature is refused") {
     std::string solids = dir.file("solids.feat");
     writeFile(solids, "units mm;\nblock a(width = 10, length = 10, height = 10);\n"

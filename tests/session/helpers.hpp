@@ -70,7 +70,7 @@ inline std::size_t unnamedBoundaryTriangles(const mesh::TetMesh& m) {
 
 // The design meshed at `nodes`; every test model's mesh is checked to name
 // its whole boundary.
-inline mesh::MeshResult meshOf(const Design& d, std::size_t nodes, std::uint32_t seed = 1, bool graded = false) {
+inline mesh::MeshResult meshOf(const Design& d, std::size_t nodes, std::uint32_t seed = 1, bool graded = true) {
   mesh::MeshOptions o;
   o.vtm.nodes = nodes;
   o.vtm.seed = seed;

@@ -41,98 +41,72 @@ TEST_CASE("pins (tool1): the VTM mesh passes every check", "[mesh][slow]") {
 
 namespace {
 
-// Mean length of the mesh edges with both ends in the z range [lo, hi].
-double meanEdgeLength(const TetMesh& m, double lo, double hi) {
-  double sum = 0;
-  std::size_t count = 0;
-  for (const auto& [a, b] : test::meshEdges(m)) {
-    auto in = [&](std::uint32_t i) { return m.points[i][2] >= lo && m.points[i][2] <= hi; };
-    if (!in(a) || !in(b)) continue;
-    sum += distance(m.points[a], m.points[b]);
-    ++count;
-  }
-  REQUIRE(count > 50);
-  return sum / static_cast<double>(count);
+// A 40 × 40 × 8 base with one thin part on it, for a spacing of 4: a board
+// `t` thick, a rod of radius `r`, or a hole of radius `r` through the base.
+std::string thinModel(const std::string& part) {
+  return "units mm;\nblock base(width = 40, length = 40, height = 8);\n" + part;
+}
+std::string board(double t) {
+  return thinModel("block board(width = 40, length = " + std::to_string(t) +
+                   ", height = 16);\nattach board.bottom to base.top;\nposition board.front to base.front = 18;\n");
+}
+std::string rod(double r) {
+  return thinModel("cylinder rod(radius = " + std::to_string(r) +
+                   ", height = 16);\nattach rod.bottom to base.top;\nposition rod.axis to base.left = 20;\n"
+                   "position rod.axis to base.front = 20;\n");
+}
+std::string hole(double r) {
+  return thinModel("hole bore(radius = " + std::to_string(r) +
+                   ", height = 8);\nattach bore.top to base.top aligned;\nposition bore.axis to base.left = 20;\n"
+                   "position bore.axis to base.front = 20;\n");
 }
 
-double lowestZ(const TetMesh& m) {
-  double z = m.points.front()[2];
-  for (const Vec3& p : m.points) z = std::min(z, p[2]);
-  return z;
+mesh::MeshResult meshAtSize(const test::Design& d, double size, bool graded) {
+  mesh::MeshOptions o;
+  o.size = size;
+  o.vtm.graded = graded;
+  return mesh::meshSolid(d.domain(), o);
 }
 
 }  // namespace
 
-TEST_CASE("rib --graded: the graded mesh passes every check and is finer in the thin rib", "[mesh]") {
-  // The rib is 6 thick on a 20 high body: lfs 6 in the rib, clamped to 2h
-  // (h ≈ 4.1 at 3000 nodes) in the body.
-  auto d = test::designOf(test::example("rib"));
-  auto graded = test::meshOf(d, 3000, 1, true);
-  test::checkMesh(d, graded);
-  auto uniform = test::meshOf(d, 3000, 1, false);
-  REQUIRE(uniform.mesh);
-  const TetMesh& g = *graded.mesh;
-  const TetMesh& u = *uniform.mesh;
-  double z0 = lowestZ(g);
-  // The rib: z in [z0 + 22, z0 + 45]; the far field: the lower half of the body.
-  double gRib = meanEdgeLength(g, z0 + 22, z0 + 45), gFar = meanEdgeLength(g, z0, z0 + 10);
-  double uRib = meanEdgeLength(u, z0 + 22, z0 + 45), uFar = meanEdgeLength(u, z0, z0 + 10);
-  INFO("graded rib " << gRib << " far " << gFar << "; uniform rib " << uRib << " far " << uFar);
-  CHECK(gRib < 0.9 * gFar);
-  CHECK(gRib / gFar < 0.9 * (uRib / uFar));
-  CHECK(gRib < uRib);
-  CHECK(g.points.size() > 2700);
-  CHECK(g.points.size() < 3300);
+TEST_CASE("the sizing field meshes boards thinner than the spacing, small holes and thin rods at their defaults",
+          "[mesh]") {
+  // Boards 0.3, 0.5 and 1.0 spacings thick, a hole of radius 0.2 spacings,
+  // a rod of radius 0.3 spacings.
+  for (const std::string& script : {board(1.2), board(2), board(4), hole(0.8), rod(1.2)}) {
+    INFO(script);
+    auto d = test::designOf(script);
+    auto r = meshAtSize(d, 4, true);
+    checkMesh(d, r);
+    CHECK(r.quality.qMin >= 0.2);
+    CHECK(r.stats.spacing == 4);
+  }
 }
 
-TEST_CASE("pins (tool1) --graded: the graded mesh passes every check and is finer at the small holes",
-          "[mesh][slow]") {
-  // Holes of radius 3 (lfs 6, across the hole) through pins of radius 8 on a
-  // 120×80 plate, the axes 20 from the plate's sides; h ≈ 3 at 8000 nodes.
-  auto d = test::designOf(test::example("pins"));
-  auto graded = test::meshOf(d, 8000, 1, true);
-  test::checkMesh(d, graded);
-  auto uniform = test::meshOf(d, 8000, 1, false);
-  REQUIRE(uniform.mesh);
-  auto ratio = [](const TetMesh& m) {
-    Vec3 lo = m.points.front();
-    for (const Vec3& p : m.points)
-      for (int j = 0; j < 3; ++j) lo[j] = std::min(lo[j], p[j]);
-    auto axisDistance = [&](const Vec3& p) {
-      double best = 1e300;
-      for (double x : {20.0, 100.0})
-        for (double y : {20.0, 60.0}) best = std::min(best, std::hypot(p[0] - lo[0] - x, p[1] - lo[1] - y));
-      return best;
-    };
-    double nearSum = 0, farSum = 0;
-    std::size_t nearCount = 0, farCount = 0;
-    for (const auto& [a, b] : test::meshEdges(m)) {
-      double da = axisDistance(m.points[a]), db = axisDistance(m.points[b]);
-      double l = distance(m.points[a], m.points[b]);
-      if (da < 4.5 && db < 4.5) nearSum += l, ++nearCount;
-      if (da > 25 && db > 25) farSum += l, ++farCount;
-    }
-    REQUIRE(nearCount > 50);
-    REQUIRE(farCount > 50);
-    return std::pair{nearSum / nearCount, farSum / farCount};
-  };
-  auto [gNear, gFar] = ratio(*graded.mesh);
-  auto [uNear, uFar] = ratio(*uniform.mesh);
-  INFO("graded holes " << gNear << " far " << gFar << "; uniform holes " << uNear << " far " << uFar);
-  CHECK(gNear < 0.9 * gFar);
-  CHECK(gNear / gFar < 0.9 * (uNear / uFar));
-}
+TEST_CASE("the sizing field refines only where the geometry needs it, and says where and why", "[mesh]") {
+  auto thin = test::designOf(board(1.2));
+  auto graded = meshAtSize(thin, 4, true);
+  REQUIRE(graded.mesh);
+  CHECK(graded.stats.requestedNodes > graded.stats.uniformNodes);
+  REQUIRE_FALSE(graded.stats.refinements.empty());
+  const mesh::Refinement& finest = graded.stats.refinements.front();
+  CHECK(finest.reason == mesh::Refinement::Reason::Thin);
+  CHECK(finest.size == Approx(1.2).epsilon(0.15));
+  CHECK_THAT(graded.mesh->faceNames[finest.face].front(), Catch::StartsWith("board."));
+  // A board at the uniform spacing fails.
+  CHECK_FALSE(meshAtSize(thin, 4, false).mesh);
 
-TEST_CASE("graded sizing is deterministic and leaves the uniform default alone", "[mesh]") {
-  auto d = test::designOf(test::simpleScript());
-  auto a = test::meshOf(d, 1500, 7, true);
-  auto b = test::meshOf(d, 1500, 7, true);
-  auto u = test::meshOf(d, 1500, 7, false);
+  // A model with nothing finer than the spacing: the uniform mesh itself.
+  auto plain = test::designOf(test::simpleScript());
+  auto a = test::meshOf(plain, 1500, 7, true);
+  auto u = test::meshOf(plain, 1500, 7, false);
   REQUIRE(a.mesh);
-  REQUIRE(b.mesh);
   REQUIRE(u.mesh);
-  CHECK(a.mesh->fingerprint() == b.mesh->fingerprint());
-  CHECK(a.mesh->fingerprint() != u.mesh->fingerprint());
+  CHECK(a.stats.refinements.empty());
+  CHECK(a.mesh->fingerprint() == u.mesh->fingerprint());
+  // The same seed, the same graded mesh.
+  CHECK(graded.mesh->fingerprint() == meshAtSize(thin, 4, true).mesh->fingerprint());
 }
 
 TEST_CASE("the same seed gives the same mesh, another seed another", "[mesh]") {
@@ -168,18 +142,23 @@ TEST_CASE("a beam as wide as the rod it ends in is refused before meshing", "[me
   CHECK(r.stats.iterations.empty());  // before the optimisation
 }
 
-TEST_CASE("table: thin legs ask for the node count that passes every check", "[mesh][slow]") {
+TEST_CASE("table: thin legs mesh at the default count, and at a uniform spacing ask for the count that passes",
+          "[mesh][slow]") {
   // The legs' closed edges (2π·2 long) need h ≤ L/12; the stretcher, narrower
   // than the legs, meets them at an angle.
   auto d = test::designOf(test::example("table"));
-  auto coarse = test::meshOf(d, 15000);
+  auto graded = test::meshOf(d, 15000);
+  checkMesh(d, graded);
+  CHECK(graded.quality.qMin >= 0.2);
+  CHECK(graded.stats.refinements.front().reason == mesh::Refinement::Reason::Rod);
+  auto coarse = test::meshOf(d, 15000, 1, false);
   CHECK_FALSE(coarse.mesh);
   CHECK_THAT(test::messageOf(coarse), Catch::Contains("too fine for 15000 nodes") && Catch::Contains("the rod-like face leg1.side is bounded by a closed edge near"));
   CHECK(coarse.stats.iterations.empty());
   REQUIRE(coarse.failure->nodes);
   std::size_t nodes = *coarse.failure->nodes;
   CHECK(nodes > 30000);
-  checkMesh(d, test::meshOf(d, nodes));
+  checkMesh(d, test::meshOf(d, nodes, 1, false));
 }
 
 TEST_CASE("table: above the hinted count, tets spanning the air where the stretcher meets a leg are peeled",
@@ -189,7 +168,7 @@ TEST_CASE("table: above the hinted count, tets spanning the air where the stretc
   // leg); their exposed faces face the material and fail the check until
   // they are peeled (docs/decisions/0027).
   auto d = test::designOf(test::example("table"));
-  auto r = test::meshOf(d, 50000);
+  auto r = test::meshOf(d, 50000, 1, false);
   REQUIRE(r.mesh);
   CHECK(r.stats.extraction.faultPeeled > 0);
   checkMesh(d, r);
@@ -197,10 +176,11 @@ TEST_CASE("table: above the hinted count, tets spanning the air where the stretc
 
 TEST_CASE("a mesh that does not follow the model's boundary fails naming the face as the script does, with a hint",
           "[mesh]") {
-  // The bed's 20 mm boards at a spacing of about 25: too few nodes across a
-  // board for its faces, which the analysis view meshes as plates instead.
+  // The bed's 20 mm boards at a uniform spacing of about 25: too few nodes
+  // across a board for its faces (the sizing field refines them).
   auto d = test::designOf(test::example("bed"));
-  auto r = test::meshOf(d, 6476);
+  checkMesh(d, test::meshOf(d, 6476));
+  auto r = test::meshOf(d, 6476, 1, false);
   CHECK_FALSE(r.mesh);
   CHECK_THAT(test::messageOf(r), Catch::Contains("the mesh does not follow face rail_r.left near (880,"));
   CHECK(r.failure->code == mesh::MeshError::BoundaryNotRecovered);
@@ -209,7 +189,7 @@ TEST_CASE("a mesh that does not follow the model's boundary fails naming the fac
 
 TEST_CASE("a model too fine for the node count fails with a clear error and a hint", "[mesh]") {
   auto d = test::designOf(test::example("pins"));
-  auto r = test::meshOf(d, 1000);
+  auto r = test::meshOf(d, 1000, 1, false);
   CHECK_FALSE(r.mesh);
   CHECK_THAT(test::messageOf(r), Catch::Contains("too fine for 1000 nodes"));
   CHECK(r.failure->code == mesh::MeshError::TooFine);

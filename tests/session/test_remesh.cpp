@@ -142,19 +142,20 @@ TEST_CASE("an enlarged pin (tool1-ab) remeshes and passes every check", "[mesh][
 
 // A script with `from` in its text replaced by `to`, remeshed from the
 // original's full mesh of `nodes` nodes (checked as a full mesh is), and
-// meshed from scratch at the same spacing.
+// meshed from scratch at the same spacing; `graded` or at a uniform one.
 struct EditAtSpacing {
   RemeshResult remesh;
   MeshResult fresh;
 };
 EditAtSpacing editAtSpacing(const std::string& text, const std::string& from, const std::string& to,
-                            std::size_t nodes) {
+                            std::size_t nodes, bool graded = true) {
   auto a = test::designOf(text);
   auto b = test::designOf(test::edited(text, from, to));
-  auto full = test::meshOf(a, nodes);
+  auto full = test::meshOf(a, nodes, 1, graded);
   REQUIRE(full.mesh);
   MeshOptions options;
   options.size = full.stats.spacing;
+  options.vtm.graded = graded;
   EditAtSpacing edit{remeshOf(a, *full.mesh, b, options), meshSolid(b.domain(), options)};
   test::checkMesh(b, edit.remesh);
   REQUIRE_FALSE(edit.remesh.remesh.fromScratch);
@@ -213,7 +214,9 @@ TEST_CASE("the bed's rails and base, moved, keep the previous mesh's node count 
   // count. The rails and base 15 lower leave the volume as it was; the
   // remesh aims at the previous mesh's density, not the volume's count,
   // which would squeeze nodes between the seeds (docs/decisions/0020).
-  auto [r, fresh] = editAtSpacing(test::example("bed"), "param z0 = 150;", "param z0 = 135;", 12000);
+  // Uniform: the sizing field refines the boards, and a graded field is
+  // remeshed from scratch.
+  auto [r, fresh] = editAtSpacing(test::example("bed"), "param z0 = 150;", "param z0 = 135;", 12000, false);
   checkCountAndMean(r, fresh);
 }
 
@@ -223,7 +226,7 @@ TEST_CASE("boards thickened by a twentieth of a spacing remesh without slivers",
   // faces, 1 inside them. Those copies go onto the boundary; left inside,
   // beside seeds and free nodes projected onto the faces, they would make
   // slivers (docs/decisions/0019).
-  auto [r, fresh] = editAtSpacing(test::example("bed"), "param t  = 20;", "param t  = 21;", 12000);
+  auto [r, fresh] = editAtSpacing(test::example("bed"), "param t  = 20;", "param t  = 21;", 12000, false);
   CHECK(r.quality.qMin > 0.25);
   CHECK(r.quality.qMean > fresh.quality.qMean - 0.01);
 }
