@@ -115,7 +115,8 @@ nlohmann::ordered_json jsonHeader(const MeshArgs& m, std::size_t nodes) {
 nlohmann::ordered_json remeshJson(const std::string& from, const mesh::RemeshStats& s,
                                   const nlohmann::ordered_json& detail = nlohmann::ordered_json::object()) {
   nlohmann::ordered_json j = {{"from", from},         {"reused", s.reused},       {"moved", s.moved},
-                              {"new", s.created},     {"unchanged", s.unchanged}, {"from_scratch", s.fromScratch}};
+                              {"new", s.created},     {"unchanged", s.unchanged}, {"from_scratch", s.fromScratch},
+                              {"resized", s.resized}};
   for (const auto& [key, value] : detail.items()) j[key] = value;
   j["time_s"] = jsonNumber(s.seconds);
   if (s.fromScratch) j["why_from_scratch"] = s.whyFromScratch;

@@ -29,6 +29,7 @@ std::string reasonText(mesh::Refinement::Reason reason) {
     case mesh::Refinement::Reason::Thin: return "a wall or gap thinner than the spacing";
     case mesh::Refinement::Reason::Hole: return "a hole";
     case mesh::Refinement::Reason::Rod: return "a rod";
+    case mesh::Refinement::Reason::Asked: return "a local mesh size";
   }
   return "";
 }

@@ -34,7 +34,7 @@ entityRef : ID DOT ID ;
 // Generic directive shapes; parse.cpp knows which word takes which shape.
 directive
   : ID ID (ID ID (COMMA ID)*)? SEMI               # wordsDirective     // plate F drop DIM; use M for F, G;
-  | ID ID expr SEMI                               # valueDirective     // mesh size EXPR;
+  | ID ID expr (ID (entityRef | ID))? SEMI        # valueDirective     // mesh size EXPR [near F | on F.E];
   | ID ID LPAREN arguments? RPAREN SEMI           # argumentsDirective // material M(E = EXPR);
   | ID entityRef (ID (expr | vector))? SEMI       # entityDirective    // load F.E pressure EXPR;
   ;

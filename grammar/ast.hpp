@@ -99,12 +99,19 @@ struct AutoRatioDirective {
   SourceRange range;
 };
 
-// mesh size EXPR; | mesh nodes EXPR;
+// mesh size EXPR; | mesh nodes EXPR; | mesh size EXPR near F; | mesh size EXPR on F.E;
 struct MeshDirective {
   enum class Kind { Size, Nodes };
   Kind kind = Kind::Size;
   ExprPtr value;
   SourceRange range;
+  // A local size: near every face of a feature, or on one face of it.
+  struct Place {
+    bool near = true;
+    Name feature;
+    std::optional<Name> entity;  // `on F.E`
+  };
+  std::optional<Place> place;
 };
 
 // material NAME(ARG = EXPR, ...);

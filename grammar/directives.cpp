@@ -17,7 +17,7 @@ constexpr DirectiveWord kDirectiveWords[] = {
     {"omit", "'omit FEATURE;'"},
     {"keep", "'keep FEATURE;'"},
     {"auto", "'auto ratio VALUE;'"},
-    {"mesh", "'mesh size VALUE;' or 'mesh nodes VALUE;'"},
+    {"mesh", "'mesh size VALUE;', 'mesh nodes VALUE;', 'mesh size VALUE near F;' or 'mesh size VALUE on F.E;'"},
     {"material", "'material NAME(ARG = VALUE, ...);'"},
     {"use", "'use MATERIAL;' or 'use MATERIAL for FEATURE, ...;'"},
     {"fix", "'fix FEATURE.ENTITY;'"},
@@ -101,22 +101,53 @@ std::optional<Directive> makeDirective(const WordsShape& shape, Diagnostics& dia
   return std::nullopt;
 }
 
+namespace {
+
+// `mesh size EXPR near F;` or `mesh size EXPR on F.E;`.
+std::optional<Directive> localSize(const ValueShape& shape, Diagnostics& diagnostics) {
+  const Name& place = *shape.place;
+  if (place.text == "near" && shape.placeName)
+    return MeshDirective{MeshDirective::Kind::Size, shape.value, shape.range,
+                         MeshDirective::Place{true, *shape.placeName, std::nullopt}};
+  if (place.text == "on" && shape.placeRef)
+    return MeshDirective{MeshDirective::Kind::Size, shape.value, shape.range,
+                         MeshDirective::Place{false, shape.placeRef->feature, shape.placeRef->entity}};
+  std::string expected = place.text == "near"  ? "'near' takes a feature: mesh size EXPR near F;"
+                         : place.text == "on" ? "'on' takes a feature's face: mesh size EXPR on F.E;"
+                                              : "a local mesh size is 'near F' or 'on F.E', not '" + place.text + "'";
+  diagnostics.error("malformed-directive", place.range, expected);
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::optional<Directive> makeDirective(const ValueShape& shape, Diagnostics& diagnostics) {
   const std::string& word = shape.word.text;
   const std::string& modifier = shape.modifier.text;
+  if (shape.place && word != "mesh") {
+    reportMisshapen(shape.word, shape.place->range, diagnostics);
+    return std::nullopt;
+  }
   if (word == "auto") {
     if (modifier == "ratio") return AutoRatioDirective{shape.value, shape.range};
     reportUnknownModifier(shape.word, shape.modifier, "'ratio'", diagnostics);
     return std::nullopt;
   }
   if (word == "mesh") {
+    if (modifier == "size" && shape.place) return localSize(shape, diagnostics);
     if (modifier == "size")
-      return MeshDirective{MeshDirective::Kind::Size, shape.value, shape.range};
+      return MeshDirective{MeshDirective::Kind::Size, shape.value, shape.range, std::nullopt};
+    if (modifier == "nodes" && shape.place) {
+      diagnostics.error("malformed-directive", shape.place->range,
+                        "'mesh nodes' is the whole mesh's: only 'mesh size' takes 'near F' or 'on F.E'");
+      return std::nullopt;
+    }
     if (modifier == "nodes")
-      return MeshDirective{MeshDirective::Kind::Nodes, shape.value, shape.range};
+      return MeshDirective{MeshDirective::Kind::Nodes, shape.value, shape.range, std::nullopt};
     reportUnknownModifier(shape.word, shape.modifier, "'size' or 'nodes'", diagnostics);
     return std::nullopt;
   }
+
   reportMisshapen(shape.word, shape.word.range, diagnostics);
   return std::nullopt;
 }

@@ -21,11 +21,15 @@ struct WordsShape {
   SourceRange range;
 };
 
-// `WORD MODIFIER EXPR;` as in `mesh size 10;`.
+// `WORD MODIFIER EXPR [PLACE (NAME | F.ENTITY)];` as in `mesh size 10;`,
+// `mesh size 2 near hole1;`, `mesh size 5 on rail_l.top;`.
 struct ValueShape {
   Name word, modifier;
   ExprPtr value;
   SourceRange range;
+  std::optional<Name> place;
+  std::optional<Name> placeName;      // PLACE NAME
+  std::optional<EntityRef> placeRef;  // PLACE F.ENTITY
 };
 
 // `WORD NAME(ARG = EXPR, ...);` as in `material steel(E = 210000);`.

@@ -576,10 +576,13 @@ class AstBuilder {
       for (std::size_t i = 3; i < ids.size(); ++i) shape.items.push_back(name(ids[i]));
       return makeDirective(shape, diagnostics_);
     }
-    if (auto* value = dynamic_cast<FeatParser::ValueDirectiveContext*>(context))
-      return makeDirective(
-          ValueShape{name(value->ID(0)), name(value->ID(1)), expr(value->expr()), range},
-          diagnostics_);
+    if (auto* value = dynamic_cast<FeatParser::ValueDirectiveContext*>(context)) {
+      ValueShape shape{name(value->ID(0)), name(value->ID(1)), expr(value->expr()), range, {}, {}, {}};
+      if (value->ID().size() > 2) shape.place = name(value->ID(2));
+      if (value->ID().size() > 3) shape.placeName = name(value->ID(3));
+      if (value->entityRef()) shape.placeRef = entityRef(value->entityRef());
+      return makeDirective(shape, diagnostics_);
+    }
     if (auto* args = dynamic_cast<FeatParser::ArgumentsDirectiveContext*>(context))
       return makeDirective(
           ArgumentsShape{name(args->ID(0)), name(args->ID(1)), arguments(args->arguments()), range},

@@ -14,7 +14,7 @@ namespace featc::mesh {
 namespace {
 
 // Bumped whenever the layout below changes: an older cache is then ignored.
-constexpr char kMagic[] = "featc-mesh-cache 5\n";
+constexpr char kMagic[] = "featc-mesh-cache 6\n";
 
 template <typename T>
 void put(std::ostream& out, const T& value) {
@@ -107,6 +107,17 @@ void putTetMesh(std::ostream& out, const TetMesh& m) {
   put<std::uint32_t>(out, m.faceCount);
   putNameLists(out, m.faceNames);
   put<double>(out, m.spacing);
+  std::vector<std::string> names;
+  std::vector<std::uint8_t> features;
+  std::vector<double> sizes;
+  for (const LocalSize& l : m.localSizes) {
+    names.push_back(l.name);
+    features.push_back(l.feature);
+    sizes.push_back(l.size);
+  }
+  putNames(out, names);
+  putVector(out, features);
+  putVector(out, sizes);
 }
 
 void putMixed(std::ostream& out, const MixedMeshResult& r) {
@@ -205,6 +216,14 @@ TetMesh getTetMesh(Reader& r) {
   m.faceNames = getNameLists(r);
   m.spacing = r.get<double>();
   if (!(m.spacing > 0) || !std::isfinite(m.spacing)) throw Damaged("its node spacing is not a positive number");
+  auto names = getNames(r);
+  auto features = r.getVector<std::uint8_t>();
+  auto sizes = r.getVector<double>();
+  if (features.size() != names.size() || sizes.size() != names.size()) throw Damaged("its local sizes disagree in length");
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (!(sizes[i] > 0) || !std::isfinite(sizes[i])) throw Damaged("a local size is not a positive number");
+    m.localSizes.push_back({names[i], features[i] != 0, sizes[i]});
+  }
   std::size_t n = m.points.size();
   if (m.nodeKind.size() != n || m.nodeFixed.size() != n || m.nodeEntity.size() != n)
     throw Damaged("its arrays disagree in length");

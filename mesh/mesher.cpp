@@ -350,7 +350,7 @@ std::optional<MeshDomain> domainStage(const DomainSource& solid, std::size_t nod
   if (!made.domain) return fail(result, std::move(*made.failure)), std::nullopt;
   MeshDomain m{std::move(*made.domain), uniform, std::nullopt, nodes};
   if (options.vtm.graded) {
-    m.sizing = SizingField(m.domain, stats.spacing);
+    m.sizing = SizingField(m.domain, stats.spacing, options.localSizes);
     if (auto problem = tooFine(m.domain.boundary(), m.sizing, stats.modelVolume, nodes, material, features))
       return fail(result, std::move(*problem)), std::nullopt;
   }
@@ -468,6 +468,7 @@ bool finishStages(const MeshDomain& meshDomain, const OptimisedNodes& optimised,
   mesh.boundaryTriangles = boundaryFaces(mesh.tets, neighbours);
   timer.done(Stage::Improve, stats.flips.flips23 + stats.flips.flips32 + stats.moves.moved + stats.moves.smoothed,
                "flips and moves");
+  mesh.localSizes = options.localSizes;
   finishMesh(domain, std::move(mesh), result, timer);
   return true;
 }
@@ -551,6 +552,7 @@ bool finishSplicedStages(const MeshDomain& meshDomain, const OptimisedNodes& opt
   mesh.tets.insert(mesh.tets.end(), region.begin(), region.end());
   timer.done(Stage::Improve, stats.flips.flips23 + stats.flips.flips32 + stats.moves.moved + stats.moves.smoothed,
                "flips and moves");
+  mesh.localSizes = options.localSizes;
   finishMesh(domain, std::move(mesh), result, timer);
   return true;
 }

@@ -8,6 +8,8 @@
 #include <optional>
 #include <vector>
 
+#include "mesh/types.hpp"
+
 namespace featc::mesh {
 
 struct VtmOptions {
@@ -49,6 +51,9 @@ struct MoveOptions {
 struct MeshOptions {
   VtmOptions vtm;
   std::optional<double> size;  // node spacing h, model units; replaces vtm.nodes when set
+  // Finer spacings on named faces (the script's `mesh size S near F` and
+  // `on F.E`); graded sizing only.
+  std::vector<LocalSize> localSizes;
   ExtractionOptions extraction;
   // Flips for every tet below 0.7, not only the worst below 0.1: each still
   // must raise the worst q of the tets it replaces (docs/decisions/0003).

@@ -149,7 +149,7 @@ RemeshResult remeshSolid(const TetMesh& previous, const DomainSource& solid, con
   };
   // Another density: every node changes, so this is a mesh from scratch.
   if (std::abs(asked / previousSpacing - 1) > kDensityTolerance) return meshFromScratch("the node density changed");
-  if (change.unchanged) {
+  if (change.unchanged && previous.localSizes == options.localSizes) {
     result.mesh = previous;
     result.quality = qualityOf(previous.points, previous.tets);
     result.remesh.unchanged = true;
@@ -183,11 +183,23 @@ RemeshResult remeshSolid(const TetMesh& previous, const DomainSource& solid, con
     return fresh;
   };
 
-  if (!meshDomain->sizing.uniform()) return meshFromScratchOnDomain("the sizing field is graded");
+  // A graded field's count is the field's; its cells place the fill.
+  const SizingField& sizing = meshDomain->sizing;
+  nodes = meshDomain->nodes;
+  // Other local sizes: the field of the previous ones over the new model
+  // says where the density changed, and what the count would be without.
+  std::optional<SizingField> before;
+  std::size_t nodesBefore = nodes;
+  if (previous.localSizes != options.localSizes && options.vtm.graded) {
+    before.emplace(*domain, previousSpacing, previous.localSizes);
+    nodesBefore = domain->corners().size() +
+                  static_cast<std::size_t>(std::llround(before->uniform() ? nodeCountFor(stats.modelVolume, previousSpacing)
+                                                                          : gradedCells(*domain, *before).total));
+  }
   // The boundary's spacing follows the walls' thickness as well (a thin
   // wall's faces hold most of its nodes): copies would keep the previous one.
   double previousSurface = surfaceSpacing(previousVolume, boundaryArea(previous), previous.points.size());
-  if (std::abs(surfaceSpacing(*domain, nodes) / previousSurface - 1) > kDensityTolerance)
+  if (std::abs(surfaceSpacing(*domain, nodesBefore) / previousSurface - 1) > kDensityTolerance)
     return meshFromScratchOnDomain("the boundary's node spacing changed (walls changed thickness)");
 
   double tolerance = kTolerance * previousSpacing;
@@ -195,6 +207,17 @@ RemeshResult remeshSolid(const TetMesh& previous, const DomainSource& solid, con
   auto maps = featureMaps(change);
   std::size_t features = change.after.size();
   std::vector<CopiedNode> copies = copyNodes(previous, *domain, tolerance, correspondence, maps, features);
+  // Where other local sizes changed the density, copies go and the fill
+  // takes their place at the new density.
+  std::function<bool(const Vec3&)> densityChanged;
+  if (before) {
+    densityChanged = [&sizing, &before](const Vec3& p) {
+      return std::abs(sizing(p) / (*before)(p) - 1) > kDensityTolerance;
+    };
+    std::size_t kept = copies.size();
+    std::erase_if(copies, [&](const CopiedNode& c) { return densityChanged(c.node.p); });
+    result.remesh.resized = kept - copies.size();
+  }
   std::vector<Node> all;
   std::vector<std::size_t> origin;
   for (const CopiedNode& c : copies) {
@@ -206,10 +229,13 @@ RemeshResult remeshSolid(const TetMesh& previous, const DomainSource& solid, con
   placeCorners(*domain, previousSpacing, all, added);
   for (std::size_t k = 0; k < copies.size(); ++k) copies[k].node = all[k];
   all.insert(all.end(), added.begin(), added.end());
-  double volumePerNode = stats.modelVolume / static_cast<double>(nodes);
-  std::vector<Node> fresh = fillNewCells(*domain, correspondence, maps, features, volumePerNode,
-                                         NodeGrid(all, previousSpacing), kFillClearance * previousSpacing,
-                                         options.vtm.seed);
+  std::vector<Vec3> candidates =
+      meshDomain->cells ? fillCandidates(*meshDomain->cells, options.vtm.seed)
+                        : fillCandidates(*domain, stats.modelVolume / static_cast<double>(nodes), options.vtm.seed);
+  std::vector<Node> fresh = fillNewCells(*domain, correspondence, maps, features, candidates,
+                                         NodeGrid(all, previousSpacing),
+                                         [&sizing](const Vec3& p) { return kFillClearance * sizing(p); },
+                                         densityChanged);
   all.insert(all.end(), fresh.begin(), fresh.end());
   timer.done(Stage::Copy, copies.size(), "nodes copied");
 
@@ -219,16 +245,16 @@ RemeshResult remeshSolid(const TetMesh& previous, const DomainSource& solid, con
   BareSamples bare;
   freeCopiedNodes(*domain, previousSpacing, all, origin, closest, added.size(), *grid, nearest, bare);
   std::vector<std::uint32_t> taken;
-  double seedRadius = boundarySeedRadius(*domain, nodes);
+  SeedRadius seedRadii = seedRadius(*domain, sizing, meshDomain->cells ? &*meshDomain->cells : nullptr, nodes);
   std::vector<Node> seeds =
-      seedBareBoundary(*domain, seedRadius, kSnap * previousSpacing, all, origin.size(), *grid, bare, taken);
+      seedBareBoundary(*domain, seedRadii, kSnap * previousSpacing, all, origin.size(), *grid, bare, taken);
   std::size_t firstSeed = all.size();
   all.insert(all.end(), seeds.begin(), seeds.end());
-  auto newIndex = matchNodeCount(*domain, previousSpacing,
-                                 countTarget(stats.modelVolume, previousVolume, previous.points.size(), previousSpacing),
-                                 all, origin,
-                                 {origin.size() + added.size(), firstSeed}, kSeedDepth * seedRadius, taken,
-                                 options.vtm.seed);
+  std::size_t countAim = sizing.uniform()
+                           ? countTarget(stats.modelVolume, previousVolume, previous.points.size(), previousSpacing)
+                           : nodes;
+  auto newIndex = matchNodeCount(*domain, previousSpacing, countAim, all, origin, {origin.size() + added.size(), firstSeed},
+                                 kSeedDepth * seedRadii.largest, taken, options.vtm.seed);
   std::size_t dropped = static_cast<std::size_t>(std::count(newIndex.begin(), newIndex.end(), kDropped));
   if (!taken.empty() || dropped > 0 || all.size() != firstSeed) {
     grid.emplace(all, kNeighbourhood * previousSpacing);

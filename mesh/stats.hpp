@@ -68,9 +68,10 @@ struct MoveStats {
 
 // Where the sizing field is finer than the spacing h: the finest spacing a
 // design face needs and the geometry that needs it (a wall or gap thinner
-// than h, a hole or a rod whose closed edge needs more nodes per turn).
+// than h, a hole or a rod whose closed edge needs more nodes per turn, or a
+// local size asked for).
 struct Refinement {
-  enum class Reason { Thin, Hole, Rod };
+  enum class Reason { Thin, Hole, Rod, Asked };  // Asked: a local size of the script
   std::uint32_t face = 0;
   double size = 0;  // model units
   Reason reason = Reason::Thin;
@@ -98,7 +99,7 @@ struct RemeshStats {
   std::size_t created = 0;  // new nodes (the newcells, splits; all of them from scratch)
   // The model was meshed from scratch and every node is new: the node
   // density asked for differs from the previous mesh's (or the boundary's
-  // does), graded sizing is asked for, the previous mesh has nothing to copy
+  // does), the previous mesh has nothing to copy
   // from, the change reaches nearly every node, the copied nodes could not
   // be meshed, or their mesh's worst element is too poor
   // (docs/session.md). `whyFromScratch` says which.
@@ -106,6 +107,9 @@ struct RemeshStats {
   std::string whyFromScratch;
   // Nothing changed: the previous mesh itself, every node reused.
   bool unchanged = false;
+  // Copies dropped, and their place filled again, where a change of the
+  // local sizes changed the density (thesis 6.8).
+  std::size_t resized = 0;
   std::size_t activeSamples = 0, borderSamples = 0;  // boundary samples that pulled
   // Thesis 6.8: previous tets kept with their connectivity, and whether the
   // new tets stayed in the zone around the changes (else the whole mesh was

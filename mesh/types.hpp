@@ -34,6 +34,17 @@ enum class NodeKind : std::uint8_t {
 bool isBoundary(NodeKind kind);
 
 // A tet mesh of a solid with its named per-element attributes.
+// A spacing of at most `size` (model units) asked for on the design faces a
+// name gives: with `feature`, every face with a name "NAME.ENTITY" (a
+// feature's faces); else the faces named NAME ("rail_l.top", and its parts
+// "rail_l.top#2").
+struct LocalSize {
+  std::string name;
+  bool feature = true;
+  double size = 0;
+  bool operator==(const LocalSize&) const = default;
+};
+
 struct TetMesh {
   std::vector<Vec3> points;
   std::vector<NodeKind> nodeKind;         // per point
@@ -53,6 +64,9 @@ struct TetMesh {
   // The node spacing h it was meshed at: a remesh keeps its previous mesh's,
   // so that a chain of edits keeps the density asked for at first.
   double spacing = 0;
+  // The local sizes it was meshed with: where a remesh's differ, the
+  // density changed.
+  std::vector<LocalSize> localSizes;
 
   // Hash of the points' bits and the connectivity: same seed, same value.
   std::uint64_t fingerprint() const;

@@ -131,6 +131,8 @@ mesh::MeshOptions meshOptions(const MeshRequest& request, const views::AnalysisS
   } else if (settings.meshSize) {
     o.size = settings.meshSize;
   }
+  for (const views::LocalMeshSize& l : settings.localSizes)
+    o.localSizes.push_back({l.entity ? l.feature + "." + *l.entity : l.feature, !l.entity, l.size});
   return o;
 }
 

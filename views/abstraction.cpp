@@ -130,6 +130,10 @@ class AbstractionChooser {
   }
 
   void apply(const grammar::MeshDirective& d) {
+    if (d.place) {
+      applyLocalSize(d, *d.place);
+      return;
+    }
     bool size = d.kind == grammar::MeshDirective::Kind::Size;
     auto& slot = size ? result_.settings.meshSize : result_.settings.meshNodes;
     if (result_.settings.meshSize || result_.settings.meshNodes) {
@@ -137,6 +141,30 @@ class AbstractionChooser {
       return;
     }
     slot = positiveSetting(d.value, size ? "mesh size" : "mesh nodes");
+  }
+
+  // A local size names a feature of the model and, with `on`, an entity its
+  // shape has.
+  void applyLocalSize(const grammar::MeshDirective& d, const grammar::MeshDirective::Place& place) {
+    auto id = model_.findFeature(place.feature.text);
+    if (!id) {
+      error("unknown-feature", place.feature.range, "no feature named '" + place.feature.text + "'");
+      return;
+    }
+    const kernel::Feature& feature = model_.feature(*id);
+    if (place.entity) {
+      auto entity = kernel::entityFromName(place.entity->text);
+      if (!entity || !kernel::shapeHasEntity(feature.shape(), *entity)) {
+        error("unknown-entity", place.entity->range,
+              std::string(kernel::kindName(feature.kind)) + " '" + feature.name + "' has no entity '" +
+                  place.entity->text + "'");
+        return;
+      }
+    }
+    auto size = positiveSetting(d.value, "mesh size");
+    if (!size) return;
+    result_.settings.localSizes.push_back(
+        {place.feature.text, place.entity ? std::optional(place.entity->text) : std::nullopt, *size, d.range});
   }
 
   // Materials, supports and loads only parse until the analysis-view issue.

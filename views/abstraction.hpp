@@ -24,10 +24,20 @@ struct FeatureAbstraction {
 // The name of a feature's dimension along local `axis` ("width", "thickness", ...).
 std::string dimensionName(const kernel::Feature& feature, int axis);
 
+// `mesh size S near F;` (every face of feature F) or `mesh size S on F.E;`
+// (the faces F's entity E leaves): the tet meshes' spacing there is at most S.
+struct LocalMeshSize {
+  std::string feature;
+  std::optional<std::string> entity;  // `on F.E`
+  double size = 0;                    // model units
+  SourceRange range;
+};
+
 struct AnalysisSettings {
   std::optional<double> autoRatio;  // auto ratio r
   std::optional<double> meshSize;   // mesh size h, model units
   std::optional<double> meshNodes;  // mesh nodes n
+  std::vector<LocalMeshSize> localSizes;
 };
 
 struct AbstractionResult {

@@ -47,10 +47,10 @@ std::vector<bool> crowdedNodes(double spacing, std::size_t target, const std::ve
 
 }  // namespace
 
-std::vector<Node> seedBareBoundary(const Domain& domain, double radius, double snap, std::vector<Node>& nodes,
+std::vector<Node> seedBareBoundary(const Domain& domain, const SeedRadius& radius, double snap, std::vector<Node>& nodes,
                                    std::size_t copied, const NodeGrid& grid, const BareSamples& bare,
                                    std::vector<std::uint32_t>& taken) {
-  SparsePoints seeds(domain.box(), radius), bareFace(domain.box(), radius);
+  SparsePoints seeds(domain.box(), radius.largest), bareFace(domain.box(), radius.largest);
   auto take = [&](std::uint32_t j, const Vec3& at) {
     nodes[j].p = at;
     nodes[j].fixed = false;
@@ -61,7 +61,7 @@ std::vector<Node> seedBareBoundary(const Domain& domain, double radius, double s
   std::vector<Node> fresh;
   for (std::uint32_t k : bare.edge) {
     const Sample& s = domain.edgeSamples()[k];
-    if (seeds.anyCloser(s.p, radius)) continue;
+    if (seeds.anyCloser(s.p, radius.at(s.p))) continue;
     std::optional<std::uint32_t> nearest;
     double nearestDistance = snap;
     grid.within(s.p, snap, [&](std::uint32_t j) {
@@ -81,14 +81,14 @@ std::vector<Node> seedBareBoundary(const Domain& domain, double radius, double s
   }
   for (std::uint32_t k : bare.face) bareFace.add(domain.faceSamples()[k].p);
   for (const auto& [j, b] : bare.offBoundary) {
-    if (takenAlready[j] || b.distance > snap || !bareFace.anyCloser(b.point, radius) ||
-        seeds.anyCloser(b.point, 0.5 * radius))
+    double r = radius.at(b.point);
+    if (takenAlready[j] || b.distance > snap || !bareFace.anyCloser(b.point, r) || seeds.anyCloser(b.point, 0.5 * r))
       continue;
     take(j, b.point);
   }
   for (std::uint32_t k : bare.face) {
     const Sample& s = domain.faceSamples()[k];
-    if (seeds.anyCloser(s.p, radius)) continue;
+    if (seeds.anyCloser(s.p, radius.at(s.p))) continue;
     fresh.push_back({s.p, NodeKind::Interior, false, UINT32_MAX});
     seeds.add(s.p);
   }

@@ -29,7 +29,7 @@ namespace featc::mesh {
 // samples not within `radius` of any of these become new free nodes
 // (greedy Poisson-disk seeds, in the samples' order). The nodes taken are
 // freed and listed in `taken`; returns the new ones.
-std::vector<Node> seedBareBoundary(const Domain& domain, double radius, double snap, std::vector<Node>& nodes,
+std::vector<Node> seedBareBoundary(const Domain& domain, const SeedRadius& radius, double snap, std::vector<Node>& nodes,
                                    std::size_t copied, const NodeGrid& grid, const BareSamples& bare,
                                    std::vector<std::uint32_t>& taken);
 

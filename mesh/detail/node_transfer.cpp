@@ -57,29 +57,51 @@ std::vector<CopiedNode> copyNodes(const TetMesh& previous, const Domain& domain,
   return copied;
 }
 
-std::vector<Node> fillNewCells(const Domain& domain, const Correspondence& c, const std::vector<FeatureMap>& maps,
-                               std::size_t afterFeatures, double volumePerNode, const NodeGrid& copied,
-                               double clearance, std::uint32_t seed) {
-  std::vector<std::size_t> rankOf(afterFeatures, SIZE_MAX);
-  for (std::size_t r = 0; r < maps.size(); ++r) rankOf[maps[r].after.v] = r;
+std::vector<Vec3> fillCandidates(const Domain& domain, double volumePerNode, std::uint32_t seed) {
   Box3 box = domain.box();
   double cell = std::cbrt(volumePerNode);
   std::array<std::size_t, 3> n{};
   for (int j = 0; j < 3; ++j) n[j] = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(box.size()[j] / cell)));
   Vec3 size{box.size()[0] / n[0], box.size()[1] / n[1], box.size()[2] / n[2]};
-  std::vector<SubdomainId> owners;
-  std::vector<Node> fresh;
+  std::vector<Vec3> points;
   for (std::size_t z = 0; z < n[2]; ++z)
     for (std::size_t y = 0; y < n[1]; ++y)
       for (std::size_t x = 0; x < n[0]; ++x) {
         auto [u, v, w] = cellFractions((z * n[1] + y) * n[0] + x, seed);
-        Vec3 p{box.min[0] + (x + u) * size[0], box.min[1] + (y + v) * size[1], box.min[2] + (z + w) * size[2]};
-        // The point queries first: most points lie in copycells, and the
-        // inside test costs more.
-        if (filledBefore(c, maps, rankOf, maps.size(), p, owners) || !domain.inside(p)) continue;
-        if (copied.any(p, clearance, [](std::uint32_t) { return true; })) continue;
-        fresh.push_back({p, NodeKind::Interior, false, UINT32_MAX});
+        points.push_back({box.min[0] + (x + u) * size[0], box.min[1] + (y + v) * size[1], box.min[2] + (z + w) * size[2]});
       }
+  return points;
+}
+
+std::vector<Vec3> fillCandidates(const GradedCells& cells, std::uint32_t seed) {
+  std::vector<Vec3> points;
+  double owed = 0;
+  std::uint64_t drawn = 0;
+  for (std::size_t k = 0; k < cells.corners.size(); ++k)
+    for (owed += cells.nodes[k]; owed >= 1; owed -= 1) {
+      auto [u, v, w] = cellFractions(drawn++, seed);
+      const Vec3& c = cells.corners[k];
+      points.push_back({c[0] + u * cells.sizes[3 * k], c[1] + v * cells.sizes[3 * k + 1], c[2] + w * cells.sizes[3 * k + 2]});
+    }
+  return points;
+}
+
+std::vector<Node> fillNewCells(const Domain& domain, const Correspondence& c, const std::vector<FeatureMap>& maps,
+                               std::size_t afterFeatures, const std::vector<Vec3>& candidates,
+                               const NodeGrid& copied, const std::function<double(const Vec3&)>& clearance,
+                               const std::function<bool(const Vec3&)>& refill) {
+  std::vector<std::size_t> rankOf(afterFeatures, SIZE_MAX);
+  for (std::size_t r = 0; r < maps.size(); ++r) rankOf[maps[r].after.v] = r;
+  std::vector<SubdomainId> owners;
+  std::vector<Node> fresh;
+  for (const Vec3& p : candidates) {
+    // The point queries first: most points lie in copycells, and the
+    // inside test costs more.
+    bool again = refill && refill(p);
+    if ((!again && filledBefore(c, maps, rankOf, maps.size(), p, owners)) || !domain.inside(p)) continue;
+    if (copied.any(p, clearance(p), [](std::uint32_t) { return true; })) continue;
+    fresh.push_back({p, NodeKind::Interior, false, UINT32_MAX});
+  }
   return fresh;
 }
 

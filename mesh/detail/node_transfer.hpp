@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "mesh/detail/feature_map.hpp"
@@ -95,13 +96,21 @@ struct CopiedNode {
 std::vector<CopiedNode> copyNodes(const TetMesh& previous, const Domain& domain, double tolerance,
                                   const Correspondence& c, std::vector<FeatureMap>& maps, std::size_t afterFeatures);
 
-// Thesis 6.5: the newcells (material in no feature's copycells) filled at
-// the previous density: one random point per grid cell of that volume, kept
-// when it lies in a newcell (so that a newcell thinner than a cell gets its
-// share of nodes) and no node of `copied` lies within `clearance` of it.
+// The fill's candidates at a uniform density: one random point per grid
+// cell of `volumePerNode` over the domain's box.
+std::vector<Vec3> fillCandidates(const Domain& domain, double volumePerNode, std::uint32_t seed);
+// At a graded field's: each cell's nodes (with spill-over), at random points in it.
+std::vector<Vec3> fillCandidates(const GradedCells& cells, std::uint32_t seed);
+
+// Thesis 6.5: the newcells (material in no feature's copycells), and where
+// `refill` holds (the density changed; none when empty), filled at the
+// density of the candidates, each kept when it lies there (so that a
+// newcell thinner than a cell gets its share of nodes) and no node of
+// `copied` lies within `clearance` (at it, at most the grid's cell) of it.
 std::vector<Node> fillNewCells(const Domain& domain, const Correspondence& c, const std::vector<FeatureMap>& maps,
-                               std::size_t afterFeatures, double volumePerNode, const NodeGrid& copied,
-                               double clearance, std::uint32_t seed);
+                               std::size_t afterFeatures, const std::vector<Vec3>& candidates,
+                               const NodeGrid& copied, const std::function<double(const Vec3&)>& clearance,
+                               const std::function<bool(const Vec3&)>& refill);
 
 // A copied boundary node within kTolerance of the modified model's boundary
 // goes onto it, as a mesh from scratch projects its boundary nodes: a face

@@ -136,6 +136,28 @@ void loopSources(const Domain& domain, double h, std::vector<Source>& sources) {
       sources.push_back({s.p, it->second.first, s.entity, it->second.second});
 }
 
+// Whether a design face's names include the one a local size gives.
+bool names(const std::vector<std::string>& faceNames, const LocalSize& local) {
+  for (const std::string& n : faceNames) {
+    if (local.feature ? n.starts_with(local.name + ".") : (n == local.name || n.starts_with(local.name + "#")))
+      return true;
+  }
+  return false;
+}
+
+void localSources(const Domain& domain, const std::vector<LocalSize>& localSizes, double h,
+                  std::vector<Source>& sources) {
+  const BoundaryTriangulation& b = domain.boundary();
+  for (const LocalSize& local : localSizes) {
+    if (!(local.size < h)) continue;
+    std::vector<bool> named(b.faceNames.size(), false);
+    for (std::size_t f = 0; f < b.faceNames.size(); ++f) named[f] = names(b.faceNames[f], local);
+    for (const Sample& s : domain.faceSamples())
+      if (s.entity < named.size() && named[s.entity])
+        sources.push_back({s.p, local.size, s.entity, Refinement::Reason::Asked});
+  }
+}
+
 constexpr std::size_t kMaxGridNodes = 4000000;
 
 }  // namespace
@@ -150,14 +172,15 @@ std::vector<Loop> closedLoops(const BoundaryTriangulation& b) {
   return loops;
 }
 
-SizingField::SizingField(const Domain& domain, double h) : h_(h) {
+SizingField::SizingField(const Domain& domain, double h, const std::vector<LocalSize>& localSizes) : h_(h) {
   std::vector<Source> sources;
   wallSources(domain, h, sources);
   loopSources(domain, h, sources);
+  for (Source& s : sources) s.size = std::max(s.size, kFloor * h);
+  localSources(domain, localSizes, h, sources);
   if (sources.empty()) return;
   std::map<std::uint32_t, Refinement> finest;
   for (Source& s : sources) {
-    s.size = std::max(s.size, kFloor * h);
     smallest_ = std::min(smallest_, s.size);
     auto [it, added] = finest.try_emplace(s.face, Refinement{s.face, s.size, s.reason});
     if (!added && s.size < it->second.size) it->second = {s.face, s.size, s.reason};

@@ -39,6 +39,7 @@ std::vector<Loop> closedLoops(const BoundaryTriangulation& b);
 //     needs kAcross·d;
 //   - a closed edge (Loop) needs its allowed spacing along it and over its
 //     curved face;
+//   - a local size, its size on its faces;
 // then μ(x) = min(h, min_s(size_s + K·|x − s|)), K = kGradient: a Lipschitz
 // field, kept on a grid (a chamfer distance transform of the sources) and
 // interpolated. A field with no source below h is uniform: μ = h.
@@ -52,8 +53,9 @@ class SizingField {
 
   // The uniform field of spacing h.
   explicit SizingField(double h) : h_(h) {}
-  // The field of the domain's geometry (its samples at spacing h).
-  SizingField(const Domain& domain, double h);
+  // The field of the domain's geometry (its samples at spacing h) and of
+  // the local sizes asked for: each a source at every sample of its faces.
+  SizingField(const Domain& domain, double h, const std::vector<LocalSize>& localSizes = {});
 
   double operator()(const Vec3& x) const;
   double spacing() const { return h_; }  // the largest, h

@@ -436,6 +436,29 @@ std::vector<Node> distributeNodes(const Domain& domain, const VtmOptions& option
   return nodes;
 }
 
+double surfaceScale(const Domain& domain, const SizingField& sizing, const GradedCells& cells, double freeNodes) {
+  double surface = 0;
+  for (const Sample& s : domain.faceSamples()) {
+    double mu = sizing(s.p);
+    surface += s.measure / (std::sqrt(3.0) * mu * mu);
+  }
+  auto count = [&](double lambda) { return cells.total / (lambda * lambda * lambda) + surface / (lambda * lambda); };
+  double lo = std::cbrt(cells.total / freeNodes), hi = 2 * lo;
+  while (count(hi) > freeNodes) hi *= 2;
+  for (int i = 0; i < 60; ++i) (count(0.5 * (lo + hi)) > freeNodes ? lo : hi) = 0.5 * (lo + hi);
+  return 0.5 * (lo + hi);
+}
+
+SeedRadius seedRadius(const Domain& domain, const SizingField& sizing, const GradedCells* cells,
+                      std::size_t freeNodes) {
+  if (sizing.uniform() || !cells) {
+    double r = boundarySeedRadius(domain, freeNodes);
+    return {[r](const Vec3&) { return r; }, r};
+  }
+  double scale = kSeedRadius * surfaceScale(domain, sizing, *cells, static_cast<double>(freeNodes));
+  return {[scale, &sizing](const Vec3& p) { return scale * sizing(p); }, scale * sizing.spacing()};
+}
+
 GradedCells gradedCells(const Domain& domain, const SizingField& sizing) {
   GradedCells cells;
   serpentineCells(domain.box(), 0.5 * sizing.spacing(), [&](const Vec3& corner, const Vec3& size) {
@@ -449,24 +472,10 @@ std::vector<Node> distributeNodes(const Domain& domain, const VtmOptions& option
   std::vector<Node> nodes;
   for (const Vec3& c : domain.corners()) nodes.push_back({c, NodeKind::Corner, true, UINT32_MAX});
   if (options.nodes <= nodes.size() || !(cells.total > 0)) return nodes;
-  // λ: the surface spacing over the field's, from what the interior asks
-  // (the cells' total) and what the boundary adds (A/(√3·μ²) per sample).
-  double surface = 0;
-  for (const Sample& s : domain.faceSamples()) {
-    double mu = sizing(s.p);
-    surface += s.measure / (std::sqrt(3.0) * mu * mu);
-  }
-  double free = static_cast<double>(options.nodes - nodes.size());
-  auto count = [&](double lambda) { return cells.total / (lambda * lambda * lambda) + surface / (lambda * lambda); };
-  double lo = std::cbrt(cells.total / free), hi = 2 * lo;
-  while (count(hi) > free) hi *= 2;
-  for (int i = 0; i < 60; ++i) (count(0.5 * (lo + hi)) > free ? lo : hi) = 0.5 * (lo + hi);
-  double lambda = 0.5 * (lo + hi);
-  double largest = kSeedRadius * lambda * sizing.spacing();
-  SparsePoints placed(domain.box(), largest);
+  SeedRadius radius = seedRadius(domain, sizing, &cells, options.nodes - nodes.size());
+  SparsePoints placed(domain.box(), radius.largest);
   auto consider = [&](const Vec3& p) {
-    double radius = kSeedRadius * lambda * sizing(p);
-    if (nodes.size() >= options.nodes || placed.anyCloser(p, radius)) return;
+    if (nodes.size() >= options.nodes || placed.anyCloser(p, radius.at(p))) return;
     placed.add(p);
     nodes.push_back({p, NodeKind::Interior, false, UINT32_MAX});
   };
@@ -477,7 +486,7 @@ std::vector<Node> distributeNodes(const Domain& domain, const VtmOptions& option
   double owed = 0;
   for (std::size_t k = 0; k < cells.corners.size(); ++k) {
     Vec3 size{cells.sizes[3 * k], cells.sizes[3 * k + 1], cells.sizes[3 * k + 2]};
-    double depth = kSeedDepth * kSeedRadius * lambda * sizing(cells.corners[k] + 0.5 * size);
+    double depth = kSeedDepth * radius.at(cells.corners[k] + 0.5 * size);
     for (owed += perNode * cells.nodes[k]; owed >= 1; owed -= 1)
       nodes.push_back({pointInCell(domain, cells.corners[k], size, depth, unit), NodeKind::Interior, false, UINT32_MAX});
   }

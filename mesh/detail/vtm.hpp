@@ -49,6 +49,14 @@ double surfaceSpacing(const Domain& domain, std::size_t nodes);
 // the boundary of a mesh of `freeNodes` free nodes (the remesher seeds the
 // faces that a change left bare with the same).
 double boundarySeedRadius(const Domain& domain, std::size_t freeNodes);
+// The radius of the boundary seeds at each point (no more than `largest`):
+// boundarySeedRadius for a uniform field; for a graded one kSeedRadius·λ·μ,
+// λ the surface spacing over the field's (surfaceScale).
+struct SeedRadius {
+  std::function<double(const Vec3&)> at;
+  double largest = 0;
+};
+
 // Interior nodes start this deep (of the seed radius) behind the boundary
 // seeds, so that the seeds rather than interior nodes become boundary nodes
 // (docs/decisions/0001).
@@ -73,6 +81,14 @@ struct GradedCells {
   double total = 0;  // the nodes the field asks for
 };
 GradedCells gradedCells(const Domain& domain, const SizingField& sizing);
+
+// λ of a graded mesh of `freeNodes` free nodes: solves
+//   freeNodes = total/λ³ + Σ_s ds/(√3·μ(s)²)/λ²
+// (the cells' total, and what the boundary adds), as surfaceSpacing does for
+// a uniform one.
+double surfaceScale(const Domain& domain, const SizingField& sizing, const GradedCells& cells, double freeNodes);
+// The seeds' radius for `freeNodes` free nodes; `cells` with a graded field.
+SeedRadius seedRadius(const Domain& domain, const SizingField& sizing, const GradedCells* cells, std::size_t freeNodes);
 
 // The graded distribution: the corners, Poisson-disk seeds on the boundary at
 // 0.85 times the field there scaled to count the boundary (as the uniform

@@ -179,7 +179,8 @@ TEST_CASE("a directive in a form its word does not take", "[grammar]") {
   CHECK(analysisErrors("omit bore drop width;") ==
         Messages{"1:22 'omit' is written 'omit FEATURE;'"});
   CHECK(analysisErrors("mesh size;") ==
-        Messages{"1:12 'mesh' is written 'mesh size VALUE;' or 'mesh nodes VALUE;'"});
+        Messages{"1:12 'mesh' is written 'mesh size VALUE;', 'mesh nodes VALUE;', 'mesh size VALUE near F;' "
+                 "or 'mesh size VALUE on F.E;'"});
   CHECK(analysisErrors("plate head.top;") ==
         Messages{"1:12 'plate' is written 'plate FEATURE;' or 'plate FEATURE drop DIMENSION;'"});
   CHECK(analysisErrors("material steel;") ==

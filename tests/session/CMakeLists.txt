@@ -9,4 +9,5 @@ featc_add_test_suite(featc_session_tests
     test_deck.cpp
     test_mesh_names.cpp
     test_deck_names.cpp
+    test_local_sizes.cpp
   LIBS featc_session)

@@ -146,6 +146,7 @@ TEST_CASE("an enlarged pin (tool1-ab) remeshes and passes every check", "[mesh][
 struct EditAtSpacing {
   RemeshResult remesh;
   MeshResult fresh;
+  std::size_t previousNodes = 0;  // the original's full mesh's
 };
 EditAtSpacing editAtSpacing(const std::string& text, const std::string& from, const std::string& to,
                             std::size_t nodes, bool graded = true) {
@@ -156,7 +157,7 @@ EditAtSpacing editAtSpacing(const std::string& text, const std::string& from, co
   MeshOptions options;
   options.size = full.stats.spacing;
   options.vtm.graded = graded;
-  EditAtSpacing edit{remeshOf(a, *full.mesh, b, options), meshSolid(b.domain(), options)};
+  EditAtSpacing edit{remeshOf(a, *full.mesh, b, options), meshSolid(b.domain(), options), full.mesh->points.size()};
   test::checkMesh(b, edit.remesh);
   REQUIRE_FALSE(edit.remesh.remesh.fromScratch);
   REQUIRE(edit.fresh.mesh);
@@ -177,7 +178,7 @@ TEST_CASE("a face moved out by half a spacing keeps the full mesh's boundary den
   // move out by 0.51 h. Their copied boundary nodes lie just inside, and the
   // thin newcells beside them are filled only away from them, so the new
   // faces do not crowd (docs/decisions/0013).
-  auto [r, fresh] = editAtSpacing(test::example("bracket"), "param t = 10;", "param t = 11.5;", 6000);
+  auto [r, fresh, previousNodes] = editAtSpacing(test::example("bracket"), "param t = 10;", "param t = 11.5;", 6000);
   CHECK(r.mesh->boundaryTriangles.size() < 1.1 * fresh.mesh->boundaryTriangles.size());
   CHECK(r.quality.qMean > fresh.quality.qMean - 0.01);
   CHECK(r.mesh->points.size() > 0.85 * fresh.mesh->points.size());
@@ -189,7 +190,7 @@ TEST_CASE("a hole enlarged by a tenth of a spacing keeps the full mesh's node co
   // by 0.11 h, which cuts away the copied boundary nodes they had. The bare
   // walls are seeded, and the interior copies beside the seeds dropped to a
   // mesh from scratch's count (docs/decisions/0015).
-  auto [r, fresh] = editAtSpacing(test::example("pins"), "param rh = 3;", "param rh = 3.3;", 12000);
+  auto [r, fresh, previousNodes] = editAtSpacing(test::example("pins"), "param rh = 3;", "param rh = 3.3;", 12000);
   checkCountAndMean(r, fresh);
 }
 
@@ -197,7 +198,7 @@ TEST_CASE("a block grown by three spacings gets its new top at the full mesh's d
   // 20 -> 30 high at 4,000 nodes (h = 3.59): the top 10 is a newcell. Its
   // faces are seeded as a mesh from scratch seeds its boundary, not left to
   // the fill nodes the samples would pull onto them (docs/decisions/0018).
-  auto [r, fresh] = editAtSpacing("units mm;\nparam t = 20;\nblock body(width = 100, length = 60, height = t);\n",
+  auto [r, fresh, previousNodes] = editAtSpacing("units mm;\nparam t = 20;\nblock body(width = 100, length = 60, height = t);\n",
                                   "param t = 20;", "param t = 30;", 4000);
   auto onTop = [](const TetMesh& m) {
     return std::count_if(m.points.begin(), m.points.end(), [](const Vec3& p) { return std::abs(p[2] - 30) < 1e-9; });
@@ -213,11 +214,24 @@ TEST_CASE("the bed's rails and base, moved, keep the previous mesh's node count 
   // scratch fills them with their boundary seeds, short of the volume's
   // count. The rails and base 15 lower leave the volume as it was; the
   // remesh aims at the previous mesh's density, not the volume's count,
-  // which would squeeze nodes between the seeds (docs/decisions/0020).
-  // Uniform: the sizing field refines the boards, and a graded field is
-  // remeshed from scratch.
-  auto [r, fresh] = editAtSpacing(test::example("bed"), "param z0 = 150;", "param z0 = 135;", 12000, false);
+  // which would squeeze nodes between the seeds (docs/decisions/0020). At a
+  // uniform spacing; the sizing field's count is the next test's.
+  auto [r, fresh, previousNodes] = editAtSpacing(test::example("bed"), "param z0 = 150;", "param z0 = 135;", 12000, false);
   checkCountAndMean(r, fresh);
+}
+
+TEST_CASE("the bed's rails and base, moved, remesh along the sizing field of its boards", "[mesh][remesh]") {
+  // At the bed's own size (h = 25) the field refines its 20-thick boards to
+  // a spacing of 20: the copies keep it, the fill and the count follow it.
+  auto [r, fresh, previousNodes] = editAtSpacing(test::example("bed"), "param z0 = 150;", "param z0 = 135;", 6476);
+  CHECK_FALSE(r.stats.refinements.empty());
+  // The previous mesh's density (a mesh from scratch misses the field's
+  // count by a few per cent either way).
+  double nodes = static_cast<double>(r.mesh->points.size());
+  CHECK(r.remesh.reused > 0.9 * nodes);
+  CHECK(std::abs(nodes / static_cast<double>(previousNodes) - 1) < 0.02);
+  CHECK(r.quality.qMean > fresh.quality.qMean - 0.01);
+  CHECK(r.quality.qMin > 0.3);
 }
 
 TEST_CASE("boards thickened by a twentieth of a spacing remesh without slivers", "[mesh][remesh]") {
@@ -226,7 +240,7 @@ TEST_CASE("boards thickened by a twentieth of a spacing remesh without slivers",
   // faces, 1 inside them. Those copies go onto the boundary; left inside,
   // beside seeds and free nodes projected onto the faces, they would make
   // slivers (docs/decisions/0019).
-  auto [r, fresh] = editAtSpacing(test::example("bed"), "param t  = 20;", "param t  = 21;", 12000, false);
+  auto [r, fresh, previousNodes] = editAtSpacing(test::example("bed"), "param t  = 20;", "param t  = 21;", 12000);
   CHECK(r.quality.qMin > 0.25);
   CHECK(r.quality.qMean > fresh.quality.qMean - 0.01);
 }
