@@ -77,6 +77,7 @@ std::string remeshSummary(const mesh::RemeshStats& s) {
   } else {
     out << "remeshed: " << s.reused << " nodes reused, " << s.moved << " moved, " << s.created << " new";
     if (s.spliced) out << ", " << s.keptTets << " elements kept";
+    if (s.resized) out << ", " << s.resized << " copies refilled where the local sizes changed the density";
   }
   out << " in " << s.seconds << " s\n";
   return out.str();

@@ -571,6 +571,9 @@ MeshOutcome Session::remeshKept() {
 
 MeshOutcome Session::remeshDesign(const MeshedDesign* previous) {
   MeshOutcome outcome;
+  // The kept spacing and seed; the local sizes of the script as it is now
+  // (an edit of a parameter may change them).
+  mesh_->options.localSizes = meshOptions({}, current_.abstraction.settings).localSizes;
   auto result = meshDesign(current_, mesh_->options, previous, iterationCallback());
   if (!result.mesh) {
     outcome.failure = std::move(result.failure);

@@ -664,3 +664,23 @@ TEST_CASE("an interruption stops a mesh or a remesh, and the kept mesh is as it 
   CHECK_THAT(said(next), Catch::Contains(" moved, "));
   CHECK(readFile(out) != kept);
 }
+
+TEST_CASE("the REPL remeshes near the hole after an edit of the parameter its local mesh size uses", "[remesh][repl]") {
+  test::TempDir dir("featc_remesh_local_size");
+  std::string script = dir.file("hole.feat");
+  writeFile(script, "units mm;\nparam s = 2;\nblock base(width = 60, length = 40, height = 10);\n"
+                    "hole hole1(radius = 4, height = 10);\nattach hole1.top to base.top aligned;\n"
+                    "position hole1.axis to base.left = 30;\nposition hole1.axis to base.front = 20;\n"
+                    "analysis { mesh size 4; mesh size s near hole1; }\n");
+  session::Session session(std::make_shared<const SourceFile>(SourceFile{script, readFile(script)}));
+  REQUIRE(session.loaded());
+  REQUIRE(session.meshCurrent({}, std::nullopt, session::View::Design).applied);
+  REQUIRE(session.setDesign("s", "1.5").applied);
+  auto finer = session.remeshCurrent();
+  REQUIRE(finer.applied);
+  REQUIRE(finer.tets);
+  CHECK_FALSE(finer.tets->remesh.fromScratch);
+  CHECK(finer.tets->remesh.resized > 0);
+  CHECK(finer.tets->mesh->localSizes.front().size == 1.5);
+  CHECK_THAT(said(finer), Catch::Contains(" copies refilled where the local sizes changed the density"));
+}

@@ -100,3 +100,21 @@ TEST_CASE("a remesh after a change of a local size refills near the hole and reu
   REQUIRE(fresh.mesh);
   CHECK(std::abs(meanEdgeLength(*r.mesh, 0, 5) / meanEdgeLength(*fresh.mesh, 0, 5) - 1) < 0.1);
 }
+
+TEST_CASE("mesh size S on F.E refines the faces that entity leaves, and a size above the spacing changes nothing",
+          "[mesh]") {
+  auto options = optionsOf(holeWithLocalSize("mesh size 2 on base.top;"));
+  REQUIRE(options.localSizes.size() == 1);
+  CHECK(options.localSizes[0] == LocalSize{"base.top", false, 2});
+  auto d = test::designOf(holeWithLocalSize("mesh size 2 on base.top;"));
+  auto r = meshSolid(d.domain(), options);
+  checkMesh(d, r);
+  REQUIRE_FALSE(r.stats.refinements.empty());
+  CHECK(r.mesh->faceNames[r.stats.refinements.front().face].front() == "base.top");
+  // Coarser than the spacing: the field stays the geometry's.
+  auto coarse = meshSolid(d.domain(), optionsOf(holeWithLocalSize("mesh size 8 on base.top;")));
+  auto plain = meshSolid(d.domain(), optionsOf(holeWithLocalSize("")));
+  REQUIRE(coarse.mesh);
+  REQUIRE(plain.mesh);
+  CHECK(coarse.mesh->fingerprint() == plain.mesh->fingerprint());
+}
