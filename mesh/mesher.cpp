@@ -72,8 +72,9 @@ std::optional<MeshFailure> tooFine(const BoundaryTriangulation& b, const SizingF
                     " is bounded by a closed edge near " + pointText(*failure.where) + ", " +
                     formatNumber(loop.length, 3) + " long, which needs a node spacing of at most " +
                     formatNumber(loop.allowed(), 3) + ", but the spacing is " + formatNumber(spacing, 3);
-  // A uniform spacing that suits every loop.
-  failure.nodes = nodesForSpacing(volume, most);
+  // A uniform spacing that suits every loop: the count rounded up (and a
+  // millionth more), so that its spacing is at most that.
+  failure.nodes = static_cast<std::size_t>(std::ceil(nodeCountFor(volume, most) * (1 + 1e-6)));
   failure.spacing = most;
   return failure;
 }

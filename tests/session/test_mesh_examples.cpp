@@ -10,6 +10,8 @@
 #include <unistd.h>
 
 #include "mesh/writers.hpp"
+#include "session/evaluation.hpp"
+#include "session/meshing.hpp"
 #include "tests/session/checks.hpp"
 #include "tests/session/helpers.hpp"
 
@@ -185,6 +187,8 @@ TEST_CASE("a mesh that does not follow the model's boundary fails naming the fac
   CHECK_THAT(test::messageOf(r), Catch::Contains("the mesh does not follow face rail_r.left near (880,"));
   CHECK(r.failure->code == mesh::MeshError::BoundaryNotRecovered);
   CHECK(r.failure->nodes == 12952u);
+  // The hint works.
+  checkMesh(d, test::meshOf(d, *r.failure->nodes, 1, false));
 }
 
 TEST_CASE("a model too fine for the node count fails with a clear error and a hint", "[mesh]") {
@@ -193,7 +197,9 @@ TEST_CASE("a model too fine for the node count fails with a clear error and a hi
   CHECK_FALSE(r.mesh);
   CHECK_THAT(test::messageOf(r), Catch::Contains("too fine for 1000 nodes"));
   CHECK(r.failure->code == mesh::MeshError::TooFine);
-  CHECK(r.failure->nodes.has_value());
+  REQUIRE(r.failure->nodes.has_value());
+  // The hint works.
+  checkMesh(d, test::meshOf(d, *r.failure->nodes, 1, false));
 }
 
 TEST_CASE("the writers write MSH 4.1, VTU and Medit through a temporary file", "[mesh]") {
@@ -289,4 +295,29 @@ TEST_CASE("the writers' coordinates read back to the same doubles", "[mesh]") {
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   CHECK_THAT(text, Catch::Contains("$Elements\n5 5 1 5\n3 1 4 1\n1 1 2 3 4\n2 1 2 1\n2 1 3 2\n"));
   std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("every example meshes at 5000 and 15000 nodes in both views and passes every check", "[mesh][slow]") {
+  for (const char* name : {"bed", "bracket", "pins", "rib", "table", "remesh/simple_a", "remesh/simple_b",
+                           "remesh/tool1_a", "remesh/tool1_b", "remesh/tool1_c", "remesh/tool2_a", "remesh/tool2_b",
+                           "remesh/tool2_c", "remesh/tool3_a", "remesh/tool3_b"}) {
+    std::string text = test::example(name);
+    auto d = test::designOf(text);
+    auto e = session::evaluateScript(std::make_shared<const SourceFile>(SourceFile{name, text}), {});
+    bool mixed = session::hasPlatesOrBeams(e);
+    for (std::size_t nodes : {5000, 15000}) {
+      INFO(name << " at " << nodes << " nodes");
+      // The design view; an analysis view of solids only is meshed as it.
+      auto r = test::meshOf(d, nodes);
+      checkMesh(d, r);
+      CHECK(r.quality.qMin >= 0.2);
+      if (!mixed) continue;
+      session::MeshRequest request;
+      request.nodes = nodes;
+      auto analysis = session::meshAnalysis(e, session::mixedMeshOptions(request, e.abstraction.settings));
+      INFO(test::messageOf(analysis));
+      REQUIRE(analysis.mesh);
+      CHECK(analysis.stats.triangleQMin >= 0.5);
+    }
+  }
 }
