@@ -295,6 +295,37 @@ def parse_sweep(text):
     return Table(SWEEP_COLUMNS, [row])
 
 
+PEERS_COLUMNS = ['model', 'target', 'tool', 'nodes', 'elements', 'wall s', 'q min', 'q mean',
+                 'at or above both peers (q min, q mean)']
+
+
+def parse_gmsh_peers(text):
+    """bench/mesh/gmsh_peers.py: its markdown table of meshes; each VTM row says whether its q
+    min and q mean are at or above both Gmsh rows of its model and target."""
+    rows, notes = [], []
+    for header, body in markdown_rows(text):
+        if header[:3] != ['model', 'target', 'tool']:
+            continue
+        for r in body:
+            if len(r) == 8:
+                rows.append(r + [''])
+            elif len(r) >= 4 and r[3].startswith('failed'):
+                notes.append('%s at %s: %s %s' % (r[0], r[1], r[2], ' | '.join(r[3:])))
+            else:
+                raise FormatError('gmsh_peers: a row of %d cells: %s' % (len(r), ' | '.join(r)))
+    if not rows:
+        raise FormatError('gmsh_peers: no table of meshes (a line "| model | target | tool | ...")')
+    for r in rows:
+        if r[2] != 'VTM':
+            continue
+        peers = [p for p in rows if p[0] == r[0] and p[1] == r[1] and p[2].startswith('Gmsh')]
+        if peers:
+            qmin = all(float(r[6]) >= float(p[6]) for p in peers)
+            qmean = all(float(r[7]) >= float(p[7]) for p in peers)
+            r[8] = '%s, %s' % ('yes' if qmin else 'no', 'yes' if qmean else 'no')
+    return Table(PEERS_COLUMNS, rows, notes)
+
+
 BENCHMARKS = {
     'check_500': ('README.md', parse_check_500),
     'bench_difference': ('README.md', parse_bench_difference),
@@ -303,6 +334,7 @@ BENCHMARKS = {
     'bench_mesh': (os.path.join('mesh', 'README.md'), parse_bench_mesh),
     'bench_remesh': (os.path.join('remesh', 'README.md'), parse_bench_remesh),
     'sweep': (os.path.join('remesh', 'README.md'), parse_sweep),
+    'gmsh_peers': (os.path.join('mesh', 'README.md'), parse_gmsh_peers),
 }
 
 
@@ -411,6 +443,15 @@ def table_of(name, texts, commit=None):
 # --- self-test ---------------------------------------------------------------
 
 SAMPLES = {
+    'gmsh_peers': """gmsh_peers of build/cli/featc (source tree at 1a2b3c4), Gmsh 4.8.4
+
+| model | target | tool | nodes | elements | wall s | q min | q mean |
+|---|---|---|---|---|---|---|---|
+| pins | 15000 | VTM | 14999 | 73614 | 1.26 | 0.241 | 0.856 |
+| pins | 15000 | Gmsh HXT (size max 2.5) | 14100 | 70000 | 0.30 | 0.273 | 0.729 |
+| pins | 15000 | Gmsh Delaunay (size max 2.5) | 14500 | 71000 | 0.90 | 0.243 | 0.746 |
+| table | 100000 | VTM | failed: the model is too fine |
+""",
     'bench_mesh': """bench_mesh, built from 1a2b3c4
 
 | model | target | tool / config | nodes | elements | wall s | q min | q p1 | q mean | dih min | dih max | #q<0.1 | vol err |
