@@ -30,6 +30,13 @@ struct VtmOptions {
 struct ExtractionOptions {
   double cleanupQuality = 1e-1;  // rule 4: all-boundary tets below this q are peeling candidates
   double flatQuality = 1e-4;     // rule 5: a candidate with one boundary face goes below this q
+  // Rule 6: an all-boundary tet below slabQuality whose faces on the
+  // boundary (two or more) face within slabAngle degrees of one another is a
+  // slab lying on a curved face; the worst go while their volume stays within
+  // slabVolume of the mesh's (decision 0036).
+  double slabQuality = 0.3;
+  double slabAngle = 30;
+  double slabVolume = 2e-4;
 };
 
 struct FlipOptions {

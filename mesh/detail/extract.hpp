@@ -27,10 +27,15 @@ struct Extraction {
 //  1. every tet starts inside;
 //  2. a tet with an interior node stays;
 //  3. a tet of four boundary nodes whose centroid is outside goes;
-//  4. the others stay, those below cleanupQuality become candidates;
+//  4. the others stay, those below cleanupQuality become candidates, and
+//     those below slabQuality slabs;
 //  5. clean-up peeling: a candidate on the current boundary goes if two or
 //     more of its faces are on it, or one and its q is below flatQuality;
-//     repeated until nothing changes.
+//     repeated until nothing changes;
+//  6. slabs, worst first: one goes when two or more of its faces are on the
+//     boundary and face within slabAngle of one another (a thin tet lying on
+//     a curved face), while the slabs gone stay within slabVolume of the
+//     mesh's volume.
 Extraction extractMesh(const std::vector<Vec3>& points, const std::vector<bool>& boundaryNode,
                        const std::vector<Tet>& tets, const std::vector<std::array<std::int64_t, 4>>& neighbours,
                        const std::function<bool(const Vec3&)>& inside,
