@@ -72,9 +72,31 @@ def tet_quality(msh):
     return len(used), count, qmin, qsum / max(count, 1)
 
 
+GMSH_TIMEOUT = 120  # seconds a Gmsh mesh may take before it counts as failed
+
+
+class GmshFailed(Exception):
+    pass
+
+
 def gmsh_mesh(step, algorithm, size_max, out):
-    """Gmsh's mesh of the STEP at Mesh.MeshSizeMax `size_max`; its wall seconds."""
-    gmsh.clear()
+    """Gmsh's mesh of the STEP at Mesh.MeshSizeMax `size_max`, made by this script in a child
+    process so that a mesh that runs away is stopped; its wall seconds."""
+    try:
+        r = subprocess.run([sys.executable, __file__, '--gmsh-mesh', step, str(algorithm), repr(size_max), out],
+                           capture_output=True, text=True, timeout=GMSH_TIMEOUT)
+    except subprocess.TimeoutExpired:
+        raise GmshFailed('no mesh within %d s at size max %.3g' % (GMSH_TIMEOUT, size_max))
+    if r.returncode != 0:
+        raise GmshFailed((r.stderr.strip().splitlines() or ['exit %d' % r.returncode])[-1][:120])
+    return float(r.stdout)
+
+
+def gmsh_mesh_here(step, algorithm, size_max, out):
+    """The child's part of gmsh_mesh: prints the seconds of generate(3)."""
+    gmsh.initialize()
+    gmsh.option.setNumber('General.Terminal', 0)
+    gmsh.option.setNumber('General.NumThreads', 1)
     gmsh.model.occ.importShapes(step)
     gmsh.model.occ.synchronize()
     gmsh.option.setNumber('Mesh.Algorithm3D', algorithm)
@@ -85,7 +107,8 @@ def gmsh_mesh(step, algorithm, size_max, out):
     gmsh.model.mesh.generate(3)
     seconds = time.perf_counter() - start
     gmsh.write(out)
-    return seconds
+    gmsh.finalize()
+    print(seconds)
 
 
 def calibrated(step, algorithm, nodes, start_size, out):
@@ -118,6 +141,9 @@ def featc_mesh(featc, script, args, out):
 
 
 def main():
+    if len(sys.argv) == 6 and sys.argv[1] == '--gmsh-mesh':
+        gmsh_mesh_here(sys.argv[2], int(sys.argv[3]), float(sys.argv[4]), sys.argv[5])
+        return
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument('--targets', default='15000,100000')
     parser.add_argument('--models', default=','.join(EXAMPLES + list(THIN)))
@@ -155,8 +181,12 @@ def main():
             print('| %s | %s | VTM | %d | %d | %.2f | %.3f | %.3f |' % (model, target, nodes, elements, seconds,
                                                                      qmin, qmean))
             for name, algorithm in (('Gmsh HXT', 10), ('Gmsh Delaunay', 1)):
-                size, gseconds, (gnodes, gelements, gqmin, gqmean) = calibrated(
-                    step, algorithm, nodes, 1.2 * spacing, os.path.join(work, 'gmsh.msh'))
+                try:
+                    size, gseconds, (gnodes, gelements, gqmin, gqmean) = calibrated(
+                        step, algorithm, nodes, 1.2 * spacing, os.path.join(work, 'gmsh.msh'))
+                except GmshFailed as e:
+                    print('| %s | %s | %s | failed: %s |' % (model, target, name, e))
+                    continue
                 print('| %s | %s | %s (size max %.3g) | %d | %d | %.2f | %.3f | %.3f |' % (
                     model, target, name, size, gnodes, gelements, gseconds, gqmin, gqmean))
             sys.stdout.flush()
