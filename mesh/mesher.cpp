@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
-#include <map>
 #include <numbers>
 #include <sstream>
 #include <unordered_map>

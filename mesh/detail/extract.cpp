@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "mesh/quality.hpp"
 #include "mesh/detail/topology.hpp"
@@ -38,7 +39,7 @@ bool facesAlike(const std::vector<Vec3>& points, const Tet& t, const std::array<
     if (!(norm(n) > 0)) return false;
     normals.push_back((1.0 / norm(n)) * n);
   }
-  double minCos = std::cos(angle * 3.14159265358979323846 / 180);
+  double minCos = std::cos(angle * std::numbers::pi / 180);
   for (std::size_t a = 0; a < normals.size(); ++a)
     for (std::size_t b = a + 1; b < normals.size(); ++b)
       if (dot(normals[a], normals[b]) < minCos) return false;
