@@ -468,7 +468,7 @@ bool finishStages(const MeshDomain& meshDomain, const OptimisedNodes& optimised,
   mesh.boundaryTriangles = boundaryFaces(mesh.tets, neighbours);
   timer.done(Stage::Improve, stats.flips.flips23 + stats.flips.flips32 + stats.moves.moved + stats.moves.smoothed,
                "flips and moves");
-  mesh.localSizes = options.localSizes;
+  mesh.localSizes = localSizesOf(options);
   finishMesh(domain, std::move(mesh), result, timer);
   return true;
 }
@@ -552,7 +552,7 @@ bool finishSplicedStages(const MeshDomain& meshDomain, const OptimisedNodes& opt
   mesh.tets.insert(mesh.tets.end(), region.begin(), region.end());
   timer.done(Stage::Improve, stats.flips.flips23 + stats.flips.flips32 + stats.moves.moved + stats.moves.smoothed,
                "flips and moves");
-  mesh.localSizes = options.localSizes;
+  mesh.localSizes = localSizesOf(options);
   finishMesh(domain, std::move(mesh), result, timer);
   return true;
 }

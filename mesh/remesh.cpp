@@ -149,7 +149,7 @@ RemeshResult remeshSolid(const TetMesh& previous, const DomainSource& solid, con
   };
   // Another density: every node changes, so this is a mesh from scratch.
   if (std::abs(asked / previousSpacing - 1) > kDensityTolerance) return meshFromScratch("the node density changed");
-  if (change.unchanged && previous.localSizes == options.localSizes) {
+  if (change.unchanged && previous.localSizes == localSizesOf(options)) {
     result.mesh = previous;
     result.quality = qualityOf(previous.points, previous.tets);
     result.remesh.unchanged = true;
@@ -190,7 +190,7 @@ RemeshResult remeshSolid(const TetMesh& previous, const DomainSource& solid, con
   // says where the density changed, and what the count would be without.
   std::optional<SizingField> before;
   std::size_t nodesBefore = nodes;
-  if (previous.localSizes != options.localSizes && options.vtm.graded) {
+  if (previous.localSizes != localSizesOf(options) && options.vtm.graded) {
     before.emplace(*domain, previousSpacing, previous.localSizes);
     nodesBefore = domain->corners().size() +
                   static_cast<std::size_t>(std::llround(before->uniform() ? nodeCountFor(stats.modelVolume, previousSpacing)

@@ -34,6 +34,12 @@ class StageTimer {
   Clock::time_point start_ = Clock::now(), last_ = start_;
 };
 
+// The local sizes a mesh made with `options` follows and records: none
+// for uniform sizing.
+inline std::vector<LocalSize> localSizesOf(const MeshOptions& options) {
+  return options.vtm.graded ? options.localSizes : std::vector<LocalSize>{};
+}
+
 // A value for a message, to three significant digits.
 std::string number(double value);
 
