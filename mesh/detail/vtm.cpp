@@ -293,13 +293,13 @@ Weights gradedWeights(const Domain& domain, const SizingField& sizing) {
 constexpr double kSeedRadius = 0.85;  // seed radius over the surface spacing
 
 // Greedy Poisson-disk selection of boundary samples, edges first, then faces
-// (in their Morton order): no two seeds closer than `radius`, and every
-// sample within `radius` of a seed.
-std::vector<Vec3> surfaceSeeds(const Domain& domain, double radius) {
-  SparsePoints placed(domain.box(), radius);
+// (in their Morton order): no seed closer to another than the radius at it,
+// and every sample within its radius of a seed.
+std::vector<Vec3> surfaceSeeds(const Domain& domain, const SeedRadius& radius) {
+  SparsePoints placed(domain.box(), radius.largest);
   std::vector<Vec3> seeds;
   auto consider = [&](const Vec3& p) {
-    if (placed.anyCloser(p, radius)) return;
+    if (placed.anyCloser(p, radius.at(p))) return;
     placed.add(p);
     seeds.push_back(p);
   };
@@ -414,7 +414,7 @@ std::vector<Node> distributeNodes(const Domain& domain, const VtmOptions& option
   for (const Vec3& c : domain.corners()) nodes.push_back({c, NodeKind::Corner, true, UINT32_MAX});
   if (options.nodes <= nodes.size()) return nodes;
   double radius = boundarySeedRadius(domain, options.nodes - nodes.size());
-  for (const Vec3& p : surfaceSeeds(domain, radius)) {
+  for (const Vec3& p : surfaceSeeds(domain, {[radius](const Vec3&) { return radius; }, radius})) {
     if (nodes.size() >= options.nodes) break;
     nodes.push_back({p, NodeKind::Interior, false, UINT32_MAX});
   }
@@ -473,14 +473,10 @@ std::vector<Node> distributeNodes(const Domain& domain, const VtmOptions& option
   for (const Vec3& c : domain.corners()) nodes.push_back({c, NodeKind::Corner, true, UINT32_MAX});
   if (options.nodes <= nodes.size() || !(cells.total > 0)) return nodes;
   SeedRadius radius = seedRadius(domain, sizing, &cells, options.nodes - nodes.size());
-  SparsePoints placed(domain.box(), radius.largest);
-  auto consider = [&](const Vec3& p) {
-    if (nodes.size() >= options.nodes || placed.anyCloser(p, radius.at(p))) return;
-    placed.add(p);
+  for (const Vec3& p : surfaceSeeds(domain, radius)) {
+    if (nodes.size() >= options.nodes) break;
     nodes.push_back({p, NodeKind::Interior, false, UINT32_MAX});
-  };
-  for (const Sample& s : domain.edgeSamples()) consider(s.p);
-  for (const Sample& s : domain.faceSamples()) consider(s.p);
+  }
   double perNode = static_cast<double>(options.nodes - nodes.size()) / cells.total;
   UnitRandom unit(options.seed);
   double owed = 0;
