@@ -9,8 +9,8 @@ Per model: `featc run MODEL -o MODEL.step` writes the design view's STEP, `featc
 with Mesh.MeshSizeMax calibrated (by bisection on its log) until its node count is within 10 % of
 featc's, Mesh.MeshSizeFromCurvature = 12 and Mesh.Optimize = 1. One quality function measures
 every mesh from its MSH file as Gmsh reads it: the volume-length ratio 6√2·V / l_rms³ of each
-tetrahedron (docs/mesh.md). The thin-walled models (`thin-*`) are meshed at `--size 4` rather
-than at a count. Needs Debian's python3-gmsh (`scripts/setup.sh --tests`); standard library
+tetrahedron (docs/mesh.md). The thin-walled models (`thin-*`) are meshed at `--size 4` as well
+as at the counts. Needs Debian's python3-gmsh (`scripts/setup.sh --tests`); standard library
 otherwise.
 """
 import argparse
@@ -168,7 +168,8 @@ def main():
             runs = [('size %g' % THIN_SIZE, ['--size', str(THIN_SIZE)])]
         else:
             script = os.path.join(ROOT, 'examples', model + '.feat')
-            runs = [(str(n), ['--nodes', str(n)]) for n in targets]
+            runs = []
+        runs += [(str(n), ['--nodes', str(n)]) for n in targets]
         step = os.path.join(work, os.path.basename(model) + '.step')
         subprocess.run([args.featc, 'run', script, '-o', step], check=True, capture_output=True)
         for target, flags in runs:
