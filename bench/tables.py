@@ -326,7 +326,36 @@ def parse_gmsh_peers(text):
     return Table(PEERS_COLUMNS, rows, notes)
 
 
+DESIGN_BREP_COLUMNS = ['generator', 'features', 'overlapping pairs', 'median s', 'peak MiB', 'before: median s',
+                       'before: peak MiB', 'speed-up']
+
+
+def parse_design_brep(text):
+    """bench/design_brep.py: its markdown table; the notes give each generator's growth from 400
+    to 1,600 features (goal at most 5×) and its time at 800 (goal under 1 s)."""
+    rows = []
+    for header, body in markdown_rows(text):
+        if header[:2] == ['generator', 'features']:
+            rows.extend(r for r in body if len(r) == len(DESIGN_BREP_COLUMNS))
+    if not rows:
+        raise FormatError('design_brep: no table (a line "| generator | features | ...")')
+    notes = []
+    for generator in dict.fromkeys(r[0] for r in rows):
+        seconds = {int(r[1]): float(r[3]) for r in rows if r[0] == generator}
+        pairs = {int(r[1]): int(r[2]) for r in rows if r[0] == generator}
+        if 800 in seconds:
+            notes.append('%s, 800 features: %.2f s (goal under 1 s: %s)' % (
+                generator, seconds[800], met(seconds[800], 1.0)))
+        if 400 in seconds and 1600 in seconds:
+            growth = seconds[1600] / seconds[400]
+            notes.append('%s, 400 to 1,600 features: %.1f× the time (goal at most 5×: %s), %.1f× the '
+                         'overlapping pairs' % (generator, growth, met(growth, 5.0),
+                                                pairs[1600] / max(pairs[400], 1)))
+    return Table(DESIGN_BREP_COLUMNS, rows, notes)
+
+
 BENCHMARKS = {
+    'design_brep': ('README.md', parse_design_brep),
     'check_500': ('README.md', parse_check_500),
     'bench_difference': ('README.md', parse_bench_difference),
     'bench_solve': ('README.md', parse_bench_solve),
@@ -443,6 +472,14 @@ def table_of(name, texts, commit=None):
 # --- self-test ---------------------------------------------------------------
 
 SAMPLES = {
+    'design_brep': """design_brep of build/cli/featc (source tree at 1a2b3c4), 5 runs each
+
+| generator | features | overlapping pairs | median s | peak MiB | before: median s | before: peak MiB | speed-up |
+|---|---|---|---|---|---|---|---|
+| grid | 400 | 900 | 0.500 | 80 | 20.000 | 60 | 40.0× |
+| grid | 800 | 1800 | 0.950 | 120 |  |  |  |
+| grid | 1600 | 3600 | 2.000 | 200 |  |  |  |
+""",
     'gmsh_peers': """gmsh_peers of build/cli/featc (source tree at 1a2b3c4), Gmsh 4.8.4
 
 | model | target | tool | nodes | elements | wall s | q min | q mean |
@@ -526,6 +563,11 @@ def self_test():
         check(once.startswith('intro\n') and once.endswith('tail\n') and 'old' not in once, name + ': markers')
         check('`%s`' % commit in once, name + ': the commit is named')
 
+    brep, _ = table_of('design_brep', [SAMPLES['design_brep']])
+    check(len(brep.rows) == 3 and brep.rows[0][7] == '40.0×', 'design_brep: rows')
+    check(brep.notes == ['grid, 800 features: 0.95 s (goal under 1 s: met)',
+                         'grid, 400 to 1,600 features: 4.0× the time (goal at most 5×: met), 4.0× the overlapping pairs'],
+          'design_brep: the goals')
     mesh, commit = table_of('bench_mesh', [SAMPLES['bench_mesh']])
     check(commit == '1a2b3c4', 'bench_mesh: commit')
     check(len(mesh.rows) == 3 and mesh.rows[0][-1] == '0.071 / 0.060 (1.2)', 'bench_mesh: the iteration column')

@@ -75,8 +75,10 @@ struct SolidResult {
 // One feature's solid in its placed frame.
 SolidResult makeFeatureSolid(const Feature& feature, const Frame& frame);
 
-// The design BRep: booleans in declaration order, so that where features
-// overlap the one declared last decides (LANGUAGE.md section 3).
+// The design BRep: where features overlap the one declared last decides
+// (LANGUAGE.md section 3). Its faces are in the order of their names, feature
+// by feature (each solid's, solids by their first face), whatever the
+// booleans that made it.
 SolidResult buildDesignSolid(const Model& model, const Placement& placement);
 
 enum class ExportFormat { Step, Stl, Brep };

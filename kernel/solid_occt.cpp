@@ -1,10 +1,11 @@
 // The only translation unit that builds OpenCASCADE shapes: feature
-// primitives, the declaration-order booleans of the design, and the writers.
+// primitives, the last-declared-wins booleans of the design, and the writers.
 #include "kernel/solid.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -13,6 +14,7 @@
 #include <map>
 #include <stdexcept>
 
+#include <BOPAlgo_CellsBuilder.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepBndLib.hxx>
@@ -28,6 +30,7 @@
 #include <GProp_GProps.hxx>
 #include <Interface_Static.hxx>
 #include <Message.hxx>
+#include <Message_ProgressRange.hxx>
 #include <Message_Messenger.hxx>
 #include <Poly_PolygonOnTriangulation.hxx>
 #include <Poly_Triangulation.hxx>
@@ -42,6 +45,7 @@
 #include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
+#include <TopoDS_Iterator.hxx>
 #include <TopoDS_Edge.hxx>
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Vertex.hxx>
@@ -380,6 +384,153 @@ SolidResult makeFeatureSolid(const Feature& feature, const Frame& frame) {
   return result;
 }
 
+namespace {
+
+// BOPAlgo_CellsBuilder remakes its history of every part on each change to
+// its result, which makes n changes cost n²; this one makes it once, when
+// asked.
+class CellsWithHistoryAtEnd : public BOPAlgo_CellsBuilder {
+ public:
+  CellsWithHistoryAtEnd() { SetToFillHistory(false); }
+  Handle(BRepTools_History) historyNow() {
+    SetToFillHistory(true);
+    PrepareHistory(Message_ProgressRange());
+    return History();
+  }
+};
+
+// Last declared wins, in one General Fuse of every feature: it cuts space
+// into cells (OCCT's bounding-box tree keeps each feature's intersections to
+// its neighbours), and the features, in declaration order, add their cells to
+// the material or take them away — the rule's booleans without one operation
+// per feature. `names` follows the operation's history. Empty when OCCT
+// fails; the result may have no solid (everything cut away).
+std::optional<TopoDS_Shape> lastDeclaredWins(const Model& model, const std::vector<TopoDS_Shape>& shapes,
+                                             FaceHistory& names) {
+  try {
+    CellsWithHistoryAtEnd cells;
+    TopTools_ListOfShape arguments;
+    for (const TopoDS_Shape& shape : shapes) arguments.Append(shape);
+    cells.SetArguments(arguments);
+    cells.SetRunParallel(true);
+    cells.Perform();
+    if (cells.HasErrors()) return std::nullopt;
+    const TopTools_ListOfShape none;
+    for (std::size_t i = 0; i < shapes.size(); ++i) {
+      TopTools_ListOfShape feature;
+      feature.Append(shapes[i]);
+      if (model.features[i].nature() == Nature::Additive) cells.AddToResult(feature, none, /*material=*/1);
+      else cells.RemoveFromResult(feature, none);
+    }
+    cells.RemoveInternalBoundaries();
+    if (cells.HasErrors()) return std::nullopt;
+    names.follow(cells.historyNow());
+    return cells.Shape();
+  } catch (const Standard_Failure&) {
+    return std::nullopt;
+  }
+}
+
+// The same, one boolean per feature in declaration order: slower, but when
+// OCCT fails it says which feature could not be combined with the ones
+// before it (an error in `diagnostics`).
+std::optional<TopoDS_Shape> featureByFeature(const Model& model, const std::vector<TopoDS_Shape>& shapes,
+                                             FaceHistory& names, Diagnostics& diagnostics) {
+  TopoDS_Shape material;  // null while nothing is material
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    const Feature& feature = model.features[i];
+    if (material.IsNull()) {
+      // A subtractive feature with nothing before it to cut leaves nothing.
+      if (feature.nature() == Nature::Additive) material = shapes[i];
+      continue;
+    }
+    std::string failure;
+    Handle(BRepTools_History) history;
+    auto next = booleanOf(material, shapes[i], feature.nature() == Nature::Additive, failure, &history);
+    if (!next) {
+      const char* operation = feature.nature() == Nature::Additive ? "fusing" : "cutting";
+      diagnostics.error("geometry", feature.nameRange,
+                        "feature '" + feature.name + "' could not be combined with the " +
+                            "features declared before it: " + operation + " failed: " + failure);
+      return std::nullopt;
+    }
+    names.follow(history);
+    // Everything cut away: the next additive feature starts afresh.
+    material = hasSolid(*next) ? *next : TopoDS_Shape();
+  }
+  return material;
+}
+
+FaceHistory namesOfFeatures(const Placement& placement, const std::vector<TopoDS_Shape>& shapes) {
+  FaceHistory names;
+  for (std::size_t i = 0; i < shapes.size(); ++i)
+    names.addFeature(FeatureId{static_cast<std::uint32_t>(i)}, placement.frames[i], shapes[i]);
+  return names;
+}
+
+// Faces in the order of their names: by feature, then by the name's
+// spelling; unnamed ones last, by descending area. Face ids then depend on
+// the design alone, not on how its booleans were made.
+bool namedBefore(const NamedFace& a, const NamedFace& b) {
+  if (a.names.empty() != b.names.empty()) return b.names.empty();
+  if (!a.names.empty() && a.names != b.names)
+    return a.features.front().v != b.features.front().v ? a.features.front().v < b.features.front().v
+                                                        : a.names < b.names;
+  return a.area > b.area;
+}
+
+struct Ordered {
+  TopoDS_Shape shape;
+  std::size_t first;  // the smallest rank of its faces
+};
+
+// `shape` rebuilt with every container's children in the order of their
+// faces' ranks (`rankOf`); the faces themselves are the same, so the names
+// that follow them still hold.
+template <class RankOf>
+Ordered inRankOrder(const TopoDS_Shape& shape, const RankOf& rankOf) {
+  if (shape.ShapeType() == TopAbs_FACE) return {shape, rankOf(shape)};
+  std::vector<Ordered> children;
+  for (TopoDS_Iterator it(shape); it.More(); it.Next()) children.push_back(inRankOrder(it.Value(), rankOf));
+  std::stable_sort(children.begin(), children.end(),
+                   [](const Ordered& a, const Ordered& b) { return a.first < b.first; });
+  // The iterator composed each child's location and orientation with the
+  // container's, so the rebuilt container has neither.
+  TopoDS_Shape container = shape.EmptyCopied();
+  container.Location(TopLoc_Location());
+  container.Orientation(TopAbs_FORWARD);
+  BRep_Builder builder;
+  for (const Ordered& child : children) builder.Add(container, child.shape);
+  container.Closed(shape.Closed());
+  return {container, children.empty() ? SIZE_MAX : children.front().first};
+}
+
+// The shape with its faces in name order (namedBefore), and `named` in the
+// same order.
+TopoDS_Shape withFacesInNameOrder(const TopoDS_Shape& shape, std::vector<NamedFace>& named) {
+  std::vector<std::size_t> order(named.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return namedBefore(named[a], named[b]); });
+  std::vector<std::size_t> rank(named.size());
+  for (std::size_t r = 0; r < order.size(); ++r) rank[order[r]] = r;
+  TopTools_IndexedMapOfShape faces;
+  TopExp::MapShapes(shape, TopAbs_FACE, faces);
+  auto rankOf = [&](const TopoDS_Shape& face) {
+    int index = faces.FindIndex(face);
+    return index == 0 ? SIZE_MAX : rank[index - 1];
+  };
+  TopoDS_Shape ordered = inRankOrder(shape, rankOf).shape;
+  TopTools_IndexedMapOfShape orderedFaces;
+  TopExp::MapShapes(ordered, TopAbs_FACE, orderedFaces);
+  std::vector<NamedFace> reordered;
+  for (int f = 1; f <= orderedFaces.Extent(); ++f) reordered.push_back(std::move(named[faces.FindIndex(orderedFaces(f)) - 1]));
+  named = std::move(reordered);
+  return ordered;
+}
+
+}  // namespace
+
 SolidResult buildDesignSolid(const Model& model, const Placement& placement) {
   if (placement.frames.size() != model.features.size())
     throw std::invalid_argument("buildDesignSolid: the placement has " +
@@ -394,37 +545,21 @@ SolidResult buildDesignSolid(const Model& model, const Placement& placement) {
   }
   if (result.diagnostics.hasErrors()) return result;
 
-  TopoDS_Shape material;  // null while nothing is material
-  FaceHistory names;
-  for (std::size_t i = 0; i < shapes.size(); ++i) {
-    const Feature& feature = model.features[i];
-    names.addFeature(FeatureId{static_cast<std::uint32_t>(i)}, placement.frames[i], shapes[i]);
-    if (material.IsNull()) {
-      // A subtractive feature with nothing before it to cut leaves nothing.
-      if (feature.nature() == Nature::Additive) material = shapes[i];
-      continue;
-    }
-    std::string failure;
-    Handle(BRepTools_History) history;
-    auto next = booleanOf(material, shapes[i], feature.nature() == Nature::Additive, failure, &history);
-    if (!next) {
-      const char* operation = feature.nature() == Nature::Additive ? "fusing" : "cutting";
-      result.diagnostics.error("geometry", feature.nameRange,
-                               "feature '" + feature.name + "' could not be combined with the " +
-                                   "features declared before it: " + operation +
-                                   " failed: " + failure);
-      return result;
-    }
-    names.follow(history);
-    // Everything cut away: the next additive feature starts afresh.
-    material = hasSolid(*next) ? *next : TopoDS_Shape();
+  FaceHistory names = namesOfFeatures(placement, shapes);
+  std::optional<TopoDS_Shape> built = lastDeclaredWins(model, shapes, names);
+  if (!built) {
+    names = namesOfFeatures(placement, shapes);
+    built = featureByFeature(model, shapes, names, result.diagnostics);
+    if (!built) return result;
   }
-  if (material.IsNull()) {
-    result.solid = solidOf(material);
+  if (!hasSolid(*built)) {
+    result.solid = solidOf(TopoDS_Shape());
     return result;
   }
-  material = withSameDomainFacesMerged(material, names);
-  result.solid = solidOf(material, {names.namedFaces(material, model), {}, {}});
+  TopoDS_Shape material = withSameDomainFacesMerged(*built, names);
+  std::vector<NamedFace> named = names.namedFaces(material, model);
+  material = withFacesInNameOrder(material, named);
+  result.solid = solidOf(material, {std::move(named), {}, {}});
   return result;
 }
 

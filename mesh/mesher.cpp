@@ -71,10 +71,13 @@ std::optional<MeshFailure> tooFine(const BoundaryTriangulation& b, const SizingF
                     " is bounded by a closed edge near " + pointText(*failure.where) + ", " +
                     formatNumber(loop.length, 3) + " long, which needs a node spacing of at most " +
                     formatNumber(loop.allowed(), 3) + ", but the spacing is " + formatNumber(spacing, 3);
-  // A uniform spacing that suits every loop: the count rounded up (and a
-  // millionth more), so that its spacing is at most that.
-  failure.nodes = static_cast<std::size_t>(std::ceil(nodeCountFor(volume, most) * (1 + 1e-6)));
-  failure.spacing = most;
+  // A uniform spacing that suits every loop, 5 % below the largest that
+  // does: at that limit a rod's inscribed polygon leaves the volume check
+  // (0.5 %) a margin that depends on the seed (docs/decisions/0026).
+  constexpr double kHintMargin = 0.95;
+  double hinted = kHintMargin * most;
+  failure.nodes = static_cast<std::size_t>(std::ceil(nodeCountFor(volume, hinted)));
+  failure.spacing = hinted;
   return failure;
 }
 

@@ -45,7 +45,7 @@ std::vector<Loop> closedLoops(const BoundaryTriangulation& b);
 // interpolated. A field with no source below h is uniform: μ = h.
 class SizingField {
  public:
-  static constexpr double kAcross = 1.0;   // spacing over wall thickness or gap width
+  static constexpr double kAcross = 0.7;   // spacing over wall thickness or gap width
   static constexpr double kGradient = 0.35;
   // Smallest spacing the field gives, over h: finer geometry fails the
   // too-fine check rather than asking for ever more nodes.

@@ -166,11 +166,11 @@ TEST_CASE("featc mesh says where the sizing field spent more nodes than the spac
   INFO(graded.err);
   REQUIRE(graded.code == 0);
   CHECK_THAT(graded.err, Catch::Contains("warning: the sizing field asks for") && Catch::Contains("face board.") &&
-                             Catch::Contains("needs a spacing of 1.2") && Catch::Contains("a wall or gap"));
+                             Catch::Contains("needs a spacing of 0.84") && Catch::Contains("a wall or gap"));
   auto j = nlohmann::json::parse(graded.out);
   CHECK(j["nodes"].get<std::size_t>() > j["uniform_nodes"].get<std::size_t>());
   CHECK_THAT(j["refinements"][0]["face"].get<std::string>(), Catch::StartsWith("board."));
-  CHECK(j["refinements"][0]["size"].get<double>() == Approx(1.2).epsilon(0.15));
+  CHECK(j["refinements"][0]["size"].get<double>() == Approx(0.84).epsilon(0.15));
   Run uniform = mesh({script, "--size", "4", "--full", "--uniform", "-o", temporary("_board.msh")});
   CHECK(uniform.code == 1);
   CHECK_THAT(uniform.err, Catch::Contains("the mesh does not follow face"));

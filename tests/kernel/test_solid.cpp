@@ -1,5 +1,5 @@
-// Design-view geometry: feature primitives in their frames, the
-// declaration-order booleans (last declared wins) and the writers.
+// Design-view geometry: feature primitives in their frames, the booleans of
+// last declared wins and the writers.
 #include <unistd.h>
 
 #include <array>
@@ -284,6 +284,37 @@ TEST_CASE("a cylinder declared after the hole fills it again", "[kernel]") {
   CHECK(BRepCheck_Analyzer(shape).IsValid());
   CHECK(count(shape, TopAbs_SOLID) == 1);
   CHECK(count(shape, TopAbs_FACE) == 6);  // coplanar pieces merged back into the box's faces
+}
+
+TEST_CASE("overlapping features, cut and filled again, give the last declared's material with faces in name order",
+          "[kernel]") {
+  // Three blocks in a row, each overlapping the next; a hole through the
+  // first overlap and a pin filling it again, a hole through the last block,
+  // a slot in a corner.
+  Design design;
+  design.add(block("a", 10, 10, 10), at(0, 0, 0))
+      .add(block("b", 10, 10, 10), at(5, 0, 0))
+      .add(block("c", 10, 10, 10), at(10, 0, 0))
+      .add(cylinder("h", FeatureKind::Hole, 1, 10), at(7.5, 5, 0))
+      .add(cylinder("pin", FeatureKind::Cylinder, 1.5, 10), at(7.5, 5, 0))
+      .add(cylinder("bore", FeatureKind::Hole, 1, 10), at(16, 5, 0))
+      .add(slot("s", 2, 2, 2), at(18, 0, 8));
+  Solid solid = built(design);
+  CHECK(solid.volume() == closely(20 * 10 * 10 - kPi * 1 * 10 - 8));
+  TopoDS_Shape shape = exportedShape(solid);
+  CHECK(BRepCheck_Analyzer(shape).IsValid());
+  CHECK(count(shape, TopAbs_SOLID) == 1);
+
+  const auto& faces = solid.faces();
+  REQUIRE(faces.size() == static_cast<std::size_t>(count(shape, TopAbs_FACE)));
+  for (std::size_t i = 0; i + 1 < faces.size(); ++i) {
+    INFO(faces[i].names.front() << " before " << faces[i + 1].names.front());
+    REQUIRE_FALSE(faces[i].names.empty());
+    REQUIRE_FALSE(faces[i + 1].names.empty());
+    bool sameFeature = faces[i].features.front().v == faces[i + 1].features.front().v;
+    CHECK(faces[i].features.front().v <= faces[i + 1].features.front().v);
+    if (sameFeature) CHECK(faces[i].names < faces[i + 1].names);
+  }
 }
 
 TEST_CASE("a hole declared before the block does not cut it", "[kernel]") {

@@ -159,6 +159,7 @@ EditAtSpacing editAtSpacing(const std::string& text, const std::string& from, co
   options.vtm.graded = graded;
   EditAtSpacing edit{remeshOf(a, *full.mesh, b, options), meshSolid(b.domain(), options), full.mesh->points.size()};
   test::checkMesh(b, edit.remesh);
+  INFO(edit.remesh.remesh.whyFromScratch);
   REQUIRE_FALSE(edit.remesh.remesh.fromScratch);
   REQUIRE(edit.fresh.mesh);
   return edit;
@@ -234,20 +235,23 @@ TEST_CASE("the bed's rails and base, moved, remesh along the sizing field of its
   CHECK(r.quality.qMin > 0.3);
 }
 
-TEST_CASE("boards thickened by a twentieth of a spacing remesh without slivers", "[mesh][remesh]") {
-  // The bed's boards 20 -> 21 at 12,000 nodes (h = 20.35): the faces that
-  // moved by 1 (0.049 h) keep their copies, within kTolerance of the new
-  // faces, 1 inside them. Those copies go onto the boundary; left inside,
-  // beside seeds and free nodes projected onto the faces, they would make
-  // slivers (docs/decisions/0019).
-  auto [r, fresh, previousNodes] = editAtSpacing(test::example("bed"), "param t  = 20;", "param t  = 21;", 12000);
-  CHECK(r.quality.qMin > 0.25);
-  CHECK(r.quality.qMean > fresh.quality.qMean - 0.01);
-}
-
 // A plate 100 x 100 of this thickness.
 test::Design plate(const std::string& thickness) {
   return test::designOf("units mm;\nblock plate(width = 100, length = 100, height = " + thickness + ");\n");
+}
+
+TEST_CASE("a plate thickened by a twentieth of a spacing remeshes without slivers", "[mesh][remesh]") {
+  // A plate 30 -> 30.25 at 3,000 nodes (h = 5.0): the top's nodes, moved by
+  // 0.05 h, keep their copies, within kTolerance of the new face, 0.25
+  // inside it. Those copies go onto the boundary; left inside, beside seeds
+  // and free nodes projected onto the face, they would make slivers
+  // (docs/decisions/0019).
+  std::string text = "units mm;\nblock plate(width = 100, length = 100, height = 30);\n";
+  auto [r, fresh, previousNodes] = editAtSpacing(text, "height = 30", "height = 30.25", 3000);
+  CHECK(0.25 / r.stats.spacing == Approx(0.05).epsilon(0.1));
+  CHECK(r.remesh.reused > 0.8 * static_cast<double>(previousNodes));
+  CHECK(r.quality.qMin > 0.25);
+  CHECK(r.quality.qMean > fresh.quality.qMean - 0.01);
 }
 
 TEST_CASE("a wall thinned by a large share is meshed from scratch: its boundary spacing changed",
