@@ -172,6 +172,9 @@ def main():
         runs += [(str(n), ['--nodes', str(n)]) for n in targets]
         step = os.path.join(work, os.path.basename(model) + '.step')
         subprocess.run([args.featc, 'run', script, '-o', step], check=True, capture_output=True)
+        # Per algorithm: the size and count of its last calibrated mesh, to start the next
+        # target's calibration from (nodes go about as size⁻³), or why it failed.
+        last = {}
         for target, flags in runs:
             out = os.path.join(work, 'featc.msh')
             featc, problem = featc_mesh(args.featc, script, flags, out)
@@ -182,12 +185,21 @@ def main():
             print('| %s | %s | VTM | %d | %d | %.2f | %.3f | %.3f |' % (model, target, nodes, elements, seconds,
                                                                      qmin, qmean))
             for name, algorithm in (('Gmsh HXT', 10), ('Gmsh Delaunay', 1)):
+                if isinstance(last.get(algorithm), GmshFailed):
+                    print('| %s | %s | %s | failed: not tried, as it failed at fewer nodes |' % (model, target, name))
+                    continue
+                start = 1.2 * spacing
+                if algorithm in last:
+                    size_before, nodes_before = last[algorithm]
+                    start = size_before * (nodes_before / nodes) ** (1 / 3)
                 try:
                     size, gseconds, (gnodes, gelements, gqmin, gqmean) = calibrated(
-                        step, algorithm, nodes, 1.2 * spacing, os.path.join(work, 'gmsh.msh'))
+                        step, algorithm, nodes, start, os.path.join(work, 'gmsh.msh'))
                 except GmshFailed as e:
+                    last[algorithm] = e
                     print('| %s | %s | %s | failed: %s |' % (model, target, name, e))
                     continue
+                last[algorithm] = (size, gnodes)
                 print('| %s | %s | %s (size max %.3g) | %d | %d | %.2f | %.3f | %.3f |' % (
                     model, target, name, size, gnodes, gelements, gseconds, gqmin, gqmean))
             sys.stdout.flush()
