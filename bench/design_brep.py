@@ -27,16 +27,14 @@ GENERATORS = {'stacked': 'gen_features.py', 'grid': 'gen_grid.py'}
 
 
 def timed_run(featc, script):
-    """Wall seconds and peak resident KiB of one `featc run`."""
-    before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    """Wall seconds of one `featc run`, and the peak resident KiB of this process's children so far
+    (the largest run's: each model is measured by a fresh child of this script, `measured`)."""
     start = time.perf_counter()
     r = subprocess.run([featc, 'run', script], capture_output=True, text=True)
     seconds = time.perf_counter() - start
     if r.returncode != 0:
         raise RuntimeError('%s run %s failed: %s' % (featc, script, r.stderr.strip()[-200:]))
-    # ru_maxrss of the children is the largest so far, so a run's own peak is only seen when it
-    # is the largest; each model's runs are measured by a fresh helper process for that reason.
-    return seconds, max(before, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)
+    return seconds, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
 
 
 def measured(featc, script, runs):

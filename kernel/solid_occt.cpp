@@ -524,7 +524,8 @@ TopoDS_Shape withFacesInNameOrder(const TopoDS_Shape& shape, std::vector<NamedFa
   TopTools_IndexedMapOfShape orderedFaces;
   TopExp::MapShapes(ordered, TopAbs_FACE, orderedFaces);
   std::vector<NamedFace> reordered;
-  for (int f = 1; f <= orderedFaces.Extent(); ++f) reordered.push_back(std::move(named[faces.FindIndex(orderedFaces(f)) - 1]));
+  for (int f = 1; f <= orderedFaces.Extent(); ++f)
+    reordered.push_back(std::move(named[faces.FindIndex(orderedFaces(f)) - 1]));
   named = std::move(reordered);
   return ordered;
 }

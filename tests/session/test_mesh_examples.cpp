@@ -139,8 +139,9 @@ TEST_CASE("a beam as wide as the rod it ends in is refused before meshing", "[me
   CHECK_FALSE(r.mesh);
   CHECK_THAT(test::messageOf(r), Catch::Contains("cannot be meshed") && Catch::Contains("cusp") &&
                           Catch::Contains("(feature arm)") &&
-                          // the arm touches the post on both of its sides
-                          (Catch::Contains("at the corner (5, 3, 10)") || Catch::Contains("at the corner (5, 7, 10)")));
+                          // the arm touches the post on both of its sides; faces in name
+                          // order, the first cusp found is at y = 7
+                          Catch::Contains("at the corner (5, 7, 10)"));
   CHECK(r.failure->code == mesh::MeshError::CuspCorner);
   CHECK_THAT(r.failure->advice, Catch::Contains("change the geometry"));
   CHECK(r.stats.iterations.empty());  // before the optimisation
@@ -199,8 +200,7 @@ TEST_CASE("a mesh that does not follow the model's boundary fails naming the fac
   checkMesh(d, test::meshOf(d, 6476));
   auto r = test::meshOf(d, 6476, 1, false);
   CHECK_FALSE(r.mesh);
-  CHECK_THAT(test::messageOf(r),
-             Catch::Matches("the mesh does not follow face [a-z_0-9]+\\.[a-z]+(#[0-9]+)? near \\(.*"));
+  CHECK_THAT(test::messageOf(r), Catch::Contains("the mesh does not follow face head.front near (864.628, 0,"));
   CHECK(r.failure->code == mesh::MeshError::BoundaryNotRecovered);
   CHECK(r.failure->nodes == 12952u);
   // The hint works.
@@ -236,7 +236,7 @@ TEST_CASE("the writers write MSH 4.1, VTU and Medit through a temporary file", "
   std::string text((std::istreambuf_iterator<char>(msh)), std::istreambuf_iterator<char>());
   CHECK_THAT(text, Catch::StartsWith("$MeshFormat\n4.1 0 8\n"));
   CHECK_THAT(text, Catch::Contains("3 1 \"base\"") && Catch::Contains("3 2 \"top\"") &&
-                       Catch::Contains("\"base.left\"") && Catch::Contains("\"top.top\""));
+                       Catch::Contains("2 6 \"base.left\"") && Catch::Contains("\"top.top\""));  // faces in name order
   CHECK(text.find("face_") == std::string::npos);
   // The VTU holds the boundary triangles too, with their design faces, and
   // tables of what the numbers stand for; the Medit file a sidecar of names.
